@@ -1,0 +1,66 @@
+#include "cli/cli_io.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+namespace keypose::cli {
+
+Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(ErrorCode::kIoError, path + ": cannot open (" + std::strerror(errno) + ")");
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return make_error(ErrorCode::kIoError, path + ": read failed");
+  return bytes;
+}
+
+Result<bool> write_file_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return make_error(ErrorCode::kIoError, path + ": cannot create (" + std::strerror(errno) + ")");
+  out << text;
+  if (!out) return make_error(ErrorCode::kIoError, path + ": write failed");
+  return true;
+}
+
+int print_error(const Error& error) {
+  nlohmann::json doc = {{"error", {{"code", error_code_name(error.code)}, {"message", error.message}}}};
+  std::cout << doc.dump(2) << std::endl;
+  return 2;
+}
+
+int print_json(const nlohmann::json& doc) {
+  // Non-finite numbers would print as null: stages guarantee finite output, this is the last line of defence.
+  std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+  return 0;
+}
+
+int usage_error(const std::string& usage) {
+  std::fprintf(stderr, "usage: keypose %s\n", usage.c_str());
+  return 1;
+}
+
+std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name) {
+  for (size_t i = 0; i + 1 < args.size(); ++i) {
+    if (args[i] == name) {
+      std::string value = args[i + 1];
+      args.erase(args.begin() + i, args.begin() + i + 2);
+      return value;
+    }
+  }
+  return std::nullopt;
+}
+
+bool take_flag(std::vector<std::string>& args, const std::string& name) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == name) {
+      args.erase(args.begin() + i);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace keypose::cli

@@ -1,0 +1,31 @@
+// What every subcommand shares: reading files, printing JSON results and errors.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/result.h"
+
+namespace keypose::cli {
+
+// The whole file, or an io_error naming the path.
+Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path);
+Result<bool> write_file_text(const std::string& path, const std::string& text);
+
+// Prints {"error": {"code", "message"}} on stdout and returns exit code 2.
+int print_error(const Error& error);
+// Prints the JSON document (indented) on stdout and returns 0.
+int print_json(const nlohmann::json& doc);
+// Prints a usage line on stderr and returns 1.
+int usage_error(const std::string& usage);
+
+// The value after `--name` in args (and removes both), or nullopt.
+std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name);
+// True (and removes it) when `--name` is in args.
+bool take_flag(std::vector<std::string>& args, const std::string& name);
+
+}  // namespace keypose::cli
