@@ -7,7 +7,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3 REQUIRED)
+if(EMSCRIPTEN)
+  # nlohmann-json lives in /usr/include, which must not go on emscripten's include path (it would shadow the
+  # wasm libc headers): link just its folder into the build tree and include that.
+  find_path(NLOHMANN_JSON_INCLUDE nlohmann/json.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  set(KEYPOSE_THIRD_PARTY_INCLUDE ${CMAKE_BINARY_DIR}/third_party_include)
+  file(MAKE_DIRECTORY ${KEYPOSE_THIRD_PARTY_INCLUDE})
+  file(CREATE_LINK ${NLOHMANN_JSON_INCLUDE}/nlohmann ${KEYPOSE_THIRD_PARTY_INCLUDE}/nlohmann SYMBOLIC)
+  add_library(nlohmann_json_headers INTERFACE)
+  target_include_directories(nlohmann_json_headers SYSTEM INTERFACE ${KEYPOSE_THIRD_PARTY_INCLUDE})
+  add_library(nlohmann_json::nlohmann_json ALIAS nlohmann_json_headers)
+else()
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 
 # The shared JSON files (body model, default parameters) are the one source of truth for C++ and JS:
 # they are embedded into the core at build time, so the core needs no file I/O to read them.

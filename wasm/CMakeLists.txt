@@ -13,20 +13,23 @@ if(EMSCRIPTEN)
   file(GLOB KEYPOSE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
   add_library(keypose_bindings OBJECT ${KEYPOSE_BINDING_SOURCES})
   target_link_libraries(keypose_bindings PUBLIC keypose_core)
-  set(KEYPOSE_WASM_LINK_FLAGS --bind -sMODULARIZE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
+  # DYNAMIC_EXECUTION=0: embind without eval/new Function, so the page runs under a CSP without unsafe-eval.
+  set(KEYPOSE_WASM_LINK_FLAGS --bind -sMODULARIZE=1 -sDYNAMIC_EXECUTION=0 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
       -sFILESYSTEM=0 -sDISABLE_EXCEPTION_CATCHING=1 -O3)
 
   add_executable(keypose_core_web $<TARGET_OBJECTS:keypose_bindings>)
   target_link_libraries(keypose_core_web PRIVATE keypose_core)
   target_link_options(keypose_core_web PRIVATE ${KEYPOSE_WASM_LINK_FLAGS} -sEXPORT_ES6=1
       -sEXPORT_NAME=createCore -sENVIRONMENT=web,worker)
-  set_target_properties(keypose_core_web PROPERTIES OUTPUT_NAME keypose_core SUFFIX ".mjs")
+  set_target_properties(keypose_core_web PROPERTIES OUTPUT_NAME keypose_core SUFFIX ".mjs"
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
   add_executable(keypose_core_node $<TARGET_OBJECTS:keypose_bindings>)
   target_link_libraries(keypose_core_node PRIVATE keypose_core)
   target_link_options(keypose_core_node PRIVATE ${KEYPOSE_WASM_LINK_FLAGS} -sEXPORT_NAME=createCore
       -sENVIRONMENT=node)
-  set_target_properties(keypose_core_node PROPERTIES OUTPUT_NAME keypose_core_node SUFFIX ".cjs")
+  set_target_properties(keypose_core_node PROPERTIES OUTPUT_NAME keypose_core_node SUFFIX ".cjs"
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 else()
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every test: lint, native unit tests (ctest), node tests against the wasm build, Playwright e2e in Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== lint"
+npm run --silent lint
+
+echo "== native unit tests (ctest)"
+ctest --test-dir build/native --output-on-failure -j"$(nproc)" --timeout 300
+
+echo "== wasm boundary tests (node)"
+node --test tests/wasm/
+
+echo "== end-to-end (Playwright, Debian Chromium)"
+npx playwright test

@@ -1,0 +1,19 @@
+// libFuzzer entry point for read_bvh: any bytes must give a Take or an Error, never a crash or a hang.
+//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
+//     tests/fuzz/fuzz_read_bvh.cpp wasm/core/io/read_bvh.cpp wasm/core/result.cpp -o fuzz_read_bvh
+#include <cstddef>
+#include <cstdint>
+
+#include "core/io/read_bvh.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  auto result = keypose::read_bvh(keypose::ByteView(data, size));
+  if (result.ok()) {
+    const keypose::Take& take = *result;
+    // Invariants a caller relies on.
+    if (take.positions.cols() != 3 * take.marker_count() || take.valid.rows() != take.frame_count())
+      __builtin_trap();
+    if (!take.positions.allFinite()) __builtin_trap();
+  }
+  return 0;
+}

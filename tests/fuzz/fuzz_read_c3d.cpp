@@ -1,0 +1,25 @@
+// libFuzzer entry point for the C3D reader: any bytes give a Take or an Error, never a crash, hang or leak,
+// and a Take keeps its shape invariants (no NaN, valid and labels matching the positions).
+//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
+//     tests/fuzz/fuzz_read_c3d.cpp wasm/core/io/read_c3d.cpp wasm/core/result.cpp -o /tmp/fuzz_c3d
+//   /tmp/fuzz_c3d -max_total_time=60 corpus/ ../shared/data/conformance/   (the real C3D files as seeds)
+#include <cstddef>
+#include <cstdint>
+
+#include "core/io/read_c3d.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const keypose::ByteView bytes(data, size);
+  (void)keypose::looks_like_c3d(bytes);
+  const keypose::Result<keypose::Take> r = keypose::read_c3d(bytes);
+  if (r.ok()) {
+    const keypose::Take& t = r.value();
+    if (t.positions.rows() != t.valid.rows() || t.positions.cols() != 3 * t.valid.cols() ||
+        t.valid.cols() != static_cast<Eigen::Index>(t.labels.size()) || t.positions.rows() == 0 ||
+        t.positions.array().isNaN().any() || !(t.fps > 0))
+      __builtin_trap();
+  } else if (r.error().message.rfind("C3D: ", 0) != 0) {
+    __builtin_trap();
+  }
+  return 0;
+}

@@ -1,0 +1,75 @@
+// Beat-tracking accuracy on real, human-annotated music (mir_eval scores), and the time it takes.
+// FLAC files (bayesbeat guitar) need libsndfile: they are scored through the CLI (`keypose beats
+// --reference`).
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/io/bytes.h"
+#include "core/rhythm/beat_scores.h"
+#include "core/rhythm/read_beat_annotations.h"
+#include "core/rhythm/track_beats.h"
+#include "support/test_data.h"
+#include "wav_for_tests.h"
+
+namespace keypose {
+namespace {
+
+struct Scored {
+  BeatScores scores;
+  TempoScores tempo;
+  double tempo_bpm = 0;
+  double ms = 0;
+};
+
+double read_bpm(const std::string& path) {
+  const auto bytes = testing::read_bytes(path);
+  return std::stod(std::string(bytes.begin(), bytes.end()));
+}
+
+Scored score_file(const std::string& wav, const std::string& beats, double reference_bpm,
+                  const BeatScoreOptions& score_options = {}) {
+  const AudioSignal audio = testing::decode_wav_for_tests(testing::read_bytes(wav));
+  EXPECT_GT(audio.samples.size(), 0u) << wav;
+  const auto reference = read_beat_annotations(ByteView(testing::read_bytes(beats)).text());
+  EXPECT_TRUE(reference.ok()) << beats;
+  Scored out;
+  const auto start = std::chrono::steady_clock::now();
+  auto grid = track_beats(audio, {});
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(grid.ok()) << (grid.ok() ? "" : grid.error().message);
+  if (!grid.ok() || !reference.ok()) return out;
+  out.scores = beat_scores(*reference, grid->times_s, score_options);
+  out.tempo_bpm = grid->tempo_bpm;
+  out.tempo = tempo_scores(grid->tempo_bpm, reference_bpm);
+  std::printf(
+      "%-34s F %.3f  CMLt %.3f  AMLt %.3f  tempo %6.1f (ref %6.1f) acc1 %d acc2 %d  %5.1f ms for %.1f s\n",
+      wav.substr(wav.find_last_of('/') + 1).c_str(), out.scores.f_measure, out.scores.cmlt, out.scores.amlt,
+      out.tempo_bpm, reference_bpm, out.tempo.acc1, out.tempo.acc2, out.ms, audio.duration_s());
+  return out;
+}
+
+TEST(BeatAccuracyReal, BallroomWaltz) {
+  KEYPOSE_REQUIRE_FILE(wav, "beats/ballroom_Waltz_Media-105901.wav");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/ballroom_Waltz_Media-105901.beats");
+  KEYPOSE_REQUIRE_FILE(bpm, "beats/ballroom_Waltz_Media-105901.bpm");
+  const Scored s = score_file(wav, beats, read_bpm(bpm));
+  EXPECT_GE(s.scores.f_measure, 0.95);
+  EXPECT_GE(s.scores.cmlt, 0.9);
+  EXPECT_TRUE(s.tempo.acc1);
+}
+
+TEST(BeatAccuracyReal, GtzanCountry) {
+  KEYPOSE_REQUIRE_FILE(wav, "beats/gtzan_country.00000.wav");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/gtzan_country.00000.beats");
+  KEYPOSE_REQUIRE_FILE(bpm, "beats/gtzan_country.00000.bpm");
+  const Scored s = score_file(wav, beats, read_bpm(bpm));
+  EXPECT_GE(s.scores.f_measure, 0.9);
+  EXPECT_GE(s.scores.cmlt, 0.9);
+  EXPECT_TRUE(s.tempo.acc1);
+}
+
+}  // namespace
+}  // namespace keypose

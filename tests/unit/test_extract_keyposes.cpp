@@ -1,0 +1,158 @@
+#include "core/keypose/extract_keyposes.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+
+#include "core/body/body_model.h"
+
+namespace keypose {
+namespace {
+
+constexpr double kFps = 120;
+constexpr double kPeriod = 0.6;  // s between beats
+
+// 0 → 1 with zero velocity at both ends.
+double ease(double u) {
+  return u * u * (3 - 2 * u);
+}
+
+// Progress that stops on every beat (t = k·kPeriod) and moves fastest between beats.
+double stepwise(double t) {
+  const double k = std::floor(t / kPeriod);
+  return k + ease(t / kPeriod - k);
+}
+
+BeatGrid beats_every_period(int count) {
+  BeatGrid g;
+  for (int k = 1; k <= count; ++k) g.times_s.push_back(k * kPeriod);
+  g.confidence.assign(g.times_s.size(), 1.0);
+  g.source = BeatSource::kUser;
+  return g;
+}
+
+bool is_hand(int m) {
+  const std::string& n = body_model().markers[static_cast<size_t>(m)].name;
+  return n == "LWRA" || n == "LWRB" || n == "LFIN" || n == "RWRA" || n == "RWRB" || n == "RFIN" ||
+         n == "LELB" || n == "RELB";
+}
+
+// The body travels along X in steps that stop on every beat; optionally it also turns at a constant rate
+// about its waist while the arms rise and fall in steps (stopping on every beat).
+BodyMotion dance(double seconds, bool spin) {
+  BodyMotion motion;
+  motion.fps = kFps;
+  const int frames = static_cast<int>(seconds * kFps);
+  motion.positions.resize(frames, 3 * kBodyMarkerCount);
+  const Eigen::Vector3d c = body_model().rest_center();
+  for (int f = 0; f < frames; ++f) {
+    const double t = f / kFps, s = stepwise(t);
+    const double arms = std::fmod(std::floor(s), 2.0) == 0 ? s - std::floor(s) : 1 - (s - std::floor(s));
+    for (int m = 0; m < kBodyMarkerCount; ++m) {
+      Eigen::Vector3d p = body_model().markers[static_cast<size_t>(m)].rest;
+      if (spin) {
+        if (is_hand(m)) p.z() += 0.3 * arms;
+        p = c + Eigen::AngleAxisd(3.0 * t, Eigen::Vector3d::UnitZ()) * (p - c);
+      } else {
+        p.x() += 0.4 * s;
+      }
+      motion.positions.block<1, 3>(f, 3 * m) = p.transpose();
+    }
+  }
+  return motion;
+}
+
+TEST(SelectKeyposes, GlobalCandidatesHavePriorityOverLocal) {
+  const std::vector<Candidate> global{{100, 0}, {300, 2}};
+  const std::vector<Candidate> local{{102, 0}, {200, 1}, {300, 3}, {400, 4}};
+  const auto k = select_keyposes(global, local, 100);
+  ASSERT_EQ(k.size(), 4u);
+  EXPECT_EQ(k[0].frame, 100);  // beat 0: the global one, not the local 102
+  EXPECT_EQ(k[0].source, KeyposeSource::kGlobal);
+  EXPECT_EQ(k[1].frame, 200);  // beat 1: only a local candidate
+  EXPECT_EQ(k[1].source, KeyposeSource::kLocal);
+  EXPECT_EQ(k[2].beat, 2);
+  EXPECT_EQ(k[2].source, KeyposeSource::kGlobal);
+  // Beat 3's local candidate is frame 300, already beat 2's keypose: not extracted twice.
+  EXPECT_EQ(k[3].beat, 4);
+  EXPECT_EQ(k[3].frame, 400);
+  EXPECT_DOUBLE_EQ(k[3].time_s, 4.0);
+  EXPECT_STREQ(keypose_source_name(k[3].source), "local");
+}
+
+TEST(ExtractKeyposes, StepsThatStopOnTheBeatAreGlobalKeyposes) {
+  const BeatGrid beats = beats_every_period(9);
+  auto k = extract_keyposes(dance(6.3, false), beats);
+  ASSERT_TRUE(k.ok()) << k.error().message;
+  ASSERT_EQ(k->keyposes.size(), 9u);
+  for (size_t j = 0; j < 9; ++j) {
+    EXPECT_EQ(k->keyposes[j].beat, static_cast<int>(j));
+    EXPECT_NEAR(k->keyposes[j].time_s, beats.times_s[j], 1.5 / kFps);
+    EXPECT_EQ(k->keyposes[j].source, KeyposeSource::kGlobal);
+  }
+  // A pure translation: nothing moves in the body frame, which is one long hold (scaled energy ~0).
+  for (const Candidate& c : k->local_candidates) EXPECT_LT(c.energy, 1e-6);
+  EXPECT_LT(*std::max_element(k->energy.local.begin(), k->energy.local.end()), 1e-9);
+  EXPECT_EQ(k->energy.global.size(), k->energy.local.size());
+}
+
+TEST(ExtractKeyposes, ArmsStoppingWhileTheBodyTurnsAreLocalKeyposes) {
+  const BeatGrid beats = beats_every_period(9);
+  auto k = extract_keyposes(dance(6.3, true), beats);
+  ASSERT_TRUE(k.ok()) << k.error().message;
+  // The steady turn keeps the global energy high at every beat; in the body frame only the arms move.
+  EXPECT_TRUE(k->global_candidates.empty());
+  ASSERT_EQ(k->keyposes.size(), 9u);
+  for (size_t j = 0; j < 9; ++j) {
+    EXPECT_EQ(k->keyposes[j].source, KeyposeSource::kLocal);
+    EXPECT_NEAR(k->keyposes[j].time_s, beats.times_s[j], 1.5 / kFps);
+  }
+}
+
+TEST(ExtractKeyposes, NoBeatsNoKeyposesAndErrorsPassOn) {
+  auto k = extract_keyposes(dance(2, false), BeatGrid{});
+  ASSERT_TRUE(k.ok());
+  EXPECT_TRUE(k->keyposes.empty());
+  EXPECT_EQ(k->energy.global.size(), 240u);
+  BodyMotion bad;
+  bad.fps = 120;
+  bad.positions = MatrixRX::Zero(10, 6);
+  EXPECT_EQ(extract_keyposes(bad, beats_every_period(2)).error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(ExtractKeyposes, ThreeMinutesAt120FpsTakeWellUnder100Ms) {
+  const int frames = 180 * 120;
+  BodyMotion motion;
+  motion.fps = 120;
+  motion.positions.resize(frames, 3 * kBodyMarkerCount);
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < 3 * kBodyMarkerCount; ++c)
+      motion.positions(f, c) = body_model().markers[static_cast<size_t>(c / 3)].rest[c % 3] +
+                               0.1 * std::sin(0.01 * f * (1 + c % 7));
+  BeatGrid beats;
+  for (double t = 0.5; t < 180; t += 0.5) beats.times_s.push_back(t);
+  // Best of three, in CPU time: the machine is shared, and wall time also counts other people's work.
+  double best_cpu_ms = 1e9, best_wall_ms = 1e9;
+  for (int run = 0; run < 3; ++run) {
+    const std::clock_t c0 = std::clock();
+    const auto w0 = std::chrono::steady_clock::now();
+    auto k = extract_keyposes(motion, beats);
+    const auto w1 = std::chrono::steady_clock::now();
+    const std::clock_t c1 = std::clock();
+    ASSERT_TRUE(k.ok());
+    EXPECT_EQ(k->energy.global.size(), static_cast<size_t>(frames));
+    best_cpu_ms = std::min(best_cpu_ms, 1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
+    best_wall_ms = std::min(best_wall_ms, std::chrono::duration<double, std::milli>(w1 - w0).count());
+  }
+  std::printf("3 min at 120 fps: %.1f ms CPU, %.1f ms wall (best of 3)\n", best_cpu_ms, best_wall_ms);
+  EXPECT_LT(best_cpu_ms, 100);
+}
+
+}  // namespace
+}  // namespace keypose

@@ -1,0 +1,132 @@
+// Real data: ChoreoNet's ballroom figures (raw Vicon C3D, 80 Hz). A figure boundary is where one figure's
+// closing pose is held and the next begins, the nearest real ground truth for keyposes; the beat grid is each
+// figure's span divided by its number of beats. The energy method must do at least as well as the earlier
+// speed-based method.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/body/prepare_body_motion.h"
+#include "core/io/read_c3d.h"
+#include "core/keypose/extract_keyposes.h"
+#include "core/keypose/keypose_accuracy.h"
+#include "core/keypose/speed_keyposes.h"
+#include "support/test_data.h"
+
+namespace keypose {
+namespace {
+
+constexpr double kFps = 80;          // the CSV's frame indices
+constexpr double kTolerance = 0.15;  // seconds: about a third of a beat at these tempi
+
+struct Figure {
+  double start_frame = 0, end_frame = 0;
+  int beats = 0;
+};
+
+std::map<std::string, std::vector<Figure>> read_figures(const std::string& path) {
+  const auto bytes = testing::read_bytes(path);
+  std::istringstream in(std::string(bytes.begin(), bytes.end()));
+  std::map<std::string, std::vector<Figure>> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    // Skip rows that are no figure (tag NIL) or give no beat count (T-0-0 in 17); lines end in CR LF.
+    if (f.size() < 7 || f[1] == "NIL" || f[6].find_first_of("0123456789") == std::string::npos) continue;
+    out[f[0]].push_back({std::stod(f[4]), std::stod(f[5]), std::stoi(f[6])});
+  }
+  return out;
+}
+
+struct TakeTruth {
+  BeatGrid beats;
+  std::vector<double> boundaries_s;
+};
+
+TakeTruth truth_of(std::vector<Figure> figures, double duration_s) {
+  std::sort(figures.begin(), figures.end(), [](auto& a, auto& b) { return a.start_frame < b.start_frame; });
+  TakeTruth t;
+  auto add_unique = [](std::vector<double>& v, double x) {
+    if (v.empty() || std::abs(v.back() - x) > 0.1) v.push_back(x);
+  };
+  for (const Figure& f : figures) {
+    const double period = (f.end_frame - f.start_frame) / f.beats;
+    for (int k = 0; k <= f.beats; ++k) add_unique(t.beats.times_s, (f.start_frame + k * period) / kFps);
+    for (double b : {f.start_frame / kFps, f.end_frame / kFps})
+      if (b > 0.3 && b < duration_s - 0.3) add_unique(t.boundaries_s, b);  // no stop can be seen at the ends
+  }
+  t.beats.source = BeatSource::kFile;
+  t.beats.confidence.assign(t.beats.times_s.size(), 1.0);
+  return t;
+}
+
+std::vector<double> times_of(const std::vector<Keypose>& k) {
+  std::vector<double> t;
+  for (const auto& p : k) t.push_back(p.time_s);
+  return t;
+}
+
+AccuracyScores add(AccuracyScores a, const AccuracyScores& b) {
+  a.reference_count += b.reference_count;
+  a.extracted_count += b.extracted_count;
+  a.matched += b.matched;
+  a.precision = a.extracted_count ? double(a.matched) / a.extracted_count : 0;
+  a.recall = a.reference_count ? double(a.matched) / a.reference_count : 0;
+  a.f_measure = a.precision + a.recall > 0 ? 2 * a.precision * a.recall / (a.precision + a.recall) : 0;
+  return a;
+}
+
+TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaseline) {
+  KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
+  const auto figures = read_figures(csv);
+  AccuracyScores energy_total, speed_total, every_beat;
+  int takes = 0;
+  std::printf("take          beats  true  energy(extracted/correct)  speed(extracted/correct)\n");
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;  // 20.c3d is missing from the source snapshot
+    const auto bytes = testing::read_bytes(path);
+    auto take = read_c3d(bytes);
+    ASSERT_TRUE(take.ok()) << file << ": " << take.error().message;
+    ASSERT_NEAR(take->fps, kFps, 1e-6) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file << ": " << motion.error().message;
+    const TakeTruth truth = truth_of(figs, take->duration_s());
+    auto energy = extract_keyposes(*motion, truth.beats);
+    ASSERT_TRUE(energy.ok()) << energy.error().message;
+    auto speed = speed_keyposes(*motion, truth.beats);
+    ASSERT_TRUE(speed.ok()) << speed.error().message;
+    const AccuracyScores e = keypose_accuracy(truth.boundaries_s, times_of(energy->keyposes), kTolerance);
+    const AccuracyScores s = keypose_accuracy(truth.boundaries_s, times_of(speed->keyposes), kTolerance);
+    std::printf("%-12s  %5zu  %4d  %9d / %-9d  %9d / %d\n", file.c_str(), truth.beats.times_s.size(),
+                e.reference_count, e.extracted_count, e.matched, s.extracted_count, s.matched);
+    every_beat = add(every_beat, keypose_accuracy(truth.boundaries_s, truth.beats.times_s, kTolerance));
+    energy_total = add(energy_total, e);
+    speed_total = add(speed_total, s);
+    ++takes;
+  }
+  std::printf("energy: precision %.3f recall %.3f f %.3f   speed: precision %.3f recall %.3f f %.3f\n",
+              energy_total.precision, energy_total.recall, energy_total.f_measure, speed_total.precision,
+              speed_total.recall, speed_total.f_measure);
+  std::printf("a keypose on every beat: precision %.3f (chance level)\n", every_beat.precision);
+  EXPECT_GE(takes, 10);
+  EXPECT_EQ(energy_total.reference_count, 120);
+  EXPECT_GE(energy_total.recall, speed_total.recall);
+  EXPECT_GE(energy_total.precision, speed_total.precision);
+  EXPECT_GE(energy_total.f_measure, speed_total.f_measure);
+  // Ballroom figures flow into each other: a boundary is only a mild dip of the energy (about 15 % below the
+  // mean), so neither method gets far above the chance precision. The energy method finds a third of them.
+  EXPECT_GE(energy_total.recall, 0.25);
+}
+
+}  // namespace
+}  // namespace keypose

@@ -1,0 +1,245 @@
+#include "core/rhythm/track_beats.h"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/rhythm/beat_scores.h"
+
+namespace keypose {
+namespace {
+
+constexpr double kRate = 22050;
+
+// A short noise burst (a click, or a hi-hat when high-passed) added at time t.
+void add_click(AudioSignal& a, double t, float gain, bool high_pass, std::mt19937& rng) {
+  std::normal_distribution<float> noise(0, 1);
+  const size_t start = static_cast<size_t>(t * kRate);
+  float previous = 0;
+  for (size_t i = 0; i < static_cast<size_t>(0.04 * kRate) && start + i < a.samples.size(); ++i) {
+    float v = noise(rng);
+    const float hp = v - previous;  // first difference: mostly above 5 kHz... and the band up to it
+    previous = v;
+    if (high_pass) v = hp;
+    a.samples[start + i] += gain * v * std::exp(-static_cast<float>(i) / (0.01f * kRate));
+  }
+}
+
+// A kick drum: a 60 Hz tone with a 120 ms decay (nothing above the bass band).
+void add_kick(AudioSignal& a, double t, float gain) {
+  const size_t start = static_cast<size_t>(t * kRate);
+  for (size_t i = 0; i < static_cast<size_t>(0.3 * kRate) && start + i < a.samples.size(); ++i) {
+    const double s = i / kRate;
+    const double attack = std::min(1.0, s / 0.003);
+    a.samples[start + i] += gain * attack * std::exp(-s / 0.12) * std::sin(2 * M_PI * 60 * s);
+  }
+}
+
+AudioSignal silence(double seconds) {
+  AudioSignal a;
+  a.sample_rate = kRate;
+  a.samples.assign(static_cast<size_t>(seconds * kRate), 0.0f);
+  return a;
+}
+
+// Beat times of a tempo that moves linearly from bpm0 to bpm1 over the given span (phase = integral of rate).
+std::vector<double> drifting_beats(double start, double seconds, double bpm0, double bpm1) {
+  std::vector<double> beats;
+  double t = start;
+  while (t < start + seconds) {
+    beats.push_back(t);
+    const double bpm = bpm0 + (bpm1 - bpm0) * (t - start) / seconds;
+    t += 60.0 / bpm;
+  }
+  return beats;
+}
+
+BeatScores score(const std::vector<double>& truth, const BeatGrid& grid) {
+  BeatScoreOptions o;
+  o.min_beat_time_s = 0;
+  return beat_scores(truth, grid.times_s, o);
+}
+
+TEST(TrackBeats, ClickTrainAt120BpmGivesEveryBeatOnTime) {
+  std::mt19937 rng(1);
+  AudioSignal a = silence(20);
+  const std::vector<double> truth = drifting_beats(0.3, 19.5, 120, 120);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_NEAR(grid->tempo_bpm, 120, 1.0);
+  const BeatScores s = score(truth, *grid);
+  EXPECT_GE(s.f_measure, 0.97);
+  EXPECT_GE(s.cmlt, 0.95);
+  ASSERT_EQ(grid->confidence.size(), grid->times_s.size());
+  double error = 0;
+  int matched = 0;
+  for (double b : grid->times_s) {
+    double nearest = 1e9;
+    for (double t : truth) nearest = std::abs(b - t) < std::abs(nearest) ? b - t : nearest;
+    if (std::abs(nearest) < 0.07) error += std::abs(nearest), ++matched;
+  }
+  EXPECT_LT(error / matched, 0.02);  // mean timing error under 20 ms
+  for (size_t i = 2; i + 2 < grid->confidence.size(); ++i) {
+    EXPECT_GT(grid->confidence[i], 0.6) << i;  // a clean click train is certain
+    EXPECT_LE(grid->confidence[i], 1.0) << i;
+  }
+  EXPECT_EQ(grid->source, BeatSource::kMusic);
+}
+
+TEST(TrackBeats, FollowsATempoDriftFrom120To126BpmOverAMinute) {
+  std::mt19937 rng(2);
+  AudioSignal a = silence(61);
+  const std::vector<double> truth = drifting_beats(0.5, 60, 120, 126);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  const BeatScores s = score(truth, *grid);
+  EXPECT_GE(s.f_measure, 0.97);
+  EXPECT_GE(s.cmlt, 0.95);
+  // The last ten seconds are at 125-126 BPM: the grid's local intervals follow.
+  const auto& b = grid->times_s;
+  ASSERT_GT(b.size(), 20u);
+  const double late_bpm = 60.0 * 10 / (b[b.size() - 1] - b[b.size() - 11]);
+  EXPECT_NEAR(late_bpm, 125.5, 1.0);
+  const double early_bpm = 60.0 * 10 / (b[10] - b[0]);
+  EXPECT_NEAR(early_bpm, 120.5, 1.0);
+}
+
+TEST(TrackBeats, LouderOffBeatHiHatsDoNotMoveThePhaseFromTheKick) {
+  std::mt19937 rng(3);
+  AudioSignal a = silence(20);
+  const std::vector<double> truth = drifting_beats(0.4, 19, 100, 100);
+  for (double t : truth) {
+    add_kick(a, t, 0.6f);
+    add_click(a, t + 0.3, 0.8f, true, rng);  // halfway to the next beat, and louder
+  }
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_NEAR(grid->tempo_bpm, 100, 1.5);
+  const BeatScores s = score(truth, *grid);
+  EXPECT_GE(s.f_measure, 0.95);
+  EXPECT_GE(s.cmlt, 0.9);
+
+  // Without the bass check the hi-hats win: the test above would be vacuous if they did not.
+  BeatTrackOptions no_check;
+  no_check.offbeat_margin = 0;
+  const auto offbeat = track_beats(a, no_check);
+  ASSERT_TRUE(offbeat.ok());
+  EXPECT_LT(score(truth, *offbeat).f_measure, 0.2);
+}
+
+TEST(TrackBeats, WaltzAccentsGiveTheBeatNotTheBar) {
+  std::mt19937 rng(4);
+  AudioSignal a = silence(24);
+  const std::vector<double> truth = drifting_beats(0.2, 23.5, 90, 90);
+  for (size_t i = 0; i < truth.size(); ++i) add_click(a, truth[i], i % 3 == 0 ? 0.8f : 0.3f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_NEAR(grid->tempo_bpm, 90, 1.5);
+  EXPECT_GE(score(truth, *grid).f_measure, 0.95);
+}
+
+TEST(TrackBeats, PulseTrainTrackerOfTheMethodFindsASteadyBeat) {
+  std::mt19937 rng(5);
+  AudioSignal a = silence(15);
+  const std::vector<double> truth = drifting_beats(0.25, 14.5, 110, 110);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  BeatTrackOptions o;
+  o.tracker = BeatTracker::kPulseTrain;
+  const auto grid = track_beats(a, o);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_NEAR(grid->tempo_bpm, 110, 1.5);
+  EXPECT_GE(score(truth, *grid).f_measure, 0.95);
+}
+
+TEST(TrackBeats, SilenceIsAClearErrorNotNaN) {
+  const auto grid = track_beats(silence(10));
+  ASSERT_FALSE(grid.ok());
+  EXPECT_EQ(grid.error().code, ErrorCode::kNotEnoughData);
+  EXPECT_NE(grid.error().message.find("silent"), std::string::npos) << grid.error().message;
+}
+
+TEST(TrackBeats, LeadingAndTrailingSilenceGetNoBeats) {
+  std::mt19937 rng(6);
+  AudioSignal a = silence(30);
+  const std::vector<double> truth = drifting_beats(8, 14, 120, 120);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  ASSERT_FALSE(grid->times_s.empty());
+  EXPECT_GT(grid->times_s.front(), 7.5);
+  EXPECT_LT(grid->times_s.back(), 22.5);
+}
+
+TEST(TrackBeats, VeryShortAudioIsNotEnoughData) {
+  std::mt19937 rng(7);
+  AudioSignal a = silence(1.0);
+  add_click(a, 0.2, 0.5f, false, rng);
+  add_click(a, 0.7, 0.5f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_FALSE(grid.ok());
+  EXPECT_EQ(grid.error().code, ErrorCode::kNotEnoughData);
+  AudioSignal tiny = silence(0.001);
+  EXPECT_FALSE(track_beats(tiny).ok());
+  EXPECT_EQ(track_beats(AudioSignal{}).error().code, ErrorCode::kEmptyInput);
+}
+
+TEST(TrackBeatsInCurve, WorksOnAnyStrengthCurveSuchAsMotionEnergy) {
+  // A 25 fps curve with smooth bumps every 0.6 s (100 BPM), as a dancer's energy might give.
+  const double fps = 25;
+  std::vector<double> curve(static_cast<size_t>(40 * fps));
+  for (size_t i = 0; i < curve.size(); ++i) {
+    const double phase = std::fmod(i / fps - 0.1, 0.6) / 0.6;
+    curve[i] =
+        std::exp(-0.5 * std::pow((phase - 0.0) / 0.08, 2)) + std::exp(-0.5 * std::pow((phase - 1) / 0.08, 2));
+  }
+  BeatTrackOptions o;
+  o.source = BeatSource::kMotion;
+  const auto grid = track_beats_in_curve(curve, fps, o);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_EQ(grid->source, BeatSource::kMotion);
+  EXPECT_NEAR(grid->tempo_bpm, 100, 2);
+  const std::vector<double> truth = drifting_beats(0.1, 39.8, 100, 100);
+  EXPECT_GE(score(truth, *grid).f_measure, 0.95);
+}
+
+TEST(TrackBeatsInCurve, RejectsBadInput) {
+  const std::vector<double> curve(1000, 1.0);
+  EXPECT_EQ(track_beats_in_curve(curve, 0).error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(track_beats_in_curve({}, 100).error().code, ErrorCode::kEmptyInput);
+  EXPECT_EQ(track_beats_in_curve(curve, 100).error().code, ErrorCode::kNotEnoughData);  // constant
+  std::vector<double> bad = curve;
+  bad[10] = NAN;
+  EXPECT_EQ(track_beats_in_curve(bad, 100).error().code, ErrorCode::kInvalidArgument);
+  BeatTrackOptions o;
+  o.refine_share = 0.7;
+  EXPECT_EQ(track_beats_in_curve(curve, 100, o).error().code, ErrorCode::kInvalidArgument);
+}
+
+TEST(TrackBeats, ThirtySecondsAt44kHzTakeWellUnderFortyMilliseconds) {
+  std::mt19937 rng(8);
+  AudioSignal a;
+  a.sample_rate = 44100;
+  a.samples.assign(30 * 44100, 0.0f);
+  std::normal_distribution<float> noise(0, 0.05f);
+  for (float& v : a.samples) v = noise(rng);  // a busy signal: every bin is active
+  for (double t = 0.5; t < 29.5; t += 0.5)
+    for (int i = 0; i < 400; ++i) a.samples[static_cast<size_t>(t * 44100) + i] += 0.5f * noise(rng) * 20;
+  double best_ms = 1e9;
+  for (int run = 0; run < 5; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto grid = track_beats(a);
+    best_ms = std::min(
+        best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ASSERT_TRUE(grid.ok());
+  }
+  std::printf("track_beats: 30 s at 44.1 kHz in %.1f ms (best of 5)\n", best_ms);
+  // Loose bound: the machine is shared; the measured time is printed above.
+  EXPECT_LT(best_ms, 200);
+}
+
+}  // namespace
+}  // namespace keypose

@@ -1,0 +1,40 @@
+// trackBeats(samples, sampleRate, options) → {ok, beats, onset: {values, rate}}
+#include <cmath>
+
+#include <emscripten/bind.h>
+
+#include "bindings/js_convert.h"
+#include "core/rhythm/track_beats.h"
+
+namespace keypose::bindings {
+namespace {
+
+val track_beats_js(const val& samples, const val& sample_rate, const val& options) {
+  if (!is_typed_array(samples, "Float32Array"))
+    return invalid_argument("trackBeats(samples, sampleRate): samples must be a Float32Array of mono audio");
+  if (!sample_rate.isNumber() || !(sample_rate.as<double>() > 0) || !std::isfinite(sample_rate.as<double>()))
+    return invalid_argument("trackBeats(samples, sampleRate): sampleRate must be a positive number");
+  AudioSignal audio{floats_from(samples), sample_rate.as<double>()};
+  BeatTrackOptions o;
+  o.tempo.min_bpm = number_option(options, "minBpm", o.tempo.min_bpm);
+  o.tempo.max_bpm = number_option(options, "maxBpm", o.tempo.max_bpm);
+  o.tempo.prior_bpm = number_option(options, "priorBpm", o.tempo.prior_bpm);
+  auto onset = onset_strength(audio, o.onset);
+  if (!onset) return error_object(onset.error());
+  auto beats = track_beats_in_curve(onset->values, onset->frame_rate, o);
+  if (!beats) return error_object(beats.error());
+  val curve = val::object();
+  curve.set("values", float32_from(onset->values));
+  curve.set("rate", onset->frame_rate);
+  val out = ok_object();
+  out.set("beats", beat_grid_object(*beats));
+  out.set("onset", curve);
+  return out;
+}
+
+}  // namespace
+}  // namespace keypose::bindings
+
+EMSCRIPTEN_BINDINGS(keypose_track_beats) {
+  emscripten::function("trackBeats", &keypose::bindings::track_beats_js);
+}

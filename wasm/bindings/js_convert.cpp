@@ -1,0 +1,65 @@
+#include "bindings/js_convert.h"
+
+#include <emscripten/bind.h>
+
+namespace keypose::bindings {
+
+val float32_from(const double* data, std::size_t count) {
+  std::vector<float> f(data, data + count);
+  return copy_to_js(f);
+}
+
+val float64_from(const std::vector<double>& v) { return copy_to_js(v); }
+
+val string_array(const std::vector<std::string>& strings) {
+  val out = val::array();
+  for (const auto& s : strings) out.call<void>("push", s);
+  return out;
+}
+
+bool is_typed_array(const val& v, const char* type) { return v.instanceof(val::global(type)); }
+
+std::vector<std::uint8_t> bytes_from(const val& u8) { return emscripten::convertJSArrayToNumberVector<std::uint8_t>(u8); }
+std::vector<float> floats_from(const val& f32) { return emscripten::convertJSArrayToNumberVector<float>(f32); }
+std::vector<double> doubles_from(const val& array) { return emscripten::convertJSArrayToNumberVector<double>(array); }
+
+double number_option(const val& options, const char* name, double fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val v = options[name];
+  return v.isNumber() ? v.as<double>() : fallback;
+}
+
+bool bool_option(const val& options, const char* name, bool fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val v = options[name];
+  return v.isTrue() ? true : v.isFalse() ? false : fallback;
+}
+
+std::string string_option(const val& options, const char* name, const std::string& fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val v = options[name];
+  return v.isString() ? v.as<std::string>() : fallback;
+}
+
+val beat_grid_object(const BeatGrid& beats) {
+  val out = val::object();
+  out.set("times", float64_from(beats.times_s));
+  out.set("confidence", float64_from(beats.confidence));
+  out.set("tempoBpm", beats.tempo_bpm);
+  out.set("source", std::string(beat_source_name(beats.source)));
+  return out;
+}
+
+val body_motion_object(const BodyMotion& motion) {
+  val out = val::object();
+  out.set("positions", float32_from(motion.positions));
+  out.set("frameCount", static_cast<int>(motion.positions.rows()));
+  out.set("fps", motion.fps);
+  out.set("found", copy_to_js(motion.found.data(), static_cast<std::size_t>(motion.found.size())));
+  out.set("synthesized", copy_to_js(motion.synthesized.data(), static_cast<std::size_t>(motion.synthesized.size())));
+  out.set("filledShare", motion.filled_share);
+  out.set("warnings", string_array(motion.warnings));
+  return out;
+}
+
+}  // namespace keypose::bindings

@@ -1,0 +1,44 @@
+// keypose inspect FILE [--asf SKELETON]: what a mocap file holds and how much of the body model it covers.
+#include <algorithm>
+
+#include "cli/cli_io.h"
+#include "cli/commands.h"
+#include "cli/read_take_file.h"
+#include "core/body/prepare_body_motion.h"
+
+namespace keypose::cli {
+namespace {
+
+constexpr const char* kUsage = "inspect FILE [--asf SKELETON.asf]   what a mocap file holds (JSON)";
+
+int run_inspect(const Args& given) {
+  Args args = given;
+  const auto asf = take_option(args, "--asf");
+  if (args.size() != 1) return usage_error(kUsage);
+  auto take = read_take_file(args[0], asf);
+  if (!take) return print_error(take.error());
+  std::vector<std::string> warnings = take->warnings;
+  int found = 0;
+  if (auto body = prepare_body_motion(*take)) {
+    found = static_cast<int>(body->found.sum());
+    for (const auto& w : body->warnings)
+      if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  } else {
+    warnings.push_back("not mapped onto the body model: " + body.error().message);
+  }
+  return print_json({{"format", take->format},
+                     {"frames", take->frame_count()},
+                     {"fps", take->fps},
+                     {"duration_s", take->duration_s()},
+                     {"labels", take->labels},
+                     {"subject", take->subject},
+                     {"unit", take->source_unit},
+                     {"up_axis", std::string(1, take->source_up_axis)},
+                     {"body_markers_found", found},
+                     {"warnings", warnings}});
+}
+
+const CommandRegistration kRegistration{"inspect", kUsage, run_inspect};
+
+}  // namespace
+}  // namespace keypose::cli

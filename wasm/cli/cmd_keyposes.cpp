@@ -1,0 +1,221 @@
+// keypose keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|speed]
+//                        [--weights uniform|mass] [--formula sum-of-norms|norm-of-sum] [--set name=value ...]
+// Prints {"fps", "beats": [s], "beat_source", "energy": {"global": [...], "local": [...], "global_unit",
+// "local_unit"}, "candidates": {"global": [frames], "local": [frames]} (speed method: one list per part),
+// "keyposes": [{"frame", "time", "beat", "source"}], "analysis_ms"}. Energy is in threshold units (the curve
+// divided by its unit, see core/keypose/find_candidates.h), so the thresholds can be drawn over it.
+// Without a beat option: the audio file beside the take (same stem; wav, flac, ogg or mp3), else beats from
+// the motion.
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/cli_io.h"
+#include "cli/commands.h"
+#include "cli/read_audio.h"
+#include "cli/read_take_file.h"
+#include "core/body/prepare_body_motion.h"
+#include "core/io/bytes.h"
+#include "core/keypose/extract_keyposes.h"
+#include "core/keypose/speed_keyposes.h"
+#include "core/rhythm/read_beat_annotations.h"
+#include "core/rhythm/track_beats.h"
+
+namespace keypose::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|speed] "
+    "[--weights uniform|mass] [--formula sum-of-norms|norm-of-sum] [--set name=value ...]  (names: "
+    "global.prime global.height global.distance_s global.interval_s global.scale_level global.height_span_s, "
+    "the same for local., speed.min_speed speed.max_speed speed.foot_moving speed.foot_length_m "
+    "speed.distance_s speed.min_moving_parts, smooth_sigma_s)";
+
+bool parse_double(const std::string& text, double& out) {
+  try {
+    size_t used = 0;
+    out = std::stod(text, &used);
+    return used == text.size();
+  } catch (...) {
+    return false;
+  }
+}
+
+// Applies one --set name=value; false for an unknown name or a malformed number.
+bool apply_setting(const std::string& setting, KeyposeOptions& energy, SpeedKeyposeOptions& speed,
+                   PrepareOptions& prepare) {
+  const auto eq = setting.find('=');
+  if (eq == std::string::npos) return false;
+  const std::string name = setting.substr(0, eq);
+  double value = 0;
+  if (!parse_double(setting.substr(eq + 1), value)) return false;
+  std::map<std::string, double*> targets;
+  for (auto [prefix, c] : {std::pair{"global.", &energy.global}, std::pair{"local.", &energy.local}}) {
+    const std::string p = prefix;
+    targets[p + "prime"] = &c->prime_threshold;
+    targets[p + "height"] = &c->height_threshold;
+    targets[p + "distance_s"] = &c->distance_s;
+    targets[p + "interval_s"] = &c->interval_s;
+    targets[p + "scale_level"] = &c->scale_level;
+    targets[p + "height_span_s"] = &c->height_span_s;
+  }
+  targets["speed.min_speed"] = &speed.min_speed;
+  targets["speed.max_speed"] = &speed.max_speed;
+  targets["speed.foot_moving"] = &speed.foot_moving;
+  targets["speed.foot_length_m"] = &speed.foot_length_m;
+  targets["speed.distance_s"] = &speed.distance_s;
+  targets["smooth_sigma_s"] = &prepare.smooth_sigma_s;
+  if (name == "speed.min_moving_parts") {
+    speed.min_moving_parts = static_cast<int>(value);
+    return value == speed.min_moving_parts;
+  }
+  const auto it = targets.find(name);
+  if (it == targets.end()) return false;
+  *it->second = value;
+  return true;
+}
+
+// The audio file beside the take with the same stem, if there is one.
+std::optional<std::string> audio_beside(const std::string& mocap) {
+  namespace fs = std::filesystem;
+  for (const char* ext : {".wav", ".flac", ".ogg", ".mp3", ".WAV", ".FLAC", ".OGG", ".MP3"}) {
+    fs::path p(mocap);
+    p.replace_extension(ext);
+    std::error_code ec;
+    if (p.string() != mocap && fs::is_regular_file(p, ec)) return p.string();
+  }
+  return std::nullopt;
+}
+
+// Beats from the motion: the tracker follows peaks of its curve, and the beats of a dance are where the
+// motion stops, so it is given the energy's complement (max − F^G), not the energy itself.
+Result<BeatGrid> beats_from_motion(const EnergyCurves& energy) {
+  double top = 0;
+  for (double e : energy.global) top = std::max(top, e);
+  std::vector<double> stillness;
+  stillness.reserve(energy.global.size());
+  for (double e : energy.global) stillness.push_back(top - e);
+  BeatTrackOptions options;
+  options.source = BeatSource::kMotion;
+  return track_beats_in_curve(stillness, energy.fps, options);
+}
+
+std::vector<double> scaled(const std::vector<double>& curve, double unit) {
+  std::vector<double> out;
+  out.reserve(curve.size());
+  for (double e : curve) out.push_back(e / unit);
+  return out;
+}
+
+std::vector<int> frames_of(const std::vector<Candidate>& c) {
+  std::vector<int> f;
+  for (const auto& k : c) f.push_back(k.frame);
+  return f;
+}
+
+nlohmann::json keyposes_json(const std::vector<Keypose>& keyposes) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Keypose& k : keyposes)
+    out.push_back({{"frame", k.frame},
+                   {"time", k.time_s},
+                   {"beat", k.beat},
+                   {"source", keypose_source_name(k.source)}});
+  return out;
+}
+
+int run_keyposes(const Args& input) {
+  Args args = input;
+  const auto music = take_option(args, "--music");
+  const auto beats_file = take_option(args, "--beats");
+  const bool from_motion = take_flag(args, "--beats-from-motion");
+  const std::string method = take_option(args, "--method").value_or("energy");
+  const std::string weights = take_option(args, "--weights").value_or("uniform");
+  const std::string formula = take_option(args, "--formula").value_or("sum-of-norms");
+  KeyposeOptions options;
+  SpeedKeyposeOptions speed_options;
+  PrepareOptions prepare;
+  while (auto setting = take_option(args, "--set"))
+    if (!apply_setting(*setting, options, speed_options, prepare)) return usage_error(kUsage);
+  if (args.size() != 1 || (music.has_value() + beats_file.has_value() + from_motion) > 1 ||
+      (method != "energy" && method != "speed") || (weights != "uniform" && weights != "mass") ||
+      (formula != "sum-of-norms" && formula != "norm-of-sum"))
+    return usage_error(kUsage);
+  options.energy.weights = weights == "mass" ? EnergyWeights::kMass : EnergyWeights::kUniform;
+  options.energy.formula = formula == "norm-of-sum" ? EnergyFormula::kNormOfSum : EnergyFormula::kSumOfNorms;
+  const std::string mocap = args[0];
+
+  auto take = read_take_file(mocap);
+  if (!take) return print_error(take.error());
+  auto motion = prepare_body_motion(*take, prepare);
+  if (!motion) return print_error(motion.error());
+
+  BeatGrid beats;
+  std::optional<std::string> audio_path = music;
+  if (!music && !beats_file && !from_motion) audio_path = audio_beside(mocap);
+  if (beats_file) {
+    auto bytes = read_file_bytes(*beats_file);
+    if (!bytes) return print_error(bytes.error());
+    auto times = read_beat_annotations(ByteView(*bytes).text());
+    if (!times) return print_error(times.error());
+    beats.times_s = std::move(*times);
+    beats.confidence.assign(beats.times_s.size(), 1.0);
+    beats.source = BeatSource::kFile;
+  } else if (audio_path) {
+    auto audio = read_audio(*audio_path);
+    if (!audio) return print_error(audio.error());
+    auto grid = track_beats(*audio);
+    if (!grid) return print_error(grid.error());
+    beats = std::move(*grid);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  auto energy = compute_energy(*motion, options.energy);
+  if (!energy) return print_error(energy.error());
+  if (beats.times_s.empty() && !beats_file) {
+    auto grid = beats_from_motion(*energy);
+    if (!grid) return print_error(grid.error());
+    beats = std::move(*grid);
+  }
+
+  nlohmann::json doc = {{"fps", motion->fps},     {"frames", motion->positions.rows()},
+                        {"beats", beats.times_s}, {"beat_source", beat_source_name(beats.source)},
+                        {"method", method},       {"warnings", motion->warnings}};
+  if (method == "energy") {
+    auto k = extract_keyposes(*motion, beats, options);
+    if (!k) return print_error(k.error());
+    doc["energy"] = {{"global", scaled(k->energy.global, k->global_unit)},
+                     {"local", scaled(k->energy.local, k->local_unit)},
+                     {"global_unit", k->global_unit},
+                     {"local_unit", k->local_unit}};
+    doc["candidates"] = {{"global", frames_of(k->global_candidates)},
+                         {"local", frames_of(k->local_candidates)}};
+    doc["keyposes"] = keyposes_json(k->keyposes);
+  } else {
+    auto k = speed_keyposes(*motion, beats, speed_options);
+    if (!k) return print_error(k.error());
+    const double gu = energy_unit(energy->global, options.global),
+                 lu = energy_unit(energy->local, options.local);
+    doc["energy"] = {{"global", scaled(energy->global, gu)},
+                     {"local", scaled(energy->local, lu)},
+                     {"global_unit", gu},
+                     {"local_unit", lu}};
+    doc["candidates"] = {{"left_hand", k->candidates[kLeftHand]},
+                         {"right_hand", k->candidates[kRightHand]},
+                         {"left_foot", k->candidates[kLeftFoot]},
+                         {"right_foot", k->candidates[kRightFoot]},
+                         {"center_of_mass", k->candidates[kCenterOfMass]}};
+    doc["keyposes"] = keyposes_json(k->keyposes);
+  }
+  doc["analysis_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return print_json(doc);
+}
+
+}  // namespace
+
+const CommandRegistration kRegistration{"keyposes", kUsage, run_keyposes};
+
+}  // namespace keypose::cli

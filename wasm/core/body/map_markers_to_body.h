@@ -1,0 +1,26 @@
+// Maps a marker take (Vicon names, with or without a "subject:" prefix, the 41-marker CMU/HDM05 superset)
+// onto the 33-marker body model.
+#pragma once
+
+#include "core/result.h"
+#include "core/types.h"
+
+namespace keypose {
+
+// The body marker a file label names, or -1: matches the name after the last ':' case-insensitively.
+int body_marker_for_label(const std::string& label);
+
+// How many of the 33 body markers a take's labels name.
+int count_body_markers(const std::vector<std::string>& labels);
+
+// take: #frames by 3·#markers. Returns #frames by 3·33 in body-model order; a body marker the take lacks is
+// synthesised from its parent by the rest-pose offset, turned with the body frame (marked in `synthesized`).
+// Samples invalid in the take stay invalid in `valid` (#frames by 33) for the gap filler.
+// Fails with kNotEnoughData when the waist, trunk or head markers that define the body frame are missing.
+struct MappedMarkers {
+  BodyMotion motion;
+  ValidityRX valid;  // #frames by 33
+};
+Result<MappedMarkers> map_markers_to_body(const Take& take);
+
+}  // namespace keypose

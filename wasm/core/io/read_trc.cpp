@@ -1,0 +1,296 @@
+#include "core/io/read_trc.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace keypose {
+
+namespace {
+
+struct Line {
+  std::string_view text;
+  std::size_t number;  // 1-based
+};
+
+std::vector<Line> split_lines(std::string_view text) {
+  std::vector<Line> lines;
+  std::size_t start = 0, number = 1;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == '\n' || text[i] == '\r') {
+      if (i == text.size() && start == i) break;
+      lines.push_back({text.substr(start, i - start), number++});
+      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
+      start = i + 1;
+    }
+  }
+  return lines;
+}
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool blank(std::string_view s) {
+  return trim(s).empty();
+}
+
+// Tab-separated fields; a line without tabs (some exporters use spaces) splits on runs of spaces.
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  if (line.find('\t') != std::string_view::npos) {
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= line.size(); ++i) {
+      if (i == line.size() || line[i] == '\t') {
+        fields.push_back(trim(line.substr(start, i - start)));
+        start = i + 1;
+      }
+    }
+  } else {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_space(line[i])) ++i;
+      const std::size_t start = i;
+      while (i < line.size() && !is_space(line[i])) ++i;
+      if (i > start) fields.push_back(line.substr(start, i - start));
+    }
+  }
+  return fields;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Locale-independent enough for C locale (the core never sets one); false when not a whole number.
+bool parse_number(std::string_view field, double& value) {
+  if (field.empty() || field.size() > 64) return false;
+  char buffer[80];
+  std::copy(field.begin(), field.end(), buffer);
+  buffer[field.size()] = '\0';
+  char* end = nullptr;
+  value = std::strtod(buffer, &end);
+  return end == buffer + field.size();
+}
+
+bool is_missing(std::string_view field) {
+  if (field.empty()) return true;
+  const std::string s = lower(field);
+  return s == "nan" || s == "-nan" || s == "+nan" || s == "-1.#ind" || s == "1.#qnan";
+}
+
+Error fail(ErrorCode code, std::size_t line, const std::string& message) {
+  return make_error(code, "TRC line " + std::to_string(line) + ": " + message);
+}
+
+void to_z_up(double& x, double& y, double& z, char up) {
+  const double ox = x, oy = y, oz = z;
+  if (up == 'y') {  // +90° about X
+    x = ox, y = -oz, z = oy;
+  } else if (up == 'x') {  // -90° about Y
+    x = -oz, y = oy, z = ox;
+  }
+}
+
+}  // namespace
+
+bool looks_like_trc(ByteView bytes) {
+  std::string_view text = bytes.text();
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
+  return text.substr(0, 12) == "PathFileType";
+}
+
+Result<Take> read_trc(ByteView bytes) {
+  return read_trc(bytes, TrcOptions{});
+}
+
+Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
+  std::string_view text = bytes.data ? bytes.text() : std::string_view{};
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (blank(text) || text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return make_error(ErrorCode::kEmptyInput, "TRC: the input is empty");
+  if (!looks_like_trc(ByteView(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())))
+    return make_error(ErrorCode::kUnsupportedFormat,
+                      "TRC: not a TRC file (line 1 does not start with PathFileType)");
+
+  const std::vector<Line> lines = split_lines(text);
+  Take take;
+  take.format = "trc";
+  auto& warnings = take.warnings;
+
+  // Lines 2 and 3: header names and their values.
+  if (lines.size() < 3 || blank(lines[1].text) || blank(lines[2].text))
+    return fail(ErrorCode::kMalformedFile, std::min<std::size_t>(lines.size() + 1, 3),
+                "missing the header (DataRate CameraRate NumFrames NumMarkers Units ...) and its values");
+  const auto names = split_fields(lines[1].text);
+  const auto values = split_fields(lines[2].text);
+  std::map<std::string, std::string_view> header;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+    if (!names[i].empty()) header[lower(names[i])] = values[i];
+  if (header.find("datarate") == header.end() && header.find("numframes") == header.end() &&
+      header.find("nummarkers") == header.end())
+    return fail(ErrorCode::kMalformedFile, 2,
+                "expected header names (DataRate CameraRate NumFrames NumMarkers Units ...), found '" +
+                    std::string(trim(lines[1].text).substr(0, 60)) + "'");
+  auto header_number = [&](const char* key, double& out) -> bool {
+    auto it = header.find(key);
+    return it != header.end() && parse_number(it->second, out) && std::isfinite(out);
+  };
+
+  // Units.
+  double unit = 0.001;
+  take.source_unit = "mm";
+  if (auto it = header.find("units"); it != header.end() && !it->second.empty()) {
+    const std::string u = lower(it->second);
+    if (u == "mm" || u == "millimeters" || u == "millimetres")
+      unit = 0.001, take.source_unit = "mm";
+    else if (u == "cm" || u == "centimeters" || u == "centimetres")
+      unit = 0.01, take.source_unit = "cm";
+    else if (u == "m" || u == "meters" || u == "metres")
+      unit = 1.0, take.source_unit = "m";
+    else
+      warnings.push_back("TRC line 3: Units is '" + std::string(it->second) +
+                         "', not a known length unit; assumed mm");
+  } else {
+    warnings.push_back("TRC line 3: no Units value; assumed mm");
+  }
+
+  // Up axis: TRC has none; an "UpAxis" header column (not standard) overrides the option.
+  char up = static_cast<char>(std::tolower(static_cast<unsigned char>(options.up_axis)));
+  if (auto it = header.find("upaxis"); it != header.end() && !it->second.empty()) {
+    const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(it->second.back())));
+    if (c == 'x' || c == 'y' || c == 'z') up = c;
+  }
+  if (up != 'x' && up != 'y' && up != 'z') up = 'y';
+  take.source_up_axis = up;
+
+  // Line 4: Frame# Time NAME <empty> <empty> NAME ...; line 5: X1 Y1 Z1 ...
+  if (lines.size() < 4)
+    return fail(ErrorCode::kMalformedFile, 4, "missing the marker-name row (Frame# Time ...)");
+  const auto name_fields = split_fields(lines[3].text);
+  if (name_fields.empty() || lower(name_fields[0]).rfind("frame", 0) != 0)
+    return fail(ErrorCode::kMalformedFile, 4,
+                "expected the marker-name row starting with Frame#, found '" +
+                    std::string(trim(lines[3].text).substr(0, 60)) + "'");
+  std::vector<std::string> labels;
+  for (std::size_t i = 2; i < name_fields.size(); ++i)
+    if (!name_fields[i].empty()) labels.emplace_back(name_fields[i]);
+  double declared_markers = -1;
+  const bool has_declared = header_number("nummarkers", declared_markers);
+  if (labels.empty()) {
+    if (!has_declared || declared_markers < 1)
+      return make_error(ErrorCode::kEmptyInput,
+                        "TRC: no markers (line 4 names none and NumMarkers is not positive)");
+    if (declared_markers > static_cast<double>(text.size()))
+      return fail(ErrorCode::kMalformedFile, 3,
+                  "NumMarkers is " + std::to_string(static_cast<long long>(declared_markers)) +
+                      ", more than the file could hold");
+    for (int i = 0; i < static_cast<int>(declared_markers); ++i)
+      labels.push_back("M" + std::to_string(i + 1));
+    warnings.push_back("TRC line 4: no marker names; named them M1..M" + std::to_string(labels.size()));
+  } else if (has_declared && static_cast<double>(labels.size()) != declared_markers) {
+    warnings.push_back("TRC line 3: NumMarkers is " +
+                       std::to_string(static_cast<long long>(declared_markers)) + " but line 4 names " +
+                       std::to_string(labels.size()) + " markers; used the names");
+  }
+  const std::size_t markers = labels.size();
+  const std::size_t expected = 3 * markers;
+
+  // Data rows (from line 6; line 5 is the X1 Y1 Z1 row, a blank line often follows it).
+  std::vector<double> data;
+  std::vector<std::uint8_t> valid;
+  std::vector<double> times;
+  std::size_t non_finite = 0;
+  for (std::size_t li = 5; li < lines.size(); ++li) {
+    const Line& line = lines[li];
+    if (blank(line.text)) continue;
+    auto fields = split_fields(line.text);
+    while (fields.size() > 2 + expected && fields.back().empty()) fields.pop_back();  // trailing tabs
+    const std::size_t found = fields.size() >= 2 ? fields.size() - 2 : 0;
+    if (found != expected)
+      return fail(ErrorCode::kMalformedFile, line.number,
+                  "expected " + std::to_string(expected) + " values, found " + std::to_string(found));
+    double frame_number = 0, time = 0;
+    if (!parse_number(fields[0], frame_number))
+      return fail(ErrorCode::kMalformedFile, line.number,
+                  "frame number '" + std::string(fields[0].substr(0, 30)) + "' is not a number");
+    if (!parse_number(fields[1], time) || !std::isfinite(time))
+      return fail(ErrorCode::kMalformedFile, line.number,
+                  "time '" + std::string(fields[1].substr(0, 30)) + "' is not a number");
+    times.push_back(time);
+    for (std::size_t m = 0; m < markers; ++m) {
+      double xyz[3] = {0, 0, 0};
+      bool ok = true;
+      for (int k = 0; k < 3; ++k) {
+        const std::string_view field = fields[2 + 3 * m + k];
+        if (is_missing(field)) {
+          ok = false;
+          continue;
+        }
+        if (!parse_number(field, xyz[k]))
+          return fail(ErrorCode::kMalformedFile, line.number,
+                      "'" + std::string(field.substr(0, 30)) + "' is not a number (marker " + labels[m] +
+                          " " + static_cast<char>('X' + k) + ", column " + std::to_string(3 + 3 * m + k) +
+                          ")");
+        if (!std::isfinite(xyz[k])) {
+          ok = false;
+          ++non_finite;
+        }
+      }
+      if (ok) {
+        for (double& v : xyz) v *= unit;
+        to_z_up(xyz[0], xyz[1], xyz[2], up);
+      } else {
+        xyz[0] = xyz[1] = xyz[2] = 0;
+      }
+      data.insert(data.end(), xyz, xyz + 3);
+      valid.push_back(ok ? 1 : 0);
+    }
+  }
+  const std::size_t frames = times.size();
+  if (frames == 0) return make_error(ErrorCode::kEmptyInput, "TRC: no frames after the header (line 5)");
+
+  double declared_frames = 0;
+  if (header_number("numframes", declared_frames) && declared_frames != static_cast<double>(frames))
+    warnings.push_back("TRC line 3: NumFrames is " + std::to_string(static_cast<long long>(declared_frames)) +
+                       " but the file holds " + std::to_string(frames) + " frames; used the frames found");
+  if (non_finite > 0)
+    warnings.push_back("TRC: " + std::to_string(non_finite) + " coordinates were infinite; marked invalid");
+
+  // Frame rate: DataRate, else CameraRate, else the Time column.
+  double rate = 0;
+  if (!(header_number("datarate", rate) && rate > 0)) {
+    if (header_number("camerarate", rate) && rate > 0) {
+      warnings.push_back("TRC line 3: DataRate is missing or not positive; used CameraRate");
+    } else if (frames >= 2 && times.back() > times.front()) {
+      rate = static_cast<double>(frames - 1) / (times.back() - times.front());
+      warnings.push_back("TRC line 3: DataRate and CameraRate are missing; rate taken from the Time column");
+    } else {
+      return fail(ErrorCode::kMalformedFile, 3,
+                  "DataRate is missing or not positive and no Time column gives it");
+    }
+  }
+  take.fps = rate;
+
+  const Eigen::Index nf = static_cast<Eigen::Index>(frames), nm = static_cast<Eigen::Index>(markers);
+  take.positions = Eigen::Map<const MatrixRX>(data.data(), nf, 3 * nm);
+  take.valid = Eigen::Map<const ValidityRX>(valid.data(), nf, nm);
+  take.labels = std::move(labels);
+  return take;
+}
+
+}  // namespace keypose

@@ -1,0 +1,44 @@
+// The method's total onset component D(t) (dissertation §2.2.1, eq. 2.1-2.2, after Goto): how much spectral
+// power rose above the previous frame, summed over frequency. The input to tempo estimation and beat
+// tracking.
+#pragma once
+
+#include <vector>
+
+#include "core/result.h"
+#include "core/signal/spectrogram.h"
+#include "core/types.h"
+
+namespace keypose {
+
+struct OnsetStrengthOptions {
+  // The audio is decimated towards this rate first, by the integer factor nearest to sample_rate / this
+  // (0 keeps the input rate): beats live below a few kHz, and the STFT is then 4x cheaper for 44.1 kHz.
+  // window_size and hop_size are in samples at the rate actually used.
+  double analysis_rate_hz = 11025;
+  int window_size = 512;  // STFT window at the analysis rate (46 ms at 11025 Hz)
+  int hop_size = 128;     // 11.6 ms at 11025 Hz (86 frames/s; measured as accurate as 10 ms)
+  double min_hz = 30;     // bins below (rumble) and above (hiss) do not contribute
+  double max_hz = 5000;
+  // p(t,f) = log(1 + log_gain · power) when > 0 (perceptual loudness: quiet instruments count too);
+  // 0 uses raw power as the method's text does.
+  double log_gain = 1e4;
+  // The bass band (kick drum, bass notes) is also summed on its own: it tells the beat from the off-beat.
+  double low_band_max_hz = 200;
+};
+
+struct OnsetCurve {
+  std::vector<double> values;    // #frames, D(t) >= 0 over [min_hz, max_hz]
+  std::vector<double> low_band;  // #frames, D(t) over [min_hz, low_band_max_hz]
+  double frame_rate = 0;         // frames per second; frame t is at t / frame_rate seconds
+};
+
+// D(t) = Σ_f d(t,f), d(t,f) = max(p(t,f), p(t+1,f)) − PrevPow if min(p(t,f), p(t+1,f)) ≥ PrevPow else 0,
+// PrevPow = max(p(t−1,f), p(t−1,f−1), p(t−1,f+1)). Frames 0 and #frames−1 have D = 0 (no neighbours).
+// `power` is #frames by #bins of already compressed power; bins [first_bin, last_bin] are summed.
+std::vector<double> onset_component(const MatrixRX& power, int first_bin, int last_bin);
+
+// Resample, STFT, compress and onset_component. Errors from resampling/STFT are passed on.
+Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthOptions& options = {});
+
+}  // namespace keypose

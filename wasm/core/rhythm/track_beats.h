@@ -1,0 +1,51 @@
+// Beat times from music (or from any strength curve, e.g. motion energy): the method's onset curve, its
+// autocorrelation for the period, then beats placed along the curve so that slow tempo drift is followed.
+#pragma once
+
+#include <vector>
+
+#include "core/result.h"
+#include "core/rhythm/estimate_tempo.h"
+#include "core/rhythm/onset_strength.h"
+#include "core/types.h"
+
+namespace keypose {
+
+enum class BeatTracker {
+  // Ellis (2007) dynamic programming: the beat sequence maximising onset strength at the beats minus
+  // tightness · log²(interval / period) per interval. Follows gradual drift over a whole song.
+  kDynamicProgramming,
+  // The dissertation as written: phase from the cross-correlation of D with a pulse train of the period,
+  // then each beat moved to the local maximum of D near its prediction (previous beat + period).
+  kPulseTrain,
+};
+
+struct BeatTrackOptions {
+  OnsetStrengthOptions onset;  // track_beats only
+  TempoOptions tempo;
+  BeatTracker tracker = BeatTracker::kDynamicProgramming;
+  double tightness = 100;  // DP: weight of the period deviation; larger keeps the tempo steadier
+  // Each beat moves to the local maximum of the raw curve within ± this · period (the method's refinement).
+  // 0 by default: the DP already puts beats on peaks of the (lightly smoothed) curve, and measured ±8 % moved
+  // GTZAN country's beats onto off-grid strums (F 0.944 -> 0.917).
+  double refine_share = 0.0;
+  double pulse_search_share = 0.1;  // kPulseTrain: the local maximum is searched within ± this · period
+  double detrend_s = 1.0;  // the curve's moving mean over this window is removed (slow loudness changes)
+  double latency_s = 0.0;  // added to every beat time (the curve's delay against the perceived beat)
+  // track_beats only: when the bass-band onsets (onset.low_band_max_hz) between the beats are this many times
+  // stronger than on them, the grid is moved by half a period: loud off-beat hi-hats or strums must not take
+  // the beat from the kick drum and the bass. 0 switches the check off.
+  double offbeat_margin = 1.5;
+  BeatSource source = BeatSource::kMusic;
+};
+
+// curve: #frames at curve_rate frames per second, frame t at t / curve_rate seconds (non-negative strength).
+// Returns beats in seconds with confidence in [0, 1] and the median tempo. kNotEnoughData when the curve is
+// silent/constant or shorter than two periods of tempo.min_bpm; kInvalidArgument for bad options.
+Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double curve_rate,
+                                      const BeatTrackOptions& options = {});
+
+// onset_strength(audio, options.onset) then track_beats_in_curve.
+Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& options = {});
+
+}  // namespace keypose

@@ -1,0 +1,18 @@
+// Fills invalid samples of each marker by linear interpolation between the nearest valid frames
+// (held constant before the first and after the last valid frame).
+#pragma once
+
+#include "core/types.h"
+
+namespace keypose {
+
+struct FilledPositions {
+  MatrixRX positions;       // #frames by 3·#markers
+  double filled_share = 0;  // filled samples / all samples
+  std::vector<int> never_valid;  // markers with no valid sample at all (left as they were)
+};
+
+// positions: #frames by 3·#markers; valid: #frames by #markers (1 = measured).
+FilledPositions fill_gaps(const MatrixRX& positions, const ValidityRX& valid);
+
+}  // namespace keypose

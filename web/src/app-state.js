@@ -1,0 +1,113 @@
+// The one mutable state of the app. Views subscribe to named change events and never call the worker.
+
+/** @typedef {{times: Float64Array, confidence: Float64Array, tempoBpm: number, source: string}} BeatGrid */
+
+export const StateEvent = Object.freeze({
+  TAKES: 'takes',           // takes added, removed or replaced
+  SELECTION: 'selection',   // the selected take changed
+  MUSIC: 'music',           // music loaded or removed
+  BEATS: 'beats',           // beat grid changed
+  TIME: 'time',             // playback position changed
+  PLAYING: 'playing',       // play/pause or speed changed
+  MESSAGES: 'messages',     // status messages changed
+  BUSY: 'busy',             // long work started, progressed or ended
+});
+
+export class AppState {
+  constructor() {
+    this.takes = [];            // [{id, name, fileName, format, fps, frameCount, durationS, positions: Float32Array (#frames·99), found, synthesized, filledShare, warnings, source}]
+    this.selectedTakeId = null;
+    this.music = null;          // {name, samples: Float32Array, sampleRate, durationS}
+    this.beats = null;          // BeatGrid
+    this.time = 0;              // seconds
+    this.playing = false;
+    this.speed = 1;
+    this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}]
+    this.busy = null;           // {label} while long work runs
+    this.listeners = new Map();
+    this.nextMessageId = 1;
+  }
+
+  on(event, listener) {
+    if (!this.listeners.has(event)) this.listeners.set(event, new Set());
+    this.listeners.get(event).add(listener);
+    return () => this.listeners.get(event).delete(listener);
+  }
+
+  emit(event) {
+    for (const listener of this.listeners.get(event) ?? []) listener(this);
+  }
+
+  get duration() {
+    const motion = Math.max(0, ...this.takes.map((t) => t.durationS));
+    return Math.max(motion, this.music?.durationS ?? 0);
+  }
+
+  get selectedTake() {
+    return this.takes.find((t) => t.id === this.selectedTakeId) ?? null;
+  }
+
+  setTakes(takes) {
+    this.takes = takes;
+    if (!takes.some((t) => t.id === this.selectedTakeId)) this.selectedTakeId = takes[0]?.id ?? null;
+    this.emit(StateEvent.TAKES);
+    this.emit(StateEvent.SELECTION);
+  }
+
+  addTake(take) {
+    this.setTakes([...this.takes, take]);
+  }
+
+  removeTake(id) {
+    this.setTakes(this.takes.filter((t) => t.id !== id));
+  }
+
+  select(id) {
+    if (this.selectedTakeId === id) return;
+    this.selectedTakeId = id;
+    this.emit(StateEvent.SELECTION);
+  }
+
+  setMusic(music) {
+    this.music = music;
+    this.emit(StateEvent.MUSIC);
+  }
+
+  setBeats(beats) {
+    this.beats = beats;
+    this.emit(StateEvent.BEATS);
+  }
+
+  setTime(seconds) {
+    const t = Math.min(Math.max(0, seconds), this.duration);
+    if (t === this.time) return;
+    this.time = t;
+    this.emit(StateEvent.TIME);
+  }
+
+  setPlaying(playing) {
+    if (this.playing === playing) return;
+    this.playing = playing;
+    this.emit(StateEvent.PLAYING);
+  }
+
+  setSpeed(speed) {
+    this.speed = speed;
+    this.emit(StateEvent.PLAYING);
+  }
+
+  report(level, text) {
+    this.messages = [...this.messages, { id: this.nextMessageId++, level, text }].slice(-20);
+    this.emit(StateEvent.MESSAGES);
+  }
+
+  dismiss(id) {
+    this.messages = this.messages.filter((m) => m.id !== id);
+    this.emit(StateEvent.MESSAGES);
+  }
+
+  setBusy(busy) {
+    this.busy = busy;
+    this.emit(StateEvent.BUSY);
+  }
+}

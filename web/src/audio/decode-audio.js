@@ -1,0 +1,35 @@
+// Decodes a music file with Web Audio (the browser's own decoders) and mixes it down to mono for analysis.
+
+/**
+ * @param {ArrayBuffer} bytes the file's contents
+ * @param {string} fileName for the error message
+ * @returns {Promise<{buffer: AudioBuffer, mono: Float32Array, sampleRate: number}>}
+ */
+export async function decodeAudio(bytes, fileName) {
+  // An OfflineAudioContext decodes without needing a user gesture or an output device.
+  const context = new OfflineAudioContext(1, 1, 44100);
+  let buffer;
+  try {
+    buffer = await context.decodeAudioData(bytes);
+  } catch (error) {
+    throw new Error(`${fileName}: not a music file this browser can decode (${error?.message || 'decode failed'})`);
+  }
+  if (buffer.length === 0) throw new Error(`${fileName}: the music file holds no samples`);
+  return { buffer, mono: mixToMono(buffer), sampleRate: buffer.sampleRate };
+}
+
+export function mixToMono(buffer) {
+  const mono = new Float32Array(buffer.length);
+  for (let c = 0; c < buffer.numberOfChannels; c++) {
+    const channel = buffer.getChannelData(c);
+    for (let i = 0; i < channel.length; i++) mono[i] += channel[i] / buffer.numberOfChannels;
+  }
+  return mono;
+}
+
+/** An AudioBuffer from mono samples (the demo's music, synthesised by the core). */
+export function bufferFromSamples(samples, sampleRate) {
+  const buffer = new AudioBuffer({ length: samples.length, numberOfChannels: 1, sampleRate });
+  buffer.copyToChannel(samples, 0);
+  return buffer;
+}

@@ -1,0 +1,22 @@
+// The closed list of error codes of wasm/core/result.h (a node test checks that both agree).
+export const ErrorCode = Object.freeze({
+  INVALID_ARGUMENT: 'invalid_argument',
+  UNSUPPORTED_FORMAT: 'unsupported_format',
+  MALFORMED_FILE: 'malformed_file',
+  EMPTY_INPUT: 'empty_input',
+  TOO_LARGE: 'too_large',
+  NOT_ENOUGH_DATA: 'not_enough_data',
+  IO_ERROR: 'io_error',
+  // Raised by the JS side only:
+  WORKER_CRASHED: 'worker_crashed',
+  ABORTED: 'aborted',
+});
+
+/** An Error carrying the core's {code, message}. */
+export class CoreError extends Error {
+  constructor(code, message) {
+    super(message);
+    this.name = 'CoreError';
+    this.code = code;
+  }
+}

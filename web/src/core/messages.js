@@ -1,0 +1,6 @@
+// The messages the page sends to the core worker: one per core stage.
+export const CoreMessage = Object.freeze({
+  SYNTHESIZE_DEMO: 'synthesizeDemo',  // {options} → {performers, music, beats, truth}
+  READ_TAKE: 'readTake',              // {bytes: Uint8Array, fileName, companions?: [{fileName, bytes}]} → {take}
+  TRACK_BEATS: 'trackBeats',          // {samples: Float32Array, sampleRate, options} → {beats, onset}
+});

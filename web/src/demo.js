@@ -1,0 +1,26 @@
+// The built-in demo: a dance synthesised by the core itself (performers, music, beat grid, ground truth).
+import { bufferFromSamples } from './audio/decode-audio.js';
+import { CoreMessage } from './core/messages.js';
+import { takeFromCore } from './take-from-core.js';
+
+export async function loadDemo({ state, core, player }, options = {}) {
+  state.setBusy({ label: 'Synthesising the demo dance…' });
+  try {
+    const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options });
+    player.pause();
+    const takes = demo.performers.map((p, i) => takeFromCore(p, { source: 'demo', fallbackName: `Performer ${i + 1}` }));
+    state.setTakes(takes);
+    player.setMusic(bufferFromSamples(demo.music.samples, demo.music.sampleRate));
+    state.setMusic({
+      name: 'Demo music (synthesised)', source: 'demo', samples: demo.music.samples,
+      sampleRate: demo.music.sampleRate, durationS: demo.music.samples.length / demo.music.sampleRate,
+    });
+    state.setBeats(demo.beats);
+    state.demoTruth = JSON.parse(demo.truthJson);
+    player.seek(0);
+  } catch (error) {
+    state.report('error', `The demo could not be made: ${error.message}`);
+  } finally {
+    state.setBusy(null);
+  }
+}

@@ -1,0 +1,93 @@
+// Opening files: sorts dropped/picked files into music and motion, reads each (I/O here, parsing in the core),
+// and puts the results into the state. A bad file gives its message and leaves everything else as it was.
+import { decodeAudio } from './audio/decode-audio.js';
+import { CoreMessage } from './core/messages.js';
+import { takeFromCore } from './take-from-core.js';
+
+const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus|webm)$/i;
+const MOTION = /\.(c3d|trc|bvh|amc|json|csv)$/i;
+const ASF = /\.asf$/i;
+
+/** The ASF that goes with an AMC among the given files: CMU naming (05_02.amc → 05.asf), else the only ASF. */
+export function asfFor(amcName, asfFiles) {
+  const subject = amcName.replace(/\.amc$/i, '').split('_')[0].toLowerCase();
+  return asfFiles.find((f) => f.name.replace(ASF, '').toLowerCase() === subject) ?? (asfFiles.length === 1 ? asfFiles[0] : null);
+}
+
+export class FileLoader {
+  constructor({ state, core, player, analyseMusic }) {
+    this.state = state;
+    this.core = core;
+    this.player = player;
+    this.analyseMusic = analyseMusic;
+  }
+
+  async open(files) {
+    const asfFiles = files.filter((f) => ASF.test(f.name));
+    const audio = files.filter((f) => AUDIO.test(f.name));
+    const motion = files.filter((f) => MOTION.test(f.name));
+    for (const f of files) {
+      if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name)) {
+        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON; music: WAV, MP3, OGG, FLAC)`);
+      }
+    }
+    if (asfFiles.length && !motion.some((f) => /\.amc$/i.test(f.name))) {
+      this.state.report('warning', `${asfFiles.map((f) => f.name).join(', ')}: an ASF holds only the skeleton; open it together with its AMC motion`);
+    }
+    for (const f of motion) await this.openMotion(f, asfFiles);
+    if (audio.length) await this.openMusic(audio[0]);
+    if (audio.length > 1) this.state.report('warning', `one music file at a time: using ${audio[0].name}`);
+  }
+
+  async openMotion(file, asfFiles) {
+    let companion;
+    if (/\.amc$/i.test(file.name)) {
+      const asf = asfFor(file.name, asfFiles);
+      if (!asf) {
+        this.state.report('error', `${file.name}: an AMC file needs its skeleton; open the ASF (e.g. ${file.name.split('_')[0]}.asf) together with it`);
+        return;
+      }
+      companion = { fileName: asf.name, bytes: new Uint8Array(await asf.arrayBuffer()) };
+    }
+    this.state.setBusy({ label: `Reading ${file.name}…` });
+    try {
+      const bytes = new Uint8Array(await file.arrayBuffer());
+      const transfer = [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])];
+      const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: file.name, companion }, { transfer });
+      const take = takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') });
+      // The user's own files replace the built-in demo.
+      if (this.state.takes.some((t) => t.source === 'demo')) this.clearDemo();
+      this.state.addTake(take);
+      for (const w of take.warnings) this.state.report('warning', `${file.name}: ${w}`);
+      this.state.report('info', `${file.name}: ${take.frameCount} frames at ${take.fps} fps, ${take.found.reduce((a, b) => a + b, 0)} of 33 body markers`);
+    } catch (error) {
+      this.state.report('error', `${file.name}: ${error.message}`);
+    } finally {
+      this.state.setBusy(null);
+    }
+  }
+
+  clearDemo() {
+    this.state.setTakes(this.state.takes.filter((t) => t.source !== 'demo'));
+    if (this.state.music?.source === 'demo') {
+      this.state.setMusic(null);
+      this.state.setBeats(null);
+      this.player.setMusic(null);
+    }
+  }
+
+  async openMusic(file) {
+    this.state.setBusy({ label: `Decoding ${file.name}…` });
+    try {
+      const { buffer, mono, sampleRate } = await decodeAudio(await file.arrayBuffer(), file.name);
+      if (this.state.music?.source === 'demo') this.clearDemo();
+      this.player.setMusic(buffer);
+      this.state.setMusic({ name: file.name, source: 'file', samples: mono, sampleRate, durationS: buffer.duration });
+      await this.analyseMusic(mono, sampleRate, file.name);
+    } catch (error) {
+      this.state.report('error', error.message);
+    } finally {
+      this.state.setBusy(null);
+    }
+  }
+}

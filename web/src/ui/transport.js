@@ -1,0 +1,48 @@
+// Play/pause, the time display, the speed selector and the keyboard shortcuts.
+import { StateEvent } from '../app-state.js';
+
+function formatTime(s) {
+  const m = Math.floor(s / 60);
+  return `${m}:${(s - 60 * m).toFixed(2).padStart(5, '0')}`;
+}
+
+export function mountTransport({ playButton, timeDisplay, speedSelect }, state, player) {
+  playButton.addEventListener('click', () => player.toggle());
+  speedSelect.addEventListener('change', () => player.setSpeed(Number(speedSelect.value)));
+  const showTime = () => { timeDisplay.textContent = `${formatTime(state.time)} / ${formatTime(state.duration)}`; };
+  state.on(StateEvent.TIME, showTime);
+  state.on(StateEvent.TAKES, showTime);
+  state.on(StateEvent.MUSIC, showTime);
+  state.on(StateEvent.PLAYING, () => {
+    playButton.textContent = state.playing ? '❚❚' : '▶';
+    playButton.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    speedSelect.value = String(state.speed);
+  });
+
+  window.addEventListener('keydown', (e) => {
+    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement) return;
+    const fps = state.selectedTake?.fps ?? 30;
+    const step = e.shiftKey ? 1 : 1 / fps;
+    switch (e.key) {
+      case ' ':
+        e.preventDefault();
+        player.toggle();
+        break;
+      case 'ArrowRight':
+        e.preventDefault();
+        player.seek(state.time + step);
+        break;
+      case 'ArrowLeft':
+        e.preventDefault();
+        player.seek(state.time - step);
+        break;
+      case 'Home':
+        player.seek(0);
+        break;
+      case 'End':
+        player.seek(state.duration);
+        break;
+      default:
+    }
+  });
+}

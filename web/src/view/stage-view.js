@@ -1,0 +1,157 @@
+// The 3D view: every take's 33 markers and bones, a floor grid and an orbit camera (three.js).
+// Reads the state (takes, time, selection); never calls the worker.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { StateEvent } from '../app-state.js';
+import { bones, centerMarkers, MARKER_COUNT } from '../body-model.js';
+import { performerColor } from './performer-colors.js';
+
+const LANE_SPACING_M = 1.6;
+
+export class StageView {
+  constructor(container, state) {
+    this.container = container;
+    this.state = state;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    container.appendChild(this.renderer.domElement);
+
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color('#14171c');
+    // Z up like the core's data.
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.05, 200);
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.set(0, -7, 2.6);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(0, 0, 0.9);
+    this.controls.update();
+
+    const grid = new THREE.GridHelper(20, 20, '#3b4452', '#262c35');
+    grid.rotation.x = Math.PI / 2;  // GridHelper lies in XZ; our floor is XY
+    this.scene.add(grid);
+    this.scene.add(new THREE.HemisphereLight('#ffffff', '#334', 2.2));
+    const sun = new THREE.DirectionalLight('#ffffff', 1.5);
+    sun.position.set(3, -4, 8);
+    this.scene.add(sun);
+
+    this.figures = [];  // {take, group, markers: InstancedMesh, bones: LineSegments, lane: Vector3}
+    this.markerGeometry = new THREE.SphereGeometry(0.022, 10, 8);
+    this.matrix = new THREE.Matrix4();
+
+    state.on(StateEvent.TAKES, () => this.rebuild());
+    state.on(StateEvent.SELECTION, () => this.highlight());
+    state.on(StateEvent.TIME, () => this.requestRender());
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.resize();
+  }
+
+  rebuild() {
+    for (const f of this.figures) {
+      this.scene.remove(f.group);
+      f.markers.dispose();
+      f.bones.geometry.dispose();
+    }
+    const takes = this.state.takes;
+    this.figures = takes.map((take, index) => {
+      const color = new THREE.Color(performerColor(index));
+      const group = new THREE.Group();
+      const markers = new THREE.InstancedMesh(this.markerGeometry, new THREE.MeshStandardMaterial({ color, roughness: 0.5 }), MARKER_COUNT);
+      const boneGeometry = new THREE.BufferGeometry();
+      boneGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(bones.length * 6), 3));
+      const boneLines = new THREE.LineSegments(boneGeometry, new THREE.LineBasicMaterial({ color }));
+      group.add(markers, boneLines);
+      this.scene.add(group);
+      // Performers captured separately stand in lanes side by side, each centred on its own start.
+      const lane = new THREE.Vector3((index - (takes.length - 1) / 2) * LANE_SPACING_M, 0, 0);
+      const start = this.centerAt(take, 0);
+      return { take, group, markers, bones: boneLines, shift: lane.sub(new THREE.Vector3(start.x, start.y, 0)) };
+    });
+    this.highlight();
+    this.frameAll();
+  }
+
+  centerAt(take, frame) {
+    const p = take.positions;
+    const base = frame * MARKER_COUNT * 3;
+    const c = new THREE.Vector3();
+    for (const m of centerMarkers) c.add(new THREE.Vector3(p[base + 3 * m], p[base + 3 * m + 1], p[base + 3 * m + 2]));
+    return c.divideScalar(centerMarkers.length);
+  }
+
+  frameAll() {
+    const width = Math.max(2, this.figures.length * LANE_SPACING_M);
+    const distance = Math.max(6, width * 1.25);
+    this.camera.position.set(0, -distance, distance * 0.35);
+    this.controls.target.set(0, 0, 0.9);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  highlight() {
+    const selected = this.state.selectedTakeId;
+    for (const f of this.figures) {
+      const dim = selected !== null && f.take.id !== selected && this.figures.length > 1;
+      f.markers.material.opacity = f.bones.material.opacity = dim ? 0.35 : 1;
+      f.markers.material.transparent = f.bones.material.transparent = dim;
+    }
+    this.requestRender();
+  }
+
+  /** The frame of a take shown at the current time (held at the last frame after its end). */
+  frameOf(take) {
+    return Math.min(take.frameCount - 1, Math.max(0, Math.floor(this.state.time * take.fps + 1e-6)));
+  }
+
+  updateFigures() {
+    for (const f of this.figures) {
+      const p = f.take.positions;
+      const base = this.frameOf(f.take) * MARKER_COUNT * 3;
+      const at = (m) => new THREE.Vector3(p[base + 3 * m], p[base + 3 * m + 1], p[base + 3 * m + 2]).add(f.shift);
+      for (let m = 0; m < MARKER_COUNT; m++) {
+        const v = at(m);
+        this.matrix.makeTranslation(v.x, v.y, v.z);
+        f.markers.setMatrixAt(m, this.matrix);
+      }
+      f.markers.instanceMatrix.needsUpdate = true;
+      const center = new THREE.Vector3();
+      for (const m of centerMarkers) center.add(at(m));
+      center.divideScalar(centerMarkers.length);
+      const lines = f.bones.geometry.attributes.position;
+      bones.forEach(([parent, child], i) => {
+        const a = parent < 0 ? center : at(parent);
+        const b = at(child);
+        lines.setXYZ(2 * i, a.x, a.y, a.z);
+        lines.setXYZ(2 * i + 1, b.x, b.y, b.z);
+      });
+      lines.needsUpdate = true;
+      f.bones.geometry.computeBoundingSphere();
+    }
+  }
+
+  resize() {
+    const { clientWidth: w, clientHeight: h } = this.container;
+    if (!w || !h) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  requestRender() {
+    if (this.renderPending) return;
+    this.renderPending = true;
+    requestAnimationFrame(() => {
+      this.renderPending = false;
+      this.updateFigures();
+      this.renderer.render(this.scene, this.camera);
+    });
+  }
+
+  /** The on-screen position of a take's waist centre now (for tests and overlays). */
+  waistScreenPosition(takeId) {
+    const f = this.figures.find((x) => x.take.id === takeId);
+    if (!f) return null;
+    return this.centerAt(f.take, this.frameOf(f.take)).add(f.shift);
+  }
+}

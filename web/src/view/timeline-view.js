@@ -1,0 +1,110 @@
+// The timeline under the 3D view: the music's onset curve, the beats (red) and the playhead.
+// Click or drag to scrub; the wheel zooms around the pointer. Reads the state; the scrub goes through onSeek.
+import { StateEvent } from '../app-state.js';
+
+const COLORS = { bg: '#101317', grid: '#232932', curve: '#6d7786', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
+
+export class TimelineView {
+  constructor(canvas, state, { onSeek }) {
+    this.canvas = canvas;
+    this.state = state;
+    this.onSeek = onSeek;
+    this.curve = null;     // {values: Float32Array, rate: Hz, label}
+    this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
+    for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES]) state.on(e, () => this.draw());
+    state.on(StateEvent.TAKES, () => { this.view = [0, 0]; });
+    new ResizeObserver(() => this.draw()).observe(canvas);
+
+    let dragging = false;
+    canvas.addEventListener('pointerdown', (e) => {
+      dragging = true;
+      canvas.setPointerCapture(e.pointerId);
+      this.seekTo(e);
+    });
+    canvas.addEventListener('pointermove', (e) => dragging && this.seekTo(e));
+    canvas.addEventListener('pointerup', () => { dragging = false; });
+    canvas.addEventListener('wheel', (e) => this.zoom(e), { passive: false });
+  }
+
+  setCurve(curve) {
+    this.curve = curve;
+    this.draw();
+  }
+
+  visible() {
+    const end = this.view[1] > this.view[0] ? this.view[1] : this.state.duration || 1;
+    return [this.view[0], end];
+  }
+
+  timeAt(clientX) {
+    const r = this.canvas.getBoundingClientRect();
+    const [a, b] = this.visible();
+    return a + ((clientX - r.left) / r.width) * (b - a);
+  }
+
+  seekTo(e) {
+    this.onSeek(Math.max(0, this.timeAt(e.clientX)));
+  }
+
+  zoom(e) {
+    e.preventDefault();
+    const duration = this.state.duration || 1;
+    const [a, b] = this.visible();
+    const at = this.timeAt(e.clientX);
+    const factor = Math.exp(e.deltaY * 0.002);
+    const span = Math.min(duration, Math.max(0.5, (b - a) * factor));
+    const start = Math.min(Math.max(0, at - ((at - a) / (b - a)) * span), duration - span);
+    this.view = span >= duration ? [0, 0] : [start, start + span];
+    this.draw();
+  }
+
+  draw() {
+    const c = this.canvas;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(c.clientWidth * dpr));
+    const h = Math.max(1, Math.round(c.clientHeight * dpr));
+    if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+    const g = c.getContext('2d');
+    g.fillStyle = COLORS.bg;
+    g.fillRect(0, 0, w, h);
+    const [a, b] = this.visible();
+    const x = (t) => ((t - a) / (b - a)) * w;
+
+    // Seconds grid.
+    g.fillStyle = COLORS.text;
+    g.font = `${11 * dpr}px system-ui, sans-serif`;
+    const step = b - a > 60 ? 10 : b - a > 20 ? 5 : 1;
+    for (let s = Math.ceil(a / step) * step; s <= b; s += step) {
+      g.fillStyle = COLORS.grid;
+      g.fillRect(x(s), 0, dpr, h);
+      g.fillStyle = COLORS.text;
+      g.fillText(`${s}s`, x(s) + 3 * dpr, h - 4 * dpr);
+    }
+
+    if (this.curve) {
+      const { values, rate } = this.curve;
+      const i0 = Math.max(0, Math.floor(a * rate));
+      const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
+      let max = 1e-12;
+      for (let i = i0; i <= i1; i++) max = Math.max(max, values[i]);
+      g.strokeStyle = COLORS.curve;
+      g.lineWidth = dpr;
+      g.beginPath();
+      for (let i = i0; i <= i1; i++) {
+        const px = x(i / rate);
+        const py = h - 16 * dpr - (values[i] / max) * (h - 28 * dpr);
+        if (i === i0) g.moveTo(px, py); else g.lineTo(px, py);
+      }
+      g.stroke();
+    }
+
+    const beats = this.state.beats;
+    if (beats) {
+      g.fillStyle = COLORS.beat;
+      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr * 1.5, h - 14 * dpr);
+    }
+
+    g.fillStyle = COLORS.head;
+    g.fillRect(x(this.state.time) - dpr, 0, 2 * dpr, h);
+  }
+}
