@@ -20,7 +20,8 @@ test('the demo dancers move with the music playing, and nothing leaves the origi
   const before = await waistAt();
   await page.locator('#play-button').click();
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.player.clock.audible)).toBe(true);
-  await expect.poll(() => appTime(page)).toBeGreaterThan(1.0);
+  // The dancers stand in the ready pose for the first beats, then dance.
+  await expect.poll(() => appTime(page), { timeout: 30_000 }).toBeGreaterThan(4.5);
   // The audio clock drives the picture: the media time follows the AudioContext's time.
   const drift = await page.evaluate(() => {
     const { clock } = window.keyposeStudio.player;

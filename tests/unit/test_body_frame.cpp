@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "core/body/body_model.h"
 #include "support/test_data.h"
@@ -15,7 +15,8 @@ MatrixRX rest_pose_rotated(double yaw, const Eigen::Vector3d& shift) {
   const BodyModel& model = body_model();
   const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   MatrixRX p(1, 3 * kBodyMarkerCount);
-  for (int m = 0; m < kBodyMarkerCount; ++m) p.block<1, 3>(0, 3 * m) = (r * model.markers[m].rest + shift).transpose();
+  for (int m = 0; m < kBodyMarkerCount; ++m)
+    p.block<1, 3>(0, 3 * m) = (r * model.markers[m].rest + shift).transpose();
   return p;
 }
 
@@ -23,7 +24,8 @@ TEST(BodyFrame, RestPoseGivesGlobalAxesAtTheWaistCentre) {
   const MatrixRX p = rest_pose_rotated(0, Eigen::Vector3d::Zero());
   const BodyFrames f = body_frames(p);
   EXPECT_EIGEN_NEAR(f.origin.row(0).transpose().eval(), body_model().rest_center(), 1e-12);
-  const Eigen::Matrix3d axes = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.rotation.row(0).data());
+  const Eigen::Matrix3d axes =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(f.rotation.row(0).data());
   // The rest pose leans slightly (C7/CLAV are not exactly above the waist centre), so allow a few degrees.
   EXPECT_GT(axes.col(0).x(), 0.99);
   EXPECT_GT(axes.col(1).y(), 0.99);

@@ -31,7 +31,8 @@ TEST(BodyModel, EveryLinkJoinsExistingMarkersAndLevelsGrowByOne) {
     EXPECT_LT(m.limb_length, 0.6) << m.name;
   }
   // The waist markers are level one: the method's "positions directly connected to the body centre".
-  for (const char* name : {"LFWT", "RFWT", "LBWT", "RBWT"}) EXPECT_EQ(model.markers[model.index_of(name)].level, 1);
+  for (const char* name : {"LFWT", "RFWT", "LBWT", "RBWT"})
+    EXPECT_EQ(model.markers[model.index_of(name)].level, 1);
 }
 
 TEST(BodyModel, MassWeightsAddUpToTheBodysMassDistribution) {
@@ -77,8 +78,8 @@ TEST(BodyModel, EndEffectorsAreHandsAndFeet) {
 TEST(BodyModel, RestPoseIsRightHandedZUpFacingY) {
   const BodyModel& model = body_model();
   auto rest = [&](const char* n) { return model.markers[model.index_of(n)].rest; };
-  EXPECT_GT(rest("RSHO").x(), 0);  // X is the performer's right
-  EXPECT_GT(rest("STRN").y(), rest("T10").y());  // Y is the front
+  EXPECT_GT(rest("RSHO").x(), 0);                 // X is the performer's right
+  EXPECT_GT(rest("STRN").y(), rest("T10").y());   // Y is the front
   EXPECT_GT(rest("LFHD").z(), rest("LFWT").z());  // Z is up
 }
 

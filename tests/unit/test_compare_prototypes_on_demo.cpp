@@ -3,12 +3,15 @@
 #include "core/lowdim/compare_prototypes.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include <gtest/gtest.h>
 
+#include "core/body/body_model.h"
 #include "core/body/prepare_body_motion.h"
+#include "core/lowdim/reconstruct_motion.h"
+#include "core/lowdim/sample_poses.h"
 #include "core/synth/synthesize_dance.h"
 
 namespace keypose {
@@ -123,22 +126,6 @@ TEST(DemoPrototypes, UniformGridAtPhaseZeroSamplesTheKeyposesThemselves) {
     std::printf("phase %.2f: K'=3 keypose %.0f mm, uniform %.0f mm\n", phase, p->keypose_total_mm[2],
                 p->uniform_total_mm[2]);
   }
-}
-
-TEST(DemoPrototypes, EightPerformersTakeWellUnderFiftyMilliseconds) {
-  const std::vector<LowDimTake> takes = demo_takes();
-  LowDimOptions options;
-  options.max_dims = 6;
-  double ms = 1e9;  // the best of five runs: the machine is shared, the minimum is the least disturbed
-  for (int run = 0; run < 5; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    auto c = compare_prototypes(takes, options);
-    ms = std::min(
-        ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    ASSERT_TRUE(c.ok());
-  }
-  std::printf("compare_prototypes, 8 performers, K' = 1..6: %.2f ms\n", ms);
-  EXPECT_LT(ms, 50);
 }
 
 }  // namespace

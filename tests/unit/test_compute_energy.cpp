@@ -65,8 +65,13 @@ TEST(ComputeEnergy, RotationInPlaceShowsInGlobalNotLocal) {
   const auto motion = make_motion(80, 120, [&](double t, int m) {
     return Eigen::Vector3d(c + Eigen::AngleAxisd(omega * t, Eigen::Vector3d::UnitZ()) * (rest(m) - c));
   });
-  auto e = compute_energy(motion);  // defaults: unit weights, sum of norms
+  EnergyOptions raw;  // defaults (unit weights, sum of norms) without the smoothing, which would spread the
+  raw.smooth_sigma_s = 0;  // one-sided differences of the end frames into the first and last 0.2 s
+  auto e = compute_energy(motion, raw);
   ASSERT_TRUE(e.ok());
+  auto smoothed = compute_energy(motion);
+  ASSERT_TRUE(smoothed.ok());
+  EXPECT_NEAR(smoothed->global[40], e->global[40], 1e-9);  // far from the ends a constant stays constant
   // Expected: Σ ω · (horizontal distance of the marker from the axis); central differences of a circle
   // shorten the chord by sin(ωΔt)/(ωΔt).
   double expected = 0;
@@ -121,6 +126,12 @@ TEST(ComputeEnergy, RejectsBadInput) {
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kEmptyInput);
   motion.positions = MatrixRX::Zero(10, 99);
   motion.fps = 0;
+  EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kInvalidArgument);
+  motion.fps = 120;
+  EnergyOptions negative;
+  negative.smooth_sigma_s = -0.1;
+  EXPECT_EQ(compute_energy(motion, negative).error().code, ErrorCode::kInvalidArgument);
+  motion.positions(3, 7) = std::nan("");
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kInvalidArgument);
 }
 

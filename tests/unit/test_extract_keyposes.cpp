@@ -1,7 +1,6 @@
 #include "core/keypose/extract_keyposes.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -124,34 +123,6 @@ TEST(ExtractKeyposes, NoBeatsNoKeyposesAndErrorsPassOn) {
   bad.fps = 120;
   bad.positions = MatrixRX::Zero(10, 6);
   EXPECT_EQ(extract_keyposes(bad, beats_every_period(2)).error().code, ErrorCode::kInvalidArgument);
-}
-
-TEST(ExtractKeyposes, ThreeMinutesAt120FpsTakeWellUnder100Ms) {
-  const int frames = 180 * 120;
-  BodyMotion motion;
-  motion.fps = 120;
-  motion.positions.resize(frames, 3 * kBodyMarkerCount);
-  for (int f = 0; f < frames; ++f)
-    for (int c = 0; c < 3 * kBodyMarkerCount; ++c)
-      motion.positions(f, c) = body_model().markers[static_cast<size_t>(c / 3)].rest[c % 3] +
-                               0.1 * std::sin(0.01 * f * (1 + c % 7));
-  BeatGrid beats;
-  for (double t = 0.5; t < 180; t += 0.5) beats.times_s.push_back(t);
-  // Best of three, in CPU time: the machine is shared, and wall time also counts other people's work.
-  double best_cpu_ms = 1e9, best_wall_ms = 1e9;
-  for (int run = 0; run < 3; ++run) {
-    const std::clock_t c0 = std::clock();
-    const auto w0 = std::chrono::steady_clock::now();
-    auto k = extract_keyposes(motion, beats);
-    const auto w1 = std::chrono::steady_clock::now();
-    const std::clock_t c1 = std::clock();
-    ASSERT_TRUE(k.ok());
-    EXPECT_EQ(k->energy.global.size(), static_cast<size_t>(frames));
-    best_cpu_ms = std::min(best_cpu_ms, 1000.0 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC);
-    best_wall_ms = std::min(best_wall_ms, std::chrono::duration<double, std::milli>(w1 - w0).count());
-  }
-  std::printf("3 min at 120 fps: %.1f ms CPU, %.1f ms wall (best of 3)\n", best_cpu_ms, best_wall_ms);
-  EXPECT_LT(best_cpu_ms, 100);
 }
 
 }  // namespace

@@ -89,6 +89,7 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
   const auto figures = read_figures(csv);
   AccuracyScores energy_total, speed_total, every_beat;
+  std::vector<SweepRow> sweep_total;  // figures 2.27–2.30 over all takes
   int takes = 0;
   std::printf("take          beats  true  energy(extracted/correct)  speed(extracted/correct)\n");
   for (const auto& [file, figs] : figures) {
@@ -109,6 +110,19 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
     const AccuracyScores s = keypose_accuracy(truth.boundaries_s, times_of(speed->keyposes), kTolerance);
     std::printf("%-12s  %5zu  %4d  %9d / %-9d  %9d / %d\n", file.c_str(), truth.beats.times_s.size(),
                 e.reference_count, e.extracted_count, e.matched, s.extracted_count, s.matched);
+    auto rows = sweep_thresholds(energy->energy, truth.beats.times_s, truth.boundaries_s, {}, [] {
+      SweepOptions o;
+      o.tolerance_s = kTolerance;
+      return o;
+    }());
+    ASSERT_TRUE(rows.ok());
+    if (sweep_total.empty()) sweep_total.resize(rows->size());
+    for (size_t r = 0; r < rows->size(); ++r) {
+      sweep_total[r].prime_threshold = (*rows)[r].prime_threshold;
+      sweep_total[r].height_threshold = (*rows)[r].height_threshold;
+      sweep_total[r].global_only = add(sweep_total[r].global_only, (*rows)[r].global_only);
+      sweep_total[r].combined = add(sweep_total[r].combined, (*rows)[r].combined);
+    }
     every_beat = add(every_beat, keypose_accuracy(truth.boundaries_s, truth.beats.times_s, kTolerance));
     energy_total = add(energy_total, e);
     speed_total = add(speed_total, s);
@@ -117,6 +131,13 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
   std::printf("energy: precision %.3f recall %.3f f %.3f   speed: precision %.3f recall %.3f f %.3f\n",
               energy_total.precision, energy_total.recall, energy_total.f_measure, speed_total.precision,
               speed_total.recall, speed_total.f_measure);
+  std::printf("Th_Pr^G  Diff_Ht^G  global P/R      combined P/R\n");
+  for (const auto& r : sweep_total)
+    std::printf("%7.1f  %9.1f  %.3f / %.3f   %.3f / %.3f\n", r.prime_threshold, r.height_threshold,
+                r.global_only.precision, r.global_only.recall, r.combined.precision, r.combined.recall);
+  // A higher prime threshold admits more minima: recall grows from the strictest to the loosest setting.
+  ASSERT_FALSE(sweep_total.empty());
+  EXPECT_GT(sweep_total[10].global_only.recall, sweep_total[0].global_only.recall);
   std::printf("a keypose on every beat: precision %.3f (chance level)\n", every_beat.precision);
   EXPECT_GE(takes, 10);
   EXPECT_EQ(energy_total.reference_count, 120);

@@ -10,7 +10,7 @@ namespace {
 
 TEST(OnsetComponent, FollowsEquations21And22) {
   // Frames t-1, t, t+1 (rows) over three bins.
-  MatrixRX p(4, 3);
+  MatrixRXf p(4, 3);
   p << 1, 1, 1,   // t = 0
       1, 1, 1,    // t = 1
       3, 1, 0.5,  // t = 2: bin 0 rises, bin 1 stays, bin 2 falls
@@ -27,7 +27,7 @@ TEST(OnsetComponent, FollowsEquations21And22) {
 }
 
 TEST(OnsetComponent, PrevPowLooksAtTheNeighbouringBins) {
-  MatrixRX p(3, 3);
+  MatrixRXf p(3, 3);
   p << 0, 5, 0,  // a loud bin 1 before ...
       3, 0, 0,   // ... moves to bin 0: not an onset, the power only glided by one bin
       3, 0, 0;
@@ -56,7 +56,7 @@ TEST(OnsetStrength, PeaksAtEveryClickAndIsQuietBetween) {
   for (double t = 0.5; t < 4.0; t += 0.37) times.push_back(t);
   const auto curve = onset_strength(click_train(44100, 4.0, times));
   ASSERT_TRUE(curve.ok());
-  EXPECT_NEAR(curve->frame_rate, 11025.0 / 110, 1e-9);
+  EXPECT_NEAR(curve->frame_rate, 11025.0 / 128, 1e-9);
   for (double t : times) {
     const int c = static_cast<int>(std::round(t * curve->frame_rate));
     int arg = c - 5;
@@ -76,8 +76,10 @@ TEST(OnsetStrength, SilenceGivesZerosAndNoNaN) {
   silent.samples.assign(22050, 0.0f);
   const auto curve = onset_strength(silent);
   ASSERT_TRUE(curve.ok());
-  EXPECT_EQ(curve->values.size(), 1u + 11025 / 110);
+  EXPECT_EQ(curve->values.size(), 1u + 11025 / 128);
   for (double v : curve->values) EXPECT_EQ(v, 0.0);
+  ASSERT_EQ(curve->low_band.size(), curve->values.size());
+  for (double v : curve->low_band) EXPECT_EQ(v, 0.0);
 }
 
 TEST(OnsetStrength, RawPowerOptionAndErrors) {
@@ -86,7 +88,7 @@ TEST(OnsetStrength, RawPowerOptionAndErrors) {
   raw.log_gain = 0;
   const auto curve = onset_strength(audio, raw);
   ASSERT_TRUE(curve.ok());
-  EXPECT_NEAR(curve->frame_rate, 11025.0 / 110, 1e-9);  // no decimation at the analysis rate
+  EXPECT_NEAR(curve->frame_rate, 11025.0 / 128, 1e-9);  // no decimation at the analysis rate
   EXPECT_GT(*std::max_element(curve->values.begin(), curve->values.end()), 0.0);
   OnsetStrengthOptions bad;
   bad.max_hz = 10;

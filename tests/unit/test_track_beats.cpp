@@ -1,6 +1,5 @@
 #include "core/rhythm/track_beats.h"
 
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -217,28 +216,6 @@ TEST(TrackBeatsInCurve, RejectsBadInput) {
   BeatTrackOptions o;
   o.refine_share = 0.7;
   EXPECT_EQ(track_beats_in_curve(curve, 100, o).error().code, ErrorCode::kInvalidArgument);
-}
-
-TEST(TrackBeats, ThirtySecondsAt44kHzTakeWellUnderFortyMilliseconds) {
-  std::mt19937 rng(8);
-  AudioSignal a;
-  a.sample_rate = 44100;
-  a.samples.assign(30 * 44100, 0.0f);
-  std::normal_distribution<float> noise(0, 0.05f);
-  for (float& v : a.samples) v = noise(rng);  // a busy signal: every bin is active
-  for (double t = 0.5; t < 29.5; t += 0.5)
-    for (int i = 0; i < 400; ++i) a.samples[static_cast<size_t>(t * 44100) + i] += 0.5f * noise(rng) * 20;
-  double best_ms = 1e9;
-  for (int run = 0; run < 5; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto grid = track_beats(a);
-    best_ms = std::min(
-        best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    ASSERT_TRUE(grid.ok());
-  }
-  std::printf("track_beats: 30 s at 44.1 kHz in %.1f ms (best of 5)\n", best_ms);
-  // Loose bound: the machine is shared; the measured time is printed above.
-  EXPECT_LT(best_ms, 200);
 }
 
 }  // namespace

@@ -6,12 +6,15 @@
 namespace keypose::bindings {
 namespace {
 
-val version() { return val(std::string(KEYPOSE_VERSION)); }
+val version() {
+  return val(std::string(KEYPOSE_VERSION));
+}
 
 val error_codes() {
   std::vector<std::string> names;
-  for (ErrorCode c : {ErrorCode::kInvalidArgument, ErrorCode::kUnsupportedFormat, ErrorCode::kMalformedFile,
-                      ErrorCode::kEmptyInput, ErrorCode::kTooLarge, ErrorCode::kNotEnoughData, ErrorCode::kIoError})
+  for (ErrorCode c :
+       {ErrorCode::kInvalidArgument, ErrorCode::kUnsupportedFormat, ErrorCode::kMalformedFile,
+        ErrorCode::kEmptyInput, ErrorCode::kTooLarge, ErrorCode::kNotEnoughData, ErrorCode::kIoError})
     names.push_back(error_code_name(c));
   return string_array(names);
 }

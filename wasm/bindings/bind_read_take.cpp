@@ -8,13 +8,16 @@
 namespace keypose::bindings {
 namespace {
 
-val read_take_js(const val& bytes, const val& file_name, const val& companion, const val& /*companion_name*/) {
-  if (!is_typed_array(bytes, "Uint8Array")) return invalid_argument("readTake(bytes, fileName): bytes must be a Uint8Array");
+val read_take_js(const val& bytes, const val& file_name, const val& companion,
+                 const val& /*companion_name*/) {
+  if (!is_typed_array(bytes, "Uint8Array"))
+    return invalid_argument("readTake(bytes, fileName): bytes must be a Uint8Array");
   if (!file_name.isString()) return invalid_argument("readTake(bytes, fileName): fileName must be a string");
   if (!companion.isUndefined() && !is_typed_array(companion, "Uint8Array"))
     return invalid_argument("readTake(..., companion): companion must be a Uint8Array");
   const std::vector<std::uint8_t> data = bytes_from(bytes);
-  const std::vector<std::uint8_t> extra = companion.isUndefined() ? std::vector<std::uint8_t>{} : bytes_from(companion);
+  const std::vector<std::uint8_t> extra =
+      companion.isUndefined() ? std::vector<std::uint8_t>{} : bytes_from(companion);
   auto take = read_take(data, file_name.as<std::string>(), extra);
   if (!take) return error_object(take.error());
   auto body = prepare_body_motion(*take);

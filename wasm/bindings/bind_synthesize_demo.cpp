@@ -1,4 +1,5 @@
-// synthesizeDemo(options) → {ok, performers: [body motion + name], music: {samples, sampleRate}, beats, truthJson}
+// synthesizeDemo(options) → {ok, performers: [body motion + name], music: {samples, sampleRate}, beats,
+// truthJson}
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"

@@ -9,7 +9,9 @@ val float32_from(const double* data, std::size_t count) {
   return copy_to_js(f);
 }
 
-val float64_from(const std::vector<double>& v) { return copy_to_js(v); }
+val float64_from(const std::vector<double>& v) {
+  return copy_to_js(v);
+}
 
 val string_array(const std::vector<std::string>& strings) {
   val out = val::array();
@@ -17,11 +19,19 @@ val string_array(const std::vector<std::string>& strings) {
   return out;
 }
 
-bool is_typed_array(const val& v, const char* type) { return v.instanceof(val::global(type)); }
+bool is_typed_array(const val& v, const char* type) {
+  return v.instanceof (val::global(type));
+}
 
-std::vector<std::uint8_t> bytes_from(const val& u8) { return emscripten::convertJSArrayToNumberVector<std::uint8_t>(u8); }
-std::vector<float> floats_from(const val& f32) { return emscripten::convertJSArrayToNumberVector<float>(f32); }
-std::vector<double> doubles_from(const val& array) { return emscripten::convertJSArrayToNumberVector<double>(array); }
+std::vector<std::uint8_t> bytes_from(const val& u8) {
+  return emscripten::convertJSArrayToNumberVector<std::uint8_t>(u8);
+}
+std::vector<float> floats_from(const val& f32) {
+  return emscripten::convertJSArrayToNumberVector<float>(f32);
+}
+std::vector<double> doubles_from(const val& array) {
+  return emscripten::convertJSArrayToNumberVector<double>(array);
+}
 
 double number_option(const val& options, const char* name, double fallback) {
   if (options.isUndefined() || options.isNull()) return fallback;
@@ -56,7 +66,8 @@ val body_motion_object(const BodyMotion& motion) {
   out.set("frameCount", static_cast<int>(motion.positions.rows()));
   out.set("fps", motion.fps);
   out.set("found", copy_to_js(motion.found.data(), static_cast<std::size_t>(motion.found.size())));
-  out.set("synthesized", copy_to_js(motion.synthesized.data(), static_cast<std::size_t>(motion.synthesized.size())));
+  out.set("synthesized",
+          copy_to_js(motion.synthesized.data(), static_cast<std::size_t>(motion.synthesized.size())));
   out.set("filledShare", motion.filled_share);
   out.set("warnings", string_array(motion.warnings));
   return out;

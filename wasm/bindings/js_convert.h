@@ -1,5 +1,5 @@
-// The only code that knows embind: typed arrays in, plain objects of typed arrays out (copied, so JS owns them),
-// {ok: true, ...} or {ok: false, error: {code, message}}.
+// The only code that knows embind: typed arrays in, plain objects of typed arrays out (copied, so JS owns
+// them), {ok: true, ...} or {ok: false, error: {code, message}}.
 #pragma once
 
 #include <cstdint>
@@ -48,8 +48,12 @@ val copy_to_js(const std::vector<T>& v) {
 
 // Doubles to a Float32Array (positions, curves: what the views draw).
 val float32_from(const double* data, std::size_t count);
-inline val float32_from(const std::vector<double>& v) { return float32_from(v.data(), v.size()); }
-inline val float32_from(const MatrixRX& m) { return float32_from(m.data(), static_cast<std::size_t>(m.size())); }
+inline val float32_from(const std::vector<double>& v) {
+  return float32_from(v.data(), v.size());
+}
+inline val float32_from(const MatrixRX& m) {
+  return float32_from(m.data(), static_cast<std::size_t>(m.size()));
+}
 val float64_from(const std::vector<double>& v);
 
 val string_array(const std::vector<std::string>& strings);
@@ -61,12 +65,14 @@ std::vector<std::uint8_t> bytes_from(const val& u8);
 std::vector<float> floats_from(const val& f32);
 std::vector<double> doubles_from(const val& array);
 
-// An option object's member, or the default when it is absent; wrong types give nullopt-like failure via ok=false.
+// An option object's member, or the default when it is absent; wrong types give nullopt-like failure via
+// ok=false.
 double number_option(const val& options, const char* name, double fallback);
 bool bool_option(const val& options, const char* name, bool fallback);
 std::string string_option(const val& options, const char* name, const std::string& fallback);
 
 val beat_grid_object(const BeatGrid& beats);
-val body_motion_object(const BodyMotion& motion);  // positions Float32Array #frames·99, found, synthesized, ...
+val body_motion_object(
+    const BodyMotion& motion);  // positions Float32Array #frames·99, found, synthesized, ...
 
 }  // namespace keypose::bindings

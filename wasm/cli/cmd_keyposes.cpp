@@ -32,7 +32,7 @@ constexpr const char* kUsage =
     "[--weights uniform|mass] [--formula sum-of-norms|norm-of-sum] [--set name=value ...]  (names: "
     "global.prime global.height global.distance_s global.interval_s global.scale_level global.height_span_s, "
     "the same for local., speed.min_speed speed.max_speed speed.foot_moving speed.foot_length_m "
-    "speed.distance_s speed.min_moving_parts, smooth_sigma_s)";
+    "speed.distance_s speed.min_moving_parts, energy.smooth_sigma_s, smooth_sigma_s (motion))";
 
 bool parse_double(const std::string& text, double& out) {
   try {
@@ -68,6 +68,7 @@ bool apply_setting(const std::string& setting, KeyposeOptions& energy, SpeedKeyp
   targets["speed.foot_length_m"] = &speed.foot_length_m;
   targets["speed.distance_s"] = &speed.distance_s;
   targets["smooth_sigma_s"] = &prepare.smooth_sigma_s;
+  targets["energy.smooth_sigma_s"] = &energy.energy.smooth_sigma_s;
   if (name == "speed.min_moving_parts") {
     speed.min_moving_parts = static_cast<int>(value);
     return value == speed.min_moving_parts;

@@ -11,6 +11,7 @@
 // from --music, else from the motion; --synth uses the demo's performers and ground-truth keyposes instead.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -90,12 +91,13 @@ Result<LowDimTake> take_from_file(const std::string& path, const std::optional<s
   auto motion = prepare_body_motion(*take);
   if (!motion) return motion.error();
   const std::optional<std::string> audio_path = music ? music : audio_beside(path);
-  Result<BeatGrid> beats =
-      audio_path ? Result<BeatGrid>(make_error(ErrorCode::kEmptyInput, "")) : motion_beats(*motion);
+  Result<BeatGrid> beats = make_error(ErrorCode::kEmptyInput, "no beats");
   if (audio_path) {
     auto audio = read_audio(*audio_path);
     if (!audio) return audio.error();
     beats = track_beats(*audio);
+  } else {
+    beats = motion_beats(*motion);
   }
   if (!beats) return make_error(beats.error().code, path + ": beats: " + beats.error().message);
   auto extracted = extract_keyposes(*motion, *beats);

@@ -23,8 +23,8 @@ Result<Take> read_take_file(const std::string& path, const std::optional<std::st
     const std::string asf_path = asf.value_or(asf_path_for_amc(path));
     auto asf_bytes = read_file_bytes(asf_path);
     if (!asf_bytes)
-      return make_error(ErrorCode::kIoError, path + ": an AMC file needs its ASF skeleton; " + asf_bytes.error().message +
-                                                 " (give one with --asf)");
+      return make_error(ErrorCode::kIoError, path + ": an AMC file needs its ASF skeleton; " +
+                                                 asf_bytes.error().message + " (give one with --asf)");
     companion = std::move(*asf_bytes);
   }
   auto take = read_take(*bytes, path, companion);

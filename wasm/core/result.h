@@ -12,13 +12,13 @@ namespace keypose {
 
 // A closed list, mirrored by web/src/core/error-codes.js (a node test checks that they agree).
 enum class ErrorCode {
-  kInvalidArgument,   // an option or argument out of range, wrong shape
-  kUnsupportedFormat, // bytes that no reader recognises
-  kMalformedFile,     // a recognised format whose content is wrong (truncated, inconsistent counts)
-  kEmptyInput,        // nothing to analyse: no frames, no samples, no markers
-  kTooLarge,          // refused before allocation: the input would exhaust memory
-  kNotEnoughData,     // valid input too short or too sparse for the stage
-  kIoError,           // CLI only: a file could not be read or written
+  kInvalidArgument,    // an option or argument out of range, wrong shape
+  kUnsupportedFormat,  // bytes that no reader recognises
+  kMalformedFile,      // a recognised format whose content is wrong (truncated, inconsistent counts)
+  kEmptyInput,         // nothing to analyse: no frames, no samples, no markers
+  kTooLarge,           // refused before allocation: the input would exhaust memory
+  kNotEnoughData,      // valid input too short or too sparse for the stage
+  kIoError,            // CLI only: a file could not be read or written
 };
 
 const char* error_code_name(ErrorCode code);
@@ -31,7 +31,7 @@ struct Error {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit by design, `return value;`
+  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design, `return value;`
   Result(Error error) : state_(std::move(error)) {}  // NOLINT
 
   bool ok() const { return std::holds_alternative<T>(state_); }
@@ -63,6 +63,8 @@ class [[nodiscard]] Result {
   std::variant<T, Error> state_;
 };
 
-inline Error make_error(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+inline Error make_error(ErrorCode code, std::string message) {
+  return Error{code, std::move(message)};
+}
 
 }  // namespace keypose

@@ -34,9 +34,9 @@ struct BeatGrid {
 
 // One performer's motion as read from a file: markers (or virtual markers at joints).
 struct Take {
-  MatrixRX positions;    // #frames by 3·#markers (x, y, z per marker), metres, Z up
-  ValidityRX valid;      // #frames by #markers, 1 where the sample was measured
-  double fps = 0;        // frames per second
+  MatrixRX positions;               // #frames by 3·#markers (x, y, z per marker), metres, Z up
+  ValidityRX valid;                 // #frames by #markers, 1 where the sample was measured
+  double fps = 0;                   // frames per second
   std::vector<std::string> labels;  // #markers, as in the file (prefix included)
   std::string format;               // "c3d", "trc", "bvh", "amc", "skeleton-json", "keypose-json", ...
   std::string source_unit = "m";    // the file's length unit before conversion
@@ -50,8 +50,8 @@ struct Take {
 
 // A take mapped onto the 33-marker body model: columns in body-model order.
 struct BodyMotion {
-  MatrixRX positions;  // #frames by 3·33, metres, Z up
-  ValidityRX found;    // 1 by 33: 1 where the source had (or derived) this marker
+  MatrixRX positions;      // #frames by 3·33, metres, Z up
+  ValidityRX found;        // 1 by 33: 1 where the source had (or derived) this marker
   ValidityRX synthesized;  // 1 by 33: 1 where the marker was synthesised from others
   double fps = 0;
   double filled_share = 0;  // share of samples filled by gap interpolation

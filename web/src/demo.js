@@ -3,7 +3,7 @@ import { bufferFromSamples } from './audio/decode-audio.js';
 import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
 
-export async function loadDemo({ state, core, player }, options = {}) {
+export async function loadDemo({ state, core, player, analyseMusic }, options = {}) {
   state.setBusy({ label: 'Synthesising the demo dance…' });
   try {
     const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options });
@@ -15,9 +15,11 @@ export async function loadDemo({ state, core, player }, options = {}) {
       name: 'Demo music (synthesised)', source: 'demo', samples: demo.music.samples,
       sampleRate: demo.music.sampleRate, durationS: demo.music.samples.length / demo.music.sampleRate,
     });
-    state.setBeats(demo.beats);
-    state.demoTruth = JSON.parse(demo.truthJson);
+    // The demo's known beat grid stays with its ground truth; what is shown is what the tracker hears, as for
+    // any music a user opens.
+    state.demoTruth = { beats: demo.beats, ...JSON.parse(demo.truthJson) };
     player.seek(0);
+    await analyseMusic(demo.music.samples, demo.music.sampleRate, 'the demo music');
   } catch (error) {
     state.report('error', `The demo could not be made: ${error.message}`);
   } finally {

@@ -44,11 +44,11 @@ async function analyseMusic(samples, sampleRate, name) {
 
 const loader = new FileLoader({ state, core, player, analyseMusic });
 mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => loader.open(files));
-$('demo-button').addEventListener('click', () => loadDemo({ state, core, player }));
+$('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
 window.keyposeStudio = { state, player, stage, timeline, core };
 
-loadDemo({ state, core, player }).then(() => {
+loadDemo({ state, core, player, analyseMusic }).then(() => {
   document.body.dataset.ready = 'true';
 });

@@ -1,9 +1,9 @@
 #include "support/test_data.h"
 
+#include <sys/stat.h>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <sys/stat.h>
 
 namespace keypose::testing {
 

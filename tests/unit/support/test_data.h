@@ -25,21 +25,23 @@ bool data_required();
 }  // namespace keypose::testing
 
 // Skips the test (visibly, with the file named) when the data file is absent; fails when data is required.
-#define KEYPOSE_REQUIRE_FILE(var, relative)                                              \
-  const std::string var = ::keypose::testing::data_path(relative);                      \
-  if (var.empty()) {                                                                     \
+#define KEYPOSE_REQUIRE_FILE(var, relative)                                               \
+  const std::string var = ::keypose::testing::data_path(relative);                        \
+  if (var.empty()) {                                                                      \
     if (::keypose::testing::data_required()) FAIL() << "missing test data: " << relative; \
-    GTEST_SKIP() << "test data absent: " << relative << " (set KEYPOSE_DATA)";           \
+    GTEST_SKIP() << "test data absent: " << relative << " (set KEYPOSE_DATA)";            \
   }
 
 // Compares two Eigen expressions element-wise and prints both sides when they differ (after manif).
-#define EXPECT_EIGEN_NEAR(a, b, tol)                                                            \
-  do {                                                                                          \
-    const auto& keypose_a_ = (a);                                                               \
-    const auto& keypose_b_ = (b);                                                               \
-    ASSERT_EQ(keypose_a_.rows(), keypose_b_.rows());                                            \
-    ASSERT_EQ(keypose_a_.cols(), keypose_b_.cols());                                            \
-    EXPECT_TRUE(((keypose_a_ - keypose_b_).array().abs() <= (tol)).all())                       \
-        << #a " =\n" << keypose_a_ << "\n" #b " =\n" << keypose_b_ << "\nmax difference "       \
-        << (keypose_a_ - keypose_b_).array().abs().maxCoeff() << " > " << (tol);                \
+#define EXPECT_EIGEN_NEAR(a, b, tol)                                                                        \
+  do {                                                                                                      \
+    const auto& keypose_a_ = (a);                                                                           \
+    const auto& keypose_b_ = (b);                                                                           \
+    ASSERT_EQ(keypose_a_.rows(), keypose_b_.rows());                                                        \
+    ASSERT_EQ(keypose_a_.cols(), keypose_b_.cols());                                                        \
+    EXPECT_TRUE(((keypose_a_ - keypose_b_).array().abs() <= (tol)).all())                                   \
+        << #a " =\n"                                                                                        \
+        << keypose_a_ << "\n" #b " =\n"                                                                     \
+        << keypose_b_ << "\nmax difference " << (keypose_a_ - keypose_b_).array().abs().maxCoeff() << " > " \
+        << (tol);                                                                                           \
   } while (0)

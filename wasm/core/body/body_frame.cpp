@@ -51,7 +51,8 @@ MatrixRX to_body_frame(const MatrixRX& p, const BodyFrames& frames) {
         Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frames.rotation.row(t).data());
     const Eigen::Vector3d origin = frames.origin.row(t).transpose();
     for (Eigen::Index m = 0; m < markers; ++m)
-      out.block<1, 3>(t, 3 * m) = (axes.transpose() * (p.block<1, 3>(t, 3 * m).transpose() - origin)).transpose();
+      out.block<1, 3>(t, 3 * m) =
+          (axes.transpose() * (p.block<1, 3>(t, 3 * m).transpose() - origin)).transpose();
   }
   return out;
 }

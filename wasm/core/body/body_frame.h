@@ -8,11 +8,12 @@ namespace keypose {
 
 struct BodyFrames {
   MatrixRX origin;    // #frames by 3, metres
-  MatrixRX rotation;  // #frames by 9: the row-major 3x3 matrix whose columns are the X, Y, Z axes in global coordinates
+  MatrixRX rotation;  // #frames by 9: the row-major 3x3 matrix whose columns are the X, Y, Z axes in global
+                      // coordinates
 };
 
-// body_positions: #frames by 3·33 in body-model order. Degenerate frames (coincident markers) keep the previous
-// frame's axes (the global axes for the first frame).
+// body_positions: #frames by 3·33 in body-model order. Degenerate frames (coincident markers) keep the
+// previous frame's axes (the global axes for the first frame).
 BodyFrames body_frames(const MatrixRX& body_positions);
 
 // Positions expressed in each frame's body-centred system: #frames by 3·#markers.

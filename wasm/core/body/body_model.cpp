@@ -92,7 +92,9 @@ int BodyModel::index_of(const std::string& name) const {
   return -1;
 }
 
-Eigen::Vector3d BodyModel::rest_center() const { return mean_rest(*this, center_markers); }
+Eigen::Vector3d BodyModel::rest_center() const {
+  return mean_rest(*this, center_markers);
+}
 
 const BodyModel& body_model() {
   static const BodyModel model = parse_body_model();

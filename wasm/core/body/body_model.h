@@ -19,12 +19,12 @@ struct BodyElement {
 
 struct BodyMarker {
   std::string name;
-  int parent = kBodyCenter;  // index into BodyModel::markers, or kBodyCenter
-  int level = 1;             // number of links from the waist centre (level 0)
-  int element = -1;          // index into BodyModel::elements, -1 for none
+  int parent = kBodyCenter;                        // index into BodyModel::markers, or kBodyCenter
+  int level = 1;                                   // number of links from the waist centre (level 0)
+  int element = -1;                                // index into BodyModel::elements, -1 for none
   Eigen::Vector3d rest = Eigen::Vector3d::Zero();  // rest pose, metres, floor origin below the waist centre
-  double mass_weight = 0;    // Table 2.2 (as read, see shared/body-model.json)
-  double limb_length = 0;    // metres: distance to the parent in the rest pose
+  double mass_weight = 0;                          // Table 2.2 (as read, see shared/body-model.json)
+  double limb_length = 0;                          // metres: distance to the parent in the rest pose
 };
 
 struct EndEffector {
@@ -33,12 +33,12 @@ struct EndEffector {
 };
 
 struct BodyModel {
-  std::vector<BodyMarker> markers;      // kBodyMarkerCount, in the method's order
+  std::vector<BodyMarker> markers;  // kBodyMarkerCount, in the method's order
   std::vector<BodyElement> elements;
   std::vector<EndEffector> end_effectors;
-  std::vector<int> center_markers;      // the waist markers whose mean is the body centre
-  std::vector<int> frame_up_markers;    // Z points from the centre to the mean of these
-  std::vector<int> frame_front_markers; // Y points from the mean of the back markers to these
+  std::vector<int> center_markers;       // the waist markers whose mean is the body centre
+  std::vector<int> frame_up_markers;     // Z points from the centre to the mean of these
+  std::vector<int> frame_front_markers;  // Y points from the mean of the back markers to these
   std::vector<int> frame_back_markers;
 
   // -1 when the name is not a body marker.

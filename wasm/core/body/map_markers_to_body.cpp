@@ -22,7 +22,9 @@ std::string upper_name(const std::string& label) {
 
 }  // namespace
 
-int body_marker_for_label(const std::string& label) { return body_model().index_of(upper_name(label)); }
+int body_marker_for_label(const std::string& label) {
+  return body_model().index_of(upper_name(label));
+}
 
 int count_body_markers(const std::vector<std::string>& labels) {
   std::vector<bool> seen(kBodyMarkerCount, false);
@@ -83,14 +85,16 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     for (int b : order) {
       if (source[b] >= 0) continue;
       const BodyMarker& marker = model.markers[b];
-      const Eigen::Vector3d parent_rest = marker.parent == kBodyCenter ? rest_center : model.markers[marker.parent].rest;
+      const Eigen::Vector3d parent_rest =
+          marker.parent == kBodyCenter ? rest_center : model.markers[marker.parent].rest;
       const Eigen::Vector3d offset = marker.rest - parent_rest;
       for (Eigen::Index t = 0; t < frames; ++t) {
-        const Eigen::Matrix3d axes =
-            Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(frames_of_body.rotation.row(t).data());
-        const Eigen::Vector3d parent = marker.parent == kBodyCenter
-                                           ? Eigen::Vector3d(frames_of_body.origin.row(t).transpose())
-                                           : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * marker.parent).transpose());
+        const Eigen::Matrix3d axes = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+            frames_of_body.rotation.row(t).data());
+        const Eigen::Vector3d parent =
+            marker.parent == kBodyCenter
+                ? Eigen::Vector3d(frames_of_body.origin.row(t).transpose())
+                : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * marker.parent).transpose());
         motion.positions.block<1, 3>(t, 3 * b) = (parent + axes * offset).transpose();
         out.valid(t, b) = marker.parent == kBodyCenter ? 1 : out.valid(t, marker.parent);
       }

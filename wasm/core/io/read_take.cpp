@@ -57,18 +57,28 @@ Result<Take> read_take(ByteView bytes, const std::string& file_name, ByteView co
   if (bytes.size == 0) return make_error(ErrorCode::kEmptyInput, "the file is empty");
   Result<Take> take = make_error(ErrorCode::kUnsupportedFormat, "");
   switch (detect_motion_format(bytes, file_name)) {
-    case MotionFormat::kC3d: take = read_c3d(bytes); break;
-    case MotionFormat::kTrc: take = read_trc(bytes); break;
-    case MotionFormat::kBvh: take = read_bvh(bytes); break;
-    case MotionFormat::kSkeletonJson: take = read_skeleton_json(bytes); break;
+    case MotionFormat::kC3d:
+      take = read_c3d(bytes);
+      break;
+    case MotionFormat::kTrc:
+      take = read_trc(bytes);
+      break;
+    case MotionFormat::kBvh:
+      take = read_bvh(bytes);
+      break;
+    case MotionFormat::kSkeletonJson:
+      take = read_skeleton_json(bytes);
+      break;
     case MotionFormat::kAmc:
       if (companion.size == 0)
-        return make_error(ErrorCode::kInvalidArgument,
-                          "an AMC file holds only motion: give its ASF skeleton with it (e.g. 05.asf for 05_02.amc)");
+        return make_error(
+            ErrorCode::kInvalidArgument,
+            "an AMC file holds only motion: give its ASF skeleton with it (e.g. 05.asf for 05_02.amc)");
       take = read_asf_amc(companion, bytes);
       break;
     case MotionFormat::kAsf:
-      return make_error(ErrorCode::kInvalidArgument, "an ASF file holds only a skeleton: open it with its AMC motion");
+      return make_error(ErrorCode::kInvalidArgument,
+                        "an ASF file holds only a skeleton: open it with its AMC motion");
     case MotionFormat::kUnknown:
       return make_error(ErrorCode::kUnsupportedFormat,
                         "not a motion format Keypose Studio reads (C3D, TRC, BVH, ASF+AMC, skeleton JSON)");

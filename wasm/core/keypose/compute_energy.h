@@ -18,9 +18,14 @@ enum class EnergyFormula {
   // ‖Σ_i w_i V_i‖ as printed in eq 2.3: the norm of the (momentum-like) sum. Opposite limb motions cancel,
   // so it mostly follows the centre of mass.
   kNormOfSum,
-  // Σ_i w_i ‖V_i‖: every marker's speed counts. The default: it finds the demo's keyposes and the ChoreoNet
-  // figure boundaries far better (see the measured table in tests/unit/test_keyposes_on_demo.cpp) because a
-  // keypose is where every part stops, not only where the momentum cancels.
+  // Σ_i w_i ‖V_i‖: every marker's speed counts. The default (a decision; the method prints the norm of the
+  // sum): a keypose is where every part stops, not only where the momentum cancels. Measured on the demo's 8
+  // performers (test_keyposes_on_demo, FormulaAndWeightChoices): at 1 mm marker noise both find all 264
+  // keyposes, but the sum of norms places them closer to the truth (mean offset 15 vs 24 ms); at 3 mm it
+  // still
+  // finds all (F 1.00 vs 0.99, offsets 19 vs 28 ms). Uniform weights do at least as well as the mass weights
+  // (better at 3 mm), as the method reports (2.3.5). On ChoreoNet's figure boundaries, which are not holds,
+  // every variant stays near chance precision (test_keyposes_on_choreonet).
   kSumOfNorms,
 };
 

@@ -27,8 +27,9 @@ struct CandidateOptions {
   EnergyScale scale = EnergyScale::kMean;
   // Decision: the curve is scaled to a mean of 10, so Th_Pr^G = 2.5 means "a quarter of the take's mean
   // energy" and Diff_Ht^G = 4.8 "a rise of half the mean". Under this scale the method's four numbers
-  // separate the demo's holds from its off-beat motion and work unchanged on ChoreoNet (80 Hz Vicon) — pinned
-  // by test_keyposes_on_demo / test_keyposes_on_choreonet.
+  // separate every hold of the demo from its off-beat motion over a wide range (sweep in
+  // test_keyposes_on_demo); the mean beat the median and levels 5 and 20 on ChoreoNet (80 Hz Vicon;
+  // test_keyposes_on_choreonet).
   double scale_level = 10;
   // The rise is measured to the highest energy reached on each side before the curve falls below the minimum
   // again (its prominence), looking at most this far; the smaller side counts, so a candidate is a valley.

@@ -52,28 +52,37 @@ Result<MatrixRX> normalize_motion(const MatrixRX& p, const NormalizeOptions& opt
     last_direction[m] = (marker.rest - parent_rest).normalized();
   }
 
+  // Per-marker data hoisted out of the frame loop (this runs for every frame of every take).
+  std::vector<int> parents(kBodyMarkerCount);
+  std::vector<double> lengths(kBodyMarkerCount);
+  for (int m = 0; m < kBodyMarkerCount; ++m) {
+    parents[m] = model.markers[m].parent;
+    lengths[m] = model.markers[m].limb_length;
+  }
+  const bool each = options.frame == NormalizeFrame::kEachFrame;
   MatrixRX out(p.rows(), p.cols());
   for (Eigen::Index t = 0; t < p.rows(); ++t) {
-    // R of eqs 3.2-3.3: the body-centre frame (of the first frame, or of this frame); its inverse maps
-    // global link directions into the normalised frame. Nr_P^0 is the centre's position in that frame.
-    const bool each = options.frame == NormalizeFrame::kEachFrame;
-    const RowMajor3 axes = each ? rotation(t) : first_axes;
+    // R of eqs 3.2-3.3: the body-centre frame (of the first frame, or of this frame); its inverse (transpose)
+    // maps global link directions into the normalised frame. Nr_P^0 is the centre's position in that frame.
+    const Eigen::Matrix3d inverse = (each ? rotation(t) : first_axes).transpose();
     const Eigen::Vector3d center = frames.origin.row(t).transpose();
     const Eigen::Vector3d nr_center =
-        each ? Eigen::Vector3d::Zero() : Eigen::Vector3d(axes.transpose() * (center - first_origin));
+        each ? Eigen::Vector3d::Zero() : Eigen::Vector3d(inverse * (center - first_origin));
+    const double* g = p.row(t).data();
+    double* nr = out.row(t).data();
     for (int m : order) {
-      const BodyMarker& marker = model.markers[m];
-      const Eigen::Vector3d g_child = p.block<1, 3>(t, 3 * m).transpose();
-      const Eigen::Vector3d g_parent = marker.parent == kBodyCenter
-                                           ? center
-                                           : Eigen::Vector3d(p.block<1, 3>(t, 3 * marker.parent).transpose());
-      const Eigen::Vector3d nr_parent =
-          marker.parent == kBodyCenter ? nr_center
-                                       : Eigen::Vector3d(out.block<1, 3>(t, 3 * marker.parent).transpose());
-      const Eigen::Vector3d link = g_child - g_parent;
+      const int parent = parents[m];
+      const Eigen::Map<const Eigen::Vector3d> g_child(g + 3 * m);
+      const Eigen::Vector3d link =
+          parent == kBodyCenter
+              ? Eigen::Vector3d(g_child - center)
+              : Eigen::Vector3d(g_child - Eigen::Map<const Eigen::Vector3d>(g + 3 * parent));
       const double length = link.norm();
-      if (length > 1e-9) last_direction[m] = axes.transpose() * (link / length);
-      out.block<1, 3>(t, 3 * m) = (nr_parent + marker.limb_length * last_direction[m]).transpose();
+      if (length > 1e-9) last_direction[m] = inverse * (link / length);
+      const Eigen::Vector3d nr_parent =
+          parent == kBodyCenter ? nr_center
+                                : Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(nr + 3 * parent));
+      Eigen::Map<Eigen::Vector3d>(nr + 3 * m) = nr_parent + lengths[m] * last_direction[m];
     }
   }
   return out;

@@ -21,6 +21,16 @@ Eigen::Vector3d mean_of(const double* row, const std::vector<int>& markers) {
   return sum / static_cast<double>(markers.size());
 }
 
+// Σ of the markers' 3D distances between two frame rows, and the largest.
+void marker_distances(const double* a, const double* b, double& sum, double& max) {
+  for (int m = 0; m < kBodyMarkerCount; ++m) {
+    const double dx = a[3 * m] - b[3 * m], dy = a[3 * m + 1] - b[3 * m + 1], dz = a[3 * m + 2] - b[3 * m + 2];
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    sum += d;
+    max = std::max(max, d);
+  }
+}
+
 }  // namespace
 
 Result<ReconstructionError> reconstruction_error(const MatrixRX& original, const MatrixRX& rebuilt) {
@@ -43,11 +53,7 @@ Result<ReconstructionError> reconstruction_error(const MatrixRX& original, const
     const double* b = rebuilt.row(t).data();
     for (const EndEffector& e : model.end_effectors)
       out.end_effector_accumulated_mm += (mean_of(a, e.markers) - mean_of(b, e.markers)).norm();
-    for (int m = 0; m < kBodyMarkerCount; ++m) {
-      const double d = (marker(a, m) - marker(b, m)).norm();
-      marker_sum += d;
-      out.marker_max_mm = std::max(out.marker_max_mm, d);
-    }
+    marker_distances(a, b, marker_sum, out.marker_max_mm);
   }
   const double frames = static_cast<double>(original.rows());
   out.end_effector_accumulated_mm *= 1000;

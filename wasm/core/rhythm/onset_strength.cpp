@@ -8,23 +8,23 @@
 
 namespace keypose {
 
-std::vector<double> onset_component(const MatrixRX& power, int first_bin, int last_bin) {
+std::vector<double> onset_component(const MatrixRXf& power, int first_bin, int last_bin) {
   const int frames = static_cast<int>(power.rows());
   const int bins = static_cast<int>(power.cols());
   first_bin = std::max(first_bin, 0);
   last_bin = std::min(last_bin, bins - 1);
   std::vector<double> d(frames, 0.0);
   for (int t = 1; t + 1 < frames; ++t) {
-    const double* prev = power.row(t - 1).data();
-    const double* cur = power.row(t).data();
-    const double* next = power.row(t + 1).data();
+    const float* prev = power.row(t - 1).data();
+    const float* cur = power.row(t).data();
+    const float* next = power.row(t + 1).data();
     double sum = 0;
     for (int f = first_bin; f <= last_bin; ++f) {
       // PrevPow looks at the neighbouring bins too, so a tone gliding by one bin is not an onset.
-      double prev_pow = prev[f];
+      float prev_pow = prev[f];
       if (f > 0) prev_pow = std::max(prev_pow, prev[f - 1]);
       if (f + 1 < bins) prev_pow = std::max(prev_pow, prev[f + 1]);
-      const double lo = std::min(cur[f], next[f]);
+      const float lo = std::min(cur[f], next[f]);
       if (lo >= prev_pow) sum += std::max(cur[f], next[f]) - prev_pow;
     }
     d[t] = sum;
@@ -53,19 +53,16 @@ Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthO
   }
   auto spec = spectrogram(*input, {options.window_size, options.hop_size});
   if (!spec) return spec.error();
-  MatrixRX& p = spec->power;
+  MatrixRXf& p = spec->power;
   const int first_bin = static_cast<int>(std::ceil(options.min_hz / spec->bin_hz));
   const int last_bin =
       std::min(static_cast<int>(p.cols()) - 1, static_cast<int>(std::floor(options.max_hz / spec->bin_hz)));
   // Compress only the bins that count (and their neighbours for PrevPow).
   if (options.log_gain > 0) {
     const int a = std::max(0, first_bin - 1), b = std::min(static_cast<int>(p.cols()) - 1, last_bin + 1);
-    // log(1 + x) in float, where Eigen vectorises the logarithm (log1p and the double log call libm per bin).
-    Eigen::ArrayXf row(b - a + 1);
-    for (Eigen::Index t = 0; t < p.rows(); ++t) {
-      row = (p.row(t).segment(a, b - a + 1).array() * options.log_gain + 1.0).cast<float>().log();
-      p.row(t).segment(a, b - a + 1) = row.cast<double>().matrix().transpose();
-    }
+    // log(1 + x) in float: Eigen vectorises it (log1p and the double log call libm per bin).
+    const float gain = static_cast<float>(options.log_gain);
+    p.middleCols(a, b - a + 1).array() = (p.middleCols(a, b - a + 1).array() * gain + 1.0f).log();
   }
   OnsetCurve curve;
   curve.values = onset_component(p, first_bin, last_bin);

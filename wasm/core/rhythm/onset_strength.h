@@ -36,7 +36,7 @@ struct OnsetCurve {
 // D(t) = Σ_f d(t,f), d(t,f) = max(p(t,f), p(t+1,f)) − PrevPow if min(p(t,f), p(t+1,f)) ≥ PrevPow else 0,
 // PrevPow = max(p(t−1,f), p(t−1,f−1), p(t−1,f+1)). Frames 0 and #frames−1 have D = 0 (no neighbours).
 // `power` is #frames by #bins of already compressed power; bins [first_bin, last_bin] are summed.
-std::vector<double> onset_component(const MatrixRX& power, int first_bin, int last_bin);
+std::vector<double> onset_component(const MatrixRXf& power, int first_bin, int last_bin);
 
 // Resample, STFT, compress and onset_component. Errors from resampling/STFT are passed on.
 Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthOptions& options = {});

@@ -40,12 +40,15 @@ struct BeatTrackOptions {
 };
 
 // curve: #frames at curve_rate frames per second, frame t at t / curve_rate seconds (non-negative strength).
-// Returns beats in seconds with confidence in [0, 1] and the median tempo. kNotEnoughData when the curve is
-// silent/constant or shorter than two periods of tempo.min_bpm; kInvalidArgument for bad options.
+// Returns beats in seconds; tempo_bpm = 60 / median inter-beat interval; confidence in [0, 1] per beat =
+// (1 − exp(−1.5 · onset near the beat / the median beat's)) · fit of its intervals to the period (±10 %).
+// Leading/trailing beats on silence are dropped. kNotEnoughData when the curve is silent/constant or shorter
+// than two periods of tempo.min_bpm; kEmptyInput for no frames; kInvalidArgument for bad options or NaN.
 Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double curve_rate,
                                       const BeatTrackOptions& options = {});
 
-// onset_strength(audio, options.onset) then track_beats_in_curve.
+// onset_strength(audio, options.onset), then as track_beats_in_curve plus the off-beat check on the bass
+// band.
 Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& options = {});
 
 }  // namespace keypose

@@ -7,8 +7,8 @@
 namespace keypose {
 
 struct FilledPositions {
-  MatrixRX positions;       // #frames by 3·#markers
-  double filled_share = 0;  // filled samples / all samples
+  MatrixRX positions;            // #frames by 3·#markers
+  double filled_share = 0;       // filled samples / all samples
   std::vector<int> never_valid;  // markers with no valid sample at all (left as they were)
 };
 

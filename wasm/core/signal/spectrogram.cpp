@@ -28,7 +28,7 @@ Result<Spectrogram> spectrogram(const AudioSignal& audio, const SpectrogramOptio
     window[i] = static_cast<float>(0.5 - 0.5 * std::cos(2 * M_PI * i / n));  // periodic Hann
     window_sum += window[i];
   }
-  const double norm = 1.0 / (window_sum * window_sum);
+  const float norm = static_cast<float>(1.0 / (window_sum * window_sum));
 
   const long n_samples = static_cast<long>(audio.samples.size());
   const int frames = static_cast<int>(1 + n_samples / hop);

@@ -11,10 +11,14 @@ struct SpectrogramOptions {
   int hop_size = 256;      // samples between frame centres
 };
 
+// Single precision: a 4-minute song is 20k frames, and float halves the memory (wasm heap) at no cost in
+// accuracy.
+using MatrixRXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct Spectrogram {
   // #frames by (window_size/2 + 1): |X(f)|² / (Σ w)², so a sine of amplitude a peaks at a²/4 whatever the
   // window size.
-  MatrixRX power;
+  MatrixRXf power;
   double frame_rate = 0;  // frames per second (sample_rate / hop_size)
   double bin_hz = 0;      // frequency of bin k is k · bin_hz
   // Frame t is centred on sample t · hop_size (zero padded outside the signal), i.e. at t / frame_rate

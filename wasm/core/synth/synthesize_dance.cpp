@@ -195,8 +195,7 @@ Result<SynthDance> synthesize_dance(const SynthOptions& o) {
       const BodyPlacement place{radius * std::cos(theta), radius * std::sin(theta), theta + facing};
       take.positions.row(f) = pose_body(shape, angles, place);
       if (o.marker_noise_m > 0)
-        for (int c = 0; c < 3 * kBodyMarkerCount; ++c)
-          take.positions(f, c) += o.marker_noise_m * noise.normal();
+        for (int c = 0; c < 3 * kBodyMarkerCount; ++c) take.positions(f, c) += noise_sigma * noise.normal();
     }
     dance.performers.push_back(std::move(take));
     dance.truth.performers.push_back(std::move(truth));

@@ -12,7 +12,7 @@ export async function decodeAudio(bytes, fileName) {
   try {
     buffer = await context.decodeAudioData(bytes);
   } catch (error) {
-    throw new Error(`${fileName}: not a music file this browser can decode (${error?.message || 'decode failed'})`);
+    throw new Error(`${fileName}: not a music file this browser can decode (${error?.message || 'decode failed'})`, { cause: error });
   }
   if (buffer.length === 0) throw new Error(`${fileName}: the music file holds no samples`);
   return { buffer, mono: mixToMono(buffer), sampleRate: buffer.sampleRate };

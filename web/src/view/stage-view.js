@@ -81,8 +81,8 @@ export class StageView {
 
   frameAll() {
     const width = Math.max(2, this.figures.length * LANE_SPACING_M);
-    const distance = Math.max(6, width * 1.25);
-    this.camera.position.set(0, -distance, distance * 0.35);
+    const distance = Math.max(4.5, width * 0.85);
+    this.camera.position.set(0, -distance, 0.9 + distance * 0.22);
     this.controls.target.set(0, 0, 0.9);
     this.controls.update();
     this.requestRender();

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds every libFuzzer target in tests/fuzz/ (clang 14, ASan) and runs each for FUZZ_SECONDS (default 10; CI's
+# short run), seeded with the real files of ../shared/data when present. A crash, leak or timeout fails the run.
+#   FUZZ_SECONDS=3600 bash scripts/fuzz.sh      # the long run on demand
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-10}
+out=build/fuzz
+mkdir -p "$out"
+data=${KEYPOSE_DATA:-../shared/data}
+generated=build/native/generated/body_model_json.cpp   # the embedded body model (made by the native configure)
+[ -f "$generated" ] || cmake --preset native >/dev/null
+
+declare -A seeds=(
+  [fuzz_read_c3d]="conformance"
+  [fuzz_read_trc]="conformance"
+  [fuzz_read_bvh]="bvh/parser-tests"
+  [fuzz_read_asf_amc]="cmu-amc"
+  [fuzz_read_skeleton_json]=""
+)
+core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/read_*.cpp) "$generated")
+total=0
+for source in tests/fuzz/fuzz_*.cpp; do
+  name=$(basename "$source" .cpp)
+  binary="$out/$name"
+  if [ ! -x "$binary" ] || [ -n "$(find "$source" wasm/core -newer "$binary" -name '*.[ch]*' -print -quit)" ]; then
+    clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -I wasm -I /usr/include/eigen3 \
+      "$source" "${core_sources[@]}" -o "$binary"
+  fi
+  corpus="$out/corpus-$name"
+  mkdir -p "$corpus"
+  seed_dir=""
+  # Seeds over 64 kB slow libFuzzer down more than they add coverage: keep the small ones.
+  if [ -n "${seeds[$name]:-}" ] && [ -d "$data/${seeds[$name]}" ]; then
+    seed_dir="$out/seeds-$name"
+    mkdir -p "$seed_dir"
+    find "$data/${seeds[$name]}" -type f -size -64k -exec cp -n {} "$seed_dir/" \;
+  fi
+  log="$out/$name.log"
+  if ! "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      "$corpus" ${seed_dir:+"$seed_dir"} >"$log" 2>&1; then
+    tail -40 "$log"
+    echo "fuzz: $name FAILED (see $log)"
+    exit 1
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  total=$((total + runs))
+  echo "fuzz: $name ${seconds}s, $runs executions, 0 crashes"
+done
+echo "fuzz: $total executions in all, 0 crashes"
