@@ -34,7 +34,8 @@ test('the demo dancers move with the music playing, and nothing leaves the origi
 
   await page.locator('#play-button').click();
   await expect(page.locator('#play-button')).toHaveAttribute('aria-label', 'Play');
-  await page.evaluate(() => window.keyposeStudio.player.seek(2.0));
+  await page.evaluate(() => window.keyposeStudio.player.seek(12.0));
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(screenshotDir, 'app-demo.png') });
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Builds every libFuzzer target in tests/fuzz/ (clang 14, ASan) and runs each for FUZZ_SECONDS (default 10; CI's
-# short run), seeded with the real files of ../shared/data when present. A crash, leak or timeout fails the run.
-#   FUZZ_SECONDS=3600 bash scripts/fuzz.sh      # the long run on demand
+# Builds every libFuzzer target in tests/fuzz/ (clang 14, ASan, UBSan) and runs each, seeded with the real files of
+# ../shared/data when present. A crash, leak or timeout fails the run.
+# CI's short run is FUZZ_RUNS inputs per target with a fixed seed, so it is repeatable; the long run on demand:
+#   FUZZ_SECONDS=3600 bash scripts/fuzz.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${FUZZ_SECONDS:-10}
+seconds=${FUZZ_SECONDS:-}
+runs=${FUZZ_RUNS:-20000}
+if [ -n "$seconds" ]; then limit=(-max_total_time="$seconds"); label="${seconds}s"; else limit=(-runs="$runs" -seed=1); label="$runs runs"; fi
 out=build/fuzz
 mkdir -p "$out"
 data=${KEYPOSE_DATA:-../shared/data}
@@ -37,14 +40,14 @@ for source in tests/fuzz/fuzz_*.cpp; do
     find "$data/${seeds[$name]}" -type f -size -64k -exec cp -n {} "$seed_dir/" \;
   fi
   log="$out/$name.log"
-  if ! "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  if ! "$binary" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       "$corpus" ${seed_dir:+"$seed_dir"} >"$log" 2>&1; then
     tail -40 "$log"
     echo "fuzz: $name FAILED (see $log)"
     exit 1
   fi
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  total=$((total + runs))
-  echo "fuzz: $name ${seconds}s, $runs executions, 0 crashes"
+  executed=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  total=$((total + executed))
+  echo "fuzz: $name ($label): $executed executions, 0 crashes"
 done
 echo "fuzz: $total executions in all, 0 crashes"

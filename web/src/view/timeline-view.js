@@ -2,7 +2,7 @@
 // Click or drag to scrub; the wheel zooms around the pointer. Reads the state; the scrub goes through onSeek.
 import { StateEvent } from '../app-state.js';
 
-const COLORS = { bg: '#101317', grid: '#232932', curve: '#6d7786', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
+const COLORS = { bg: '#101317', grid: '#232932', curve: '#9fb0c4', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
 
 export class TimelineView {
   constructor(canvas, state, { onSeek }) {
@@ -85,14 +85,15 @@ export class TimelineView {
       const { values, rate } = this.curve;
       const i0 = Math.max(0, Math.floor(a * rate));
       const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
-      let max = 1e-12;
-      for (let i = i0; i <= i1; i++) max = Math.max(max, values[i]);
+      // Scaled to a high percentile, not the maximum, so that one loud onset does not flatten the rest.
+      const visibleValues = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
+      const max = Math.max(1e-12, visibleValues[Math.floor(0.98 * (visibleValues.length - 1))] ?? 0);
       g.strokeStyle = COLORS.curve;
       g.lineWidth = dpr;
       g.beginPath();
       for (let i = i0; i <= i1; i++) {
         const px = x(i / rate);
-        const py = h - 16 * dpr - (values[i] / max) * (h - 28 * dpr);
+        const py = h - 16 * dpr - Math.min(1, values[i] / max) * (h - 28 * dpr);
         if (i === i0) g.moveTo(px, py); else g.lineTo(px, py);
       }
       g.stroke();
@@ -101,7 +102,9 @@ export class TimelineView {
     const beats = this.state.beats;
     if (beats) {
       g.fillStyle = COLORS.beat;
-      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr * 1.5, h - 14 * dpr);
+      g.globalAlpha = 0.75;
+      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr, h - 14 * dpr);
+      g.globalAlpha = 1;
     }
 
     g.fillStyle = COLORS.head;
