@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every test: lint, native unit tests (ctest), node tests against the wasm build, Playwright e2e in Chromium.
+# Every test: lint, native unit tests (ctest), a short fuzz run, node tests against the wasm build, Playwright e2e.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,6 +8,9 @@ npm run --silent lint
 
 echo "== native unit tests (ctest)"
 ctest --test-dir build/native --output-on-failure -j"$(nproc)" --timeout 300
+
+echo "== fuzzing the readers (short, repeatable run)"
+bash scripts/fuzz.sh
 
 echo "== wasm boundary tests (node)"
 node --test tests/wasm/
