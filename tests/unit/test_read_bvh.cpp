@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/take_access.h"
 #include "support/test_data.h"
 
 namespace keypose {
@@ -13,22 +14,9 @@ namespace {
 
 using testing::read_bytes;
 
-std::vector<std::uint8_t> bytes_of(const std::string& text) {
-  return {text.begin(), text.end()};
-}
-
-int label_index(const Take& take, const std::string& name) {
-  for (int i = 0; i < take.marker_count(); ++i)
-    if (take.labels[i] == name) return i;
-  return -1;
-}
-
-Eigen::Vector3d joint_at(const Take& take, const std::string& name, int frame) {
-  const int i = label_index(take, name);
-  EXPECT_GE(i, 0) << name;
-  if (i < 0) return Eigen::Vector3d::Constant(NAN);
-  return take.positions.block<1, 3>(frame, 3 * i).transpose();
-}
+using testing::bytes_of;
+using testing::joint_at;
+using testing::label_index;
 
 // File Y up, unit u → Z up metres: (x, y, z) → (x, −z, y).
 Eigen::Vector3d y_up_to_z_up(double x, double y, double z, double unit) {

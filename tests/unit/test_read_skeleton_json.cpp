@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/take_access.h"
 #include "support/test_data.h"
 
 namespace keypose {
@@ -12,22 +13,9 @@ namespace {
 
 using testing::read_bytes;
 
-std::vector<std::uint8_t> bytes_of(const std::string& text) {
-  return {text.begin(), text.end()};
-}
-
-int label_index(const Take& take, const std::string& name) {
-  for (int i = 0; i < take.marker_count(); ++i)
-    if (take.labels[i] == name) return i;
-  return -1;
-}
-
-Eigen::Vector3d joint_at(const Take& take, const std::string& name, int frame) {
-  const int i = label_index(take, name);
-  EXPECT_GE(i, 0) << name;
-  if (i < 0) return Eigen::Vector3d::Constant(NAN);
-  return take.positions.block<1, 3>(frame, 3 * i).transpose();
-}
+using testing::bytes_of;
+using testing::joint_at;
+using testing::label_index;
 
 // A two-frame dance-layout file with one joint moved per frame (the other 22 at the root).
 std::string dance_json(int frames, int joints = 23) {

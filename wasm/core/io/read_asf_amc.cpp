@@ -12,6 +12,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/io/tokenize_lines.h"
+
 namespace keypose {
 
 namespace {
@@ -34,34 +36,7 @@ struct Bone {
   int first_value = 0;  // index of its first value in a frame's value block
 };
 
-struct Line {
-  int number = 0;
-  std::vector<std::string_view> tokens;
-};
-
-std::vector<Line> split_lines(std::string_view text) {
-  std::vector<Line> lines;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    ++number;
-    const std::string_view row = text.substr(pos, end - pos);
-    Line line{number, {}};
-    std::size_t i = 0;
-    while (i < row.size()) {
-      while (i < row.size() && std::isspace(static_cast<unsigned char>(row[i]))) ++i;
-      std::size_t j = i;
-      while (j < row.size() && !std::isspace(static_cast<unsigned char>(row[j]))) ++j;
-      if (j > i) line.tokens.push_back(row.substr(i, j - i));
-      i = j;
-    }
-    if (!line.tokens.empty() && line.tokens[0][0] != '#') lines.push_back(std::move(line));
-    pos = end + 1;
-  }
-  return lines;
-}
+using Line = TokenLine;
 
 bool parse_double(std::string_view token, double& out) {
   char buffer[64];
@@ -143,7 +118,7 @@ std::optional<Error> read_vector(const Line& line, std::size_t from, Eigen::Vect
 }
 
 Result<Asf> parse_asf(std::string_view text) {
-  const std::vector<Line> lines = split_lines(text);
+  const std::vector<Line> lines = tokenize_lines(text, '#');
   if (lines.empty()) return make_error(ErrorCode::kEmptyInput, "ASF: empty file");
   Asf asf;
   asf.root_order = {Dof::kTx, Dof::kTy, Dof::kTz, Dof::kRx, Dof::kRy, Dof::kRz};
@@ -325,7 +300,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
   }
 
   // AMC frames.
-  const std::vector<Line> lines = split_lines(amc_bytes.text());
+  const std::vector<Line> lines = tokenize_lines(amc_bytes.text(), '#');
   bool degrees = asf.degrees;
   std::vector<double> values;      // #frames by value_count
   std::vector<std::uint8_t> seen;  // which bones the current frame gave

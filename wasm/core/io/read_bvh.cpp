@@ -11,6 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/io/tokenize_lines.h"
+
 namespace keypose {
 
 namespace {
@@ -30,34 +32,7 @@ struct Joint {
   int first_channel = 0;  // index of this joint's first value in a frame line
 };
 
-struct Line {
-  int number = 0;
-  std::vector<std::string_view> tokens;
-};
-
-std::vector<Line> split_lines(std::string_view text) {
-  std::vector<Line> lines;
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    ++number;
-    std::string_view row = text.substr(pos, end - pos);
-    Line line{number, {}};
-    std::size_t i = 0;
-    while (i < row.size()) {
-      while (i < row.size() && std::isspace(static_cast<unsigned char>(row[i]))) ++i;
-      std::size_t j = i;
-      while (j < row.size() && !std::isspace(static_cast<unsigned char>(row[j]))) ++j;
-      if (j > i) line.tokens.push_back(row.substr(i, j - i));
-      i = j;
-    }
-    if (!line.tokens.empty()) lines.push_back(std::move(line));
-    pos = end + 1;
-  }
-  return lines;
-}
+using Line = TokenLine;
 
 bool parse_double(std::string_view token, double& out) {
   char buffer[64];
@@ -250,7 +225,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
   if (bytes.size == 0) return make_error(ErrorCode::kEmptyInput, "BVH: empty file");
   std::string_view text = bytes.text();
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  const std::vector<Line> lines = split_lines(text);
+  const std::vector<Line> lines = tokenize_lines(text);
   if (lines.empty()) return make_error(ErrorCode::kEmptyInput, "BVH: the file holds only white space");
   if (!iequals(lines[0].tokens[0], "HIERARCHY"))
     return make_error(ErrorCode::kUnsupportedFormat, line_prefix(lines[0].number) +

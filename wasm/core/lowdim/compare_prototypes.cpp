@@ -66,10 +66,6 @@ Result<TakeComparison> prepare_take(const LowDimTake& take, const LowDimOptions&
   return out;
 }
 
-double mean_abs(const MatrixRX& m) {
-  return m.size() > 0 ? m.cwiseAbs().mean() : 0.0;
-}
-
 }  // namespace
 
 Result<PrototypeComparison> compare_prototypes(const std::vector<LowDimTake>& takes,

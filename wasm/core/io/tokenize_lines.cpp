@@ -1,0 +1,32 @@
+#include "core/io/tokenize_lines.h"
+
+#include <cctype>
+
+namespace keypose {
+
+std::vector<TokenLine> tokenize_lines(std::string_view text, char comment_char) {
+  std::vector<TokenLine> lines;
+  int number = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    ++number;
+    const std::string_view row = text.substr(pos, end - pos);
+    TokenLine line{number, {}};
+    std::size_t i = 0;
+    while (i < row.size()) {
+      while (i < row.size() && std::isspace(static_cast<unsigned char>(row[i]))) ++i;
+      std::size_t j = i;
+      while (j < row.size() && !std::isspace(static_cast<unsigned char>(row[j]))) ++j;
+      if (j > i) line.tokens.push_back(row.substr(i, j - i));
+      i = j;
+    }
+    const bool comment = comment_char != 0 && !line.tokens.empty() && line.tokens[0][0] == comment_char;
+    if (!line.tokens.empty() && !comment) lines.push_back(std::move(line));
+    pos = end + 1;
+  }
+  return lines;
+}
+
+}  // namespace keypose

@@ -1,0 +1,18 @@
+// Text formats (BVH, ASF/AMC) read as numbered lines of whitespace-separated tokens, so that every error can
+// name its line.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace keypose {
+
+struct TokenLine {
+  int number = 0;                        // 1-based line number in the file
+  std::vector<std::string_view> tokens;  // views into the text: the text must outlive them
+};
+
+// Lines without tokens are left out; so are lines whose first token starts with comment_char (0: none).
+std::vector<TokenLine> tokenize_lines(std::string_view text, char comment_char = 0);
+
+}  // namespace keypose
