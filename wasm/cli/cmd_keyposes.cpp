@@ -7,7 +7,6 @@
 // Without a beat option: the audio file beside the take (same stem; wav, flac, ogg or mp3), else beats from
 // the motion.
 #include <chrono>
-#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,12 +14,14 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/find_audio_beside.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
 #include "core/io/bytes.h"
 #include "core/keypose/extract_keyposes.h"
 #include "core/keypose/speed_keyposes.h"
+#include "core/rhythm/beats_from_motion.h"
 #include "core/rhythm/read_beat_annotations.h"
 #include "core/rhythm/track_beats.h"
 
@@ -79,31 +80,6 @@ bool apply_setting(const std::string& setting, KeyposeOptions& energy, SpeedKeyp
   return true;
 }
 
-// The audio file beside the take with the same stem, if there is one.
-std::optional<std::string> audio_beside(const std::string& mocap) {
-  namespace fs = std::filesystem;
-  for (const char* ext : {".wav", ".flac", ".ogg", ".mp3", ".WAV", ".FLAC", ".OGG", ".MP3"}) {
-    fs::path p(mocap);
-    p.replace_extension(ext);
-    std::error_code ec;
-    if (p.string() != mocap && fs::is_regular_file(p, ec)) return p.string();
-  }
-  return std::nullopt;
-}
-
-// Beats from the motion: the tracker follows peaks of its curve, and the beats of a dance are where the
-// motion stops, so it is given the energy's complement (max − F^G), not the energy itself.
-Result<BeatGrid> beats_from_motion(const EnergyCurves& energy) {
-  double top = 0;
-  for (double e : energy.global) top = std::max(top, e);
-  std::vector<double> stillness;
-  stillness.reserve(energy.global.size());
-  for (double e : energy.global) stillness.push_back(top - e);
-  BeatTrackOptions options;
-  options.source = BeatSource::kMotion;
-  return track_beats_in_curve(stillness, energy.fps, options);
-}
-
 std::vector<double> scaled(const std::vector<double>& curve, double unit) {
   std::vector<double> out;
   out.reserve(curve.size());
@@ -155,7 +131,7 @@ int run_keyposes(const Args& input) {
 
   BeatGrid beats;
   std::optional<std::string> audio_path = music;
-  if (!music && !beats_file && !from_motion) audio_path = audio_beside(mocap);
+  if (!music && !beats_file && !from_motion) audio_path = find_audio_beside(mocap);
   if (beats_file) {
     auto bytes = read_file_bytes(*beats_file);
     if (!bytes) return print_error(bytes.error());

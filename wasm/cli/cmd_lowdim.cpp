@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,12 +19,14 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/find_audio_beside.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
 #include "core/keypose/compute_energy.h"
 #include "core/keypose/extract_keyposes.h"
 #include "core/lowdim/compare_prototypes.h"
+#include "core/rhythm/beats_from_motion.h"
 #include "core/rhythm/track_beats.h"
 #include "core/synth/synthesize_dance.h"
 
@@ -61,43 +62,21 @@ bool keyed_options(Args& args, const std::string& name, std::map<std::string, st
   return true;
 }
 
-std::optional<std::string> audio_beside(const std::string& mocap) {
-  namespace fs = std::filesystem;
-  for (const char* ext : {".wav", ".flac", ".ogg", ".mp3", ".WAV", ".FLAC", ".OGG", ".MP3"}) {
-    fs::path p(mocap);
-    p.replace_extension(ext);
-    std::error_code ec;
-    if (p.string() != mocap && fs::is_regular_file(p, ec)) return p.string();
-  }
-  return std::nullopt;
-}
-
-// Without music the beats come from the motion: a dance's beats are where it stops, so the tracker follows
-// the complement of the global energy.
-Result<BeatGrid> motion_beats(const BodyMotion& motion) {
-  auto energy = compute_energy(motion);
-  if (!energy) return energy.error();
-  const double top = *std::max_element(energy->global.begin(), energy->global.end());
-  std::vector<double> stillness;
-  for (double e : energy->global) stillness.push_back(top - e);
-  BeatTrackOptions options;
-  options.source = BeatSource::kMotion;
-  return track_beats_in_curve(stillness, energy->fps, options);
-}
-
 Result<LowDimTake> take_from_file(const std::string& path, const std::optional<std::string>& music) {
   auto take = read_take_file(path);
   if (!take) return take.error();
   auto motion = prepare_body_motion(*take);
   if (!motion) return motion.error();
-  const std::optional<std::string> audio_path = music ? music : audio_beside(path);
+  const std::optional<std::string> audio_path = music ? music : find_audio_beside(path);
   Result<BeatGrid> beats = make_error(ErrorCode::kEmptyInput, "no beats");
   if (audio_path) {
     auto audio = read_audio(*audio_path);
     if (!audio) return audio.error();
     beats = track_beats(*audio);
   } else {
-    beats = motion_beats(*motion);
+    auto energy = compute_energy(*motion);
+    if (!energy) return energy.error();
+    beats = beats_from_motion(*energy);
   }
   if (!beats) return make_error(beats.error().code, path + ": beats: " + beats.error().message);
   auto extracted = extract_keyposes(*motion, *beats);

@@ -1,0 +1,11 @@
+// The music of a take: the audio file beside it with the same name (wav, flac, ogg, mp3).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace keypose::cli {
+
+std::optional<std::string> find_audio_beside(const std::string& mocap_path);
+
+}  // namespace keypose::cli
