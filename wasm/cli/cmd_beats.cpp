@@ -1,6 +1,7 @@
 // keypose beats AUDIO [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--tracker dp|pulse] [--reference FILE]
-// Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source": "music"}; with --reference (a beat
-// annotation file) also "scores" (mir_eval F-measure, CMLt, AMLt; beats before 5 s ignored).
+// keypose beats --from-motion MOCAP [same options]: the grid of a take without music, from its motion.
+// Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source": "music"|"motion"}; with --reference (a
+// beat annotation file) also "scores" (mir_eval F-measure, CMLt, AMLt; beats before 5 s ignored).
 #include <chrono>
 #include <optional>
 #include <string>
@@ -8,8 +9,12 @@
 #include "cli/cli_io.h"
 #include "cli/commands.h"
 #include "cli/read_audio.h"
+#include "cli/read_take_file.h"
+#include "core/body/prepare_body_motion.h"
 #include "core/io/bytes.h"
+#include "core/keypose/compute_energy.h"
 #include "core/rhythm/beat_scores.h"
+#include "core/rhythm/beats_from_motion.h"
 #include "core/rhythm/read_beat_annotations.h"
 #include "core/rhythm/track_beats.h"
 
@@ -17,7 +22,8 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "beats AUDIO [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--prior-octaves S] [--harmonic-weight H] "
+    "beats (AUDIO | --from-motion MOCAP) [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--prior-octaves S] "
+    "[--harmonic-weight H] "
     "[--tightness T] [--refine-share R] [--latency S] [--log-gain G] [--max-hz F] [--analysis-rate HZ] "
     "[--window N] [--hop N] [--tracker dp|pulse] "
     "[--reference BEATS_FILE]";
@@ -60,19 +66,34 @@ int run_beats(const Args& raw_args) {
   options.onset.window_size = static_cast<int>(window);
   options.onset.hop_size = static_cast<int>(hop);
   const auto reference_path = take_option(args, "--reference");
-  if (args.size() != 1) return usage_error(kUsage);
+  const auto mocap_path = take_option(args, "--from-motion");
+  if (args.size() != (mocap_path ? 0u : 1u)) return usage_error(kUsage);
 
-  auto audio = read_audio(args[0]);
-  if (!audio) return print_error(audio.error());
+  Result<BeatGrid> grid = make_error(ErrorCode::kEmptyInput, "no input");
+  double duration_s = 0;
   const auto start = std::chrono::steady_clock::now();
-  auto grid = track_beats(*audio, options);
+  if (mocap_path) {
+    auto take = read_take_file(*mocap_path);
+    if (!take) return print_error(take.error());
+    auto motion = prepare_body_motion(*take);
+    if (!motion) return print_error(motion.error());
+    auto energy = compute_energy(*motion);
+    if (!energy) return print_error(energy.error());
+    duration_s = take->duration_s();
+    grid = beats_from_motion(*energy, options);
+  } else {
+    auto audio = read_audio(args[0]);
+    if (!audio) return print_error(audio.error());
+    duration_s = audio->duration_s();
+    grid = track_beats(*audio, options);
+  }
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!grid) return print_error(grid.error());
 
-  nlohmann::json doc = {{"tempo_bpm", grid->tempo_bpm},      {"beats", grid->times_s},
-                        {"confidence", grid->confidence},    {"source", beat_source_name(grid->source)},
-                        {"duration_s", audio->duration_s()}, {"analysis_ms", elapsed_ms}};
+  nlohmann::json doc = {{"tempo_bpm", grid->tempo_bpm},   {"beats", grid->times_s},
+                        {"confidence", grid->confidence}, {"source", beat_source_name(grid->source)},
+                        {"duration_s", duration_s},       {"analysis_ms", elapsed_ms}};
   if (reference_path) {
     auto bytes = read_file_bytes(*reference_path);
     if (!bytes) return print_error(bytes.error());
