@@ -11,6 +11,7 @@ export const StateEvent = Object.freeze({
   PLAYING: 'playing',       // play/pause or speed changed
   MESSAGES: 'messages',     // status messages changed
   BUSY: 'busy',             // long work started, progressed or ended
+  KEYPOSES: 'keyposes',     // a take's energy, candidates and keyposes changed
 });
 
 export class AppState {
@@ -24,6 +25,7 @@ export class AppState {
     this.speed = 1;
     this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}]
     this.busy = null;           // {label} while long work runs
+    this.keyposes = new Map();  // take id → {energy: {global, local, fps}, candidates: {global, local}, keyposes: [{frame, time, beat, source}]}
     this.listeners = new Map();
     this.nextMessageId = 1;
   }
@@ -104,6 +106,20 @@ export class AppState {
   dismiss(id) {
     this.messages = this.messages.filter((m) => m.id !== id);
     this.emit(StateEvent.MESSAGES);
+  }
+
+  setKeyposes(takeId, analysis) {
+    this.keyposes.set(takeId, analysis);
+    this.emit(StateEvent.KEYPOSES);
+  }
+
+  clearKeyposes() {
+    this.keyposes.clear();
+    this.emit(StateEvent.KEYPOSES);
+  }
+
+  get selectedKeyposes() {
+    return this.keyposes.get(this.selectedTakeId) ?? null;
   }
 
   setBusy(busy) {

@@ -1,4 +1,5 @@
 // Composition root: creates the state, the core client, the views and the controls, and wires them together.
+import { keepKeyposesCurrent } from './analyse-keyposes.js';
 import { AppState } from './app-state.js';
 import { PlaybackClock } from './audio/playback-clock.js';
 import { Player } from './audio/player.js';
@@ -41,6 +42,8 @@ async function analyseMusic(samples, sampleRate, name) {
     state.setBusy(null);
   }
 }
+
+keepKeyposesCurrent(state, core);
 
 const loader = new FileLoader({ state, core, player, analyseMusic });
 mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => loader.open(files));

@@ -29,6 +29,8 @@ const stages = {
     core.readTake(bytes, fileName, companion?.bytes ?? new Uint8Array(0), companion?.fileName ?? ''),
   [CoreMessage.TRACK_BEATS]: (core, { samples, sampleRate, options }) =>
     core.trackBeats(samples, sampleRate, options ?? {}),
+  [CoreMessage.EXTRACT_KEYPOSES]: (core, { positions, fps, beatTimes, options }) =>
+    core.extractKeyposes(positions, fps, beatTimes, options ?? {}),
 };
 
 self.onmessage = async ({ data: { id, type, args } }) => {

@@ -3,4 +3,5 @@ export const CoreMessage = Object.freeze({
   SYNTHESIZE_DEMO: 'synthesizeDemo',  // {options} → {performers, music, beats, truth}
   READ_TAKE: 'readTake',              // {bytes: Uint8Array, fileName, companions?: [{fileName, bytes}]} → {take}
   TRACK_BEATS: 'trackBeats',          // {samples: Float32Array, sampleRate, options} → {beats, onset}
+  EXTRACT_KEYPOSES: 'extractKeyposes', // {positions: Float32Array, fps, beatTimes: Float64Array, options} → {energy, candidates, keyposes}
 });

@@ -21,6 +21,7 @@ export function mountTakeList(element, state) {
       const found = take.found.reduce((a, b) => a + b, 0);
       meta.textContent = `${take.durationS.toFixed(1)} s · ${take.fps} fps · ${found}/33 markers` +
         (take.filledShare > 0 ? ` · ${(100 * take.filledShare).toFixed(1)} % filled` : '') +
+        (state.keyposes.has(take.id) ? ` · ${state.keyposes.get(take.id).keyposes.length} keyposes` : '') +
         (take.fileName ? ` · ${take.fileName}` : '');
       item.title = take.warnings.join('\n');
       item.append(name, meta);
@@ -31,6 +32,7 @@ export function mountTakeList(element, state) {
   };
   state.on(StateEvent.TAKES, render);
   state.on(StateEvent.SELECTION, render);
+  state.on(StateEvent.KEYPOSES, render);
 }
 
 export function mountMusicInfo(musicElement, beatElement, state) {

@@ -36,6 +36,16 @@ export function mountTransport({ playButton, timeDisplay, speedSelect }, state, 
         e.preventDefault();
         player.seek(state.time - step);
         break;
+      case '.':
+      case ',': {
+        // Keypose to keypose: the next (.) or previous (,) keypose of the selected take.
+        const analysis = state.keyposes.get(state.selectedTakeId);
+        if (!analysis) break;
+        const times = analysis.keyposes.map((k) => k.frame / analysis.energy.fps);
+        const target = e.key === '.' ? times.find((t) => t > state.time + 1e-3) : times.findLast((t) => t < state.time - 1e-3);
+        if (target !== undefined) player.seek(target);
+        break;
+      }
       case 'Home':
         player.seek(0);
         break;

@@ -1,8 +1,9 @@
-// The timeline under the 3D view: the music's onset curve, the beats (red) and the playhead.
+// The timeline under the 3D view: the music's onset curve (top lane), the selected take's global energy with its
+// candidates (grey) and keyposes (green) (bottom lane), the beats (red) and the playhead.
 // Click or drag to scrub; the wheel zooms around the pointer. Reads the state; the scrub goes through onSeek.
 import { StateEvent } from '../app-state.js';
 
-const COLORS = { bg: '#101317', grid: '#232932', curve: '#9fb0c4', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
+const COLORS = { bg: '#101317', grid: '#232932', curve: '#9fb0c4', energy: '#c9a0ff', candidate: '#9aa3ad', keypose: '#5fd38d', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
 
 export class TimelineView {
   constructor(canvas, state, { onSeek }) {
@@ -11,7 +12,9 @@ export class TimelineView {
     this.onSeek = onSeek;
     this.curve = null;     // {values: Float32Array, rate: Hz, label}
     this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
-    for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES]) state.on(e, () => this.draw());
+    for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES, StateEvent.SELECTION]) {
+      state.on(e, () => this.draw());
+    }
     state.on(StateEvent.TAKES, () => { this.view = [0, 0]; });
     new ResizeObserver(() => this.draw()).observe(canvas);
 
@@ -58,6 +61,25 @@ export class TimelineView {
     this.draw();
   }
 
+  /** A curve in the lane [top, top + height], scaled to a high percentile of what is visible. */
+  drawCurve(g, values, rate, x, [a, b], top, height, color) {
+    const i0 = Math.max(0, Math.floor(a * rate));
+    const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
+    if (i1 <= i0) return;
+    // A high percentile, not the maximum, so that one loud onset does not flatten the rest.
+    const sorted = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
+    const max = Math.max(1e-12, sorted[Math.floor(0.98 * (sorted.length - 1))]);
+    const dpr = window.devicePixelRatio || 1;
+    g.strokeStyle = color;
+    g.lineWidth = dpr;
+    g.beginPath();
+    for (let i = i0; i <= i1; i++) {
+      const py = top + height - 2 * dpr - Math.min(1, values[i] / max) * (height - 6 * dpr);
+      if (i === i0) g.moveTo(x(i / rate), py); else g.lineTo(x(i / rate), py);
+    }
+    g.stroke();
+  }
+
   draw() {
     const c = this.canvas;
     const dpr = window.devicePixelRatio || 1;
@@ -81,29 +103,25 @@ export class TimelineView {
       g.fillText(`${s}s`, x(s) + 3 * dpr, h - 4 * dpr);
     }
 
-    if (this.curve) {
-      const { values, rate } = this.curve;
-      const i0 = Math.max(0, Math.floor(a * rate));
-      const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
-      // Scaled to a high percentile, not the maximum, so that one loud onset does not flatten the rest.
-      const visibleValues = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
-      const max = Math.max(1e-12, visibleValues[Math.floor(0.98 * (visibleValues.length - 1))] ?? 0);
-      g.strokeStyle = COLORS.curve;
-      g.lineWidth = dpr;
-      g.beginPath();
-      for (let i = i0; i <= i1; i++) {
-        const px = x(i / rate);
-        const py = h - 16 * dpr - Math.min(1, values[i] / max) * (h - 28 * dpr);
-        if (i === i0) g.moveTo(px, py); else g.lineTo(px, py);
-      }
-      g.stroke();
+    const axis = 14 * dpr;  // room for the seconds labels
+    const lane = (h - axis) / 2;
+    if (this.curve) this.drawCurve(g, this.curve.values, this.curve.rate, x, [a, b], 0, lane, COLORS.curve);
+    const analysis = this.state.selectedKeyposes;
+    if (analysis) {
+      const { energy, candidates, keyposes } = analysis;
+      this.drawCurve(g, energy.global, energy.fps, x, [a, b], lane, lane, COLORS.energy);
+      g.fillStyle = COLORS.candidate;
+      for (const f of candidates.global) g.fillRect(x(f / energy.fps) - dpr / 2, lane + lane * 0.55, dpr, lane * 0.45);
+      for (const f of candidates.local) g.fillRect(x(f / energy.fps) - dpr / 2, lane + lane * 0.75, dpr, lane * 0.25);
+      g.fillStyle = COLORS.keypose;
+      for (const k of keyposes) g.fillRect(x(k.frame / energy.fps) - dpr, lane, 2 * dpr, lane);
     }
 
     const beats = this.state.beats;
     if (beats) {
       g.fillStyle = COLORS.beat;
       g.globalAlpha = 0.75;
-      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr, h - 14 * dpr);
+      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr, lane);
       g.globalAlpha = 1;
     }
 

@@ -1,0 +1,31 @@
+// A teacher's first look at keyposes: the demo's keyposes appear on the timeline and the keyboard steps
+// from one to the next.
+import { expect, test } from '@playwright/test';
+import path from 'node:path';
+import { appTime, openApp } from './support/app.js';
+import { screenshotDir } from './support/fixtures.js';
+
+test('the demo gets keyposes on its beats, and . and , step between them', async ({ page }) => {
+  await openApp(page);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
+  await expect(page.locator('#take-list li').first()).toContainText('keyposes');
+  const first = await page.evaluate(() => {
+    const { state } = window.keyposeStudio;
+    const a = state.selectedKeyposes;
+    const truth = state.demoTruth.performers[0].keyposes.frames;
+    return { frames: a.keyposes.map((k) => k.frame), fps: a.energy.fps, truth };
+  });
+  // Every true keypose of performer 1 is found within 0.1 s.
+  for (const f of first.truth) {
+    expect(Math.min(...first.frames.map((k) => Math.abs(k - f)))).toBeLessThanOrEqual(0.1 * first.fps);
+  }
+  await page.locator('#stage').click();
+  await page.keyboard.press('.');
+  await expect.poll(() => appTime(page)).toBeCloseTo(first.frames[0] / first.fps, 5);
+  await page.keyboard.press('.');
+  await expect.poll(() => appTime(page)).toBeCloseTo(first.frames[1] / first.fps, 5);
+  await page.keyboard.press(',');
+  await expect.poll(() => appTime(page)).toBeCloseTo(first.frames[0] / first.fps, 5);
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  await page.screenshot({ path: path.join(screenshotDir, 'keyposes-timeline.png') });
+});

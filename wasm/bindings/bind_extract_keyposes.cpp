@@ -1,0 +1,92 @@
+// extractKeyposes(positions, fps, beatTimes, options) → {ok, energy: {global, local}, candidates: {global,
+// local}, keyposes: [{frame, time, beat, source}]}. Energies are in threshold units (energy / the take's
+// energy unit), so the curve and the thresholds the user moves share one scale.
+#include <cmath>
+
+#include <emscripten/bind.h>
+
+#include "bindings/js_convert.h"
+#include "core/body/body_model.h"
+#include "core/keypose/extract_keyposes.h"
+
+namespace keypose::bindings {
+namespace {
+
+val scaled_curve(const std::vector<double>& curve, double unit) {
+  std::vector<double> out(curve.size());
+  for (std::size_t i = 0; i < curve.size(); ++i) out[i] = curve[i] / unit;
+  return float32_from(out);
+}
+
+val candidate_frames(const std::vector<Candidate>& candidates) {
+  std::vector<std::int32_t> frames;
+  for (const auto& c : candidates) frames.push_back(c.frame);
+  return copy_to_js(frames);
+}
+
+void read_thresholds(const val& options, const char* prefix, CandidateOptions& c) {
+  const std::string p = prefix;
+  c.prime_threshold = number_option(options, (p + "Prime").c_str(), c.prime_threshold);
+  c.height_threshold = number_option(options, (p + "Height").c_str(), c.height_threshold);
+  c.distance_s = number_option(options, (p + "DistanceS").c_str(), c.distance_s);
+  c.interval_s = number_option(options, (p + "IntervalS").c_str(), c.interval_s);
+}
+
+val extract_keyposes_js(const val& positions, const val& fps, const val& beat_times, const val& options) {
+  if (!is_typed_array(positions, "Float32Array"))
+    return invalid_argument(
+        "extractKeyposes(positions, ...): positions must be a Float32Array (#frames·33·3)");
+  if (!fps.isNumber() || !(fps.as<double>() > 0) || !std::isfinite(fps.as<double>()))
+    return invalid_argument("extractKeyposes(positions, fps, ...): fps must be a positive number");
+  if (!is_typed_array(beat_times, "Float64Array"))
+    return invalid_argument("extractKeyposes(..., beatTimes): beatTimes must be a Float64Array of seconds");
+  const std::vector<float> flat = floats_from(positions);
+  constexpr int kColumns = 3 * kBodyMarkerCount;
+  if (flat.empty() || flat.size() % kColumns != 0)
+    return invalid_argument(
+        "extractKeyposes: positions must hold whole frames of 33 markers (a multiple of 99 values)");
+  BodyMotion motion;
+  motion.fps = fps.as<double>();
+  motion.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                         flat.data(), flat.size() / kColumns, kColumns)
+                         .cast<double>();
+  BeatGrid beats;
+  beats.times_s = doubles_from(beat_times);
+  beats.confidence.assign(beats.times_s.size(), 1.0);
+
+  KeyposeOptions o;
+  read_thresholds(options, "global", o.global);
+  read_thresholds(options, "local", o.local);
+  if (string_option(options, "weights", "uniform") == "mass") o.energy.weights = EnergyWeights::kMass;
+  auto result = extract_keyposes(motion, beats, o);
+  if (!result) return error_object(result.error());
+
+  val energy = val::object();
+  energy.set("global", scaled_curve(result->energy.global, result->global_unit));
+  energy.set("local", scaled_curve(result->energy.local, result->local_unit));
+  energy.set("fps", result->energy.fps);
+  val candidates = val::object();
+  candidates.set("global", candidate_frames(result->global_candidates));
+  candidates.set("local", candidate_frames(result->local_candidates));
+  val keyposes = val::array();
+  for (const Keypose& k : result->keyposes) {
+    val item = val::object();
+    item.set("frame", k.frame);
+    item.set("time", k.time_s);
+    item.set("beat", k.beat);
+    item.set("source", std::string(keypose_source_name(k.source)));
+    keyposes.call<void>("push", item);
+  }
+  val out = ok_object();
+  out.set("energy", energy);
+  out.set("candidates", candidates);
+  out.set("keyposes", keyposes);
+  return out;
+}
+
+}  // namespace
+}  // namespace keypose::bindings
+
+EMSCRIPTEN_BINDINGS(keypose_extract_keyposes) {
+  emscripten::function("extractKeyposes", &keypose::bindings::extract_keyposes_js);
+}
