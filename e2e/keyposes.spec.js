@@ -26,6 +26,8 @@ test('the demo gets keyposes on its beats, and . and , step between them', async
   await expect.poll(() => appTime(page)).toBeCloseTo(first.frames[1] / first.fps, 5);
   await page.keyboard.press(',');
   await expect.poll(() => appTime(page)).toBeCloseTo(first.frames[0] / first.fps, 5);
+  // Mid-dance, on a keypose, for the README's picture.
+  await page.evaluate((t) => window.keyposeStudio.player.seek(t), first.frames[10] / first.fps);
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(screenshotDir, 'keyposes-timeline.png') });
 });
