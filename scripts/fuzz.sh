@@ -21,7 +21,7 @@ declare -A seeds=(
   [fuzz_read_asf_amc]="cmu-amc"
   [fuzz_read_skeleton_json]=""
 )
-core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/read_*.cpp) "$generated")
+core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/*.cpp) "$generated")
 total=0
 for source in tests/fuzz/fuzz_*.cpp; do
   name=$(basename "$source" .cpp)
