@@ -25,3 +25,20 @@ TEST(TokenizeLines, WithoutACommentCharacterHashIsAToken) {
 
 }  // namespace
 }  // namespace keypose
+
+namespace keypose {
+namespace {
+
+TEST(ParseFiniteDouble, TakesWholeFiniteNumbersOnly) {
+  double v = 0;
+  EXPECT_TRUE(parse_finite_double("-12.5e-1", v));
+  EXPECT_DOUBLE_EQ(v, -1.25);
+  EXPECT_FALSE(parse_finite_double("1.0x", v));
+  EXPECT_FALSE(parse_finite_double("nan", v));
+  EXPECT_FALSE(parse_finite_double("inf", v));
+  EXPECT_FALSE(parse_finite_double("", v));
+  EXPECT_FALSE(parse_finite_double(std::string(80, '1'), v));
+}
+
+}  // namespace
+}  // namespace keypose

@@ -38,16 +38,6 @@ struct Bone {
 
 using Line = TokenLine;
 
-bool parse_double(std::string_view token, double& out) {
-  char buffer[64];
-  if (token.empty() || token.size() >= sizeof buffer) return false;
-  std::copy(token.begin(), token.end(), buffer);
-  buffer[token.size()] = '\0';
-  char* end = nullptr;
-  out = std::strtod(buffer, &end);
-  return end == buffer + token.size() && std::isfinite(out);
-}
-
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -111,7 +101,7 @@ struct Asf {
 std::optional<Error> read_vector(const Line& line, std::size_t from, Eigen::Vector3d& out, const char* what) {
   if (line.tokens.size() < from + 3) return asf_error(line.number, std::string(what) + " needs 3 numbers");
   for (int k = 0; k < 3; ++k)
-    if (!parse_double(line.tokens[from + k], out[k]))
+    if (!parse_finite_double(line.tokens[from + k], out[k]))
       return asf_error(line.number, std::string(what) + ": '" + std::string(line.tokens[from + k]) +
                                         "' is not a finite number");
   return std::nullopt;
@@ -142,7 +132,7 @@ Result<Asf> parse_asf(std::string_view text) {
     if (section == ":units") {
       if (line.tokens.size() < 2) return asf_error(line.number, ":units " + key + " needs a value");
       if (key == "length") {
-        if (!parse_double(line.tokens[1], asf.length_unit) || asf.length_unit <= 0)
+        if (!parse_finite_double(line.tokens[1], asf.length_unit) || asf.length_unit <= 0)
           return asf_error(line.number, ":units length must be a positive number");
       } else if (key == "angle") {
         const std::string unit = lower(line.tokens[1]);
@@ -190,7 +180,7 @@ Result<Asf> parse_asf(std::string_view text) {
       } else if (key == "direction") {
         if (auto e = read_vector(line, 1, bone->direction, "direction")) return *e;
       } else if (key == "length") {
-        if (line.tokens.size() < 2 || !parse_double(line.tokens[1], bone->length) || bone->length < 0)
+        if (line.tokens.size() < 2 || !parse_finite_double(line.tokens[1], bone->length) || bone->length < 0)
           return asf_error(line.number, "length must be a number of at least 0");
       } else if (key == "axis") {
         if (auto e = read_vector(line, 1, bone->axis, "axis")) return *e;
@@ -321,7 +311,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
       continue;
     }
     double number = 0;
-    if (line.tokens.size() == 1 && parse_double(first, number)) {
+    if (line.tokens.size() == 1 && parse_finite_double(first, number)) {
       if (number != std::floor(number))
         return amc_error(line.number, "frame number '" + std::string(first) + "' is not whole");
       if (frames > 0 && number <= last_number)
@@ -371,7 +361,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
     seen[bone] = 1;
     double* row = values.data() + static_cast<std::size_t>(frames - 1) * value_count + offset;
     for (std::size_t k = 0; k < expected; ++k)
-      if (!parse_double(line.tokens[k + 1], row[k]))
+      if (!parse_finite_double(line.tokens[k + 1], row[k]))
         return amc_error(line.number, "value " + std::to_string(k + 1) + " of bone '" + name + "' in frame " +
                                           std::to_string(last_number) + " is not a finite number ('" +
                                           std::string(line.tokens[k + 1]) + "')");

@@ -34,16 +34,6 @@ struct Joint {
 
 using Line = TokenLine;
 
-bool parse_double(std::string_view token, double& out) {
-  char buffer[64];
-  if (token.empty() || token.size() >= sizeof buffer) return false;
-  std::copy(token.begin(), token.end(), buffer);
-  buffer[token.size()] = '\0';
-  char* end = nullptr;
-  out = std::strtod(buffer, &end);
-  return end == buffer + token.size() && std::isfinite(out);
-}
-
 bool iequals(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
@@ -130,7 +120,7 @@ class HierarchyParser {
           return malformed(line.number, "OFFSET of '" + joint.name + "' needs 3 numbers, has " +
                                             std::to_string(line.tokens.size() - 1));
         for (int k = 0; k < 3; ++k)
-          if (!parse_double(line.tokens[k + 1], joints_[index].offset[k]))
+          if (!parse_finite_double(line.tokens[k + 1], joints_[index].offset[k]))
             return malformed(line.number, "OFFSET of '" + joint.name + "': '" +
                                               std::string(line.tokens[k + 1]) + "' is not a finite number");
         have_offset = true;
@@ -139,7 +129,7 @@ class HierarchyParser {
         if (joint.end_site)
           return malformed(line.number, "End Site of '" + joints_[parent].name + "' has CHANNELS");
         double declared = 0;
-        if (line.tokens.size() < 2 || !parse_double(line.tokens[1], declared) || declared < 0 ||
+        if (line.tokens.size() < 2 || !parse_finite_double(line.tokens[1], declared) || declared < 0 ||
             declared > 6 || declared != std::floor(declared))
           return malformed(line.number, "CHANNELS of '" + joint.name + "' needs a count from 0 to 6");
         if (line.tokens.size() - 2 != static_cast<std::size_t>(declared))
@@ -266,7 +256,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
                                       line.tokens.begin() + std::min<std::size_t>(words, line.tokens.size())),
         0);
     if (!iequals(key_text, key) || line.tokens.size() != static_cast<std::size_t>(words) + 1 ||
-        !parse_double(line.tokens[words], value))
+        !parse_finite_double(line.tokens[words], value))
       return HierarchyParser::malformed(line.number, std::string("expected '") + key + " <number>'");
     ++at;
     return std::nullopt;
@@ -335,7 +325,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
                            detail);
     }
     for (std::size_t k = 0; k < values.size(); ++k)
-      if (!parse_double(line.tokens[k], values[k]))
+      if (!parse_finite_double(line.tokens[k], values[k]))
         return HierarchyParser::malformed(
             line.number, "value " + std::to_string(k + 1) + " of frame " + std::to_string(f + 1) +
                              " is not a finite number ('" + std::string(line.tokens[k]) + "')");

@@ -1,6 +1,9 @@
 #include "core/io/tokenize_lines.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 
 namespace keypose {
 
@@ -27,6 +30,16 @@ std::vector<TokenLine> tokenize_lines(std::string_view text, char comment_char) 
     pos = end + 1;
   }
   return lines;
+}
+
+bool parse_finite_double(std::string_view token, double& out) {
+  char buffer[64];  // strtod needs a terminated string; numbers in these formats are short
+  if (token.empty() || token.size() >= sizeof buffer) return false;
+  std::copy(token.begin(), token.end(), buffer);
+  buffer[token.size()] = '\0';
+  char* end = nullptr;
+  out = std::strtod(buffer, &end);
+  return end == buffer + token.size() && std::isfinite(out);
 }
 
 }  // namespace keypose

@@ -15,4 +15,7 @@ struct TokenLine {
 // Lines without tokens are left out; so are lines whose first token starts with comment_char (0: none).
 std::vector<TokenLine> tokenize_lines(std::string_view text, char comment_char = 0);
 
+// A whole token as a finite number (no trailing characters, no inf/nan); false otherwise.
+bool parse_finite_double(std::string_view token, double& out);
+
 }  // namespace keypose
