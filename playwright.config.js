@@ -19,7 +19,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: 'npx vite preview --host 127.0.0.1 --port 8080 --strictPort',
+    command: 'npx vite preview --host 127.0.0.1 --port 8080 --strictPort --bypass-lock',
     url: 'http://127.0.0.1:8080',
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,

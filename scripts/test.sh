@@ -12,8 +12,8 @@ ctest --test-dir build/native --output-on-failure -j"$(nproc)" --timeout 300
 echo "== fuzzing the readers (short, repeatable run)"
 bash scripts/fuzz.sh
 
-echo "== wasm boundary tests (node)"
-node --test tests/wasm/
+echo "== wasm boundary and web-module tests (node)"
+node --test tests/wasm/ $( [ -d tests/web ] && echo tests/web/ )
 
 echo "== end-to-end (Playwright, Debian Chromium)"
 npx playwright test

@@ -21,3 +21,21 @@ export async function openApp(page) {
 }
 
 export const appTime = (page) => page.evaluate(() => window.keyposeStudio.state.time);
+
+/** Drops files on the page as a person would (a real drop event carrying File objects). */
+export async function dropFiles(page, files) {
+  const payload = files.map(({ name, bytes }) => ({ name, base64: Buffer.from(bytes).toString('base64') }));
+  await page.evaluate((items) => {
+    const transfer = new DataTransfer();
+    for (const { name, base64 } of items) {
+      const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+      transfer.items.add(new File([bytes], name));
+    }
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      document.body.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }
+  }, payload);
+}
+
+/** The take list's rows as text. */
+export const takeRows = (page) => page.locator('#take-list li').allTextContents();

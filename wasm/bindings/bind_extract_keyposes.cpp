@@ -6,6 +6,7 @@
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
+#include "bindings/keypose_options_from_js.h"
 #include "core/body/body_model.h"
 #include "core/keypose/extract_keyposes.h"
 
@@ -24,41 +25,16 @@ val candidate_frames(const std::vector<Candidate>& candidates) {
   return copy_to_js(frames);
 }
 
-void read_thresholds(const val& options, const char* prefix, CandidateOptions& c) {
-  const std::string p = prefix;
-  c.prime_threshold = number_option(options, (p + "Prime").c_str(), c.prime_threshold);
-  c.height_threshold = number_option(options, (p + "Height").c_str(), c.height_threshold);
-  c.distance_s = number_option(options, (p + "DistanceS").c_str(), c.distance_s);
-  c.interval_s = number_option(options, (p + "IntervalS").c_str(), c.interval_s);
-}
-
 val extract_keyposes_js(const val& positions, const val& fps, const val& beat_times, const val& options) {
-  if (!is_typed_array(positions, "Float32Array"))
-    return invalid_argument(
-        "extractKeyposes(positions, ...): positions must be a Float32Array (#frames·33·3)");
-  if (!fps.isNumber() || !(fps.as<double>() > 0) || !std::isfinite(fps.as<double>()))
-    return invalid_argument("extractKeyposes(positions, fps, ...): fps must be a positive number");
+  auto motion = body_motion_from_js(positions, fps, "extractKeyposes(positions, fps, ...)");
+  if (!motion) return error_object(motion.error());
   if (!is_typed_array(beat_times, "Float64Array"))
     return invalid_argument("extractKeyposes(..., beatTimes): beatTimes must be a Float64Array of seconds");
-  const std::vector<float> flat = floats_from(positions);
-  constexpr int kColumns = 3 * kBodyMarkerCount;
-  if (flat.empty() || flat.size() % kColumns != 0)
-    return invalid_argument(
-        "extractKeyposes: positions must hold whole frames of 33 markers (a multiple of 99 values)");
-  BodyMotion motion;
-  motion.fps = fps.as<double>();
-  motion.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                         flat.data(), flat.size() / kColumns, kColumns)
-                         .cast<double>();
   BeatGrid beats;
   beats.times_s = doubles_from(beat_times);
   beats.confidence.assign(beats.times_s.size(), 1.0);
 
-  KeyposeOptions o;
-  read_thresholds(options, "global", o.global);
-  read_thresholds(options, "local", o.local);
-  if (string_option(options, "weights", "uniform") == "mass") o.energy.weights = EnergyWeights::kMass;
-  auto result = extract_keyposes(motion, beats, o);
+  auto result = extract_keyposes(*motion, beats, keypose_options_from_js(options));
   if (!result) return error_object(result.error());
 
   val energy = val::object();

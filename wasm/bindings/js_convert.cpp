@@ -1,6 +1,10 @@
 #include "bindings/js_convert.h"
 
+#include <cmath>
+
 #include <emscripten/bind.h>
+
+#include "core/body/body_model.h"
 
 namespace keypose::bindings {
 
@@ -49,6 +53,29 @@ std::string string_option(const val& options, const char* name, const std::strin
   if (options.isUndefined() || options.isNull()) return fallback;
   const val v = options[name];
   return v.isString() ? v.as<std::string>() : fallback;
+}
+
+Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
+                                       const std::string& function_name) {
+  if (!is_typed_array(positions, "Float32Array"))
+    return make_error(ErrorCode::kInvalidArgument,
+                      function_name + ": positions must be a Float32Array (#frames·33·3)");
+  if (!fps.isNumber() || !(fps.as<double>() > 0) || !std::isfinite(fps.as<double>()))
+    return make_error(ErrorCode::kInvalidArgument, function_name + ": fps must be a positive number");
+  const std::vector<float> flat = floats_from(positions);
+  constexpr int kColumns = 3 * kBodyMarkerCount;
+  if (flat.empty() || flat.size() % kColumns != 0)
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        function_name + ": positions must hold whole frames of 33 markers (a multiple of 99 values)");
+  BodyMotion motion;
+  motion.fps = fps.as<double>();
+  motion.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                         flat.data(), flat.size() / kColumns, kColumns)
+                         .cast<double>();
+  motion.found.setOnes(1, kBodyMarkerCount);
+  motion.synthesized.setZero(1, kBodyMarkerCount);
+  return motion;
 }
 
 val beat_grid_object(const BeatGrid& beats) {

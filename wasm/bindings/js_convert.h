@@ -71,6 +71,11 @@ double number_option(const val& options, const char* name, double fallback);
 bool bool_option(const val& options, const char* name, bool fallback);
 std::string string_option(const val& options, const char* name, const std::string& fallback);
 
+// Body positions (Float32Array, #frames·99, metres) and a frame rate as a BodyMotion (all markers found), or
+// an invalid_argument error that names `function_name` and what is wrong.
+Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
+                                       const std::string& function_name);
+
 val beat_grid_object(const BeatGrid& beats);
 val body_motion_object(
     const BodyMotion& motion);  // positions Float32Array #frames·99, found, synthesized, ...

@@ -1,20 +1,28 @@
-// Keeps every take's keyposes current: whenever the takes or the beat grid change, each take is analysed again
-// in the worker (energy, candidates, keyposes). A newer request supersedes an older one still running.
+// Keeps every take's keyposes current: whenever the takes, the beat grid or the keypose options change, each
+// take is analysed again in the worker (energy, candidates, keyposes), the selected take first. A newer request
+// supersedes an older one still running; while it runs the previous result stays on screen (sliders feel live).
 import { CoreMessage } from './core/messages.js';
 import { StateEvent } from './app-state.js';
 
+const SETTLE_MS = 60;  // slider moves closer together than this are one request
+
 export function keepKeyposesCurrent(state, core) {
   let generation = 0;
+  let timer = null;
   const run = async () => {
     const mine = ++generation;
-    state.clearKeyposes();
     const beats = state.beats;
-    if (!beats || beats.times.length < 2) return;
-    for (const take of state.takes) {
+    if (!beats || beats.times.length < 2) {
+      state.clearKeyposes();
+      return;
+    }
+    const takes = [...state.takes].sort((p, q) => (q.id === state.selectedTakeId) - (p.id === state.selectedTakeId));
+    for (const take of takes) {
       const positions = take.positions.slice();  // the take keeps its copy; this one moves to the worker
       const beatTimes = Float64Array.from(beats.times);
       try {
-        const result = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions, fps: take.fps, beatTimes },
+        const result = await core.call(CoreMessage.EXTRACT_KEYPOSES,
+          { positions, fps: take.fps, beatTimes, options: state.keyposeOptions },
           { transfer: [positions.buffer, beatTimes.buffer] });
         if (mine !== generation) return;
         state.setKeyposes(take.id, result);
@@ -24,6 +32,14 @@ export function keepKeyposesCurrent(state, core) {
       }
     }
   };
-  state.on(StateEvent.BEATS, run);
-  state.on(StateEvent.TAKES, run);
+  const soon = () => {
+    clearTimeout(timer);
+    timer = setTimeout(run, SETTLE_MS);
+  };
+  state.on(StateEvent.TAKES, () => {
+    state.clearKeyposes();
+    run();
+  });
+  state.on(StateEvent.BEATS, soon);
+  state.on(StateEvent.KEYPOSE_OPTIONS, soon);
 }

@@ -12,6 +12,16 @@ export const StateEvent = Object.freeze({
   MESSAGES: 'messages',     // status messages changed
   BUSY: 'busy',             // long work started, progressed or ended
   KEYPOSES: 'keyposes',     // a take's energy, candidates and keyposes changed
+  KEYPOSE_OPTIONS: 'keyposeOptions',  // the keypose thresholds or weights changed
+  COMPARE: 'compare',       // the performer compared with the selected one changed
+});
+
+/** The method's thresholds (section 2.3.3) in the app's option names; the worker takes them as they are. */
+export const DEFAULT_KEYPOSE_OPTIONS = Object.freeze({
+  globalPrime: 2.5, globalHeight: 4.8, localPrime: 1.5, localHeight: 5.4,
+  // Diff_Dt and Diff_In: the method's 25 and 50 frames at 120 fps, in seconds.
+  globalDistanceS: 25 / 120, localDistanceS: 25 / 120, globalIntervalS: 50 / 120, localIntervalS: 50 / 120,
+  weights: 'uniform',
 });
 
 export class AppState {
@@ -25,6 +35,9 @@ export class AppState {
     this.speed = 1;
     this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}]
     this.busy = null;           // {label} while long work runs
+    this.keyposeOptions = { ...DEFAULT_KEYPOSE_OPTIONS };
+    this.trackedBeats = null;   // the grid the tracker found, kept so that user edits can be undone
+    this.compareTakeId = null;  // a second performer whose keyposes are shown beside the selected one's
     this.keyposes = new Map();  // take id → {energy: {global, local, fps}, candidates: {global, local}, keyposes: [{frame, time, beat, source}]}
     this.listeners = new Map();
     this.nextMessageId = 1;
@@ -78,6 +91,21 @@ export class AppState {
   setBeats(beats) {
     this.beats = beats;
     this.emit(StateEvent.BEATS);
+  }
+
+  /** The tracker's grid, kept apart from the current one (which the user may have corrected). */
+  setTrackedBeats(beats) {
+    this.trackedBeats = beats;
+  }
+
+  setKeyposeOptions(changes) {
+    this.keyposeOptions = { ...this.keyposeOptions, ...changes };
+    this.emit(StateEvent.KEYPOSE_OPTIONS);
+  }
+
+  setCompare(takeId) {
+    this.compareTakeId = takeId;
+    this.emit(StateEvent.COMPARE);
   }
 
   setTime(seconds) {

@@ -8,7 +8,12 @@ export async function loadDemo({ state, core, player, analyseMusic }, options = 
   try {
     const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options });
     player.pause();
-    const takes = demo.performers.map((p, i) => takeFromCore(p, { source: 'demo', fallbackName: `Performer ${i + 1}` }));
+    const truth = JSON.parse(demo.truthJson);
+    const takes = demo.performers.map((p, i) => ({
+      ...takeFromCore(p, { source: 'demo', fallbackName: `Performer ${i + 1}` }),
+      // What precision and recall are measured against (the synthesiser knows where every keypose is).
+      referenceKeyposes: { times: truth.performers[i].keyposes.times_s, label: 'demo\'s ground truth' },
+    }));
     state.setTakes(takes);
     player.setMusic(bufferFromSamples(demo.music.samples, demo.music.sampleRate));
     state.setMusic({
@@ -17,7 +22,7 @@ export async function loadDemo({ state, core, player, analyseMusic }, options = 
     });
     // The demo's known beat grid stays with its ground truth; what is shown is what the tracker hears, as for
     // any music a user opens.
-    state.demoTruth = { beats: demo.beats, ...JSON.parse(demo.truthJson) };
+    state.demoTruth = { beats: demo.beats, ...truth };
     player.seek(0);
     await analyseMusic(demo.music.samples, demo.music.sampleRate, 'the demo music');
   } catch (error) {

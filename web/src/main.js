@@ -1,16 +1,30 @@
 // Composition root: creates the state, the core client, the views and the controls, and wires them together.
 import { keepKeyposesCurrent } from './analyse-keyposes.js';
 import { AppState } from './app-state.js';
+import { Metronome } from './audio/metronome.js';
 import { PlaybackClock } from './audio/playback-clock.js';
 import { Player } from './audio/player.js';
+import { BeatEditKeeper } from './beats/keep-beat-edits.js';
+import { TapAlong } from './beats/tap-along.js';
 import { CoreClient } from './core/core-client.js';
 import { CoreMessage } from './core/messages.js';
 import { loadDemo } from './demo.js';
+import { download, safeFileName } from './export/download.js';
+import { keyposeSheet } from './export/keypose-sheet.js';
+import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
+import { persistKeyposeOptions } from './settings-store.js';
+import { mountBeatControls } from './ui/beat-controls.js';
 import { mountFileOpen } from './ui/file-open.js';
+import { mountKeyposeControls } from './ui/keypose-controls.js';
 import { mountBusyIndicator, mountStatusArea } from './ui/status-area.js';
 import { mountMusicInfo, mountTakeList } from './ui/take-list.js';
+import { mountSweepPanel } from './ui/sweep-panel.js';
 import { mountTransport } from './ui/transport.js';
+import { mountViewTabs } from './ui/view-tabs.js';
+import { KeyposeStrip } from './view/keypose-strip.js';
+import { performerColor } from './view/performer-colors.js';
+import { PoseThumbnails } from './view/pose-thumbnails.js';
 import { StageView } from './view/stage-view.js';
 import { TimelineView } from './view/timeline-view.js';
 
@@ -18,23 +32,58 @@ const $ = (id) => document.getElementById(id);
 
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
-core.onRestart = (reason) => state.report('error', `${reason}. The analysis worker was restarted; your takes and settings are kept.`);
-const player = new Player(state, new PlaybackClock());
+core.onRestart = (reason) => state.report('warning', `${reason[0].toUpperCase()}${reason.slice(1)}. The analysis worker was restarted; your takes and settings are kept.`);
+const clock = new PlaybackClock();
+const player = new Player(state, clock);
+persistKeyposeOptions(state);
+const beatKeeper = new BeatEditKeeper(state);
+const metronome = new Metronome(state, clock);
 
 const stage = new StageView($('stage'), state);
-const timeline = new TimelineView($('timeline'), state, { onSeek: (t) => player.seek(t) });
+const timeline = new TimelineView($('timeline'), state, { onSeek: (t) => player.seek(t), onEditBeats: (grid) => beatKeeper.edited(grid) });
+const thumbnails = new PoseThumbnails();
+const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: (t) => player.seek(t) });
 mountTakeList($('take-list'), state);
 mountMusicInfo($('music-info'), $('beat-info'), state);
 mountStatusArea($('status'), state);
-mountBusyIndicator($('busy'), $('busy-label'), state);
+mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => core.abort() });
 mountTransport({ playButton: $('play-button'), timeDisplay: $('time-display'), speedSelect: $('speed-select') }, state, player);
+mountBeatControls($('beat-controls'), state, { metronome, tapAlong: new TapAlong(state, beatKeeper), keeper: beatKeeper });
+mountSweepPanel($('sweep-panel'), state, core);
+
+// Exports of the selected performer's keyposes.
+const selectedExport = () => {
+  const take = state.selectedTake;
+  const analysis = state.selectedKeyposes;
+  return take && analysis ? { take, analysis, beats: state.beats, base: safeFileName(take.name) } : null;
+};
+mountKeyposeControls($('keypose-controls'), state, {
+  onExportSheet: async () => {
+    const e = selectedExport();
+    if (!e) return;
+    try {
+      const color = performerColor(state.takes.indexOf(e.take));
+      download(await keyposeSheet({ ...e, color, thumbnails }), `${e.base}-keyposes.png`);
+    } catch (error) {
+      state.report('error', `The keypose sheet could not be made: ${error.message}`);
+    }
+  },
+  onExportCsv: () => {
+    const e = selectedExport();
+    if (e) download(new Blob([keyposesCsv(e.take, e.analysis, e.beats)], { type: 'text/csv' }), `${e.base}-keyposes.csv`);
+  },
+  onExportJson: () => {
+    const e = selectedExport();
+    if (e) download(new Blob([keyposesJson(e.take, e.analysis, e.beats, state.keyposeOptions)], { type: 'application/json' }), `${e.base}-keyposes.json`);
+  },
+});
 
 async function analyseMusic(samples, sampleRate, name) {
   state.setBusy({ label: `Tracking the beats of ${name}…` });
   try {
     const copy = samples.slice();  // the state keeps its samples; the copy moves to the worker
     const { beats, onset } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
-    state.setBeats(beats);
+    beatKeeper.tracked(beats);
     timeline.setCurve({ values: onset.values, rate: onset.rate, label: 'onset strength' });
   } catch (error) {
     state.report('error', `${name}: beats could not be tracked: ${error.message}`);
@@ -50,7 +99,11 @@ mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => l
 $('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
-window.keyposeStudio = { state, player, stage, timeline, core };
+window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core };
+mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
+  studio: { elements: [$('stage').parentElement] },
+  lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
+});
 
 loadDemo({ state, core, player, analyseMusic }).then(() => {
   document.body.dataset.ready = 'true';

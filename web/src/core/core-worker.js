@@ -31,6 +31,9 @@ const stages = {
     core.trackBeats(samples, sampleRate, options ?? {}),
   [CoreMessage.EXTRACT_KEYPOSES]: (core, { positions, fps, beatTimes, options }) =>
     core.extractKeyposes(positions, fps, beatTimes, options ?? {}),
+  [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>
+    core.sweepThresholds(positions, fps, beatTimes, referenceTimes, options ?? {}),
+  [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
 };
 
 self.onmessage = async ({ data: { id, type, args } }) => {

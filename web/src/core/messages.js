@@ -4,4 +4,6 @@ export const CoreMessage = Object.freeze({
   READ_TAKE: 'readTake',              // {bytes: Uint8Array, fileName, companions?: [{fileName, bytes}]} → {take}
   TRACK_BEATS: 'trackBeats',          // {samples: Float32Array, sampleRate, options} → {beats, onset}
   EXTRACT_KEYPOSES: 'extractKeyposes', // {positions: Float32Array, fps, beatTimes: Float64Array, options} → {energy, candidates, keyposes}
+  SWEEP_THRESHOLDS: 'sweepThresholds', // {positions, fps, beatTimes, referenceTimes, options} → {rows: [{prime, height, global, combined}]}
+  LOW_DIM: 'lowDim',                  // {takes: [{positions, fps, keyposeFrames}], dims, approach} → see docs/architecture.md
 });

@@ -24,8 +24,9 @@ export function mountStatusArea(element, state) {
   render();
 }
 
-export function mountBusyIndicator(element, label, state) {
+export function mountBusyIndicator(element, label, state, { onStop } = {}) {
   let timer = null;
+  element.querySelector('button')?.addEventListener('click', () => onStop?.());
   state.on(StateEvent.BUSY, () => {
     clearTimeout(timer);
     if (!state.busy) {

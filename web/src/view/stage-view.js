@@ -3,8 +3,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { StateEvent } from '../app-state.js';
-import { bones, centerMarkers, MARKER_COUNT } from '../body-model.js';
 import { performerColor } from './performer-colors.js';
+import { poseCenter, SkeletonFigure } from './skeleton-figure.js';
 
 const LANE_SPACING_M = 1.6;
 
@@ -34,9 +34,7 @@ export class StageView {
     sun.position.set(3, -4, 8);
     this.scene.add(sun);
 
-    this.figures = [];  // {take, group, markers: InstancedMesh, bones: LineSegments, lane: Vector3}
-    this.markerGeometry = new THREE.SphereGeometry(0.022, 10, 8);
-    this.matrix = new THREE.Matrix4();
+    this.figures = [];  // {take, figure: SkeletonFigure, shift: Vector3}
 
     state.on(StateEvent.TAKES, () => this.rebuild());
     state.on(StateEvent.SELECTION, () => this.highlight());
@@ -48,35 +46,20 @@ export class StageView {
 
   rebuild() {
     for (const f of this.figures) {
-      this.scene.remove(f.group);
-      f.markers.dispose();
-      f.bones.geometry.dispose();
+      this.scene.remove(f.figure.group);
+      f.figure.dispose();
     }
     const takes = this.state.takes;
     this.figures = takes.map((take, index) => {
-      const color = new THREE.Color(performerColor(index));
-      const group = new THREE.Group();
-      const markers = new THREE.InstancedMesh(this.markerGeometry, new THREE.MeshStandardMaterial({ color, roughness: 0.5 }), MARKER_COUNT);
-      const boneGeometry = new THREE.BufferGeometry();
-      boneGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(bones.length * 6), 3));
-      const boneLines = new THREE.LineSegments(boneGeometry, new THREE.LineBasicMaterial({ color }));
-      group.add(markers, boneLines);
-      this.scene.add(group);
+      const figure = new SkeletonFigure(performerColor(index));
+      this.scene.add(figure.group);
       // Performers captured separately stand in lanes side by side, each centred on its own start.
       const lane = new THREE.Vector3((index - (takes.length - 1) / 2) * LANE_SPACING_M, 0, 0);
-      const start = this.centerAt(take, 0);
-      return { take, group, markers, bones: boneLines, shift: lane.sub(new THREE.Vector3(start.x, start.y, 0)) };
+      const start = poseCenter(take.positions, 0);
+      return { take, figure, shift: lane.sub(new THREE.Vector3(start.x, start.y, 0)) };
     });
     this.highlight();
     this.frameAll();
-  }
-
-  centerAt(take, frame) {
-    const p = take.positions;
-    const base = frame * MARKER_COUNT * 3;
-    const c = new THREE.Vector3();
-    for (const m of centerMarkers) c.add(new THREE.Vector3(p[base + 3 * m], p[base + 3 * m + 1], p[base + 3 * m + 2]));
-    return c.divideScalar(centerMarkers.length);
   }
 
   frameAll() {
@@ -92,8 +75,7 @@ export class StageView {
     const selected = this.state.selectedTakeId;
     for (const f of this.figures) {
       const dim = selected !== null && f.take.id !== selected && this.figures.length > 1;
-      f.markers.material.opacity = f.bones.material.opacity = dim ? 0.35 : 1;
-      f.markers.material.transparent = f.bones.material.transparent = dim;
+      f.figure.setOpacity(dim ? 0.35 : 1);
     }
     this.requestRender();
   }
@@ -104,29 +86,7 @@ export class StageView {
   }
 
   updateFigures() {
-    for (const f of this.figures) {
-      const p = f.take.positions;
-      const base = this.frameOf(f.take) * MARKER_COUNT * 3;
-      const at = (m) => new THREE.Vector3(p[base + 3 * m], p[base + 3 * m + 1], p[base + 3 * m + 2]).add(f.shift);
-      for (let m = 0; m < MARKER_COUNT; m++) {
-        const v = at(m);
-        this.matrix.makeTranslation(v.x, v.y, v.z);
-        f.markers.setMatrixAt(m, this.matrix);
-      }
-      f.markers.instanceMatrix.needsUpdate = true;
-      const center = new THREE.Vector3();
-      for (const m of centerMarkers) center.add(at(m));
-      center.divideScalar(centerMarkers.length);
-      const lines = f.bones.geometry.attributes.position;
-      bones.forEach(([parent, child], i) => {
-        const a = parent < 0 ? center : at(parent);
-        const b = at(child);
-        lines.setXYZ(2 * i, a.x, a.y, a.z);
-        lines.setXYZ(2 * i + 1, b.x, b.y, b.z);
-      });
-      lines.needsUpdate = true;
-      f.bones.geometry.computeBoundingSphere();
-    }
+    for (const f of this.figures) f.figure.setPose(f.take.positions, this.frameOf(f.take), f.shift);
   }
 
   resize() {
@@ -152,6 +112,6 @@ export class StageView {
   waistScreenPosition(takeId) {
     const f = this.figures.find((x) => x.take.id === takeId);
     if (!f) return null;
-    return this.centerAt(f.take, this.frameOf(f.take)).add(f.shift);
+    return poseCenter(f.take.positions, this.frameOf(f.take)).add(f.shift);
   }
 }

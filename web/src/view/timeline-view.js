@@ -1,31 +1,73 @@
-// The timeline under the 3D view: the music's onset curve (top lane), the selected take's global energy with its
-// candidates (grey) and keyposes (green) (bottom lane), the beats (red) and the playhead.
-// Click or drag to scrub; the wheel zooms around the pointer. Reads the state; the scrub goes through onSeek.
+// The timeline under the 3D view. Top lane: the music's onset curve and the beats (red), which can be corrected
+// here (drag a beat, double-click to add one, right-click or alt-click one to remove it). Bottom lane: the
+// selected take's global and local energy with the prime thresholds (dashed), candidates (grey ticks: global
+// above, local below) and keyposes (green). Click or drag elsewhere to scrub; the wheel zooms around the pointer.
+// Reads the state; seeking and beat corrections go out through onSeek and onEditBeats.
 import { StateEvent } from '../app-state.js';
+import { addBeat, moveBeat, nearestBeat, removeBeat } from '../beats/beat-grid-edits.js';
 
-const COLORS = { bg: '#101317', grid: '#232932', curve: '#9fb0c4', energy: '#c9a0ff', candidate: '#9aa3ad', keypose: '#5fd38d', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5' };
+const COLORS = {
+  bg: '#101317', grid: '#232932', curve: '#9fb0c4', global: '#c9a0ff', local: '#58c4c9', candidate: '#9aa3ad',
+  keypose: '#5fd38d', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5',
+};
+const GRAB_PX = 6;
 
 export class TimelineView {
-  constructor(canvas, state, { onSeek }) {
+  constructor(canvas, state, { onSeek, onEditBeats }) {
     this.canvas = canvas;
     this.state = state;
     this.onSeek = onSeek;
+    this.onEditBeats = onEditBeats;
     this.curve = null;     // {values: Float32Array, rate: Hz, label}
     this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
-    for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES, StateEvent.SELECTION]) {
+    this.dragBeat = null;  // {index, grid} while a beat is dragged
+    for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES,
+      StateEvent.SELECTION, StateEvent.KEYPOSE_OPTIONS]) {
       state.on(e, () => this.draw());
     }
     state.on(StateEvent.TAKES, () => { this.view = [0, 0]; });
     new ResizeObserver(() => this.draw()).observe(canvas);
 
-    let dragging = false;
+    let scrubbing = false;
     canvas.addEventListener('pointerdown', (e) => {
-      dragging = true;
+      if (e.button !== 0) return;
       canvas.setPointerCapture(e.pointerId);
-      this.seekTo(e);
+      const beat = this.beatUnder(e);
+      if (beat >= 0 && e.altKey) {
+        this.onEditBeats(removeBeat(this.state.beats, beat));
+      } else if (beat >= 0) {
+        this.dragBeat = { index: beat, grid: this.state.beats };
+      } else {
+        scrubbing = true;
+        this.seekTo(e);
+      }
     });
-    canvas.addEventListener('pointermove', (e) => dragging && this.seekTo(e));
-    canvas.addEventListener('pointerup', () => { dragging = false; });
+    canvas.addEventListener('pointermove', (e) => {
+      if (this.dragBeat) {
+        this.preview = moveBeat(this.dragBeat.grid, this.dragBeat.index, this.timeAt(e.clientX));
+        this.draw();
+      } else if (scrubbing) {
+        this.seekTo(e);
+      } else {
+        canvas.style.cursor = this.beatUnder(e) >= 0 ? 'ew-resize' : 'pointer';
+      }
+    });
+    canvas.addEventListener('pointerup', () => {
+      scrubbing = false;
+      if (this.dragBeat && this.preview) this.onEditBeats(this.preview);
+      this.dragBeat = null;
+      this.preview = null;
+    });
+    canvas.addEventListener('dblclick', (e) => {
+      if (!this.inBeatLane(e) || !this.state.beats || this.beatUnder(e) >= 0) return;
+      this.onEditBeats(addBeat(this.state.beats, this.timeAt(e.clientX)));
+    });
+    canvas.addEventListener('contextmenu', (e) => {
+      const beat = this.beatUnder(e);
+      if (beat < 0) return;
+      e.preventDefault();
+      this.onEditBeats(removeBeat(this.state.beats, beat));
+    });
     canvas.addEventListener('wheel', (e) => this.zoom(e), { passive: false });
   }
 
@@ -45,6 +87,25 @@ export class TimelineView {
     return a + ((clientX - r.left) / r.width) * (b - a);
   }
 
+  /** The on-page x of a time (for tests and overlays). */
+  clientXOf(seconds) {
+    const r = this.canvas.getBoundingClientRect();
+    const [a, b] = this.visible();
+    return r.left + ((seconds - a) / (b - a)) * r.width;
+  }
+
+  inBeatLane(e) {
+    const r = this.canvas.getBoundingClientRect();
+    return e.clientY - r.top < (r.height - 14) / 2;
+  }
+
+  beatUnder(e) {
+    if (!this.state.beats || !this.inBeatLane(e)) return -1;
+    const r = this.canvas.getBoundingClientRect();
+    const [a, b] = this.visible();
+    return nearestBeat(this.state.beats, this.timeAt(e.clientX), (GRAB_PX / r.width) * (b - a));
+  }
+
   seekTo(e) {
     this.onSeek(Math.max(0, this.timeAt(e.clientX)));
   }
@@ -61,23 +122,33 @@ export class TimelineView {
     this.draw();
   }
 
-  /** A curve in the lane [top, top + height], scaled to a high percentile of what is visible. */
-  drawCurve(g, values, rate, x, [a, b], top, height, color) {
+  /** A high percentile (not the maximum, so one loud onset does not flatten the rest) of the visible values. */
+  static scaleOf(values, rate, [a, b]) {
+    const i0 = Math.max(0, Math.floor(a * rate));
+    const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
+    if (i1 <= i0) return 1;
+    const sorted = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
+    return Math.max(1e-12, sorted[Math.floor(0.98 * (sorted.length - 1))]);
+  }
+
+  /** A curve in the lane [top, top + height], `max` at the lane's top. */
+  drawCurve(g, values, rate, x, [a, b], top, height, max, color) {
     const i0 = Math.max(0, Math.floor(a * rate));
     const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
     if (i1 <= i0) return;
-    // A high percentile, not the maximum, so that one loud onset does not flatten the rest.
-    const sorted = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
-    const max = Math.max(1e-12, sorted[Math.floor(0.98 * (sorted.length - 1))]);
-    const dpr = window.devicePixelRatio || 1;
+    const y = this.laneY(top, height, max);
     g.strokeStyle = color;
-    g.lineWidth = dpr;
+    g.lineWidth = window.devicePixelRatio || 1;
     g.beginPath();
     for (let i = i0; i <= i1; i++) {
-      const py = top + height - 2 * dpr - Math.min(1, values[i] / max) * (height - 6 * dpr);
-      if (i === i0) g.moveTo(x(i / rate), py); else g.lineTo(x(i / rate), py);
+      if (i === i0) g.moveTo(x(i / rate), y(values[i])); else g.lineTo(x(i / rate), y(values[i]));
     }
     g.stroke();
+  }
+
+  laneY(top, height, max) {
+    const dpr = window.devicePixelRatio || 1;
+    return (v) => top + height - 2 * dpr - Math.min(1, v / max) * (height - 6 * dpr);
   }
 
   draw() {
@@ -89,11 +160,11 @@ export class TimelineView {
     const g = c.getContext('2d');
     g.fillStyle = COLORS.bg;
     g.fillRect(0, 0, w, h);
-    const [a, b] = this.visible();
+    const range = this.visible();
+    const [a, b] = range;
     const x = (t) => ((t - a) / (b - a)) * w;
 
     // Seconds grid.
-    g.fillStyle = COLORS.text;
     g.font = `${11 * dpr}px system-ui, sans-serif`;
     const step = b - a > 60 ? 10 : b - a > 20 ? 5 : 1;
     for (let s = Math.ceil(a / step) * step; s <= b; s += step) {
@@ -105,27 +176,63 @@ export class TimelineView {
 
     const axis = 14 * dpr;  // room for the seconds labels
     const lane = (h - axis) / 2;
-    if (this.curve) this.drawCurve(g, this.curve.values, this.curve.rate, x, [a, b], 0, lane, COLORS.curve);
-    const analysis = this.state.selectedKeyposes;
-    if (analysis) {
-      const { energy, candidates, keyposes } = analysis;
-      this.drawCurve(g, energy.global, energy.fps, x, [a, b], lane, lane, COLORS.energy);
-      g.fillStyle = COLORS.candidate;
-      for (const f of candidates.global) g.fillRect(x(f / energy.fps) - dpr / 2, lane + lane * 0.55, dpr, lane * 0.45);
-      for (const f of candidates.local) g.fillRect(x(f / energy.fps) - dpr / 2, lane + lane * 0.75, dpr, lane * 0.25);
-      g.fillStyle = COLORS.keypose;
-      for (const k of keyposes) g.fillRect(x(k.frame / energy.fps) - dpr, lane, 2 * dpr, lane);
+    if (this.curve) {
+      const max = TimelineView.scaleOf(this.curve.values, this.curve.rate, range);
+      this.drawCurve(g, this.curve.values, this.curve.rate, x, range, 0, lane, max, COLORS.curve);
     }
+    const analysis = this.state.selectedKeyposes;
+    if (analysis) this.drawEnergy(g, analysis, x, range, lane, dpr);
 
-    const beats = this.state.beats;
+    const beats = this.preview ?? this.state.beats;
     if (beats) {
       g.fillStyle = COLORS.beat;
-      g.globalAlpha = 0.75;
-      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr, lane);
+      g.globalAlpha = 0.8;
+      for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr * (this.preview ? 2 : 1), lane);
       g.globalAlpha = 1;
     }
+    this.drawLegend(g, w, lane, dpr);
 
     g.fillStyle = COLORS.head;
     g.fillRect(x(this.state.time) - dpr, 0, 2 * dpr, h);
+  }
+
+  drawEnergy(g, { energy, candidates, keyposes }, x, range, lane, dpr) {
+    // Both curves share one scale (threshold units), so the dashed prime thresholds read against either.
+    const max = Math.max(TimelineView.scaleOf(energy.global, energy.fps, range), TimelineView.scaleOf(energy.local, energy.fps, range));
+    this.drawCurve(g, energy.local, energy.fps, x, range, lane, lane, max, COLORS.local);
+    this.drawCurve(g, energy.global, energy.fps, x, range, lane, lane, max, COLORS.global);
+    const y = this.laneY(lane, lane, max);
+    const options = this.state.keyposeOptions;
+    g.setLineDash([4 * dpr, 4 * dpr]);
+    g.lineWidth = dpr;
+    for (const [threshold, color] of [[options.globalPrime, COLORS.global], [options.localPrime, COLORS.local]]) {
+      g.strokeStyle = color;
+      g.beginPath();
+      g.moveTo(0, y(threshold));
+      g.lineTo(g.canvas.width, y(threshold));
+      g.stroke();
+    }
+    g.setLineDash([]);
+    g.fillStyle = COLORS.candidate;
+    for (const f of candidates.global) g.fillRect(x(f / energy.fps) - dpr / 2, lane, dpr, lane * 0.2);
+    for (const f of candidates.local) g.fillRect(x(f / energy.fps) - dpr / 2, lane + lane * 0.8, dpr, lane * 0.2);
+    g.fillStyle = COLORS.keypose;
+    for (const k of keyposes) g.fillRect(x(k.frame / energy.fps) - dpr, lane, 2 * dpr, lane);
+  }
+
+  drawLegend(g, w, lane, dpr) {
+    const items = [['onset', COLORS.curve, 0], ['beats', COLORS.beat, 0]];
+    if (this.state.selectedKeyposes) {
+      items.push(['global energy', COLORS.global, 1], ['local energy', COLORS.local, 1], ['candidates', COLORS.candidate, 1], ['keyposes', COLORS.keypose, 1]);
+    }
+    g.font = `${10 * dpr}px system-ui, sans-serif`;
+    const cursor = [w - 8 * dpr, w - 8 * dpr];
+    for (const [label, color, row] of items.reverse()) {
+      const width = g.measureText(label).width;
+      cursor[row] -= width;
+      g.fillStyle = color;
+      g.fillText(label, cursor[row], row * lane + 12 * dpr);
+      cursor[row] -= 12 * dpr;
+    }
   }
 }

@@ -1,0 +1,35 @@
+// Beat grids the user corrected (dragged, added, deleted or tapped), kept in localStorage per piece of music, so
+// that a reload, or opening the same music again, brings the corrected grid back instead of the tracked one.
+const PREFIX = 'keypose-studio.beats.v1.';
+
+/** A key for a piece of music from its name, rate, length and a coarse checksum of its samples. */
+export function musicKey({ name, sampleRate, samples }) {
+  let sum = 0;
+  const step = Math.max(1, Math.floor(samples.length / 4096));
+  for (let i = 0; i < samples.length; i += step) sum += Math.round(samples[i] * 1e4);
+  return `${name}|${sampleRate}|${samples.length}|${sum}`;
+}
+
+export function loadEditedBeats(key, storage = localStorage) {
+  try {
+    const stored = JSON.parse(storage.getItem(PREFIX + key) ?? 'null');
+    if (!stored || !Array.isArray(stored.times) || !stored.times.every(Number.isFinite)) return null;
+    return stored;
+  } catch {
+    return null;
+  }
+}
+
+/** Returns false when the browser refused to store it (the grid still applies until the page closes). */
+export function saveEditedBeats(key, grid, storage = localStorage) {
+  try {
+    storage.setItem(PREFIX + key, JSON.stringify({ times: Array.from(grid.times), source: grid.source, savedAt: Date.now() }));
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+export function forgetEditedBeats(key, storage = localStorage) {
+  try { storage.removeItem(PREFIX + key); } catch { /* nothing stored */ }
+}

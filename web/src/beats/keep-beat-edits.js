@@ -1,0 +1,38 @@
+// Keeps the user's beat corrections: when music is tracked, a grid the user corrected earlier for the same music
+// replaces the tracked one (and says so); every correction is stored the moment it is made.
+import { StateEvent } from '../app-state.js';
+import { forgetEditedBeats, loadEditedBeats, musicKey, saveEditedBeats } from './beat-edits-store.js';
+import { tempoOf } from './beat-grid-edits.js';
+
+export class BeatEditKeeper {
+  constructor(state) {
+    this.state = state;
+    state.on(StateEvent.MUSIC, () => { this.key = state.music ? musicKey(state.music) : null; });
+  }
+
+  /** Called with the tracker's grid for the current music: the stored correction wins if there is one. */
+  tracked(grid) {
+    this.state.setTrackedBeats(grid);
+    const stored = this.key ? loadEditedBeats(this.key) : null;
+    if (!stored) {
+      this.state.setBeats(grid);
+      return;
+    }
+    const times = Float64Array.from(stored.times);
+    this.state.setBeats({ times, confidence: new Float64Array(times.length).fill(1), tempoBpm: tempoOf(times), source: stored.source });
+    this.state.report('info', `Your corrected beat grid for ${this.state.music.name} was restored (${times.length} beats). “Reset beats” brings back the tracked one.`);
+  }
+
+  /** A correction from the timeline or from tapping. */
+  edited(grid) {
+    this.state.setBeats(grid);
+    if (this.key && !saveEditedBeats(this.key, grid)) {
+      this.state.report('warning', 'The browser refused to store the corrected beats; they apply until the page is closed.');
+    }
+  }
+
+  reset() {
+    if (this.key) forgetEditedBeats(this.key);
+    if (this.state.trackedBeats) this.state.setBeats(this.state.trackedBeats);
+  }
+}

@@ -1,0 +1,16 @@
+// Saves a Blob as a file through a temporary link (no server involved).
+export function download(blob, fileName) {
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement('a');
+  link.href = url;
+  link.download = fileName;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** A file name from a performer's name: letters, digits, dots, dashes and underscores only. */
+export function safeFileName(name) {
+  return String(name).replace(/[^\w.-]+/g, '_').replace(/^_+|_+$/g, '') || 'take';
+}

@@ -1,0 +1,42 @@
+// A printable sheet of a performer's keyposes (PNG): a title, then the poses in dance order in a grid, each with
+// its number, time and beat — what a teacher hands out.
+const CELL = { width: 220, height: 290, caption: 34 };
+const COLUMNS = 6;
+const MARGIN = 40;
+const TITLE = 96;
+
+export async function keyposeSheet({ take, analysis, beats, color, thumbnails }) {
+  const keyposes = analysis.keyposes;
+  const rowsCount = Math.max(1, Math.ceil(keyposes.length / COLUMNS));
+  const canvas = document.createElement('canvas');
+  canvas.width = MARGIN * 2 + COLUMNS * CELL.width;
+  canvas.height = MARGIN * 2 + TITLE + rowsCount * (CELL.height + CELL.caption);
+  const g = canvas.getContext('2d');
+  g.fillStyle = '#ffffff';
+  g.fillRect(0, 0, canvas.width, canvas.height);
+
+  g.fillStyle = '#111111';
+  g.font = '600 30px system-ui, sans-serif';
+  g.fillText(`${take.name} — ${keyposes.length} keyposes`, MARGIN, MARGIN + 30);
+  g.font = '18px system-ui, sans-serif';
+  g.fillStyle = '#555555';
+  const tempo = beats?.tempoBpm ? ` · ${beats.tempoBpm.toFixed(1)} BPM (${beats.source})` : '';
+  g.fillText(`${take.durationS.toFixed(1)} s at ${take.fps} fps${tempo} · Keypose Studio`, MARGIN, MARGIN + 62);
+
+  keyposes.forEach((k, i) => {
+    const x = MARGIN + (i % COLUMNS) * CELL.width;
+    const y = MARGIN + TITLE + Math.floor(i / COLUMNS) * (CELL.height + CELL.caption);
+    const picture = thumbnails.draw(take.positions, Math.min(k.frame, take.frameCount - 1),
+      { color, width: CELL.width - 12, height: CELL.height - 12, background: '#f3f4f6' });
+    g.drawImage(picture, x + 6, y + 6);
+    g.strokeStyle = '#d0d4da';
+    g.strokeRect(x + 6, y + 6, CELL.width - 12, CELL.height - 12);
+    g.fillStyle = '#111111';
+    g.font = '600 17px system-ui, sans-serif';
+    g.fillText(`${i + 1}`, x + 8, y + CELL.height + 18);
+    g.font = '15px system-ui, sans-serif';
+    g.fillStyle = '#444444';
+    g.fillText(`${(k.frame / analysis.energy.fps).toFixed(2)} s · beat ${k.beat + 1} · ${k.source}`, x + 44, y + CELL.height + 18);
+  });
+  return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the sheet could not be drawn'))), 'image/png'));
+}

@@ -1,0 +1,70 @@
+// Precision and recall of the keyposes against a take's known keyposes (the demo's ground truth), for the current
+// thresholds and as Th_Pr^G and Diff_Ht^G vary (the method's figures 2.27–2.30).
+import { StateEvent } from '../app-state.js';
+import { CoreMessage } from '../core/messages.js';
+import { drawSweepPlot } from '../view/sweep-plot.js';
+
+const PRIMES = [0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10];
+const HEIGHTS = [1, 2, 3, 4, 4.8, 6, 8, 10, 12];
+
+export function mountSweepPanel(element, state, core) {
+  const summary = document.createElement('p');
+  summary.id = 'accuracy-summary';
+  const run = document.createElement('button');
+  run.type = 'button';
+  run.id = 'sweep-button';
+  run.textContent = 'Sweep the thresholds';
+  const primePlot = document.createElement('canvas');
+  const heightPlot = document.createElement('canvas');
+  primePlot.className = heightPlot.className = 'sweep-plot';
+  primePlot.hidden = heightPlot.hidden = true;
+  element.replaceChildren(summary, run, primePlot, heightPlot);
+
+  const reference = () => state.selectedTake?.referenceKeyposes ?? null;
+  const request = (take, primes, heights, heightsAtBasePrime) => {
+    const positions = take.positions.slice();
+    const beatTimes = Float64Array.from(state.beats.times);
+    const referenceTimes = Float64Array.from(take.referenceKeyposes.times);
+    return core.call(CoreMessage.SWEEP_THRESHOLDS,
+      { positions, fps: take.fps, beatTimes, referenceTimes, options: { ...state.keyposeOptions, primes, heights, heightsAtBasePrime } },
+      { transfer: [positions.buffer, beatTimes.buffer, referenceTimes.buffer] });
+  };
+
+  let generation = 0;
+  const showCurrent = async () => {
+    const mine = ++generation;
+    const take = state.selectedTake;
+    element.closest('details')?.toggleAttribute('hidden', !reference());
+    primePlot.hidden = heightPlot.hidden = true;
+    if (!take || !reference() || !state.beats) return;
+    try {
+      const { rows } = await request(take, [state.keyposeOptions.globalPrime], [state.keyposeOptions.globalHeight], []);
+      if (mine !== generation) return;
+      const s = rows[0].combined;
+      summary.textContent = `Against the ${take.referenceKeyposes.label}: ${s.matched} of ${s.reference} keyposes found, ` +
+        `${s.extracted} extracted — precision ${s.precision.toFixed(2)}, recall ${s.recall.toFixed(2)}.`;
+    } catch (error) {
+      if (mine === generation) summary.textContent = `Precision and recall could not be computed: ${error.message}`;
+    }
+  };
+
+  run.addEventListener('click', async () => {
+    const take = state.selectedTake;
+    if (!take || !reference() || !state.beats) return;
+    run.disabled = true;
+    try {
+      const o = state.keyposeOptions;
+      const { rows } = await request(take, PRIMES, [o.globalHeight], HEIGHTS);
+      const point = (r, x) => ({ x, precision: r.combined.precision, recall: r.combined.recall });
+      primePlot.hidden = heightPlot.hidden = false;
+      drawSweepPlot(primePlot, { points: rows.slice(0, PRIMES.length).map((r) => point(r, r.prime)), label: `Th_Pr global (Diff_Ht ${o.globalHeight})`, current: o.globalPrime });
+      drawSweepPlot(heightPlot, { points: rows.slice(PRIMES.length).map((r) => point(r, r.height)), label: `Diff_Ht global (Th_Pr ${o.globalPrime})`, current: o.globalHeight });
+    } catch (error) {
+      state.report('error', `The threshold sweep failed: ${error.message}`);
+    } finally {
+      run.disabled = false;
+    }
+  });
+
+  for (const e of [StateEvent.SELECTION, StateEvent.KEYPOSES]) state.on(e, showCurrent);
+}

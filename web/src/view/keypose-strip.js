@@ -1,0 +1,83 @@
+// The strip of keypose thumbnails under the timeline: the selected performer's keyposes in dance order (and a
+// second performer's beside them when comparing), each a button that jumps there; the keypose now showing is
+// highlighted. Reads the state; seeking goes through onSeek.
+import { StateEvent } from '../app-state.js';
+import { performerColor } from './performer-colors.js';
+
+const THUMB = { width: 72, height: 96 };
+
+export class KeyposeStrip {
+  constructor(element, state, thumbnails, { onSeek }) {
+    this.element = element;
+    this.state = state;
+    this.thumbnails = thumbnails;
+    this.onSeek = onSeek;
+    this.pictures = new Map();  // `${takeId}:${frame}` → data URL
+    for (const e of [StateEvent.KEYPOSES, StateEvent.SELECTION, StateEvent.COMPARE]) state.on(e, () => this.render());
+    state.on(StateEvent.TAKES, () => { this.pictures.clear(); this.render(); });
+    state.on(StateEvent.TIME, () => this.highlight());
+  }
+
+  picture(take, frame) {
+    const key = `${take.id}:${frame}`;
+    if (!this.pictures.has(key)) {
+      const color = performerColor(this.state.takes.indexOf(take));
+      const canvas = this.thumbnails.draw(take.positions, Math.min(frame, take.frameCount - 1), { color, ...THUMB });
+      this.pictures.set(key, canvas.toDataURL('image/png'));
+    }
+    return this.pictures.get(key);
+  }
+
+  row(take) {
+    const analysis = this.state.keyposes.get(take.id);
+    const row = document.createElement('div');
+    row.className = 'strip-row';
+    row.dataset.takeId = String(take.id);
+    const label = document.createElement('span');
+    label.className = 'strip-label';
+    label.textContent = take.name;
+    row.append(label);
+    if (!analysis) {
+      const wait = document.createElement('span');
+      wait.className = 'muted';
+      wait.textContent = this.state.beats ? 'finding keyposes…' : 'no beat grid yet';
+      row.append(wait);
+      return row;
+    }
+    analysis.keyposes.forEach((k, i) => {
+      const time = k.frame / analysis.energy.fps;
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'keypose-thumb';
+      button.dataset.time = String(time);
+      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, from the ${k.source} energy`;
+      const img = document.createElement('img');
+      img.alt = `Keypose ${i + 1} of ${take.name}`;
+      img.width = THUMB.width;
+      img.height = THUMB.height;
+      img.src = this.picture(take, k.frame);
+      const caption = document.createElement('span');
+      caption.textContent = `${i + 1} · ${time.toFixed(1)}s`;
+      button.append(img, caption);
+      button.addEventListener('click', () => this.onSeek(time));
+      row.append(button);
+    });
+    return row;
+  }
+
+  render() {
+    const takes = [this.state.selectedTake, this.state.takes.find((t) => t.id === this.state.compareTakeId)]
+      .filter((t, i, all) => t && all.indexOf(t) === i);
+    this.element.replaceChildren(...takes.map((t) => this.row(t)));
+    this.highlight();
+  }
+
+  /** Marks, in each row, the last keypose at or before the current time. */
+  highlight() {
+    for (const row of this.element.querySelectorAll('.strip-row')) {
+      const buttons = [...row.querySelectorAll('.keypose-thumb')];
+      const current = buttons.findLast((b) => Number(b.dataset.time) <= this.state.time + 1e-3);
+      for (const b of buttons) b.classList.toggle('current', b === current);
+    }
+  }
+}
