@@ -1,4 +1,6 @@
 // Vite builds web/ into dist/ (bundles three.js, hashes files, copies the wasm) and previews it with the CSP.
+// Two pages: the studio (index.html) and the perception study (study.html), which participants see alone.
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
@@ -18,6 +20,34 @@ export const contentSecurityPolicy = [
   "form-action 'none'",
 ].join('; ');
 
+// The study's service worker must keep its name (its URL is its identity) and know the hashed files it
+// caches for offline use: it is emitted unhashed with the bundle's file list written into it.
+function studyServiceWorker() {
+  return {
+    name: 'study-service-worker',
+    apply: 'build',
+    generateBundle(_options, bundle) {
+      const files = Object.keys(bundle).filter((name) => !name.endsWith('.map')).sort();
+      const source = readFileSync(here('web/study-sw.js'), 'utf8')
+        .replace('self.__STUDY_PRECACHE__', JSON.stringify(['./study.html', ...files.filter((f) => f !== 'study.html')]))
+        .replace('self.__STUDY_BUILD__', JSON.stringify(String(Date.now())));
+      this.emitFile({ type: 'asset', fileName: 'study-sw.js', source });
+    },
+  };
+}
+
+// jsPsych's stylesheet embeds its Open Sans as data: fonts, which this CSP refuses (no font-src: default-src
+// 'self'); the study page uses the system font, so those @font-face rules are left out of the bundle.
+function jsPsychWithoutDataFonts() {
+  return {
+    name: 'jspsych-without-data-fonts',
+    transform(code, id) {
+      if (!/[\\/]jspsych[\\/]css[\\/]jspsych\.css$/.test(id.split('?')[0])) return null;
+      return { code: code.replace(/@font-face\s*{[^}]*}/g, ''), map: null };
+    },
+  };
+}
+
 export default defineConfig({
   root: here('web'),
   base: './',
@@ -28,12 +58,16 @@ export default defineConfig({
       '@shared': here('shared'),
     },
   },
+  plugins: [jsPsychWithoutDataFonts(), studyServiceWorker()],
   build: {
     outDir: here('dist'),
     emptyOutDir: true,
     target: 'es2022',
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 1200,
+    rollupOptions: {
+      input: { index: here('web/index.html'), study: here('web/study.html') },
+    },
   },
   worker: { format: 'es' },
   preview: {

@@ -15,6 +15,7 @@
 #include "cli/cli_io.h"
 #include "cli/commands.h"
 #include "cli/find_audio_beside.h"
+#include "cli/music_offset_beside.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
@@ -145,7 +146,9 @@ int run_keyposes(const Args& input) {
     if (!audio) return print_error(audio.error());
     auto grid = track_beats(*audio);
     if (!grid) return print_error(grid.error());
-    beats = std::move(*grid);
+    // Music found beside the take may start before the dance (the dataset says where): its beats move onto
+    // the motion's clock. Music given with --music is taken as starting with the motion.
+    beats = music ? std::move(*grid) : beats_on_motion_clock(*grid, music_offset_beside(mocap));
   }
 
   const auto start = std::chrono::steady_clock::now();

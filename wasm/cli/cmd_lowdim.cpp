@@ -20,6 +20,7 @@
 #include "cli/cli_io.h"
 #include "cli/commands.h"
 #include "cli/find_audio_beside.h"
+#include "cli/music_offset_beside.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
@@ -73,6 +74,7 @@ Result<LowDimTake> take_from_file(const std::string& path, const std::optional<s
     auto audio = read_audio(*audio_path);
     if (!audio) return audio.error();
     beats = track_beats(*audio);
+    if (beats && !music) beats = beats_on_motion_clock(*beats, music_offset_beside(path));
   } else {
     auto energy = compute_energy(*motion);
     if (!energy) return energy.error();

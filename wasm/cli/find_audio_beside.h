@@ -1,4 +1,5 @@
-// The music of a take: the audio file beside it with the same name (wav, flac, ogg, mp3).
+// The music of a take: the audio file beside it with the same name (wav, flac, ogg, mp3), else the only audio
+// file in its folder (datasets such as dance-with-melody keep one audio.mp3 per take folder).
 #pragma once
 
 #include <optional>

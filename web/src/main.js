@@ -103,6 +103,7 @@ window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core 
 mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
   studio: { elements: [$('stage').parentElement] },
   lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
+  style: { elements: [$('style-view')], setVisible: (visible) => window.keyposeStudio.style?.setVisible(visible) },
 });
 
 loadDemo({ state, core, player, analyseMusic }).then(() => {

@@ -33,6 +33,7 @@ const stages = {
     core.extractKeyposes(positions, fps, beatTimes, options ?? {}),
   [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>
     core.sweepThresholds(positions, fps, beatTimes, referenceTimes, options ?? {}),
+  [CoreMessage.STYLE_RECOGNIZE]: (core, args) => core.recognizeStyle(args),
   [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
 };
 

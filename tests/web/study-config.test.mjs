@@ -1,0 +1,83 @@
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { test } from 'node:test';
+import './support/aliases.mjs';
+
+const { parseStudyConfig, parseStudyJson, encodeStudyHash, decodeStudyHash, compactStudyConfig, studySchema } = await import('../../web/src/study/study-config.js');
+
+const messages = (r) => r.errors.map((e) => e.message);
+
+test('a minimal study gets the documented defaults: every performer, 3 dimensions, approach 1', () => {
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'x' });
+  assert.ok(r.ok);
+  assert.deepEqual(r.config.dimensions, [3]);
+  assert.equal(r.config.approach, 1);
+  assert.equal(r.config.repetitions, 1);
+  assert.equal(r.config.playsPerTrial, 2);
+  assert.equal(r.config.stimuli.source, 'demo');
+  assert.equal(r.config.stimuli.performers, undefined);
+  assert.deepEqual(r.config.kiosk, { enabled: false, idleSeconds: 90, pin: '0000' });
+  assert.equal(r.config.practice && r.config.attentionCheck && r.config.askWhatLookedAt, true);
+});
+
+test('each wrong field is named with what is wrong and what was found', () => {
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'bad id!', dimensions: [3, 0], approach: 3, repetitions: 1.5, colour: 'red', kiosk: { pin: '12' } });
+  assert.equal(r.ok, false);
+  const m = messages(r);
+  assert.ok(m.some((x) => x.startsWith('id does not have the expected form')), m.join('\n'));
+  assert.ok(m.includes('dimensions[1] must be a whole number from 1 to 20, got 0'), m.join('\n'));
+  assert.ok(m.includes('approach must be one of 1, 2, got 3'), m.join('\n'));
+  assert.ok(m.includes('repetitions must be a whole number from 1 to 10, got 1.5'), m.join('\n'));
+  assert.ok(m.some((x) => x.startsWith('colour is not a known field (known: schemaVersion, id, title')), m.join('\n'));
+  assert.ok(m.some((x) => x.startsWith('kiosk.pin does not have the expected form')), m.join('\n'));
+  assert.deepEqual(r.errors.map((e) => e.path).sort(), ['approach', 'colour', 'dimensions[1]', 'id', 'kiosk.pin', 'repetitions']);
+});
+
+test('missing required fields, the wrong schema version, duplicate entries and a non-object are refused', () => {
+  assert.deepEqual(messages(parseStudyConfig({})), ['schemaVersion is missing', 'id is missing']);
+  assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 2, id: 'a' })), ['schemaVersion must be 1, got 2']);
+  assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 1, id: 'a', dimensions: [3, 3] })), ['dimensions lists the same entry twice: [3,3]']);
+  assert.deepEqual(messages(parseStudyConfig([1])), ['the study must be an object, got [1]']);
+});
+
+test('performer indices and the number of sequences are checked against the stimuli', () => {
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'a', stimuli: { performers: [0, 9] }, sequences: 5 }, { performerCount: 8 });
+  assert.deepEqual(messages(r), [
+    'stimuli.performers[1] is performer 9, but the stimuli have only 8 (0 to 7)',
+    'sequences is 5, but the performers × dimensions give only 2',
+  ]);
+  assert.ok(parseStudyConfig({ schemaVersion: 1, id: 'a', sequences: 16, dimensions: [1, 3] }, { performerCount: 8 }).ok);
+});
+
+test('completion URL and endpoint must be http(s) addresses', () => {
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'a', completionUrl: 'javascript:alert(1)', postEndpoint: 'not a url' });
+  assert.deepEqual(messages(r), ['completionUrl must be an http(s) address, got "javascript:alert(1)"', 'postEndpoint must be an http(s) address, got "not a url"']);
+  assert.ok(parseStudyConfig({ schemaVersion: 1, id: 'a', completionUrl: 'https://app.prolific.com/submissions/complete?cc=C1' }).ok);
+});
+
+test('a JSON syntax error is reported as such', () => {
+  const r = parseStudyJson('{"schemaVersion": 1,');
+  assert.equal(r.ok, false);
+  assert.match(r.errors[0].message, /^the study file is not valid JSON: /);
+});
+
+test('a study survives the link (hash) round trip, with non-ASCII text, and the link leaves defaults out', () => {
+  const { config } = parseStudyConfig({ schemaVersion: 1, id: 'trip', title: 'Tanz – welche Bewegung? 舞', seed: 42, dimensions: [1, 3] });
+  const hash = encodeStudyHash(config);
+  assert.match(hash, /^study=[A-Za-z0-9_-]+$/);
+  const back = parseStudyJson(decodeStudyHash(`#${hash}`));
+  assert.ok(back.ok);
+  assert.deepEqual(back.config, config);
+  assert.deepEqual(Object.keys(compactStudyConfig(config)).sort(), ['dimensions', 'id', 'schemaVersion', 'seed', 'title']);
+  assert.equal(decodeStudyHash('#other=1'), null);
+  assert.equal(parseStudyJson(decodeStudyHash('#study=%%%')).ok, false);
+});
+
+test('the schema file on disk is the one the parser uses, and every property documents itself', () => {
+  const onDisk = JSON.parse(fs.readFileSync(new URL('../../shared/study-schema.json', import.meta.url), 'utf8'));
+  assert.deepEqual(studySchema, onDisk);
+  for (const [key, property] of Object.entries(onDisk.properties)) {
+    if (key.startsWith('$') || key === 'schemaVersion' || key === 'id') continue;
+    assert.ok(property.default !== undefined || property.description, `${key} has neither a default nor a description`);
+  }
+});

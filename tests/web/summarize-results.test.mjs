@@ -1,0 +1,44 @@
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { summarizeResults } from '../../web/src/study/summarize-results.js';
+import { binomialTestTwoSided } from '../../web/src/study/binomial-test.js';
+
+const row = (participant, fields) => ({ participant_id: participant, session_id: `s-${participant}`, response_side: 'left', rt: 1000, ...fields });
+
+test("Table 3.1's shape: per sequence and total counts of keypose choices, with the binomial test", () => {
+  const rows = [];
+  for (let p = 0; p < 10; p++) {
+    for (const [seq, keyposeCount] of [['0-k3', 9], ['1-k3', 7]]) {
+      rows.push(row(`p${p}`, { trial_kind: 'test', sequence_id: seq, stimulus_take: `Performer ${seq[0]}`, left_dimensions: 3, chose_keypose: p < keyposeCount, rt: 1000 + 100 * p }));
+    }
+    rows.push(row(`p${p}`, { trial_kind: 'practice', sequence_id: '0-practice', chose_keypose: false }));
+    rows.push(row(`p${p}`, { trial_kind: 'attention', sequence_id: '0-check', chosen_method: 'original', attention_passed: true }));
+  }
+  const s = summarizeResults(rows);
+  assert.equal(s.participants, 10);
+  assert.deepEqual(s.sequences.map((x) => [x.id, x.keypose, x.n]), [['0-k3', 9, 10], ['1-k3', 7, 10]]);
+  assert.equal(s.sequences[0].label, 'Performer 0 · 3 dims');
+  assert.ok(Math.abs(s.sequences[0].pValue - 22 / 1024) < 1e-12);
+  assert.deepEqual([s.total.keypose, s.total.n], [16, 20]);
+  assert.equal(s.total.percent, 80);
+  assert.equal(s.total.pValue, binomialTestTwoSided(16, 20).pValue);
+  assert.equal(s.total.medianRtMs, 1450);
+  assert.equal(s.excluded.length, 0);
+});
+
+test('a participant who failed the attention check is listed and not counted', () => {
+  const rows = [
+    row('good', { trial_kind: 'test', sequence_id: '0-k3', chose_keypose: true }),
+    row('good', { trial_kind: 'attention', chosen_method: 'original', attention_passed: true }),
+    row('bad', { trial_kind: 'test', sequence_id: '0-k3', chose_keypose: false }),
+    row('bad', { trial_kind: 'attention', chosen_method: 'frozen', attention_passed: false }),
+  ];
+  const s = summarizeResults(rows);
+  assert.deepEqual(s.excluded, [{ participant_id: 'bad', session_id: 's-bad', reason: 'chose the frozen side in the attention check' }]);
+  assert.deepEqual([s.total.keypose, s.total.n, s.participants], [1, 1, 1]);
+});
+
+test('no rows: zero counts and no p-value', () => {
+  const s = summarizeResults([]);
+  assert.deepEqual([s.total.n, s.total.pValue, s.total.percent, s.sequences.length], [0, null, null, 0]);
+});

@@ -1,0 +1,82 @@
+// The study owner's view on the study page: results, the designer, and the stored data (export as CSV or JSON
+// Lines, delete). Participants never see it; in kiosk mode it sits behind the owner PIN.
+import { toCsv, toJsonLines } from './data-writers.js';
+import { downloadText } from './download-file.js';
+import { renderResults } from './results-view.js';
+import { renderStudyDesigner } from './study-designer.js';
+import { TRIAL_COLUMNS } from './trial-row.js';
+
+const el = (tag, text, className) => {
+  const e = document.createElement(tag);
+  if (text !== undefined) e.textContent = text;
+  if (className) e.className = className;
+  return e;
+};
+
+const exportName = (id, ext) => `${id}-trials-${new Date().toISOString().slice(0, 19).replaceAll(':', '-')}.${ext}`;
+
+/** Stored rows as exported: the internal key of the store left out. */
+const exported = (rows) => rows.map(({ row_key: _key, session_key: _session, ...row }) => row);
+
+/**
+ * @param {HTMLElement} container
+ * @param {{config, performers, store, onUse: (config) => void, onClose: () => void}} options
+ */
+export async function renderOwnerView(container, { config, performers, store, onUse, onClose }) {
+  container.replaceChildren();
+  const head = el('div', undefined, 'owner-head');
+  head.append(el('h2', `Study owner · ${config.id}`));
+  const close = el('button', 'Back to the study');
+  close.type = 'button';
+  close.addEventListener('click', onClose);
+  head.append(close);
+  const tabs = el('nav', undefined, 'owner-tabs');
+  const panels = {};
+  for (const [name, label] of [['results', 'Results'], ['data', 'Data'], ['design', 'Design']]) {
+    const tab = el('button', label, 'owner-tab');
+    tab.type = 'button';
+    tab.dataset.tab = name;
+    tab.addEventListener('click', () => select(name));
+    tabs.append(tab);
+    panels[name] = el('section', undefined, `owner-panel owner-${name}`);
+  }
+  const select = (name) => {
+    for (const [key, panel] of Object.entries(panels)) panel.hidden = key !== name;
+    for (const tab of tabs.children) tab.setAttribute('aria-pressed', String(tab.dataset.tab === name));
+  };
+  container.append(head, tabs, ...Object.values(panels));
+
+  const refresh = async () => {
+    const rows = await store.trials(config.id);
+    const sessions = await store.sessions(config.id);
+    renderResults(panels.results, rows);
+    renderData(panels.data, rows, sessions);
+  };
+  const renderData = (panel, rows, sessions) => {
+    panel.replaceChildren();
+    const finished = sessions.filter((s) => s.status === 'finished').length;
+    panel.append(el('p', `${rows.length} stored trials from ${sessions.length} sessions (${finished} finished) in this browser.`));
+    const actions = el('div', undefined, 'owner-actions');
+    const csv = el('button', 'Export CSV', 'study-primary');
+    csv.type = 'button';
+    csv.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials(config.id)), TRIAL_COLUMNS), exportName(config.id, 'csv'), 'text/csv'));
+    const jsonl = el('button', 'Export JSON Lines');
+    jsonl.type = 'button';
+    jsonl.addEventListener('click', async () => downloadText(toJsonLines(exported(await store.trials(config.id))), exportName(config.id, 'jsonl'), 'application/x-ndjson'));
+    const all = el('button', 'Export every study (CSV)');
+    all.type = 'button';
+    all.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials()), TRIAL_COLUMNS), exportName('all-studies', 'csv'), 'text/csv'));
+    const remove = el('button', 'Delete this study’s data…', 'danger');
+    remove.type = 'button';
+    remove.addEventListener('click', async () => {
+      if (!confirm(`Delete all ${rows.length} stored trials of “${config.id}” from this browser? Export them first.`)) return;
+      await store.deleteStudy(config.id);
+      await refresh();
+    });
+    actions.append(csv, jsonl, all, remove);
+    panel.append(actions);
+  };
+  renderStudyDesigner(panels.design, { config, performers, onUse });
+  select('results');
+  await refresh();
+}

@@ -1,0 +1,79 @@
+// Every response kept in the browser's IndexedDB the moment it is given, and each participant's session (its
+// plan and progress) so that a reload or crash resumes where it stopped. Data stays until the study owner
+// deletes it. Two object stores: trials (one row each, keyed by session and trial) and sessions.
+const DB_NAME = 'keypose-study';
+const DB_VERSION = 1;
+
+const done = (request) => new Promise((resolve, reject) => {
+  request.onsuccess = () => resolve(request.result);
+  request.onerror = () => reject(request.error);
+});
+
+const committed = (transaction) => new Promise((resolve, reject) => {
+  transaction.oncomplete = () => resolve();
+  transaction.onerror = () => reject(transaction.error);
+  transaction.onabort = () => reject(transaction.error ?? new Error('the browser refused to store the data'));
+});
+
+function openDatabase() {
+  const request = indexedDB.open(DB_NAME, DB_VERSION);
+  request.onupgradeneeded = () => {
+    const db = request.result;
+    db.createObjectStore('trials', { keyPath: 'row_key' }).createIndex('study_id', 'study_id');
+    db.createObjectStore('sessions', { keyPath: 'session_key' }).createIndex('study_id', 'study_id');
+  };
+  return done(request);
+}
+
+export async function openResponseStore() {
+  const db = await openDatabase();
+  const pending = new Set();
+
+  // Writes are tracked so that flush() can wait for all of them before the page goes away.
+  const write = (storeName, value) => {
+    const transaction = db.transaction(storeName, 'readwrite', { durability: 'strict' });
+    transaction.objectStore(storeName).put(value);
+    const promise = committed(transaction).finally(() => pending.delete(promise));
+    pending.add(promise);
+    return promise;
+  };
+  const readAll = (storeName, studyId) => {
+    const store = db.transaction(storeName, 'readonly').objectStore(storeName);
+    return done(studyId === undefined ? store.getAll() : store.index('study_id').getAll(studyId));
+  };
+
+  return {
+    /** Stores one trial row (its session_key and trial_id make it unique: a repeat overwrites). */
+    saveTrial(row) {
+      return write('trials', { ...row, row_key: `${row.session_key}/${row.trial_id ?? row.trial_index}` });
+    },
+    saveSession(session) {
+      return write('sessions', { ...session, updated_at: new Date().toISOString() });
+    },
+    /** Every stored trial of a study (or of all studies), in the order they were made. */
+    async trials(studyId) {
+      const rows = await readAll('trials', studyId);
+      return rows.sort((a, b) => (a.saved_at < b.saved_at ? -1 : a.saved_at > b.saved_at ? 1 : 0));
+    },
+    sessions(studyId) {
+      return readAll('sessions', studyId);
+    },
+    async session(sessionKey) {
+      return done(db.transaction('sessions', 'readonly').objectStore('sessions').get(sessionKey));
+    },
+    /** Waits until every write so far is on disk (rejects if one failed). */
+    async flush() {
+      await Promise.all([...pending]);
+    },
+    /** Deletes a study's trials and sessions. */
+    async deleteStudy(studyId) {
+      const transaction = db.transaction(['trials', 'sessions'], 'readwrite', { durability: 'strict' });
+      for (const name of ['trials', 'sessions']) {
+        const index = transaction.objectStore(name).index('study_id');
+        const keys = await done(index.getAllKeys(studyId));
+        for (const key of keys) transaction.objectStore(name).delete(key);
+      }
+      return committed(transaction);
+    },
+  };
+}

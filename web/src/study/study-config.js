@@ -1,0 +1,96 @@
+// The study file: parsed and checked against shared/study-schema.json (defaults filled in), the checks the
+// schema cannot express, and the study carried in a link (the URL hash, base64url of its JSON).
+import schema from '@shared/study-schema.json';
+import { validateAgainstSchema } from './schema-validator.js';
+
+export const studySchema = schema;
+
+/** The study used when none is given: every demo performer, 3 dimensions, approach 1. */
+export const defaultStudyConfig = Object.freeze({
+  schemaVersion: 1,
+  id: 'keypose-demo-study',
+  title: 'Which motion matches the original?',
+});
+
+/**
+ * @param {any} value a parsed study JSON
+ * @param {{performerCount?: number}} [known] what the stimuli offer, to check performer indices against
+ * @returns {{ok: true, config: object} | {ok: false, errors: {path: string, message: string}[]}}
+ */
+export function parseStudyConfig(value, known = {}) {
+  const { value: config, errors } = validateAgainstSchema(value, schema);
+  if (errors.length) return { ok: false, errors };
+  const count = known.performerCount;
+  if (count !== undefined) {
+    config.stimuli.performers?.forEach((p, i) => {
+      if (p >= count) {
+        errors.push({ path: `stimuli.performers[${i}]`, message: `stimuli.performers[${i}] is performer ${p}, but the stimuli have only ${count} (0 to ${count - 1})` });
+      }
+    });
+  }
+  const available = (config.stimuli.performers?.length ?? count ?? Infinity) * config.dimensions.length;
+  if (config.sequences !== undefined && config.sequences > available) {
+    errors.push({ path: 'sequences', message: `sequences is ${config.sequences}, but the performers × dimensions give only ${available}` });
+  }
+  for (const field of ['completionUrl', 'postEndpoint']) {
+    if (config[field] && !isHttpUrl(config[field])) {
+      errors.push({ path: field, message: `${field} must be an http(s) address, got ${JSON.stringify(config[field])}` });
+    }
+  }
+  return errors.length ? { ok: false, errors } : { ok: true, config };
+}
+
+/** Parses the text of a study file; JSON syntax errors are reported like field errors. */
+export function parseStudyJson(text, known) {
+  let value;
+  try {
+    value = JSON.parse(text);
+  } catch (error) {
+    return { ok: false, errors: [{ path: '(the file)', message: `the study file is not valid JSON: ${error.message}` }] };
+  }
+  return parseStudyConfig(value, known);
+}
+
+/** One line per error, for showing where the user is looking. */
+export function describeConfigErrors(errors) {
+  return errors.map((e) => e.message).join('\n');
+}
+
+function isHttpUrl(text) {
+  try {
+    const url = new URL(text);
+    return url.protocol === 'https:' || url.protocol === 'http:';
+  } catch {
+    return false;
+  }
+}
+
+// The fields worth keeping in a file or link: the defaults are left out so a link stays short.
+export function compactStudyConfig(config) {
+  const out = {};
+  for (const [key, value] of Object.entries(config)) {
+    const fallback = schema.properties[key]?.default;
+    if (fallback !== undefined && JSON.stringify(fallback) === JSON.stringify(value)) continue;
+    out[key] = value;
+  }
+  return { schemaVersion: config.schemaVersion, id: config.id, ...out };
+}
+
+export function encodeStudyHash(config) {
+  const bytes = new TextEncoder().encode(JSON.stringify(compactStudyConfig(config)));
+  let binary = '';
+  for (const b of bytes) binary += String.fromCharCode(b);
+  return `study=${btoa(binary).replaceAll('+', '-').replaceAll('/', '_').replace(/=+$/, '')}`;
+}
+
+/** The study JSON carried in a hash like "#study=...", or null when the hash carries none. */
+export function decodeStudyHash(hash) {
+  const match = /(?:^#?|&)study=([A-Za-z0-9_-]+)/.exec(hash ?? '');
+  if (!match) return null;
+  try {
+    const binary = atob(match[1].replaceAll('-', '+').replaceAll('_', '/'));
+    return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(binary, (c) => c.charCodeAt(0)));
+  } catch {
+    return '';  // present but broken: parseStudyJson reports it
+  }
+}
