@@ -12,8 +12,12 @@ test('a real take with its music gets keyposes; a slider changes them; the sheet
   test.setTimeout(180_000);
   const skeletons = requireData(test, 'dance-with-melody/DANCE_C_2/skeletons.json');
   const audio = requireData(test, 'dance-with-melody/DANCE_C_2/audio.mp3');
+  const config = requireData(test, 'dance-with-melody/DANCE_C_2/config.json');
   await openApp(page);
-  await page.locator('#file-input').setInputFiles([skeletons, audio]);
+  // The dataset's folder as it is: the skeletons, the music and where in the music the dance starts.
+  await page.locator('#file-input').setInputFiles([skeletons, audio, config]);
+  await expect(page.locator('#status')).toContainText('the dance starts 6.24 s into the music');
+  await expect(page.locator('#music-info')).toContainText('from 6.24 s');
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.music?.name ?? ''), { timeout: 60_000 }).toBe('audio.mp3');
   await expect.poll(() => keyposeCount(page), { timeout: 90_000 }).toBeGreaterThan(10);
   const strip = page.locator('#keypose-strip .strip-row').first();

@@ -1,12 +1,34 @@
 // Opening files: sorts dropped/picked files into music and motion, reads each (I/O here, parsing in the core),
 // and puts the results into the state. A bad file gives its message and leaves everything else as it was.
-import { decodeAudio } from './audio/decode-audio.js';
+import { decodeAudio, mixToMono } from './audio/decode-audio.js';
 import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
 
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus|webm)$/i;
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv)$/i;
 const ASF = /\.asf$/i;
+// dance-with-melody keeps, beside each dance, a config.json saying where in its music the dance starts.
+const MUSIC_ALIGNMENT = /^config\.json$/i;
+const ALIGNMENT_MUSIC_FPS = 25;  // that dataset's music frame rate
+
+/** Seconds into the music where the motion starts, from a dance-with-melody config.json; null if it is not one. */
+export function musicStartFromConfig(text) {
+  try {
+    const config = JSON.parse(text);
+    const start = config?.start_position;
+    return Number.isFinite(start) && start >= 0 ? start / ALIGNMENT_MUSIC_FPS : null;
+  } catch {
+    return null;
+  }
+}
+
+/** The music from `startS` on, so that its time 0 is the motion's frame 0. */
+export function alignedMusic(buffer, startS) {
+  const first = Math.min(buffer.length - 1, Math.round(startS * buffer.sampleRate));
+  const aligned = new AudioBuffer({ length: buffer.length - first, numberOfChannels: buffer.numberOfChannels, sampleRate: buffer.sampleRate });
+  for (let c = 0; c < buffer.numberOfChannels; c++) aligned.copyToChannel(buffer.getChannelData(c).subarray(first), c);
+  return aligned;
+}
 
 /** The ASF that goes with an AMC among the given files: CMU naming (05_02.amc → 05.asf), else the only ASF. */
 export function asfFor(amcName, asfFiles) {
@@ -25,7 +47,9 @@ export class FileLoader {
   async open(files) {
     const asfFiles = files.filter((f) => ASF.test(f.name));
     const audio = files.filter((f) => AUDIO.test(f.name));
-    const motion = files.filter((f) => MOTION.test(f.name));
+    const alignment = files.find((f) => MUSIC_ALIGNMENT.test(f.name));
+    const musicStartS = alignment ? musicStartFromConfig(await alignment.text()) : null;
+    const motion = files.filter((f) => MOTION.test(f.name) && !(f === alignment && musicStartS !== null));
     for (const f of files) {
       if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name)) {
         this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON; music: WAV, MP3, OGG, FLAC)`);
@@ -35,7 +59,7 @@ export class FileLoader {
       this.state.report('warning', `${asfFiles.map((f) => f.name).join(', ')}: an ASF holds only the skeleton; open it together with its AMC motion`);
     }
     for (const f of motion) await this.openMotion(f, asfFiles);
-    if (audio.length) await this.openMusic(audio[0]);
+    if (audio.length) await this.openMusic(audio[0], musicStartS);
     if (audio.length > 1) this.state.report('warning', `one music file at a time: using ${audio[0].name}`);
   }
 
@@ -76,13 +100,17 @@ export class FileLoader {
     }
   }
 
-  async openMusic(file) {
+  async openMusic(file, startS = null) {
     this.state.setBusy({ label: `Decoding ${file.name}…` });
     try {
-      const { buffer, mono, sampleRate } = await decodeAudio(await file.arrayBuffer(), file.name);
+      const decoded = await decodeAudio(await file.arrayBuffer(), file.name);
+      const buffer = startS ? alignedMusic(decoded.buffer, startS) : decoded.buffer;
+      const mono = startS ? mixToMono(buffer) : decoded.mono;
+      const sampleRate = decoded.sampleRate;
+      if (startS) this.state.report('info', `${file.name}: the dance starts ${startS.toFixed(2)} s into the music (config.json); the music is aligned to it.`);
       if (this.state.music?.source === 'demo') this.clearDemo();
       this.player.setMusic(buffer);
-      this.state.setMusic({ name: file.name, source: 'file', samples: mono, sampleRate, durationS: buffer.duration });
+      this.state.setMusic({ name: file.name, source: 'file', samples: mono, sampleRate, durationS: buffer.duration, startS: startS ?? 0 });
       await this.analyseMusic(mono, sampleRate, file.name);
     } catch (error) {
       this.state.report('error', error.message);

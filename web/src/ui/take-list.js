@@ -38,7 +38,7 @@ export function mountTakeList(element, state) {
 export function mountMusicInfo(musicElement, beatElement, state) {
   state.on(StateEvent.MUSIC, () => {
     const m = state.music;
-    musicElement.textContent = m ? `${m.name} · ${m.durationS.toFixed(1)} s · ${m.sampleRate} Hz` : 'No music';
+    musicElement.textContent = m ? `${m.name} · ${m.durationS.toFixed(1)} s · ${m.sampleRate} Hz${m.startS ? ` · from ${m.startS.toFixed(2)} s` : ''}` : 'No music';
   });
   state.on(StateEvent.BEATS, () => {
     const b = state.beats;
