@@ -34,6 +34,7 @@ const stages = {
   [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>
     core.sweepThresholds(positions, fps, beatTimes, referenceTimes, options ?? {}),
   [CoreMessage.STYLE_RECOGNIZE]: (core, args) => core.recognizeStyle(args),
+  [CoreMessage.WRITE_TRC]: (core, { positions, fps }) => core.writeTrc(positions, fps),
   [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
 };
 

@@ -6,5 +6,6 @@ export const CoreMessage = Object.freeze({
   EXTRACT_KEYPOSES: 'extractKeyposes', // {positions: Float32Array, fps, beatTimes: Float64Array, options} → {energy, candidates, keyposes}
   SWEEP_THRESHOLDS: 'sweepThresholds', // {positions, fps, beatTimes, referenceTimes, options} → {rows: [{prime, height, global, combined}]}
   STYLE_RECOGNIZE: 'recognizeStyle',  // {takes, segments, probes, mode, alien, options} → see wasm/bindings/bind_recognize_style.cpp
+  WRITE_TRC: 'writeTrc',              // {positions: Float32Array (#frames·99), fps} → {text}
   LOW_DIM: 'lowDim',                  // {takes: [{positions, fps, keyposeFrames}], dims, approach} → see docs/architecture.md
 });

@@ -14,3 +14,7 @@ export function download(blob, fileName) {
 export function safeFileName(name) {
   return String(name).replace(/[^\w.-]+/g, '_').replace(/^_+|_+$/g, '') || 'take';
 }
+
+export function downloadText(text, fileName, type = 'text/plain') {
+  download(new Blob([text], { type }), fileName);
+}

@@ -1,7 +1,7 @@
 // The study owner's view on the study page: results, the designer, and the stored data (export as CSV or JSON
 // Lines, delete). Participants never see it; in kiosk mode it sits behind the owner PIN.
 import { toCsv, toJsonLines } from './data-writers.js';
-import { downloadText } from './download-file.js';
+import { downloadText } from '../export/download.js';
 import { renderResults } from './results-view.js';
 import { renderStudyDesigner } from './study-designer.js';
 import { TRIAL_COLUMNS } from './trial-row.js';

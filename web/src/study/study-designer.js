@@ -1,7 +1,7 @@
 // The study designer (owner view): performers, dimensions, approach, sequences, repetitions, seed, completion
 // URL, POST endpoint, kiosk settings; every change checked against the schema with its messages shown; save and
 // load the study as a JSON file, or carry it in a link.
-import { downloadText } from './download-file.js';
+import { downloadText } from '../export/download.js';
 import { compactStudyConfig, describeConfigErrors, encodeStudyHash, parseStudyConfig, parseStudyJson } from './study-config.js';
 
 const el = (tag, props = {}, children = []) => {

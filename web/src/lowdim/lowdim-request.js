@@ -1,0 +1,31 @@
+// The lowDim worker request built from the app state: every take that has keyposes, its positions copied so
+// that the copy can move to the worker.
+export const REBUILT_DIMS = [1, 2, 3, 4, 5, 6];
+
+/** Ascending, distinct keypose frames of one take's analysis. */
+export function keyposeFrames(analysis) {
+  const frames = [...new Set(analysis.keyposes.map((k) => k.frame))].sort((a, b) => a - b);
+  return Int32Array.from(frames);
+}
+
+/**
+ * @returns {{args: object, transfer: ArrayBuffer[], takeIds: number[]}} takeIds[i] is the state id of
+ * args.takes[i]
+ */
+export function buildLowDimRequest(state, approach) {
+  const takes = [];
+  const transfer = [];
+  const takeIds = [];
+  for (const take of state.takes) {
+    const analysis = state.keyposes.get(take.id);
+    if (!analysis) continue;
+    const positions = take.positions.slice();
+    const frames = keyposeFrames(analysis);
+    takes.push({ name: take.name, positions, fps: take.fps, keyposeFrames: frames });
+    transfer.push(positions.buffer, frames.buffer);
+    takeIds.push(take.id);
+  }
+  const dims = Int32Array.from(REBUILT_DIMS);
+  transfer.push(dims.buffer);
+  return { args: { takes, dims, approach }, transfer, takeIds };
+}

@@ -1,0 +1,293 @@
+// The "Eigen motion" view (dissertation chapter 3 in the app): the selected performer's cycle and its
+// rebuilds with 1..6 dimensions from the keypose-based and the uniform-based eigen prototype, the eigen space,
+// the variance plot and the end-effector errors. Computed in the worker when shown and when the takes or
+// their keyposes change; played in sync with state.time (looping the cycle).
+import './lowdim-view.css';
+import { StateEvent } from '../app-state.js';
+import { CoreMessage } from '../core/messages.js';
+import { EigenSpaceView, AXIS_COLORS, CURVE_COLOR } from './eigen-space-view.js';
+import { renderErrorTable } from './error-table.js';
+import { exportPrototypeJson, exportTrc } from './lowdim-export.js';
+import { buildLowDimRequest, REBUILT_DIMS } from './lowdim-request.js';
+import { ReconstructionFigures, STRETCH_LIMIT } from './reconstruction-figures.js';
+import { describeVariance, drawVarianceChart } from './variance-chart.js';
+
+// Keypose analyses arrive one take at a time: wait this long after the last one before computing.
+const SETTLE_MS = 300;
+
+function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function labelled(text, control) {
+  const label = el('label', 'lowdim-control');
+  label.append(document.createTextNode(text), control);
+  return label;
+}
+
+function buildDom(container) {
+  const performer = el('select');
+  performer.name = 'lowdim-performer';
+  const approach = el('select');
+  approach.name = 'lowdim-approach';
+  for (const [value, text, title] of [['1', '1 · joint', 'Approach 1: one PCA of the x, y, z coordinates together'],
+    ['2', '2 · per axis', 'Approach 2: three PCAs, one each for x, y and z']]) {
+    const option = el('option', '', text);
+    option.value = value;
+    option.title = title;
+    approach.append(option);
+  }
+  const dims = el('input');
+  Object.assign(dims, { type: 'range', min: '1', max: String(REBUILT_DIMS.length), step: '1', value: '3', name: 'lowdim-dims' });
+  const dimsValue = el('output', 'lowdim-dims-value', '3D');
+  const dimsLabel = labelled('Dimensions ', dims);
+  dimsLabel.append(dimsValue);
+  const stretched = el('input');
+  stretched.type = 'checkbox';
+  stretched.name = 'lowdim-stretched';
+  const exportTrcButton = el('button', 'lowdim-export-trc', 'TRC');
+  exportTrcButton.type = 'button';
+  exportTrcButton.title = 'The keypose-based rebuild of the selected performer’s cycle with the chosen dimensions, as TRC';
+  const exportJsonButton = el('button', 'lowdim-export-json', 'Prototype');
+  exportJsonButton.type = 'button';
+  exportJsonButton.title = 'The keypose eigen prototype (mean pose, components, eigenvalues) as JSON';
+  const status = el('span', 'lowdim-status muted');
+  status.setAttribute('role', 'status');
+  const toolbar = el('div', 'lowdim-toolbar');
+  toolbar.append(labelled('Performer ', performer), labelled('Approach ', approach), dimsLabel,
+    labelled(`Limbs off > ${Math.round(STRETCH_LIMIT * 100)} % `, stretched), el('span', 'lowdim-control', 'Export'),
+    exportTrcButton, exportJsonButton);
+  stretched.parentElement.title = 'Colour the limbs whose rebuilt length departs from the body model’s by more than ' +
+    `${Math.round(STRETCH_LIMIT * 100)} % (unnatural postures)`;
+
+  const figures = el('div', 'lowdim-figures');
+  figures.setAttribute('aria-label', 'Original and rebuilt motion with 1 to 6 dimensions');
+  const figureArea = el('div', 'lowdim-figure-area');
+  figureArea.append(figures, status);
+  const eigen = el('div', 'lowdim-eigen');
+  eigen.setAttribute('aria-label', 'Eigen space: eigen keyposes and the eigen motion (drag to rotate)');
+  const eigenLegend = el('p', 'lowdim-legend muted');
+  const space = el('select', 'lowdim-space');
+  space.name = 'lowdim-space';
+  space.title = 'Whose eigen space: the keypose-based prototype with its eigen keyposes (figure 3.2), or the ' +
+    'uniform-based one with its uniformly sampled poses (figure 3.3)';
+  for (const [value, text] of [['keypose', 'keyposes'], ['uniform', 'uniform poses']]) {
+    const option = el('option', '', text);
+    option.value = value;
+    space.append(option);
+  }
+  const variance = el('canvas', 'lowdim-variance');
+  variance.setAttribute('role', 'img');
+  const errors = el('table', 'lowdim-errors');
+  const errorNote = el('p', 'lowdim-legend muted',
+    'Hands and feet: 3D distance between rebuilt and original, summed over the cycle’s frames, in metres (Tables 3.2–3.3).');
+  const panel = (className, title, ...children) => {
+    const p = el('div', `lowdim-panel ${className}`);
+    const heading = el('h2', '', title);
+    p.append(heading, ...children);
+    return p;
+  };
+  const variancePanel = panel('lowdim-variance-panel', 'Variance ', variance);
+  variancePanel.firstChild.append(el('span', 'lowdim-math', 'ρ(K′)'));
+  const side = el('div', 'lowdim-side');
+  const eigenPanel = panel('lowdim-eigen-panel', 'Eigen space ', eigen, eigenLegend);
+  eigenPanel.firstChild.append(space);
+  side.append(eigenPanel, variancePanel,
+    panel('lowdim-errors-panel', 'End-effector error', errors, errorNote));
+  const body = el('div', 'lowdim-body');
+  body.append(figureArea, side);
+  container.replaceChildren(toolbar, body);
+  return { performer, approach, dims, dimsValue, stretched, exportTrcButton, exportJsonButton, status, figures, eigen,
+    eigenLegend, space, variance, errors };
+}
+
+export function mountLowDimView(container, { state, core }) {
+  const dom = buildDom(container);
+  const figures = new ReconstructionFigures(dom.figures);
+  const eigen = new EigenSpaceView(dom.eigen);
+  let visible = false;
+  let dirty = true;
+  let generation = 0;
+  let settleTimer = null;
+  let result = null;      // the last lowDim result
+  let resultIds = [];     // state take id of result.takes[i]
+  let shownIndex = -1;    // index into result.takes of the performer on screen
+
+  const focusIndex = () => Number(dom.dims.value) - 1;
+  const setStatus = (text) => { dom.status.textContent = text; };
+
+  const fillPerformers = () => {
+    dom.performer.replaceChildren(...state.takes.map((take) => {
+      const option = el('option', '', take.name);
+      option.value = String(take.id);
+      return option;
+    }));
+    dom.performer.value = String(state.selectedTakeId ?? '');
+  };
+
+  const cycleFrame = () => {
+    const t = result?.takes[shownIndex];
+    if (!t) return 0;
+    const length = t.cycle.end - t.cycle.start;
+    const frame = Math.floor(state.time * t.fps + 1e-6) - t.cycle.start;
+    return ((frame % length) + length) % length;
+  };
+
+  const showTime = () => {
+    if (!visible || shownIndex < 0) return;
+    const frame = cycleFrame();
+    figures.setFrame(frame);
+    eigen.setFrame(frame);
+  };
+
+  const showFocus = () => {
+    const i = focusIndex();
+    dom.dimsValue.textContent = `${REBUILT_DIMS[i]}D`;
+    figures.setFocus(i);
+    const t = result?.takes[shownIndex];
+    if (t) renderErrorTable(dom.errors, Array.from(result.dims), t.endEffectorError, i);
+    if (result) {
+      drawVarianceChart(dom.variance, result.variance, result.dims[i]);
+      dom.variance.setAttribute('aria-label', describeVariance(result.variance));
+    }
+    dom.exportTrcButton.textContent = `TRC ${REBUILT_DIMS[i]}D`;
+  };
+
+  const curveLabel = () => {
+    const s = el('span', '', 'curve');
+    s.style.color = CURVE_COLOR;
+    return s;
+  };
+
+  const showPerformer = () => {
+    if (!result) return;
+    const index = Math.max(0, resultIds.indexOf(state.selectedTakeId));
+    shownIndex = index;
+    const t = result.takes[index];
+    figures.setData({ original: t.original, keypose: t.keypose, uniform: t.uniform, dims: Array.from(result.dims) });
+    const uniformSpace = dom.space.value === 'uniform';
+    eigen.setData(uniformSpace ? result.eigenUniformPoses : result.eigenKeyposes,
+      uniformSpace ? t.eigenCurveUniform : t.eigenCurve, index);
+    const axes = Array.from(result.eigenAxes);
+    dom.eigenLegend.replaceChildren(
+      ...axes.map((name, a) => {
+        const s = el('span', 'lowdim-axis', name);
+        s.style.color = AXIS_COLORS[a];
+        return s;
+      }),
+      el('span', '', ` · points: ${uniformSpace ? 'uniform poses' : 'keyposes'} of every cycle, hue = place in the cycle · `),
+      curveLabel(),
+      el('span', '', `: ${state.takes.find((x) => x.id === resultIds[index])?.name ?? ''}`));
+    const cycleSeconds = (t.cycle.end - t.cycle.start) / t.fps;
+    setStatus(`cycle frames ${t.cycle.start}–${t.cycle.end} (${cycleSeconds.toFixed(2)} s, ${t.keyposeFrames.length} keyposes) · ` +
+      `prototype of ${result.takes.length} performers`);
+    showFocus();
+    showTime();
+  };
+
+  const compute = async () => {
+    clearTimeout(settleTimer);
+    if (!visible) return;  // hidden since it was scheduled: computed when shown again (still dirty)
+    dirty = false;
+    const mine = ++generation;
+    const { args, transfer, takeIds } = buildLowDimRequest(state, Number(dom.approach.value));
+    if (args.takes.length === 0) {
+      result = null;
+      shownIndex = -1;
+      figures.clear();
+      eigen.clear();
+      dom.errors.replaceChildren();
+      dom.variance.getContext('2d').clearRect(0, 0, dom.variance.width, dom.variance.height);
+      container.dataset.state = 'empty';
+      setStatus(state.takes.length ? 'waiting for the keyposes…' : 'no takes loaded: open motion capture files or the demo');
+      return;
+    }
+    setStatus(`computing the eigen prototypes of ${args.takes.length} performers…`);
+    container.dataset.state = 'computing';
+    try {
+      const r = await core.call(CoreMessage.LOW_DIM, args, { transfer });
+      if (mine !== generation) return;
+      result = r;
+      resultIds = takeIds;
+      container.dataset.state = 'ready';
+      showPerformer();
+    } catch (error) {
+      if (mine !== generation) return;
+      container.dataset.state = 'error';
+      setStatus(`could not be computed: ${error.message}`);
+      state.report('error', `Eigen motion: ${error.message}`);
+    }
+  };
+
+  const invalidate = () => {
+    dirty = true;
+    if (!visible) return;
+    clearTimeout(settleTimer);
+    settleTimer = setTimeout(compute, SETTLE_MS);
+  };
+
+  state.on(StateEvent.TAKES, () => {
+    fillPerformers();
+    invalidate();
+  });
+  state.on(StateEvent.KEYPOSES, invalidate);
+  state.on(StateEvent.SELECTION, () => {
+    dom.performer.value = String(state.selectedTakeId ?? '');
+    if (visible) showPerformer();
+  });
+  state.on(StateEvent.TIME, showTime);
+  dom.performer.addEventListener('change', () => {
+    const take = state.takes.find((t) => String(t.id) === dom.performer.value);
+    if (take) state.select(take.id);
+  });
+  dom.approach.addEventListener('change', () => {
+    dirty = true;
+    if (visible) compute();
+  });
+  dom.dims.addEventListener('input', showFocus);
+  dom.space.addEventListener('change', () => { if (visible) showPerformer(); });
+  dom.stretched.addEventListener('change', () => figures.setMarkStretched(dom.stretched.checked));
+  new ResizeObserver(() => { if (visible && result) showFocus(); }).observe(dom.variance);
+
+  dom.exportTrcButton.addEventListener('click', async () => {
+    const t = result?.takes[shownIndex];
+    if (!t) return;
+    const i = focusIndex();
+    const name = state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? 'take';
+    try {
+      await exportTrc(core, t.keypose[i], t.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
+    } catch (error) {
+      state.report('error', `TRC export: ${error.message}`);
+    }
+  });
+  dom.exportJsonButton.addEventListener('click', () => {
+    if (!result) return;
+    exportPrototypeJson(result, resultIds.map((id) => state.takes.find((x) => x.id === id)?.name ?? String(id)));
+  });
+  fillPerformers();
+
+  return {
+    setVisible(show) {
+      visible = show;
+      container.hidden = !show;
+      if (show && dirty) compute();
+      else if (show) showPerformer();
+    },
+    /** What is on screen, for tests: the result's numbers for the shown performer. */
+    snapshot() {
+      const t = result?.takes[shownIndex];
+      return t ? {
+        dims: Array.from(result.dims), approach: result.prototype.approach, performer: resultIds[shownIndex],
+        takes: result.takes.length, cycle: { ...t.cycle }, frame: cycleFrame(),
+        variance: { keypose: Array.from(result.variance.keypose), uniform: Array.from(result.variance.uniform) },
+        endEffectorError: { keypose: Array.from(t.endEffectorError.keypose), uniform: Array.from(t.endEffectorError.uniform) },
+        figureRows: { keypose: t.keypose.length, uniform: t.uniform.length }, eigenKeyposes: result.eigenKeyposes.order.length,
+        stretchedLimbs: dom.stretched.checked
+          ? { keypose: [...figures.stretchedCounts.keypose], uniform: [...figures.stretchedCounts.uniform] } : null,
+      } : null;
+    },
+  };
+}
