@@ -20,8 +20,11 @@ declare -A seeds=(
   [fuzz_read_bvh]="bvh/parser-tests"
   [fuzz_read_asf_amc]="cmu-amc"
   [fuzz_read_skeleton_json]=""
+  [fuzz_read_magnetic_csv]=""
 )
-core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/*.cpp) "$generated")
+# The readers, and the body-model code the magnetic-capture reader converts with.
+core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/*.cpp) wasm/core/body/body_model.cpp
+  wasm/core/body/magnetic_block_model.cpp "$generated")
 total=0
 for source in tests/fuzz/fuzz_*.cpp; do
   name=$(basename "$source" .cpp)
@@ -39,6 +42,8 @@ for source in tests/fuzz/fuzz_*.cpp; do
     mkdir -p "$seed_dir"
     find "$data/${seeds[$name]}" -type f -size -64k -exec cp -n {} "$seed_dir/" \;
   fi
+  # Seeds the project makes itself (no data file has the format).
+  [ -d "tests/fuzz/seeds/$name" ] && seed_dir="${seed_dir:-tests/fuzz/seeds/$name}"
   log="$out/$name.log"
   if ! "$binary" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       "$corpus" ${seed_dir:+"$seed_dir"} >"$log" 2>&1; then

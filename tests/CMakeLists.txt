@@ -24,3 +24,11 @@ if(benchmark_FOUND AND KEYPOSE_NATIVE_BENCHES)
     target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   endforeach()
 endif()
+
+# The command line end to end: a magnetic-capture CSV (a seed the project made from the body model) converted to TRC.
+if(TARGET keypose)
+  add_test(NAME Cli.ConvertMagneticCsvToTrc
+           COMMAND keypose convert ${CMAKE_SOURCE_DIR}/tests/fuzz/seeds/fuzz_read_magnetic_csv/own-offsets.csv
+                   ${CMAKE_CURRENT_BINARY_DIR}/own-offsets.trc)
+  set_tests_properties(Cli.ConvertMagneticCsvToTrc PROPERTIES PASS_REGULAR_EXPRESSION "\"synthesized\": *0")
+endif()

@@ -43,8 +43,10 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
 
   std::vector<std::string> missing_frame;
   auto require = [&](const std::vector<int>& markers) {
-    for (int b : markers)
-      if (source[b] < 0) missing_frame.push_back(model.markers[b].name);
+    for (int b : markers)  // the groups overlap (the waist is both centre and back): name each marker once
+      if (source[b] < 0 &&
+          std::find(missing_frame.begin(), missing_frame.end(), model.markers[b].name) == missing_frame.end())
+        missing_frame.push_back(model.markers[b].name);
   };
   require(model.center_markers);
   require(model.frame_up_markers);

@@ -6,6 +6,7 @@
 #include "core/io/read_asf_amc.h"
 #include "core/io/read_bvh.h"
 #include "core/io/read_c3d.h"
+#include "core/io/read_magnetic_csv.h"
 #include "core/io/read_skeleton_json.h"
 #include "core/io/read_trc.h"
 
@@ -42,6 +43,7 @@ MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name) 
   if (looks_like_c3d(bytes)) return MotionFormat::kC3d;
   if (looks_like_bvh(bytes)) return MotionFormat::kBvh;
   if (looks_like_trc(bytes)) return MotionFormat::kTrc;
+  if (looks_like_magnetic_csv(bytes)) return MotionFormat::kMagneticCsv;
   if (starts_with_json_object(bytes)) return MotionFormat::kSkeletonJson;
   const std::string ext = extension_of(file_name);
   if (ext == "c3d") return MotionFormat::kC3d;
@@ -50,6 +52,7 @@ MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name) 
   if (ext == "amc") return MotionFormat::kAmc;
   if (ext == "asf") return MotionFormat::kAsf;
   if (ext == "json") return MotionFormat::kSkeletonJson;
+  if (ext == "csv") return MotionFormat::kMagneticCsv;
   return MotionFormat::kUnknown;
 }
 
@@ -69,6 +72,9 @@ Result<Take> read_take(ByteView bytes, const std::string& file_name, ByteView co
     case MotionFormat::kSkeletonJson:
       take = read_skeleton_json(bytes);
       break;
+    case MotionFormat::kMagneticCsv:
+      take = read_magnetic_csv(bytes);
+      break;
     case MotionFormat::kAmc:
       if (companion.size == 0)
         return make_error(
@@ -81,7 +87,8 @@ Result<Take> read_take(ByteView bytes, const std::string& file_name, ByteView co
                         "an ASF file holds only a skeleton: open it with its AMC motion");
     case MotionFormat::kUnknown:
       return make_error(ErrorCode::kUnsupportedFormat,
-                        "not a motion format Keypose Studio reads (C3D, TRC, BVH, ASF+AMC, skeleton JSON)");
+                        "not a motion format Keypose Studio reads (C3D, TRC, BVH, ASF+AMC, skeleton JSON, "
+                        "magnetic-capture CSV)");
   }
   if (take.ok() && take->subject.empty()) take->subject = stem_of(file_name);
   return take;

@@ -9,9 +9,10 @@
 
 namespace keypose {
 
-enum class MotionFormat { kUnknown, kC3d, kTrc, kBvh, kAmc, kAsf, kSkeletonJson };
+enum class MotionFormat { kUnknown, kC3d, kTrc, kBvh, kAmc, kAsf, kSkeletonJson, kMagneticCsv };
 
-// The format of a file from its first bytes, falling back on the extension of file_name.
+// The format of a file from its first bytes, falling back on the extension of file_name (a .csv without the
+// magnetic-capture magic line is still given to that reader, whose error then says what a CSV must hold).
 MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name);
 
 // bytes: the file; file_name: its name (for the extension and the take's subject when the file names none);
