@@ -1,9 +1,21 @@
 #!/usr/bin/env bash
-# Benchmarks (not part of npm test): the native stages on real data. Results go to build/bench/.
+# Benchmarks (not part of npm test). Results go to build/bench/.
+#   native: the core's stages on real data (Google Benchmark executables of $NATIVE_DIR, default build/native)
+#   browser: our wasm trackBeats vs essentia.js's beat trackers in Debian's Chromium, scored with mir_eval's
+#            definitions (tests/bench/bench-beats-browser.mjs; wasm from $KEYPOSE_WASM_DIR, default build/wasm)
+# Usage: scripts/bench.sh [native|browser|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p build/bench
-for bench in build/native/tests/bench_*; do
-  [ -x "$bench" ] || continue
-  "$bench" --benchmark_out="build/bench/$(basename "$bench").json" --benchmark_out_format=json
-done
+what="${1:-all}"
+
+if [ "$what" = native ] || [ "$what" = all ]; then
+  for bench in "${NATIVE_DIR:-build/native}"/tests/bench_*; do
+    [ -x "$bench" ] || continue
+    "$bench" --benchmark_out="build/bench/$(basename "$bench").json" --benchmark_out_format=json
+  done
+fi
+
+if [ "$what" = browser ] || [ "$what" = all ]; then
+  node tests/bench/bench-beats-browser.mjs
+fi

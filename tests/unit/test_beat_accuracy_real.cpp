@@ -1,12 +1,13 @@
 // Beat-tracking accuracy on real, human-annotated music (mir_eval scores), and the time it takes.
-// FLAC files (bayesbeat guitar) need libsndfile: they are scored through the CLI (`keypose beats
-// --reference`).
+// The FLAC guitar takes (bayesbeat) are decoded by libsndfile (beat_audio_for_tests.h).
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
+#include "beat_audio_for_tests.h"
 #include "core/io/bytes.h"
 #include "core/rhythm/beat_scores.h"
 #include "core/rhythm/read_beat_annotations.h"
@@ -31,7 +32,9 @@ double read_bpm(const std::string& path) {
 
 Scored score_file(const std::string& wav, const std::string& beats, double reference_bpm,
                   const BeatScoreOptions& score_options = {}) {
-  const AudioSignal audio = testing::decode_wav_for_tests(testing::read_bytes(wav));
+  const bool is_wav = wav.size() > 4 && wav.compare(wav.size() - 4, 4, ".wav") == 0;
+  const AudioSignal audio =
+      is_wav ? testing::decode_wav_for_tests(testing::read_bytes(wav)) : testing::decode_with_sndfile(wav);
   EXPECT_GT(audio.samples.size(), 0u) << wav;
   const auto reference = read_beat_annotations(ByteView(testing::read_bytes(beats)).text());
   EXPECT_TRUE(reference.ok()) << beats;
@@ -51,17 +54,20 @@ Scored score_file(const std::string& wav, const std::string& beats, double refer
   return out;
 }
 
-// Measured (RelWithDebInfo, defaults): waltz F 0.971 CMLt 0.943; GTZAN country F 0.944 CMLt 0.944; both
-// tempos within 4 %. The bounds sit a little below, so a regression shows and noise does not. essentia.js's
-// best tracker reaches F 0.92-0.97 on the waltz (we: 0.971) and ~0.96 on GTZAN (we: 0.944).
+// Measured (Release, defaults): waltz F 1.000 CMLt 1.000; GTZAN country F 0.958 CMLt 0.972; both tempos
+// within 4 %. Before the log-power onsets and the gentler end trimming: waltz F 0.971, GTZAN 0.944. The
+// bounds sit a little below, so a regression shows and noise does not. essentia.js 0.1.3 measured in the same
+// browser run (tests/bench/bench-beats-browser.mjs): BeatTrackerDegara waltz 0.972, GTZAN 0.958;
+// BeatTrackerMultiFeature 0.917, 0.958. GTZAN's one missed annotation is in its opening ritardando
+// (4.5-6.9 s, intervals up to 0.81 s against 0.71 s after), where the grid takes four beats for three.
 TEST(BeatAccuracyReal, BallroomWaltz) {
   KEYPOSE_REQUIRE_FILE(wav, "beats/ballroom_Waltz_Media-105901.wav");
   KEYPOSE_REQUIRE_FILE(beats, "beats/ballroom_Waltz_Media-105901.beats");
   KEYPOSE_REQUIRE_FILE(bpm, "beats/ballroom_Waltz_Media-105901.bpm");
   const Scored s = score_file(wav, beats, read_bpm(bpm));
-  EXPECT_GE(s.scores.f_measure, 0.96);
-  EXPECT_GE(s.scores.cmlt, 0.93);
-  EXPECT_GE(s.scores.amlt, 0.93);
+  EXPECT_GE(s.scores.f_measure, 0.98);
+  EXPECT_GE(s.scores.cmlt, 0.97);
+  EXPECT_GE(s.scores.amlt, 0.97);
   EXPECT_TRUE(s.tempo.acc1);
 }
 
@@ -70,18 +76,43 @@ TEST(BeatAccuracyReal, GtzanCountry) {
   KEYPOSE_REQUIRE_FILE(beats, "beats/gtzan_country.00000.beats");
   KEYPOSE_REQUIRE_FILE(bpm, "beats/gtzan_country.00000.bpm");
   const Scored s = score_file(wav, beats, read_bpm(bpm));
-  EXPECT_GE(s.scores.f_measure, 0.93);
-  EXPECT_GE(s.scores.cmlt, 0.93);
+  EXPECT_GE(s.scores.f_measure, 0.95);
+  EXPECT_GE(s.scores.cmlt, 0.96);
   EXPECT_TRUE(s.tempo.acc1);
 }
 
-TEST(BeatAccuracyReal, MeanFOverTheAnnotatedWavFilesReachesTheIssuesTarget) {
+// bayesbeat's guitar takes: 2/4 at 120 BPM and 3/4 at 140 BPM, played to a grid (SOURCE.txt). Measured:
+// F 1.000 CMLt 1.000 on both, tempo within 1 %.
+TEST(BeatAccuracyReal, GuitarDuple) {
+  KEYPOSE_REQUIRE_SNDFILE();
+  KEYPOSE_REQUIRE_FILE(flac, "beats/bayesbeat/guitar_duple.flac");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/bayesbeat/guitar_duple.beats");
+  const Scored s = score_file(flac, beats, 120);
+  EXPECT_GE(s.scores.f_measure, 0.98);
+  EXPECT_GE(s.scores.cmlt, 0.98);
+  EXPECT_TRUE(s.tempo.acc1);
+}
+
+TEST(BeatAccuracyReal, GuitarTriple) {
+  KEYPOSE_REQUIRE_SNDFILE();
+  KEYPOSE_REQUIRE_FILE(flac, "beats/bayesbeat/guitar_triple.flac");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/bayesbeat/guitar_triple.beats");
+  const Scored s = score_file(flac, beats, 140);
+  EXPECT_GE(s.scores.f_measure, 0.98);
+  EXPECT_GE(s.scores.cmlt, 0.98);
+  EXPECT_TRUE(s.tempo.acc1);
+}
+
+TEST(BeatAccuracyReal, MeanFOverTheAnnotatedFilesReachesTheIssuesTarget) {
+  KEYPOSE_REQUIRE_SNDFILE();
   KEYPOSE_REQUIRE_FILE(waltz, "beats/ballroom_Waltz_Media-105901.wav");
   KEYPOSE_REQUIRE_FILE(country, "beats/gtzan_country.00000.wav");
-  const double f1 = score_file(waltz, waltz.substr(0, waltz.size() - 4) + ".beats", 84).scores.f_measure;
-  const double f2 =
-      score_file(country, country.substr(0, country.size() - 4) + ".beats", 85.53).scores.f_measure;
-  EXPECT_GE((f1 + f2) / 2, 0.95);
+  KEYPOSE_REQUIRE_FILE(duple, "beats/bayesbeat/guitar_duple.flac");
+  KEYPOSE_REQUIRE_FILE(triple, "beats/bayesbeat/guitar_triple.flac");
+  double sum = 0;
+  for (const auto& [audio, bpm] : {std::pair{waltz, 84.0}, {country, 85.53}, {duple, 120.0}, {triple, 140.0}})
+    sum += score_file(audio, audio.substr(0, audio.find_last_of('.')) + ".beats", bpm).scores.f_measure;
+  EXPECT_GE(sum / 4, 0.98);  // measured 0.990; the issue asks for 0.95
 }
 
 // madmom's sample is 2.8 s: every beat is before mir_eval's 5 s, so it is scored without trimming. Measured:

@@ -1,5 +1,6 @@
 #include "core/rhythm/onset_strength.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -68,6 +69,39 @@ TEST(OnsetStrength, PeaksAtEveryClickAndIsQuietBetween) {
     const int mid = static_cast<int>(std::round((t + 0.185) * curve->frame_rate));
     EXPECT_LT(curve->values[mid], 0.01 * curve->values[arg]) << t;
   }
+}
+
+// The default compression is close to log power: a rise counts by its ratio, so the same music 40 dB quieter
+// gives nearly the same curve up to scale (an offbeat quiet guitar counts as much as a loud drum).
+TEST(OnsetStrength, ALevelChangeOf40DbHardlyChangesTheCurvesShape) {
+  std::vector<double> times;
+  for (double t = 0.3; t < 5.0; t += 0.41) times.push_back(t);
+  AudioSignal loud = click_train(22050, 5.0, times);
+  std::mt19937 rng(9);
+  std::normal_distribution<float> hiss(0, 1e-3f);  // a noise floor, so that quiet is not digital silence
+  for (float& x : loud.samples) x += hiss(rng);
+  AudioSignal quiet = loud;
+  for (float& x : quiet.samples) x *= 0.01f;
+  const auto a = onset_strength(loud), b = onset_strength(quiet);
+  ASSERT_TRUE(a.ok() && b.ok());
+  double ab = 0, aa = 0, bb = 0;
+  for (size_t i = 0; i < a->values.size(); ++i) {
+    ab += a->values[i] * b->values[i];
+    aa += a->values[i] * a->values[i];
+    bb += b->values[i] * b->values[i];
+  }
+  EXPECT_GT(ab / std::sqrt(aa * bb), 0.9);  // cosine similarity of the two curves
+  // With the old, gentler compression (gain 1e4) the quiet copy's clicks nearly vanish into the floor:
+  // the test above is not true of every compression.
+  OnsetStrengthOptions gentle;
+  gentle.log_gain = 1e4;
+  const auto g_loud = onset_strength(loud, gentle), g_quiet = onset_strength(quiet, gentle);
+  ASSERT_TRUE(g_loud.ok() && g_quiet.ok());
+  const double peak_loud = *std::max_element(g_loud->values.begin(), g_loud->values.end());
+  const double peak_quiet = *std::max_element(g_quiet->values.begin(), g_quiet->values.end());
+  const double peak_a = *std::max_element(a->values.begin(), a->values.end());
+  const double peak_b = *std::max_element(b->values.begin(), b->values.end());
+  EXPECT_GT(peak_b / peak_a, 2 * peak_quiet / peak_loud);
 }
 
 TEST(OnsetStrength, SilenceGivesZerosAndNoNaN) {

@@ -107,6 +107,61 @@ TEST(TrackBeats, FollowsATempoDriftFrom120To126BpmOverAMinute) {
   EXPECT_NEAR(early_bpm, 120.5, 1.0);
 }
 
+TEST(TrackBeats, FollowsASlowingTempoFrom128To116BpmOverFortySeconds) {
+  std::mt19937 rng(12);
+  AudioSignal a = silence(41);
+  const std::vector<double> truth = drifting_beats(0.5, 40, 128, 116);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  const BeatScores s = score(truth, *grid);
+  EXPECT_GE(s.f_measure, 0.97);
+  EXPECT_GE(s.cmlt, 0.95);
+  const auto& b = grid->times_s;
+  ASSERT_GT(b.size(), 20u);
+  EXPECT_NEAR(60.0 * 10 / (b[10] - b[0]), 127, 1.5);
+  EXPECT_NEAR(60.0 * 10 / (b[b.size() - 1] - b[b.size() - 11]), 117, 1.5);
+}
+
+// Syncopation: every second off-beat carries a loud accent (kick and snare-like noise together), so the
+// strongest onsets of a bar are not on its beats; the steady quieter beats must still win.
+TEST(TrackBeats, SyncopatedOffBeatAccentsDoNotTakeThePhase) {
+  std::mt19937 rng(13);
+  AudioSignal a = silence(24);
+  const std::vector<double> truth = drifting_beats(0.3, 23, 110, 110);
+  const double half = 30.0 / 110;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    add_kick(a, truth[i], 0.5f);
+    add_click(a, truth[i], 0.3f, false, rng);
+    if (i % 2 == 1) {
+      add_kick(a, truth[i] + half, 0.3f);
+      add_click(a, truth[i] + half, 0.7f, false, rng);
+    }
+  }
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  EXPECT_NEAR(grid->tempo_bpm, 110, 1.5);
+  const BeatScores s = score(truth, *grid);
+  EXPECT_GE(s.f_measure, 0.95);
+  EXPECT_GE(s.cmlt, 0.9);
+}
+
+TEST(TrackBeats, FromAKeptOnsetCurveGivesTheSameBeatsAsFromAudio) {
+  std::mt19937 rng(14);
+  AudioSignal a = silence(20);
+  for (double t : drifting_beats(0.4, 19, 100, 100)) {
+    add_kick(a, t, 0.6f);
+    add_click(a, t + 0.3, 0.8f, true, rng);
+  }
+  const auto from_audio = track_beats(a);
+  const auto onset = onset_strength(a);
+  ASSERT_TRUE(from_audio.ok() && onset.ok());
+  const auto from_curve = track_beats(*onset);
+  ASSERT_TRUE(from_curve.ok());
+  EXPECT_EQ(from_curve->times_s, from_audio->times_s);  // the bass check included (see the test below)
+  EXPECT_EQ(from_curve->confidence, from_audio->confidence);
+}
+
 TEST(TrackBeats, LouderOffBeatHiHatsDoNotMoveThePhaseFromTheKick) {
   std::mt19937 rng(3);
   AudioSignal a = silence(20);

@@ -9,8 +9,10 @@ const require = createRequire(import.meta.url);
 
 let corePromise = null;
 export function loadCore() {
-  const js = path.join(repo, 'build/wasm/keypose_core_node.cjs');
-  const wasm = path.join(repo, 'build/wasm/keypose_core_node.wasm');
+  // $KEYPOSE_WASM_DIR points the tests at another build (a helper's, a benchmark's); build/wasm by default.
+  const dir = path.resolve(repo, process.env.KEYPOSE_WASM_DIR || 'build/wasm');
+  const js = path.join(dir, 'keypose_core_node.cjs');
+  const wasm = path.join(dir, 'keypose_core_node.wasm');
   // Node 20's fetch cannot load file paths in emscripten 3.1.6's loader: hand it the bytes.
   corePromise ??= require(js)({ wasmBinary: fs.readFileSync(wasm) });
   return corePromise;

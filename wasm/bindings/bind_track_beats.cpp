@@ -21,7 +21,7 @@ val track_beats_js(const val& samples, const val& sample_rate, const val& option
   o.tempo.prior_bpm = number_option(options, "priorBpm", o.tempo.prior_bpm);
   auto onset = onset_strength(audio, o.onset);
   if (!onset) return error_object(onset.error());
-  auto beats = track_beats_in_curve(onset->values, onset->frame_rate, o);
+  auto beats = track_beats(*onset, o);  // the same path as native (it checks the off-beat bass band too)
   if (!beats) return error_object(beats.error());
   val curve = val::object();
   curve.set("values", float32_from(onset->values));

@@ -21,8 +21,12 @@ struct OnsetStrengthOptions {
   double min_hz = 30;     // bins below (rumble) and above (hiss) do not contribute
   double max_hz = 5000;
   // p(t,f) = log(1 + log_gain · power) when > 0 (perceptual loudness: quiet instruments count too);
-  // 0 uses raw power as the method's text does.
-  double log_gain = 1e4;
+  // 0 uses raw power as the method's text does. A large gain makes it log power with a floor 1e-7 below
+  // full scale: a rise counts by its ratio, whatever the instrument's level. Measured (mir_eval F, waltz /
+  // GTZAN country / guitar 2/4 / guitar 3/4): 1e4 0.971 / 0.944 / 1 / 1; 1e5 GTZAN 0.917; 1e6 and up to 1e8
+  // 0.971 / 0.958 / 1 / 1 (GTZAN CMLt 0.944 -> 0.972 from 1e7), all with the end trimming of then (0.15);
+  // 100 and 0 lose GTZAN's tempo (168 BPM).
+  double log_gain = 1e7;
   // The bass band (kick drum, bass notes) is also summed on its own: it tells the beat from the off-beat.
   double low_band_max_hz = 200;
 };

@@ -146,12 +146,14 @@ std::vector<double> beat_strength(const std::vector<int>& beats, const std::vect
 }
 
 // Drops leading and trailing beats that sit on nothing (silence before and after the music). The onset
-// under the beat itself decides: a neighbour's strength must not keep a beat in silence.
+// under the beat itself decides: a neighbour's strength must not keep a beat in silence. The threshold,
+// 7.5 % of the beats' RMS onset, keeps a fade-out's beats: measured 0.15 dropped the Ballroom waltz's last
+// two annotated beats (F 0.971 -> 1.000 at 0.05-0.10; the other files unchanged).
 void trim_weak_ends(std::vector<int>& beats, const std::vector<double>& local) {
   if (beats.size() < 3) return;
   double sq = 0;
   for (int b : beats) sq += local[b] * local[b];
-  const double threshold = 0.15 * std::sqrt(sq / beats.size());
+  const double threshold = 0.075 * std::sqrt(sq / beats.size());
   size_t first = 0, last = beats.size();
   while (first < last && local[beats[first]] < threshold) ++first;
   while (last > first && local[beats[last - 1]] < threshold) --last;
@@ -293,7 +295,11 @@ Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& o
     return make_error(ErrorCode::kEmptyInput, "track_beats: the audio has no samples");
   auto onset = onset_strength(audio, options.onset);
   if (!onset) return onset.error();
-  return track(onset->values, &onset->low_band, onset->frame_rate, options);
+  return track_beats(*onset, options);
+}
+
+Result<BeatGrid> track_beats(const OnsetCurve& onset, const BeatTrackOptions& options) {
+  return track(onset.values, &onset.low_band, onset.frame_rate, options);
 }
 
 }  // namespace keypose

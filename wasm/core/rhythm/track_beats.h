@@ -47,8 +47,11 @@ struct BeatTrackOptions {
 Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double curve_rate,
                                       const BeatTrackOptions& options = {});
 
-// onset_strength(audio, options.onset), then as track_beats_in_curve plus the off-beat check on the bass
-// band.
+// As track_beats_in_curve on onset.values, plus the off-beat check on onset.low_band (when it has as many
+// frames): for callers that keep the onset curve (the wasm binding shows it on the timeline).
+Result<BeatGrid> track_beats(const OnsetCurve& onset, const BeatTrackOptions& options = {});
+
+// onset_strength(audio, options.onset), then track_beats(onset, options).
 Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& options = {});
 
 }  // namespace keypose

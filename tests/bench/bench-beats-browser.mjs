@@ -1,0 +1,172 @@
+// Beat trackers side by side in Debian's Chromium: our wasm trackBeats against essentia.js's
+// BeatTrackerDegara and BeatTrackerMultiFeature on the same annotated audio, in one run. The page decodes each
+// file with Web Audio at 44.1 kHz mono and times every tracker on its main thread; beats are scored here with
+// our mir_eval implementation (scoreBeats from the node build of the same wasm core).
+//
+//   node tests/bench/bench-beats-browser.mjs
+//   KEYPOSE_WASM_DIR=build/h2-wasm KEYPOSE_BENCH_PORT=8091 KEYPOSE_DATA=../shared/data node tests/...
+//
+// Writes build/bench/beats-browser.md and .json and prints the table.
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { startStaticServer } from './browser/static-server.mjs';
+
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const wasmDir = path.resolve(repo, process.env.KEYPOSE_WASM_DIR || 'build/wasm');
+const dataDir = path.resolve(repo, process.env.KEYPOSE_DATA || '../shared/data');
+const port = Number(process.env.KEYPOSE_BENCH_PORT || 8091);
+const outDir = path.join(repo, 'build/bench');
+
+// Annotated files whose beats reach past mir_eval's first 5 s (madmom's 2.8 s sample does not).
+const FILES = [
+  { audio: 'beats/ballroom_Waltz_Media-105901.wav', beats: 'beats/ballroom_Waltz_Media-105901.beats',
+    bpmFile: 'beats/ballroom_Waltz_Media-105901.bpm' },
+  { audio: 'beats/gtzan_country.00000.wav', beats: 'beats/gtzan_country.00000.beats',
+    bpmFile: 'beats/gtzan_country.00000.bpm' },
+  { audio: 'beats/bayesbeat/guitar_duple.flac', beats: 'beats/bayesbeat/guitar_duple.beats' },
+  { audio: 'beats/bayesbeat/guitar_triple.flac', beats: 'beats/bayesbeat/guitar_triple.beats' },
+];
+// Ours is quick: more runs give a steadier median. MultiFeature takes seconds per file.
+const RUNS = { ours: 7, 'essentia BeatTrackerDegara': 5, 'essentia BeatTrackerMultiFeature': 3 };
+
+const LAUNCH_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', '--mute-audio'];
+
+function loadScorer() {
+  const require = createRequire(import.meta.url);
+  const js = path.join(wasmDir, 'keypose_core_node.cjs');
+  const wasm = path.join(wasmDir, 'keypose_core_node.wasm');
+  if (!fs.existsSync(js) || !fs.existsSync(path.join(wasmDir, 'keypose_core.mjs')))
+    throw new Error(`no wasm build in ${wasmDir}: build keypose_core_web and keypose_core_node first`);
+  return require(js)({ wasmBinary: fs.readFileSync(wasm) });
+}
+
+/** Beat times (first column) of an annotation file. */
+function readBeats(file) {
+  return Float64Array.from(fs.readFileSync(file, 'utf8').split('\n')
+    .map((line) => line.trim().split(/\s+/)[0]).filter((x) => x !== '' && x !== undefined)
+    .map(Number).filter(Number.isFinite));
+}
+
+function medianInterval(times) {
+  const d = [];
+  for (let i = 1; i < times.length; i++) d.push(times[i] - times[i - 1]);
+  d.sort((a, b) => a - b);
+  return d.length ? d[Math.floor(d.length / 2)] : NaN;
+}
+
+/** Reference tempo: the .bpm file when there is one, else 60 / the median annotated interval. */
+function referenceBpm(file, beats) {
+  if (file.bpmFile && fs.existsSync(path.join(dataDir, file.bpmFile)))
+    return Number(fs.readFileSync(path.join(dataDir, file.bpmFile), 'utf8').trim());
+  return 60 / medianInterval(beats);
+}
+
+const fixed = (x, digits) => (Number.isFinite(x) ? x.toFixed(digits) : '–');
+
+function markdown(rows, meta) {
+  const lines = [
+    '# Beat trackers in Chromium: ours (wasm) vs essentia.js',
+    '',
+    `Chromium ${meta.browser}, essentia.js ${meta.essentiaVersion} (npm 0.1.3), keypose core ${meta.coreVersion}, ` +
+      `wasm from \`${path.relative(repo, wasmDir)}\`. Every tracker runs on the page's main thread on the same ` +
+      'mono 44.1 kHz signal (Web Audio decodeAudioData at 44.1 kHz, channels averaged), the trackers taking ' +
+      `turns; times are medians of ${Object.entries(RUNS).map(([k, v]) => `${v} (${k})`).join(', ')} runs, ` +
+      'input conversion and output copy included, scaled to 30 s of audio. ' +
+      'Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo within 4 % (acc1; acc2 also ' +
+      '×2, ×3, ½, ⅓) of 60 / median beat interval. Ratio = this tracker\'s time / essentia\'s fastest on the file.',
+    '',
+    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s | ratio vs essentia\'s fastest |',
+    '|---|---|---|---|---|---|---|---|---|',
+  ];
+  for (const r of rows) {
+    lines.push(`| ${r.file} | ${r.tracker} | ${fixed(r.fMeasure, 3)} | ${fixed(r.cmlt, 3)} | ${fixed(r.amlt, 3)} | ` +
+      `${fixed(r.tempoBpm, 1)} (${fixed(r.referenceBpm, 1)}) | ${r.acc1 ? 'yes' : r.acc2 ? 'multiple' : 'no'} | ` +
+      `${fixed(r.msPer30s, 1)} | ${fixed(r.ratio, 3)} |`);
+  }
+  lines.push('');
+  const mean = (tracker, key) => {
+    const v = rows.filter((r) => r.tracker === tracker).map((r) => r[key]);
+    return v.reduce((a, b) => a + b, 0) / v.length;
+  };
+  lines.push('| tracker | mean F | mean CMLt | mean AMLt | mean ms for 30 s |', '|---|---|---|---|---|');
+  for (const tracker of Object.keys(RUNS))
+    lines.push(`| ${tracker} | ${fixed(mean(tracker, 'fMeasure'), 3)} | ${fixed(mean(tracker, 'cmlt'), 3)} | ` +
+      `${fixed(mean(tracker, 'amlt'), 3)} | ${fixed(mean(tracker, 'msPer30s'), 1)} |`);
+  lines.push('', `essentia's fastest / ours (mean over files): ${fixed(meta.speedup, 1)}× — ours takes ` +
+    `${fixed(100 / meta.speedup, 1)} % of its time.`, '');
+  return lines.join('\n');
+}
+
+async function main() {
+  const scorer = await loadScorer();
+  const mounts = {
+    '/bench/': path.join(repo, 'tests/bench/browser'),
+    '/essentia/': path.join(repo, 'node_modules/essentia.js/dist'),
+    '/wasm/': wasmDir,
+    '/data/': dataDir,
+  };
+  const server = await startStaticServer(mounts, port);
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: LAUNCH_ARGS });
+  const rows = [];
+  const meta = { browser: browser.version() };
+  try {
+    const page = await browser.newPage();
+    page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
+    const outside = [];
+    page.on('request', (request) => {
+      if (!request.url().startsWith(`http://127.0.0.1:${port}/`)) outside.push(request.url());
+    });
+    await page.goto(`http://127.0.0.1:${port}/bench/bench.html`);
+    await page.waitForFunction(() => window.bench || window.benchError, null, { timeout: 60_000 });
+    const failed = await page.evaluate(() => window.benchError);
+    if (failed) throw new Error(`bench page: ${failed}`);
+    Object.assign(meta, await page.evaluate(() => ({
+      essentiaVersion: window.bench.essentiaVersion, coreVersion: window.bench.coreVersion })));
+
+    const speedups = [];
+    for (const file of FILES) {
+      if (!fs.existsSync(path.join(dataDir, file.audio))) {
+        console.error(`skipped (absent): ${file.audio}`);
+        continue;
+      }
+      const reference = readBeats(path.join(dataDir, file.beats));
+      const refBpm = referenceBpm(file, reference);
+      const result = await page.evaluate(([url, runs]) => window.bench.runFile(url, runs),
+        [`/data/${file.audio}`, RUNS]);
+      const perFile = [];
+      for (const [tracker, t] of Object.entries(result.trackers)) {
+        const estimated = Float64Array.from(t.beats);
+        const s = scorer.scoreBeats(reference, estimated);
+        if (!s.ok) throw new Error(`scoreBeats(${file.audio}, ${tracker}): ${s.error.message}`);
+        const tempoBpm = 60 / medianInterval(estimated);
+        const tempo = Number.isFinite(tempoBpm) ? scorer.scoreTempo(tempoBpm, refBpm) : { acc1: false, acc2: false };
+        perFile.push({ file: path.basename(file.audio), tracker, fMeasure: s.fMeasure, cmlt: s.cmlt, amlt: s.amlt,
+          tempoBpm, referenceBpm: refBpm, acc1: tempo.acc1, acc2: tempo.acc2, beats: t.beats.length,
+          medianMs: t.medianMs, minMs: t.minMs, runsMs: t.ms, durationS: result.durationS, msPer30s: t.medianMs * 30 / result.durationS });
+      }
+      const fastest = Math.min(...perFile.filter((r) => r.tracker.startsWith('essentia')).map((r) => r.medianMs));
+      for (const r of perFile) r.ratio = r.medianMs / fastest;
+      speedups.push(fastest / perFile.find((r) => r.tracker === 'ours').medianMs);
+      rows.push(...perFile);
+    }
+    if (outside.length) throw new Error(`the bench page asked outside the machine: ${outside.join(', ')}`);
+    meta.speedup = speedups.reduce((a, b) => a + b, 0) / speedups.length;
+  } finally {
+    await browser.close();
+    server.close();
+  }
+  const table = markdown(rows, meta);
+  fs.mkdirSync(outDir, { recursive: true });
+  fs.writeFileSync(path.join(outDir, 'beats-browser.md'), table);
+  fs.writeFileSync(path.join(outDir, 'beats-browser.json'), JSON.stringify({ meta, runs: RUNS, rows }, null, 2));
+  console.log(table);
+}
+
+main().catch((error) => {
+  console.error(error);
+  process.exit(1);
+});
