@@ -9,6 +9,8 @@ if(NOT MSVC)
 endif()
 
 if(EMSCRIPTEN)
+  # WebAssembly SIMD (every current browser has it): the compiler vectorises the spectrogram and energy loops.
+  target_compile_options(keypose_core PUBLIC -msimd128)
   # Linked twice from the same objects (emscripten 3.1.6 cannot make one module for browser and node).
   file(GLOB KEYPOSE_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
   add_library(keypose_bindings OBJECT ${KEYPOSE_BINDING_SOURCES})
