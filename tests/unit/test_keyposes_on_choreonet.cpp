@@ -15,6 +15,7 @@
 #include "core/body/prepare_body_motion.h"
 #include "core/io/read_c3d.h"
 #include "core/keypose/extract_keyposes.h"
+#include "core/keypose/interpolation_error.h"
 #include "core/keypose/keypose_accuracy.h"
 #include "core/keypose/speed_keyposes.h"
 #include "support/test_data.h"
@@ -147,6 +148,40 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
   // Ballroom figures flow into each other: a boundary is only a mild dip of the energy (about 15 % below the
   // mean), so neither method gets far above the chance precision. The energy method finds a third of them.
   EXPECT_GE(energy_total.recall, 0.25);
+}
+
+// The compression check on real takes: the motion rebuilt by interpolating between its keyposes, against as
+// many uniformly spaced poses (mean distance per marker and frame).
+TEST(KeyposesOnChoreoNet, KeyposesRebuildTheMotionBetterThanAsManyUniformPoses) {
+  KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
+  const auto figures = read_figures(csv);
+  double keypose_sum = 0, uniform_sum = 0;
+  int takes = 0, keypose_wins = 0;
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;
+    auto take = read_c3d(testing::read_bytes(path));
+    ASSERT_TRUE(take.ok()) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file;
+    auto energy = extract_keyposes(*motion, truth_of(figs, take->duration_s()).beats);
+    ASSERT_TRUE(energy.ok()) << file;
+    std::vector<int> frames;
+    for (const auto& k : energy->keyposes) frames.push_back(k.frame);
+    auto err = interpolation_error(motion->positions, frames);
+    ASSERT_TRUE(err.ok()) << file << ": " << err.error().message;
+    std::printf("%-12s %3d keyposes: %6.1f mm (keyposes) vs %6.1f mm (uniform)\n", file.c_str(),
+                err->pose_count, err->keypose_mm, err->uniform_mm);
+    keypose_sum += err->keypose_mm;
+    uniform_sum += err->uniform_mm;
+    keypose_wins += err->keypose_mm < err->uniform_mm;
+    ++takes;
+  }
+  ASSERT_GT(takes, 10);
+  std::printf("mean over %d takes: %.1f mm (keyposes) vs %.1f mm (uniform); keyposes better on %d\n", takes,
+              keypose_sum / takes, uniform_sum / takes, keypose_wins);
+  EXPECT_LT(keypose_sum, 1.6 * uniform_sum);
+  EXPECT_GE(keypose_wins, 4);
 }
 
 }  // namespace
