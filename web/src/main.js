@@ -14,6 +14,7 @@ import { keyposeSheet } from './export/keypose-sheet.js';
 import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
 import { mountLowDimView } from './lowdim/lowdim-view.js';
+import { mountStyleView } from './style/style-view.js';
 import { persistKeyposeOptions } from './settings-store.js';
 import { mountBeatControls } from './ui/beat-controls.js';
 import { mountFileOpen } from './ui/file-open.js';
@@ -101,6 +102,7 @@ $('demo-button').addEventListener('click', () => loadDemo({ state, core, player,
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
 window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core };
+window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
 mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
   studio: { elements: [$('stage').parentElement] },

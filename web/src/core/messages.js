@@ -5,7 +5,7 @@ export const CoreMessage = Object.freeze({
   TRACK_BEATS: 'trackBeats',          // {samples: Float32Array, sampleRate, options} → {beats, onset}
   EXTRACT_KEYPOSES: 'extractKeyposes', // {positions: Float32Array, fps, beatTimes: Float64Array, options} → {energy, candidates, keyposes}
   SWEEP_THRESHOLDS: 'sweepThresholds', // {positions, fps, beatTimes, referenceTimes, options} → {rows: [{prime, height, global, combined}]}
-  STYLE_RECOGNIZE: 'recognizeStyle',  // {takes, segments, probes, mode, alien, options} → see wasm/bindings/bind_recognize_style.cpp
+  STYLE_RECOGNIZE: 'recognizeStyle',  // {takes: [{positions, fps, keyposeFrames, person?}], trainCycle, alien, epsilon, leaveOut} → see wasm/bindings/bind_recognize_style.cpp
   WRITE_TRC: 'writeTrc',              // {positions: Float32Array (#frames·99), fps} → {text}
   LOW_DIM: 'lowDim',                  // {takes: [{positions, fps, keyposeFrames}], dims, approach} → see docs/architecture.md
 });

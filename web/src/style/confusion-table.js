@@ -1,0 +1,47 @@
+// A confusion matrix as a table: rows the truth, columns the prediction, each cell's shade its share of the
+// row, the diagonal (correct) in green and the rest in red.
+
+function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/** @param {{labels: string[], counts: Int32Array}} confusion row truth, column predicted */
+export function renderConfusion(table, confusion) {
+  const labels = Array.from(confusion.labels);
+  const n = labels.length;
+  // Long labels (performer names) would make the columns wide: columns show the number, rows number and name.
+  const short = labels.map((label, k) => (label.length <= 4 ? label : String(k + 1)));
+  const rowName = (k) => (short[k] === labels[k] ? labels[k] : `${short[k]} · ${labels[k]}`);
+  const head = el('thead');
+  const headRow = el('tr');
+  const corner = el('th', 'style-confusion-corner', 'truth ╲');
+  corner.title = 'rows: the truth · columns: what was recognised';
+  headRow.append(corner, ...labels.map((label, k) => {
+    const th = el('th', 'style-confusion-column', short[k]);
+    th.scope = 'col';
+    th.title = `recognised as ${label}`;
+    return th;
+  }));
+  head.append(headRow);
+  const body = el('tbody');
+  for (let r = 0; r < n; r++) {
+    const row = Array.from(confusion.counts.subarray(r * n, (r + 1) * n));
+    const total = row.reduce((s, v) => s + v, 0);
+    if (total === 0 && labels[r] === 'new') continue;  // no unseen truth among the probes
+    const tr = el('tr');
+    const th = el('th', '', rowName(r));
+    th.title = labels[r];
+    th.scope = 'row';
+    tr.append(th, ...row.map((count, c) => {
+      const td = el('td', count === 0 ? 'zero' : r === c ? 'hit' : 'miss', String(count));
+      if (count > 0) td.style.setProperty('--share', String(count / total));
+      td.title = `${count} of ${total} probes of ${labels[r]} recognised as ${labels[c]}`;
+      return td;
+    }));
+    body.append(tr);
+  }
+  table.replaceChildren(head, body);
+}

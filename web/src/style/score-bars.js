@@ -1,0 +1,39 @@
+// One recognition's scores as horizontal bars: per label the weighted share of markers that chose it (eq. 4.3),
+// the predicted label highlighted, the truth marked, and with alien recognition the labels whose trained range
+// admits the probe.
+
+function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/**
+ * @param {HTMLElement} list the container (emptied)
+ * @param {string[]} labels
+ * @param {{scores: Float64Array, predicted: string|null, truth: string|null, accepted?: string[]}} result
+ */
+export function renderScoreBars(list, labels, result) {
+  const best = Math.max(1e-9, ...result.scores);
+  const rows = labels.map((label, k) => {
+    const score = result.scores[k];
+    const row = el('div', 'style-bar');
+    row.dataset.label = label;
+    if (label === result.predicted) row.classList.add('predicted');
+    if (label === result.truth) row.classList.add('truth');
+    if (result.accepted?.includes(label)) row.classList.add('accepted');
+    const name = el('span', 'style-bar-label', label);
+    name.title = label;
+    const track = el('span', 'style-bar-track');
+    const fill = el('span', 'style-bar-fill');
+    fill.style.width = `${(100 * score) / best}%`;
+    track.append(fill);
+    const value = el('span', 'style-bar-value', `${(100 * score).toFixed(0)} %`);
+    row.append(name, track, value);
+    row.title = `${label}: ${(100 * score).toFixed(1)} % of the weighted markers chose it` +
+      (label === result.truth ? ' (the truth)' : '') + (result.accepted?.includes(label) ? ' · within its trained range' : '');
+    return row;
+  });
+  list.replaceChildren(...rows);
+}

@@ -1,0 +1,63 @@
+// The list of task segments of every performer: who, which cycle, which task, when, and whether recognition
+// got its task and person right. A click (or Enter) on a row picks it as the probe.
+
+function el(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+const ROLE_TEXT = { train: 'model', validation: 'F_k', probe: '' };
+
+function mark(result) {
+  if (!result || result.truth === null) return el('td', 'style-mark', '');
+  const right = result.predicted === result.truth || (result.newCategory && result.truthUnseen);
+  const td = el('td', `style-mark ${right ? 'right' : 'wrong'}`, right ? '✓' : '✗');
+  td.title = `recognised ${result.predicted ?? 'new'}${right ? '' : `, truth ${result.truth}`}`;
+  return td;
+}
+
+/**
+ * @param {HTMLTableSectionElement} body
+ * @param {{segments: object[], task: object, person: object}} result the recognizeStyle result
+ * @param {(take: number) => {name: string, fps: number}} takeOf the state's take of result.segments[i].take
+ * @param {(segment: number) => void} onPick
+ */
+export function renderSegmentRows(body, result, takeOf, onPick) {
+  const seen = { task: new Set(result.task.labels), person: new Set(result.person.labels) };
+  const withUnseen = (r, mode) => ({ ...r, truthUnseen: r.truth !== null && !seen[mode].has(r.truth) });
+  const rows = result.segments.map((s, i) => {
+    const take = takeOf(s.take);
+    const tr = el('tr');
+    tr.dataset.segment = String(i);
+    tr.dataset.role = s.role;
+    tr.tabIndex = 0;
+    const fps = take?.fps ?? 1;
+    const span = `${(s.startFrame / fps).toFixed(2)}–${(s.endFrame / fps).toFixed(2)} s`;
+    const role = el('td', 'style-role', ROLE_TEXT[s.role]);
+    if (s.role === 'train') role.title = 'in the tensor (the training cycle)';
+    if (s.role === 'validation') role.title = 'sets the trained variation F_k of alien recognition';
+    tr.append(el('td', 'style-performer', take?.name ?? `take ${s.take + 1}`), el('td', 'num', String(s.cycle + 1)),
+      el('td', '', s.task), el('td', 'num', span), role,
+      mark(withUnseen(result.task.results[i], 'task')), mark(withUnseen(result.person.results[i], 'person')));
+    tr.addEventListener('click', () => onPick(i));
+    tr.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter' || event.key === ' ') {
+        event.preventDefault();
+        onPick(i);
+      }
+    });
+    return tr;
+  });
+  body.replaceChildren(...rows);
+}
+
+/** Highlights the picked row and scrolls it into view. */
+export function markPicked(body, segment) {
+  for (const row of body.querySelectorAll('tr[aria-selected="true"]')) row.removeAttribute('aria-selected');
+  const row = body.querySelector(`tr[data-segment="${segment}"]`);
+  if (!row) return;
+  row.setAttribute('aria-selected', 'true');
+  row.scrollIntoView({ block: 'nearest' });
+}
