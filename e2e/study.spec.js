@@ -141,7 +141,7 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   expect(problems).toEqual([]);
 });
 
-test('an anonymous participant answers with the keyboard, reloads half-way and finishes without losing or repeating a trial', async ({ page, baseURL }) => {
+test('an anonymous participant answers with the keyboard, survives a worker crash and a reload half-way, and finishes without losing or repeating a trial', async ({ page, baseURL }) => {
   const problems = watch(page, baseURL);
   const study = { id: 'e2e-keys', stimuli: { performers: [0, 1, 2] }, repetitions: 2, askWhatLookedAt: false, seed: 5 };
   await page.goto(studyLink(study));
@@ -161,6 +161,9 @@ test('an anonymous participant answers with the keyboard, reloads half-way and f
   await page.getByRole('button', { name: 'Continue' }).focus();
   await page.keyboard.press('Enter');
   await answer(1);
+  // The analysis worker crashes mid-study: the participant goes on (the stimuli are on the page) and nothing
+  // already answered is lost.
+  await page.evaluate(() => window.keyposeStudy.core.restart('the analysis worker stopped: test crash'));
   await answer(2);
   const before = await page.evaluate(() => window.keyposeStudy.session.completed.slice());
   await page.reload();
