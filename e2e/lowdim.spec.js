@@ -140,3 +140,27 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);
 });
+
+test('a cycle marked at the playhead replaces the one found, and Auto brings the found one back', async ({ page }) => {
+  await openApp(page);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
+  await page.getByRole('button', { name: 'Eigen motion' }).click();
+  const view = page.locator('#lowdim-view');
+  await expect(view).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
+  await expect(view.locator('.lowdim-status')).toContainText('cycle (found)');
+  // The demo's second cycle, from its 9th to its 17th true keypose.
+  const [start, end] = await page.evaluate(() => {
+    const { state } = window.keyposeStudio;
+    const truth = state.demoTruth.performers[0].keyposes.times_s;
+    return [truth[8], truth[16]];
+  });
+  await page.evaluate((t) => window.keyposeStudio.player.seek(t), start);
+  await view.locator('.lowdim-cycle-start').click();
+  await page.evaluate((t) => window.keyposeStudio.player.seek(t), end);
+  await view.locator('.lowdim-cycle-end').click();
+  await expect(view.locator('.lowdim-status')).toContainText('cycle (marked)', { timeout: 60_000 });
+  const fps = await page.evaluate(() => window.keyposeStudio.state.selectedTake.fps);
+  await expect(view.locator('.lowdim-status')).toContainText(`frames ${Math.round(start * fps)}–${Math.round(end * fps)}`);
+  await view.locator('.lowdim-cycle-auto').click();
+  await expect(view.locator('.lowdim-status')).toContainText('cycle (found)', { timeout: 60_000 });
+});

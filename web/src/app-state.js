@@ -14,6 +14,7 @@ export const StateEvent = Object.freeze({
   KEYPOSES: 'keyposes',     // a take's energy, candidates and keyposes changed
   KEYPOSE_OPTIONS: 'keyposeOptions',  // the keypose thresholds or weights changed
   COMPARE: 'compare',       // the performer compared with the selected one changed
+  CYCLES: 'cycles',         // a dance cycle marked by the user changed
 });
 
 /** The method's thresholds (section 2.3.3) in the app's option names; the worker takes them as they are. */
@@ -38,6 +39,7 @@ export class AppState {
     this.keyposeOptions = { ...DEFAULT_KEYPOSE_OPTIONS };
     this.trackedBeats = null;   // the grid the tracker found, kept so that user edits can be undone
     this.compareTakeId = null;  // a second performer whose keyposes are shown beside the selected one's
+    this.cycles = new Map();    // take id → {start, end} frames: a dance cycle the user marked (else found)
     this.keyposes = new Map();  // take id → {energy: {global, local, fps}, candidates: {global, local}, keyposes: [{frame, time, beat, source}]}
     this.listeners = new Map();
     this.nextMessageId = 1;
@@ -101,6 +103,13 @@ export class AppState {
   setKeyposeOptions(changes) {
     this.keyposeOptions = { ...this.keyposeOptions, ...changes };
     this.emit(StateEvent.KEYPOSE_OPTIONS);
+  }
+
+  /** Marks (or with null forgets) a take's dance cycle; a half-marked cycle ({start} or {end}) waits for the other end. */
+  setCycle(takeId, cycle) {
+    if (cycle) this.cycles.set(takeId, cycle);
+    else this.cycles.delete(takeId);
+    this.emit(StateEvent.CYCLES);
   }
 
   setCompare(takeId) {

@@ -2,6 +2,12 @@
 // that the copy can move to the worker.
 export const REBUILT_DIMS = [1, 2, 3, 4, 5, 6];
 
+/** A user-marked cycle when both of its ends are marked in the right order, else null (find_cycle decides). */
+export function markedCycle(cycle) {
+  return cycle && Number.isInteger(cycle.start) && Number.isInteger(cycle.end) && cycle.end > cycle.start + 1
+    ? { start: cycle.start, end: cycle.end } : null;
+}
+
 /** Ascending, distinct keypose frames of one take's analysis. */
 export function keyposeFrames(analysis) {
   const frames = [...new Set(analysis.keyposes.map((k) => k.frame))].sort((a, b) => a - b);
@@ -21,7 +27,8 @@ export function buildLowDimRequest(state, approach) {
     if (!analysis) continue;
     const positions = take.positions.slice();
     const frames = keyposeFrames(analysis);
-    takes.push({ name: take.name, positions, fps: take.fps, keyposeFrames: frames });
+    const cycle = markedCycle(state.cycles?.get(take.id));
+    takes.push({ name: take.name, positions, fps: take.fps, keyposeFrames: frames, ...(cycle ? { cycle } : {}) });
     transfer.push(positions.buffer, frames.buffer);
     takeIds.push(take.id);
   }

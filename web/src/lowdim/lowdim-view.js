@@ -8,7 +8,7 @@ import { CoreMessage } from '../core/messages.js';
 import { EigenSpaceView, AXIS_COLORS, CURVE_COLOR } from './eigen-space-view.js';
 import { renderErrorTable } from './error-table.js';
 import { exportPrototypeJson, exportTrc } from './lowdim-export.js';
-import { buildLowDimRequest, REBUILT_DIMS } from './lowdim-request.js';
+import { buildLowDimRequest, markedCycle, REBUILT_DIMS } from './lowdim-request.js';
 import { ReconstructionFigures, STRETCH_LIMIT } from './reconstruction-figures.js';
 import { describeVariance, drawVarianceChart } from './variance-chart.js';
 
@@ -54,12 +54,21 @@ function buildDom(container) {
   const exportJsonButton = el('button', 'lowdim-export-json', 'Prototype');
   exportJsonButton.type = 'button';
   exportJsonButton.title = 'The keypose eigen prototype (mean pose, components, eigenvalues) as JSON';
+  const cycleStart = el('button', 'lowdim-cycle-start', 'Start here');
+  cycleStart.type = 'button';
+  cycleStart.title = 'Mark the selected performer’s dance cycle: it starts at the playhead';
+  const cycleEnd = el('button', 'lowdim-cycle-end', 'End here');
+  cycleEnd.type = 'button';
+  cycleEnd.title = 'Mark the selected performer’s dance cycle: it ends at the playhead';
+  const cycleAuto = el('button', 'lowdim-cycle-auto', 'Auto');
+  cycleAuto.type = 'button';
+  cycleAuto.title = 'Forget the marked cycle: the repeat of the keypose sequence is found by itself';
   const status = el('span', 'lowdim-status muted');
   status.setAttribute('role', 'status');
   const toolbar = el('div', 'lowdim-toolbar');
   toolbar.append(labelled('Performer ', performer), labelled('Approach ', approach), dimsLabel,
-    labelled(`Limbs off > ${Math.round(STRETCH_LIMIT * 100)} % `, stretched), el('span', 'lowdim-control', 'Export'),
-    exportTrcButton, exportJsonButton);
+    labelled(`Limbs off > ${Math.round(STRETCH_LIMIT * 100)} % `, stretched), el('span', 'lowdim-control', 'Cycle'),
+    cycleStart, cycleEnd, cycleAuto, el('span', 'lowdim-control', 'Export'), exportTrcButton, exportJsonButton);
   stretched.parentElement.title = 'Colour the limbs whose rebuilt length departs from the body model’s by more than ' +
     `${Math.round(STRETCH_LIMIT * 100)} % (unnatural postures)`;
 
@@ -100,7 +109,7 @@ function buildDom(container) {
   const body = el('div', 'lowdim-body');
   body.append(figureArea, side);
   container.replaceChildren(toolbar, body);
-  return { performer, approach, dims, dimsValue, stretched, exportTrcButton, exportJsonButton, status, figures, eigen,
+  return { performer, approach, dims, dimsValue, stretched, cycleStart, cycleEnd, cycleAuto, exportTrcButton, exportJsonButton, status, figures, eigen,
     eigenLegend, space, variance, errors };
 }
 
@@ -182,7 +191,8 @@ export function mountLowDimView(container, { state, core }) {
       curveLabel(),
       el('span', '', `: ${state.takes.find((x) => x.id === resultIds[index])?.name ?? ''}`));
     const cycleSeconds = (t.cycle.end - t.cycle.start) / t.fps;
-    setStatus(`cycle frames ${t.cycle.start}–${t.cycle.end} (${cycleSeconds.toFixed(2)} s, ${t.keyposeFrames.length} keyposes) · ` +
+    const marked = markedCycle(state.cycles.get(resultIds[index])) ? 'marked' : 'found';
+    setStatus(`cycle (${marked}) frames ${t.cycle.start}–${t.cycle.end} (${cycleSeconds.toFixed(2)} s, ${t.keyposeFrames.length} keyposes) · ` +
       `prototype of ${result.takes.length} performers`);
     showFocus();
     showTime();
@@ -234,6 +244,21 @@ export function mountLowDimView(container, { state, core }) {
     invalidate();
   });
   state.on(StateEvent.KEYPOSES, invalidate);
+  state.on(StateEvent.CYCLES, invalidate);
+  // Marking a cycle: each end at the playhead, in the selected performer's frames.
+  const markCycle = (end) => {
+    const take = state.selectedTake;
+    if (!take) return;
+    const frame = Math.min(take.frameCount - 1, Math.max(0, Math.round(state.time * take.fps)));
+    state.setCycle(take.id, { ...state.cycles.get(take.id), [end]: frame });
+    const cycle = state.cycles.get(take.id);
+    if (cycle.start !== undefined && cycle.end !== undefined && !markedCycle(cycle)) {
+      state.report('warning', `${take.name}: a cycle must end after it starts (marked ${cycle.start}–${cycle.end}); mark the other end again.`);
+    }
+  };
+  dom.cycleStart.addEventListener('click', () => markCycle('start'));
+  dom.cycleEnd.addEventListener('click', () => markCycle('end'));
+  dom.cycleAuto.addEventListener('click', () => state.selectedTake && state.setCycle(state.selectedTake.id, null));
   state.on(StateEvent.SELECTION, () => {
     dom.performer.value = String(state.selectedTakeId ?? '');
     if (visible) showPerformer();
