@@ -2,7 +2,8 @@
 # Benchmarks (not part of npm test). Results go to build/bench/.
 #   native: the core's stages on real data (Google Benchmark executables of $NATIVE_DIR, default build/native)
 #   browser: our wasm trackBeats vs essentia.js's beat trackers in Debian's Chromium, scored with mir_eval's
-#            definitions (tests/bench/bench-beats-browser.mjs; wasm from $KEYPOSE_WASM_DIR, default build/wasm)
+#            definitions (tests/bench/bench-beats-browser.mjs; wasm from $KEYPOSE_WASM_DIR, default build/wasm), and
+#            the whole pipeline on a 3-minute real take with its music (tests/bench/bench-pipeline-browser.mjs)
 # Usage: scripts/bench.sh [native|browser|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,4 +19,5 @@ fi
 
 if [ "$what" = browser ] || [ "$what" = all ]; then
   node tests/bench/bench-beats-browser.mjs
+  node tests/bench/bench-pipeline-browser.mjs
 fi
