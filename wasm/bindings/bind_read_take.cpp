@@ -1,12 +1,69 @@
 // readTake(bytes, fileName, companionBytes, companionName) → {ok, take: body motion + file facts}
+//
+// Memory: the file's bytes are released as soon as they are read, and a take whose preparation would need
+// more heap than kHeapBudgetBytes is refused with too_large (naming its size) before prepare_body_motion
+// allocates it, so a long take never ends in an out-of-memory abort (tests/wasm/memory.test.mjs measures the
+// peak).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
+#include "core/body/body_model.h"
 #include "core/body/prepare_body_motion.h"
 #include "core/io/read_take.h"
 
 namespace keypose::bindings {
 namespace {
+
+// Half of the module's 4 GB maximum: the later stages (keyposes, low-dimensional model) need heap too, and a
+// browser tab may fail to grow its memory well before 4 GB.
+constexpr double kHeapBudgetBytes = 2.0 * 1024 * 1024 * 1024;
+// Files above this are refused unread: the bytes and the take's doubles are held together, and an integer
+// C3D's take is 3.1 times its file (8 bytes a sample become 25), so reading could not stay within 4 GB. A
+// float C3D this big (about 110 minutes of 41 markers at 120 fps) would be refused after reading anyway.
+constexpr double kMaxFileBytes = kHeapBudgetBytes / 4;
+
+std::string megabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f MB", std::ceil(bytes / (1024.0 * 1024.0)));
+  return text;
+}
+
+// The heap's high-water mark while prepare_body_motion runs on a take read from file_bytes: the take (doubles
+// and validity) next to the mapped 33-marker positions with their validity (gaps are filled and smoothed in
+// place, and the take is freed once mapped), above the hole the file's bytes left (freed, but too small for
+// the 33-marker copy, so not reused). Measured: 515 MB for 30 minutes at 120 fps with 41 markers, as this
+// predicts (see memory.test.mjs).
+double prepare_peak_bytes(const Take& take, double file_bytes) {
+  const double frames = take.frame_count();
+  const double markers = take.marker_count();
+  const double take_bytes = frames * markers * (3 * sizeof(double) + 1);
+  const double body_bytes = frames * kBodyMarkerCount * (3 * sizeof(double) + 1);
+  return file_bytes + take_bytes + body_bytes;
+}
+
+Error too_large(const std::string& what, double needed) {
+  return make_error(ErrorCode::kTooLarge, "readTake: " + what + " needs about " + megabytes(needed) +
+                                              " of memory, more than the " + megabytes(kHeapBudgetBytes) +
+                                              " Keypose Studio allows; open a shorter excerpt of the take");
+}
+
+double byte_length(const val& bytes, const val& companion) {
+  return bytes["length"].as<double>() + (companion.isUndefined() ? 0.0 : companion["length"].as<double>());
+}
+
+Result<Take> read_take_bytes(const val& bytes, const std::string& file_name, const val& companion) {
+  const double file_bytes = byte_length(bytes, companion);
+  if (file_bytes > kMaxFileBytes) return too_large("a file of " + megabytes(file_bytes), 4 * file_bytes);
+  // The copies of the file live only while it is read.
+  const std::vector<std::uint8_t> data = bytes_from(bytes);
+  const std::vector<std::uint8_t> extra =
+      companion.isUndefined() ? std::vector<std::uint8_t>{} : bytes_from(companion);
+  return read_take(data, file_name, extra);
+}
 
 val read_take_js(const val& bytes, const val& file_name, const val& companion,
                  const val& /*companion_name*/) {
@@ -15,13 +72,18 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion,
   if (!file_name.isString()) return invalid_argument("readTake(bytes, fileName): fileName must be a string");
   if (!companion.isUndefined() && !is_typed_array(companion, "Uint8Array"))
     return invalid_argument("readTake(..., companion): companion must be a Uint8Array");
-  const std::vector<std::uint8_t> data = bytes_from(bytes);
-  const std::vector<std::uint8_t> extra =
-      companion.isUndefined() ? std::vector<std::uint8_t>{} : bytes_from(companion);
-  auto take = read_take(data, file_name.as<std::string>(), extra);
+  auto take = read_take_bytes(bytes, file_name.as<std::string>(), companion);
   if (!take) return error_object(take.error());
-  auto body = prepare_body_motion(*take);
+  if (const double needed = prepare_peak_bytes(*take, byte_length(bytes, companion));
+      needed > kHeapBudgetBytes)
+    return error_object(too_large("a take of " + std::to_string(take->frame_count()) + " frames × " +
+                                      std::to_string(take->marker_count()) + " markers",
+                                  needed));
+  auto body = prepare_body_motion(std::move(*take));  // frees the take's positions once mapped
   if (!body) return error_object(body.error());
+  // Only the take's facts are needed from here on: free its positions before the Float32 copy is made.
+  take->positions.resize(0, 0);
+  take->valid.resize(0, 0);
 
   val t = body_motion_object(*body);
   t.set("name", take->subject);

@@ -1,5 +1,6 @@
 #include "bindings/js_convert.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <emscripten/bind.h>
@@ -8,9 +9,18 @@
 
 namespace keypose::bindings {
 
+// Converted and copied in blocks, so the heap never holds a Float32 copy of a whole take.
+constexpr std::size_t kCopyBlock = 1 << 16;
+
 val float32_from(const double* data, std::size_t count) {
-  std::vector<float> f(data, data + count);
-  return copy_to_js(f);
+  val out = val::global("Float32Array").new_(count);
+  std::vector<float> block(std::min(count, kCopyBlock));
+  for (std::size_t at = 0; at < count; at += kCopyBlock) {
+    const std::size_t n = std::min(kCopyBlock, count - at);
+    std::copy(data + at, data + at + n, block.begin());
+    out.call<void>("set", val(emscripten::typed_memory_view(n, block.data())), at);
+  }
+  return out;
 }
 
 val float64_from(const std::vector<double>& v) {
@@ -62,17 +72,23 @@ Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
                       function_name + ": positions must be a Float32Array (#frames·33·3)");
   if (!fps.isNumber() || !(fps.as<double>() > 0) || !std::isfinite(fps.as<double>()))
     return make_error(ErrorCode::kInvalidArgument, function_name + ": fps must be a positive number");
-  const std::vector<float> flat = floats_from(positions);
+  const std::size_t count = positions["length"].as<std::size_t>();
   constexpr int kColumns = 3 * kBodyMarkerCount;
-  if (flat.empty() || flat.size() % kColumns != 0)
+  if (count == 0 || count % kColumns != 0)
     return make_error(
         ErrorCode::kInvalidArgument,
         function_name + ": positions must hold whole frames of 33 markers (a multiple of 99 values)");
   BodyMotion motion;
   motion.fps = fps.as<double>();
-  motion.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                         flat.data(), flat.size() / kColumns, kColumns)
-                         .cast<double>();
+  // Converted in blocks: the heap never holds a Float32 copy of the whole take next to its doubles.
+  motion.positions.resize(static_cast<Eigen::Index>(count / kColumns), kColumns);
+  std::vector<float> block(std::min(count, kCopyBlock));
+  for (std::size_t at = 0; at < count; at += kCopyBlock) {
+    const std::size_t n = std::min(kCopyBlock, count - at);
+    val(emscripten::typed_memory_view(n, block.data()))
+        .call<void>("set", positions.call<val>("subarray", at, at + n));
+    std::copy(block.begin(), block.begin() + n, motion.positions.data() + at);
+  }
   motion.found.setOnes(1, kBodyMarkerCount);
   motion.synthesized.setZero(1, kBodyMarkerCount);
   return motion;

@@ -9,7 +9,10 @@
 
 namespace keypose {
 
-Result<BodyMotion> prepare_body_motion(const Take& take, const PrepareOptions& options) {
+namespace {
+
+// release: the same take, whose positions are freed once mapped (nullptr to keep them).
+Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take* release) {
   if (take.frame_count() == 0) return make_error(ErrorCode::kEmptyInput, "the take has no frames");
   if (!(take.fps > 0) || !std::isfinite(take.fps))
     return make_error(ErrorCode::kInvalidArgument, "the take has no valid frame rate");
@@ -18,20 +21,32 @@ Result<BodyMotion> prepare_body_motion(const Take& take, const PrepareOptions& o
     auto joints = map_joints_to_body(take);
     if (!joints) return joints.error();
     BodyMotion motion = std::move(*joints);
-    motion.positions = gaussian_smooth(motion.positions, options.smooth_sigma_s * take.fps);
+    if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
+    motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
     for (const auto& w : take.warnings) motion.warnings.push_back(w);
     return motion;
   }
   auto mapped = map_markers_to_body(take);
   if (!mapped) return mapped.error();
+  if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
   BodyMotion motion = std::move(mapped->motion);
-  const FilledPositions filled = fill_gaps(motion.positions, mapped->valid);
+  FilledPositions filled = fill_gaps(std::move(motion.positions), mapped->valid);
   motion.filled_share = filled.filled_share;
   if (!filled.never_valid.empty())
     motion.warnings.push_back(std::to_string(filled.never_valid.size()) + " body markers are never visible");
-  motion.positions = gaussian_smooth(filled.positions, options.smooth_sigma_s * take.fps);
+  motion.positions = gaussian_smooth(std::move(filled.positions), options.smooth_sigma_s * take.fps);
   for (const auto& w : take.warnings) motion.warnings.push_back(w);
   return motion;
+}
+
+}  // namespace
+
+Result<BodyMotion> prepare_body_motion(const Take& take, const PrepareOptions& options) {
+  return prepare(take, options, nullptr);
+}
+
+Result<BodyMotion> prepare_body_motion(Take&& take, const PrepareOptions& options) {
+  return prepare(take, options, &take);
 }
 
 }  // namespace keypose

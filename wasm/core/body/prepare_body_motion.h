@@ -14,4 +14,8 @@ struct PrepareOptions {
 // take: #frames by 3·#markers (markers or joints). Result positions: #frames by 3·33.
 Result<BodyMotion> prepare_body_motion(const Take& take, const PrepareOptions& options = {});
 
+// The same, freeing take.positions and take.valid as soon as they are mapped (labels, fps and the file's
+// facts stay): for callers that keep only the body motion of a long take.
+Result<BodyMotion> prepare_body_motion(Take&& take, const PrepareOptions& options = {});
+
 }  // namespace keypose

@@ -8,25 +8,66 @@
 
 namespace keypose {
 
+namespace {
+
+// GCC keeps the loop below scalar unless told that the FP exception flags do not matter (they do not here;
+// the values are the same); clang, which builds the wasm, vectorises it as it is.
+#if defined(__GNUC__) && !defined(__clang__)
+#define KEYPOSE_VECTORISE_SELECTS __attribute__((optimize("no-trapping-math")))
+#else
+#define KEYPOSE_VECTORISE_SELECTS
+#endif
+
+// d(t,f) of one frame for bins [a, b], all with both neighbours (0 < a, b < #bins − 1), branch-free so
+// that it vectorises: a bin that does not rise contributes (hi − PrevPow) · 0 = ±0.
+KEYPOSE_VECTORISE_SELECTS void rises(const float* __restrict prev, const float* __restrict cur,
+                                     const float* __restrict next, int a, int b, float* __restrict out) {
+  for (int f = a; f <= b; ++f) {
+    const float left = prev[f - 1], centre = prev[f], right = prev[f + 1], c = cur[f], n = next[f];
+    // std::max and std::min spelt out (the attribute keeps them from being inlined).
+    const float wider = centre < left ? left : centre;
+    const float prev_pow = wider < right ? right : wider;
+    const float lo = n < c ? n : c, hi = c < n ? n : c;
+    out[f - a] = (hi - prev_pow) * static_cast<float>(lo >= prev_pow);
+  }
+}
+
+// The same for any one bin, edges included.
+float rise(const float* prev, const float* cur, const float* next, int f, int bins) {
+  // PrevPow looks at the neighbouring bins too, so a tone gliding by one bin is not an onset.
+  float prev_pow = prev[f];
+  if (f > 0) prev_pow = std::max(prev_pow, prev[f - 1]);
+  if (f + 1 < bins) prev_pow = std::max(prev_pow, prev[f + 1]);
+  const float lo = std::min(cur[f], next[f]);
+  return lo >= prev_pow ? std::max(cur[f], next[f]) - prev_pow : 0.0f;
+}
+
+}  // namespace
+
 std::vector<double> onset_component(const MatrixRXf& power, int first_bin, int last_bin) {
   const int frames = static_cast<int>(power.rows());
   const int bins = static_cast<int>(power.cols());
   first_bin = std::max(first_bin, 0);
   last_bin = std::min(last_bin, bins - 1);
   std::vector<double> d(frames, 0.0);
+  // Bins with both neighbours go through the vectorised rises(); the sum stays in double and in bin order,
+  // and adding the zeros of the bins that did not rise changes nothing.
+  const int inner_first = std::max(first_bin, 1), inner_last = std::min(last_bin, bins - 2);
+  std::vector<float> row(std::max(0, inner_last - inner_first + 1));
   for (int t = 1; t + 1 < frames; ++t) {
     const float* prev = power.row(t - 1).data();
     const float* cur = power.row(t).data();
     const float* next = power.row(t + 1).data();
     double sum = 0;
-    for (int f = first_bin; f <= last_bin; ++f) {
-      // PrevPow looks at the neighbouring bins too, so a tone gliding by one bin is not an onset.
-      float prev_pow = prev[f];
-      if (f > 0) prev_pow = std::max(prev_pow, prev[f - 1]);
-      if (f + 1 < bins) prev_pow = std::max(prev_pow, prev[f + 1]);
-      const float lo = std::min(cur[f], next[f]);
-      if (lo >= prev_pow) sum += std::max(cur[f], next[f]) - prev_pow;
+    if (inner_first > inner_last) {
+      for (int f = first_bin; f <= last_bin; ++f) sum += rise(prev, cur, next, f, bins);
+      d[t] = sum;
+      continue;
     }
+    for (int f = first_bin; f < inner_first; ++f) sum += rise(prev, cur, next, f, bins);
+    rises(prev, cur, next, inner_first, inner_last, row.data());
+    for (float v : row) sum += v;
+    for (int f = inner_last + 1; f <= last_bin; ++f) sum += rise(prev, cur, next, f, bins);
     d[t] = sum;
   }
   return d;

@@ -1,13 +1,16 @@
 #include "core/signal/fill_gaps.h"
 
 #include <cassert>
+#include <utility>
 
 namespace keypose {
 
-FilledPositions fill_gaps(const MatrixRX& positions, const ValidityRX& valid) {
+FilledPositions fill_gaps(MatrixRX positions, const ValidityRX& valid) {
   assert(valid.rows() == positions.rows() && 3 * valid.cols() == positions.cols());
-  FilledPositions out{positions, 0.0, {}};
   const Eigen::Index frames = positions.rows();
+  FilledPositions out{std::move(positions), 0.0, {}};
+  // Only gap samples are written, and only valid samples are read: filling in place is safe.
+  const MatrixRX& source = out.positions;
   Eigen::Index filled = 0;
   for (Eigen::Index m = 0; m < valid.cols(); ++m) {
     Eigen::Index previous = -1;  // last valid frame seen
@@ -23,12 +26,12 @@ FilledPositions fill_gaps(const MatrixRX& positions, const ValidityRX& valid) {
         for (Eigen::Index g = gap_start; g < t; ++g) {
           Eigen::RowVector3d value;
           if (previous < 0) {
-            value = positions.block<1, 3>(t, 3 * m);
+            value = source.block<1, 3>(t, 3 * m);
           } else if (t == frames) {
-            value = positions.block<1, 3>(previous, 3 * m);
+            value = source.block<1, 3>(previous, 3 * m);
           } else {
             const double a = double(g - previous) / double(t - previous);
-            value = (1 - a) * positions.block<1, 3>(previous, 3 * m) + a * positions.block<1, 3>(t, 3 * m);
+            value = (1 - a) * source.block<1, 3>(previous, 3 * m) + a * source.block<1, 3>(t, 3 * m);
           }
           out.positions.block<1, 3>(g, 3 * m) = value;
           ++filled;

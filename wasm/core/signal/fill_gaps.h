@@ -13,6 +13,7 @@ struct FilledPositions {
 };
 
 // positions: #frames by 3·#markers; valid: #frames by #markers (1 = measured).
-FilledPositions fill_gaps(const MatrixRX& positions, const ValidityRX& valid);
+// positions is taken by value: move it in and the gaps are filled in place (no second copy of the take).
+FilledPositions fill_gaps(MatrixRX positions, const ValidityRX& valid);
 
 }  // namespace keypose

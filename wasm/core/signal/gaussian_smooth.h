@@ -7,6 +7,7 @@ namespace keypose {
 
 // signal: #frames by #channels; sigma in frames (0 returns the input). The kernel is truncated at 3 sigma and
 // renormalised at the ends, so a constant signal stays constant and no sample is pulled towards zero.
-MatrixRX gaussian_smooth(const MatrixRX& signal, double sigma_frames);
+// signal is taken by value: move it in and it is smoothed in place (radius + 1 rows of scratch).
+MatrixRX gaussian_smooth(MatrixRX signal, double sigma_frames);
 
 }  // namespace keypose

@@ -7,6 +7,8 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "core/signal/real_fft_power.h"
+
 namespace keypose {
 
 Result<Spectrogram> spectrogram(const AudioSignal& audio, const SpectrogramOptions& options) {
@@ -38,17 +40,34 @@ Result<Spectrogram> spectrogram(const AudioSignal& audio, const SpectrogramOptio
   result.frame_rate = audio.sample_rate / hop;
   result.bin_hz = audio.sample_rate / n;
 
-  Eigen::FFT<float> fft;
-  fft.SetFlag(Eigen::FFT<float>::HalfSpectrum);
   std::vector<float> frame(n);
-  std::vector<std::complex<float>> spectrum;
   const float* x = audio.samples.data();
-  for (int t = 0; t < frames; ++t) {
+  auto fill_frame = [&](int t) {
     const long start = static_cast<long>(t) * hop - n / 2;
+    if (start >= 0 && start + n <= n_samples) {
+      for (int i = 0; i < n; ++i) frame[i] = x[start + i] * window[i];
+      return;
+    }
     for (int i = 0; i < n; ++i) {
       const long s = start + i;
       frame[i] = (s >= 0 && s < n_samples) ? x[s] * window[i] : 0.0f;
     }
+  };
+  // Power-of-two windows (the onset detector's) take the planned real FFT, several times cheaper than
+  // Eigen's per call; other sizes stay on Eigen's.
+  if (RealFftPower::is_supported(n)) {
+    RealFftPower fft(n);
+    for (int t = 0; t < frames; ++t) {
+      fill_frame(t);
+      fft.power(frame.data(), result.power.row(t).data(), norm);
+    }
+    return result;
+  }
+  Eigen::FFT<float> fft;
+  fft.SetFlag(Eigen::FFT<float>::HalfSpectrum);
+  std::vector<std::complex<float>> spectrum;
+  for (int t = 0; t < frames; ++t) {
+    fill_frame(t);
     fft.fwd(spectrum, frame);
     for (int k = 0; k < bins; ++k) result.power(t, k) = std::norm(spectrum[k]) * norm;
   }
