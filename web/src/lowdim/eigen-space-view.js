@@ -3,6 +3,7 @@
 // motion as a curve through them, with the current frame marked. Rotatable (OrbitControls).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { fitToContainer, renderOnDemand } from '../view/render-on-demand.js';
 
 const CURVE_COLOR = '#ff5a5a';
 const AXIS_COLORS = ['#ff6b6b', '#5fd38d', '#4fb3ff'];
@@ -109,21 +110,12 @@ export class EigenSpaceView {
   }
 
   resize() {
-    const { clientWidth: w, clientHeight: h } = this.container;
-    if (!w || !h) return;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
-    this.requestRender();
+    if (fitToContainer(this.renderer, this.camera, this.container)) this.requestRender();
   }
 
   requestRender() {
-    if (this.renderPending) return;
-    this.renderPending = true;
-    requestAnimationFrame(() => {
-      this.renderPending = false;
-      this.renderer.render(this.scene, this.camera);
-    });
+    this.renderSoon ??= renderOnDemand(() => this.renderer.render(this.scene, this.camera));
+    this.renderSoon();
   }
 }
 

@@ -6,6 +6,7 @@ import * as THREE from 'three';
 import { bodyModel, centerMarkers } from '../body-model.js';
 import { poseCenter, SkeletonFigure } from '../view/skeleton-figure.js';
 import { boneLengthDeviations } from './limb-lengths.js';
+import { renderOnDemand } from '../view/render-on-demand.js';
 
 const COLUMN_SPACING_M = 1.05;
 const ROW_SPACING_M = 2.15;
@@ -197,13 +198,11 @@ export class ReconstructionFigures {
   }
 
   requestRender() {
-    if (this.renderPending) return;
-    this.renderPending = true;
-    requestAnimationFrame(() => {
-      this.renderPending = false;
+    this.renderSoon ??= renderOnDemand(() => {
       this.pose();
       this.renderer.render(this.scene, this.camera);
     });
+    this.renderSoon();
   }
 
   /** Each figure stands in its own place: its own waist centre moved onto its column and row. */

@@ -5,6 +5,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { StateEvent } from '../app-state.js';
 import { performerColor } from './performer-colors.js';
 import { poseCenter, SkeletonFigure } from './skeleton-figure.js';
+import { fitToContainer, renderOnDemand } from './render-on-demand.js';
 
 const LANE_SPACING_M = 1.6;
 
@@ -90,22 +91,15 @@ export class StageView {
   }
 
   resize() {
-    const { clientWidth: w, clientHeight: h } = this.container;
-    if (!w || !h) return;
-    this.renderer.setSize(w, h, false);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
-    this.requestRender();
+    if (fitToContainer(this.renderer, this.camera, this.container)) this.requestRender();
   }
 
   requestRender() {
-    if (this.renderPending) return;
-    this.renderPending = true;
-    requestAnimationFrame(() => {
-      this.renderPending = false;
+    this.renderSoon ??= renderOnDemand(() => {
       this.updateFigures();
       this.renderer.render(this.scene, this.camera);
     });
+    this.renderSoon();
   }
 
   /** The on-screen position of a take's waist centre now (for tests and overlays). */

@@ -1,0 +1,25 @@
+// Drawing a three.js view only when something changed: many requests in one frame become one render, and a
+// resize fits the renderer and the camera to the container.
+
+/** Returns request(): calls `draw` once in the next animation frame, however often it is requested before. */
+export function renderOnDemand(draw) {
+  let pending = false;
+  return () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      draw();
+    });
+  };
+}
+
+/** Sizes the renderer to the container and the camera's aspect to match; false while the container is hidden. */
+export function fitToContainer(renderer, camera, container) {
+  const { clientWidth: w, clientHeight: h } = container;
+  if (!w || !h) return false;
+  renderer.setSize(w, h, false);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+  return true;
+}
