@@ -4,7 +4,7 @@
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openApp } from './support/app.js';
+import { openApp, watchRequests } from './support/app.js';
 import { screenshotDir } from './support/fixtures.js';
 
 // Pixels of a WebGL canvas (drawing buffer preserved) that differ from its background colour.
@@ -25,11 +25,7 @@ const drawnPixels = (page, selector) => page.evaluate((s) => {
 }, selector);
 
 test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ rising', async ({ page, baseURL }) => {
-  const outside = [];
-  page.on('request', (request) => {
-    const url = new URL(request.url());
-    if (['http:', 'https:'].includes(url.protocol) && url.origin !== new URL(baseURL).origin) outside.push(request.url());
-  });
+  const outside = watchRequests(page, baseURL);
   const errors = await openApp(page);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
 

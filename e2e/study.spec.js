@@ -4,6 +4,7 @@
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
+import { readCsvRows } from '../tests/web/support/read-csv.mjs';
 
 const screenshotDir = path.join(path.dirname(new URL(import.meta.url).pathname), 'screenshots');
 
@@ -30,19 +31,9 @@ function watch(page, baseURL) {
   return problems;
 }
 
-// A small RFC 4180 reader for the exported file.
+// The exported file as header and rows of objects.
 function readCsv(text) {
-  const rows = [];
-  let row = [];
-  let field = '';
-  let quoted = false;
-  for (let i = 0; i < text.length; i++) {
-    const c = text[i];
-    if (quoted) {
-      if (c === '"' && text[i + 1] === '"') { field += '"'; i++; } else if (c === '"') quoted = false; else field += c;
-    } else if (c === '"') quoted = true;
-    else if (c === ',') { row.push(field); field = ''; } else if (c === '\r' && text[i + 1] === '\n') { row.push(field); rows.push(row); row = []; field = ''; i++; } else field += c;
-  }
+  const rows = readCsvRows(text);
   const [header, ...body] = rows;
   return { header, rows: body.map((r) => Object.fromEntries(header.map((h, i) => [h, r[i]]))) };
 }

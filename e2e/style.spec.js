@@ -4,7 +4,7 @@
 // declares that performer new.
 import { expect, test } from '@playwright/test';
 import path from 'node:path';
-import { openApp } from './support/app.js';
+import { openApp, watchRequests } from './support/app.js';
 import { screenshotDir } from './support/fixtures.js';
 
 // The row of one segment in the segment table.
@@ -14,11 +14,7 @@ const segmentRow = (view, performer, cycle, task) => view.locator('.style-segmen
   .filter({ has: view.page().locator('td:nth-child(3)', { hasText: new RegExp(`^${task}$`) }) });
 
 test('the Style tab builds the model, recognises a probe of another cycle and shows the confusion', async ({ page, baseURL }) => {
-  const outside = [];
-  page.on('request', (request) => {
-    const url = new URL(request.url());
-    if (['http:', 'https:'].includes(url.protocol) && url.origin !== new URL(baseURL).origin) outside.push(request.url());
-  });
+  const outside = watchRequests(page, baseURL);
   const errors = await openApp(page);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
 

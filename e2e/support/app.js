@@ -1,13 +1,14 @@
 // Opening the app and reading its state the way the tests need.
 import { expect } from '@playwright/test';
 
-/** Fails the test on any request that leaves the page's origin. */
-export function watchRequests(page) {
+/** Every request that leaves the page's origin (the test asserts there is none). */
+export function watchRequests(page, baseURL = 'http://127.0.0.1:8080') {
+  const origin = new URL(baseURL).origin;
   const outside = [];
   page.on('request', (request) => {
     const url = new URL(request.url());
     if (!['http:', 'https:', 'ws:', 'wss:'].includes(url.protocol)) return;  // data:, blob:
-    if (url.origin !== 'http://127.0.0.1:8080') outside.push(request.url());
+    if (url.origin !== origin) outside.push(request.url());
   });
   return outside;
 }

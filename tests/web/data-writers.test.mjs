@@ -1,22 +1,9 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { toCsv, toJsonLines } from '../../web/src/study/data-writers.js';
+import { readCsvRows } from './support/read-csv.mjs';
 
-// A small RFC 4180 reader, to check that what the writer quotes reads back as the original values.
-function readCsv(text) {
-  const rows = [];
-  let row = [];
-  let field = '';
-  let quoted = false;
-  for (let i = 0; i < text.length; i++) {
-    const c = text[i];
-    if (quoted) {
-      if (c === '"' && text[i + 1] === '"') { field += '"'; i++; } else if (c === '"') quoted = false; else field += c;
-    } else if (c === '"') quoted = true;
-    else if (c === ',') { row.push(field); field = ''; } else if (c === '\r' && text[i + 1] === '\n') { row.push(field); rows.push(row); row = []; field = ''; i++; } else field += c;
-  }
-  return rows;
-}
+const readCsv = readCsvRows;
 
 test('CSV quotes commas, quotes, line breaks and edge spaces, and reads back to the same text', () => {
   const rows = [
