@@ -22,25 +22,7 @@ constexpr double kMaxOffsetInches = 200;
 constexpr double kMinHeightM = 0.2, kMaxHeightM = 5;
 constexpr const char* kAxisSuffixes[6] = {"_x", "_y", "_z", "_rx", "_ry", "_rz"};
 
-struct Line {
-  std::string_view text;
-  int number;  // 1-based
-};
-
-std::vector<Line> split_lines(std::string_view text) {
-  std::vector<Line> lines;
-  std::size_t start = 0;
-  int number = 1;
-  for (std::size_t i = 0; i <= text.size(); ++i) {
-    if (i == text.size() || text[i] == '\n' || text[i] == '\r') {
-      if (i == text.size() && start == i) break;
-      lines.push_back({text.substr(start, i - start), number++});
-      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
-      start = i + 1;
-    }
-  }
-  return lines;
-}
+using Line = TextLine;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);

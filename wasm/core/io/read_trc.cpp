@@ -1,4 +1,5 @@
 #include "core/io/read_trc.h"
+#include "core/io/tokenize_lines.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,24 +14,7 @@ namespace keypose {
 
 namespace {
 
-struct Line {
-  std::string_view text;
-  std::size_t number;  // 1-based
-};
-
-std::vector<Line> split_lines(std::string_view text) {
-  std::vector<Line> lines;
-  std::size_t start = 0, number = 1;
-  for (std::size_t i = 0; i <= text.size(); ++i) {
-    if (i == text.size() || text[i] == '\n' || text[i] == '\r') {
-      if (i == text.size() && start == i) break;
-      lines.push_back({text.substr(start, i - start), number++});
-      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
-      start = i + 1;
-    }
-  }
-  return lines;
-}
+using Line = TextLine;
 
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\v' || c == '\f';

@@ -42,4 +42,19 @@ bool parse_finite_double(std::string_view token, double& out) {
   return end == buffer + token.size() && std::isfinite(out);
 }
 
+std::vector<TextLine> split_lines(std::string_view text) {
+  std::vector<TextLine> lines;
+  std::size_t start = 0;
+  int number = 1;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == '\n' || text[i] == '\r') {
+      if (i == text.size() && start == i) break;
+      lines.push_back({text.substr(start, i - start), number++});
+      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
+      start = i + 1;
+    }
+  }
+  return lines;
+}
+
 }  // namespace keypose
