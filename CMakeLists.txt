@@ -29,6 +29,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KEYPOSE_SHARED_
 file(READ ${KEYPOSE_SHARED_DIR}/body-model.json KEYPOSE_BODY_MODEL_JSON)
 configure_file(wasm/core/body/body_model_json.cpp.in ${KEYPOSE_GENERATED_DIR}/body_model_json.cpp @ONLY)
 
+# ccache, when installed (scripts/setup.sh installs it), compiles each unchanged source once: rebuilds, a second
+# checkout and a CI run on a machine that built before reuse the objects (scripts/build.sh sets its base dir).
+find_program(KEYPOSE_CCACHE ccache)
+if(KEYPOSE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${KEYPOSE_CCACHE})
+endif()
+
 add_subdirectory(wasm)
 
 if(NOT EMSCRIPTEN)

@@ -1,5 +1,9 @@
 import { defineConfig } from '@playwright/test';
 
+// PORT lets two checkouts run their e2e side by side (each serves its own build).
+const port = Number(process.env.PORT || 8080);
+const origin = `http://127.0.0.1:${port}`;
+
 // Debian's Chromium (Playwright cannot download browsers here); background networking off so that
 // Chromium itself makes no request outside the machine (TOOLCHAIN.md).
 export default defineConfig({
@@ -9,7 +13,7 @@ export default defineConfig({
   workers: 1,
   reporter: [['list']],
   use: {
-    baseURL: 'http://127.0.0.1:8080',
+    baseURL: origin,
     viewport: { width: 1280, height: 800 },
     launchOptions: {
       executablePath: '/usr/bin/chromium',
@@ -19,8 +23,8 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: 'npx vite preview --host 127.0.0.1 --port 8080 --strictPort --bypass-lock',
-    url: 'http://127.0.0.1:8080',
+    command: `npx vite preview --host 127.0.0.1 --port ${port} --strictPort --bypass-lock`,
+    url: origin,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
   },

@@ -1,17 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file (tests/unit/test_<stage>.cpp mirrors wasm/core/), so a failure names its stage.
-file(GLOB KEYPOSE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+# One executable per test file, so a failure names its stage. Two kinds, told apart by ctest LABELS:
+#   unit/test_<stage>.cpp      (label unit)      mirrors wasm/core/: synthetic inputs with known answers, readers on real files
+#   accuracy/test_<what>.cpp   (label accuracy)  experiments on real data and the demo: measured relations and pins
 add_library(keypose_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/unit/support/test_data.cpp)
 target_include_directories(keypose_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(keypose_test_support PUBLIC keypose_core GTest::gtest)
 target_compile_definitions(keypose_test_support PUBLIC KEYPOSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(test_source ${KEYPOSE_UNIT_TESTS})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE keypose_test_support GTest::gtest_main)
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "KEYPOSE_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+foreach(kind unit accuracy)
+  file(GLOB kind_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/test_*.cpp)
+  foreach(test_source ${kind_tests})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    add_executable(${test_name} ${test_source})
+    target_link_libraries(${test_name} PRIVATE keypose_test_support GTest::gtest_main)
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "KEYPOSE_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS ${kind})
+  endforeach()
 endforeach()
 
 find_package(benchmark QUIET)

@@ -2,7 +2,7 @@
 import { expect } from '@playwright/test';
 
 /** Every request that leaves the page's origin (the test asserts there is none). */
-export function watchRequests(page, baseURL = 'http://127.0.0.1:8080') {
+export function watchRequests(page, baseURL = `http://127.0.0.1:${process.env.PORT || 8080}`) {
   const origin = new URL(baseURL).origin;
   const outside = [];
   page.on('request', (request) => {
