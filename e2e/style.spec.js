@@ -72,7 +72,10 @@ test('the Style tab builds the model, recognises a probe of another cycle and sh
   // the picked one among them (measured when written: 29 of 32 at ε = 0.05; its task still T4).
   await view.locator('input[name="style-alien"]').check();
   await expect(view.locator('input[name="style-epsilon-person"]')).toBeEnabled();
-  await expect(view.locator('input[name="style-epsilon-task"]')).toHaveValue('0.12');
+  // Empty share fields: the core's shares, shown as placeholders (the method's 0.12 for tasks, 0.05 for people).
+  await expect(view.locator('input[name="style-epsilon-task"]')).toHaveValue('');
+  await expect(view.locator('input[name="style-epsilon-task"]')).toHaveAttribute('placeholder', '0.12');
+  await expect(view.locator('input[name="style-epsilon-person"]')).toHaveAttribute('placeholder', '0.05');
   await view.locator('select[name="style-leave-out"]').selectOption('person:Performer 2');
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.style.snapshot()?.model.people.length), { timeout: 60_000 }).toBe(7);
   await expect(view).toHaveAttribute('data-state', 'ready');

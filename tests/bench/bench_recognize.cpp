@@ -1,66 +1,53 @@
-// One recognition of one probe against the demo's training tensor (8 performers × 8 tasks, cycle 1):
-// known task, known person, and alien (with its trained values) — the method needed 40-70 s per probe.
+// The style experiment on the demo (8 performers × 8 tasks, 4 cycles) through the core's procedure: cutting
+// the takes into style segments, and recognize_segments (the tensor of cycle 1, every segment recognised as a
+// task and a person, known or alien) — the method needed 40-70 s per probe. ms_per_segment is the core's own
+// mean time to recognise one segment in both modes.
 #include <benchmark/benchmark.h>
 
-#include "core/style/build_tensor_model.h"
-#include "core/style/recognize_alien.h"
-#include "core/style/recognize_known.h"
-#include "core/style/trained_variation.h"
+#include "core/style/assign_segment_roles.h"
+#include "core/style/cut_style_segments.h"
+#include "core/style/recognize_segments.h"
 #include "style_demo_for_tests.h"
 
 namespace keypose {
 namespace {
 
-struct DemoModel {
-  TensorModel model;
-  std::vector<double> trained_people;
-  Eigen::VectorXd probe;
-};
-
-const DemoModel& demo_model() {
-  static const DemoModel kModel = [] {
-    const auto samples = testing::demo_style_samples();
-    std::vector<StyleSample> train, validation;
-    DemoModel out;
-    for (const auto& d : samples) {
-      if (d.cycle == 0) train.push_back(d.sample);
-      if (d.cycle == 1) validation.push_back(d.sample);
-      if (d.cycle == 2 && d.performer == 3 && d.task == 5) out.probe = d.sample.vector;
-    }
-    out.model = std::move(build_tensor_model(train)).value();
-    out.trained_people = std::move(trained_variation(out.model, kPeopleMode, validation)).value();
-    return out;
-  }();
-  return kModel;
+const std::vector<StyleTake>& demo_takes() {
+  static const std::vector<StyleTake> takes = testing::demo_style_takes();
+  return takes;
 }
 
-void BM_RecognizeKnownTask(benchmark::State& state) {
-  const DemoModel& d = demo_model();
-  for (auto _ : state) benchmark::DoNotOptimize(recognize_known(d.model, kTaskMode, d.probe));
+void BM_CutDemoTakes(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cut_style_segments(demo_takes()));
 }
-BENCHMARK(BM_RecognizeKnownTask)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutDemoTakes)->Unit(benchmark::kMillisecond);
 
-void BM_RecognizeKnownPerson(benchmark::State& state) {
-  const DemoModel& d = demo_model();
-  for (auto _ : state) benchmark::DoNotOptimize(recognize_known(d.model, kPeopleMode, d.probe));
+// options.alien with performer 4 left out when `alien`, else Table 4.1's known recognition.
+void recognize_demo(benchmark::State& state, bool alien) {
+  StyleOptions options;
+  options.alien = alien;
+  if (alien) options.leave_out_person = testing::demo_person(3);
+  const std::vector<StyleSegment> segments =
+      std::move(assign_segment_roles(std::move(cut_style_segments(demo_takes())).value(), options)).value();
+  double ms_per_segment = 0;
+  for (auto _ : state) {
+    auto r = recognize_segments(segments, options);
+    ms_per_segment = r->recognition_ms;
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["segments"] = static_cast<double>(segments.size());
+  state.counters["ms_per_segment"] = ms_per_segment;
 }
-BENCHMARK(BM_RecognizeKnownPerson)->Unit(benchmark::kMillisecond);
 
-void BM_RecognizeAlienPerson(benchmark::State& state) {
-  const DemoModel& d = demo_model();
-  for (auto _ : state)
-    benchmark::DoNotOptimize(recognize_alien(d.model, kPeopleMode, d.probe, d.trained_people));
+void BM_RecognizeDemoSegmentsKnown(benchmark::State& state) {
+  recognize_demo(state, false);
 }
-BENCHMARK(BM_RecognizeAlienPerson)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RecognizeDemoSegmentsKnown)->Unit(benchmark::kMillisecond);
 
-void BM_BuildDemoTensorModel(benchmark::State& state) {
-  const auto samples = testing::demo_style_samples();
-  std::vector<StyleSample> train;
-  for (const auto& d : samples)
-    if (d.cycle == 0) train.push_back(d.sample);
-  for (auto _ : state) benchmark::DoNotOptimize(build_tensor_model(train));
+void BM_RecognizeDemoSegmentsAlien(benchmark::State& state) {
+  recognize_demo(state, true);
 }
-BENCHMARK(BM_BuildDemoTensorModel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RecognizeDemoSegmentsAlien)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace keypose

@@ -1,6 +1,5 @@
-// Known and alien decisions on synthetic clusters with a known answer: every sample is a task pattern plus a
-// person's offset plus a little per-cycle noise, so the task and the person are separable factors.
-#include <cmath>
+// Known and alien decisions on synthetic clusters with a known answer (style_clusters_for_tests.h): every
+// sample is a task pattern plus a person's offset plus a little per-cycle noise.
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,47 +9,23 @@
 #include "core/style/recognize_alien.h"
 #include "core/style/recognize_known.h"
 #include "core/style/trained_variation.h"
+#include "style_clusters_for_tests.h"
 
 namespace keypose {
 namespace {
 
-constexpr int kFrames = 8;
-constexpr int kLength = kFrames * 3 * kBodyMarkerCount;
-
-// Deterministic values in [-1, 1].
-Eigen::VectorXd pattern(unsigned seed) {
-  Eigen::VectorXd v(kLength);
-  unsigned x = seed * 2654435761u + 12345u;
-  for (int i = 0; i < kLength; ++i) {
-    x = x * 1664525u + 1013904223u;
-    v[i] = static_cast<double>(x >> 8) / (1u << 23) - 1.0;
-  }
-  return v;
-}
-
-StyleSample sample(int person, int task, int cycle, double noise = 0.05) {
-  return {pattern(100 + task) + 0.5 * pattern(200 + person) +
-              noise * pattern(1000 + 97 * cycle + 13 * person + task),
-          "person " + std::to_string(person), "task " + std::to_string(task)};
-}
-
-std::vector<StyleSample> cycle_samples(int cycle, int people, int tasks, int without_person = -1,
-                                       int without_task = -1) {
-  std::vector<StyleSample> out;
-  for (int p = 0; p < people; ++p)
-    for (int t = 0; t < tasks; ++t)
-      if (p != without_person && t != without_task) out.push_back(sample(p, t, cycle));
-  return out;
-}
+using testing::cluster_cycle;
+using testing::cluster_sample;
+using testing::kClusterFrames;
 
 TEST(RecognizeKnown, RecognisesTaskAndPersonOfAnotherCycle) {
-  auto model = build_tensor_model(cycle_samples(0, 4, 5));
+  auto model = build_tensor_model(cluster_cycle(0, 4, 5));
   ASSERT_TRUE(model.ok()) << model.error().message;
   EXPECT_EQ(model->people.size(), 4u);
   EXPECT_EQ(model->tasks.size(), 5u);
   for (int p = 0; p < 4; ++p)
     for (int t = 0; t < 5; ++t) {
-      const StyleSample probe = sample(p, t, 1);
+      const StyleSample probe = cluster_sample(p, t, 1);
       auto task = recognize_known(*model, kTaskMode, probe.vector);
       ASSERT_TRUE(task.ok());
       EXPECT_EQ(model->tasks[task->predicted], probe.task);
@@ -73,16 +48,17 @@ TEST(RecognizeKnown, RecognisesTaskAndPersonOfAnotherCycle) {
 TEST(RecognizeKnown, MarkerWeightsDecideASplitVote) {
   // The probe follows task 0 on the level-1 markers and task 1 elsewhere: with all weight on level 1 it is
   // task 0, with the level weights (outer markers heavier) task 1.
-  auto model = build_tensor_model(cycle_samples(0, 3, 2));
+  auto model = build_tensor_model(cluster_cycle(0, 3, 2));
   ASSERT_TRUE(model.ok());
-  Eigen::VectorXd probe = sample(1, 1, 1).vector;
-  const Eigen::VectorXd task0 = sample(1, 0, 1).vector;
+  Eigen::VectorXd probe = cluster_sample(1, 1, 1).vector;
+  const Eigen::VectorXd task0 = cluster_sample(1, 0, 1).vector;
   const BodyModel& body = body_model();
   Eigen::VectorXd level_one = Eigen::VectorXd::Zero(kBodyMarkerCount);
   for (int m = 0; m < kBodyMarkerCount; ++m)
     if (body.markers[m].level == 1) {
       level_one[m] = 1;
-      for (int l = 0; l < kFrames; ++l) probe.segment<3>(l * 99 + 3 * m) = task0.segment<3>(l * 99 + 3 * m);
+      for (int l = 0; l < kClusterFrames; ++l)
+        probe.segment<3>(l * 99 + 3 * m) = task0.segment<3>(l * 99 + 3 * m);
     }
   auto by_level = recognize_known(*model, kTaskMode, probe);
   ASSERT_TRUE(by_level.ok());
@@ -106,19 +82,19 @@ AlienOptions wide() {
 
 TEST(RecognizeAlien, DeclaresALeftOutPersonNewAndAdmitsKnownOnes) {
   const int left = 2;
-  auto model = build_tensor_model(cycle_samples(0, 5, 4, left));
+  auto model = build_tensor_model(cluster_cycle(0, 5, 4, left));
   ASSERT_TRUE(model.ok());
   // Trained values: the largest over two other cycles (the mean of one cycle is as noisy as a probe).
-  std::vector<StyleSample> validation = cycle_samples(1, 5, 4, left), more = cycle_samples(3, 5, 4, left);
+  std::vector<StyleSample> validation = cluster_cycle(1, 5, 4, left), more = cluster_cycle(3, 5, 4, left);
   validation.insert(validation.end(), more.begin(), more.end());
   auto trained = trained_variation(*model, kPeopleMode, validation, {}, TrainedStatistic::kLargest);
   ASSERT_TRUE(trained.ok()) << trained.error().message;
   for (int t = 0; t < 4; ++t) {
-    auto alien = recognize_alien(*model, kPeopleMode, sample(left, t, 2).vector, *trained, wide());
+    auto alien = recognize_alien(*model, kPeopleMode, cluster_sample(left, t, 2).vector, *trained, wide());
     ASSERT_TRUE(alien.ok());
     EXPECT_TRUE(alien->new_category) << "task " << t;
     EXPECT_EQ(alien->predicted, -1);
-    auto known = recognize_alien(*model, kPeopleMode, sample(0, t, 2).vector, *trained, wide());
+    auto known = recognize_alien(*model, kPeopleMode, cluster_sample(0, t, 2).vector, *trained, wide());
     ASSERT_TRUE(known.ok());
     EXPECT_FALSE(known->new_category);
     EXPECT_EQ(model->people[known->predicted], "person 0");
@@ -127,18 +103,18 @@ TEST(RecognizeAlien, DeclaresALeftOutPersonNewAndAdmitsKnownOnes) {
 
 TEST(RecognizeAlien, DeclaresALeftOutTaskNew) {
   const int left = 1;
-  auto model = build_tensor_model(cycle_samples(0, 4, 5, -1, left));
+  auto model = build_tensor_model(cluster_cycle(0, 4, 5, -1, left));
   ASSERT_TRUE(model.ok());
-  std::vector<StyleSample> validation = cycle_samples(1, 4, 5, -1, left),
-                           more = cycle_samples(3, 4, 5, -1, left);
+  std::vector<StyleSample> validation = cluster_cycle(1, 4, 5, -1, left),
+                           more = cluster_cycle(3, 4, 5, -1, left);
   validation.insert(validation.end(), more.begin(), more.end());
   auto trained = trained_variation(*model, kTaskMode, validation, {}, TrainedStatistic::kLargest);
   ASSERT_TRUE(trained.ok());
   for (int p = 0; p < 4; ++p) {
-    auto alien = recognize_alien(*model, kTaskMode, sample(p, left, 2).vector, *trained, wide());
+    auto alien = recognize_alien(*model, kTaskMode, cluster_sample(p, left, 2).vector, *trained, wide());
     ASSERT_TRUE(alien.ok());
     EXPECT_TRUE(alien->new_category) << "person " << p;
-    auto known = recognize_alien(*model, kTaskMode, sample(p, 3, 2).vector, *trained, wide());
+    auto known = recognize_alien(*model, kTaskMode, cluster_sample(p, 3, 2).vector, *trained, wide());
     ASSERT_TRUE(known.ok());
     ASSERT_FALSE(known->new_category);
     EXPECT_EQ(model->tasks[known->predicted], "task 3");
@@ -146,9 +122,10 @@ TEST(RecognizeAlien, DeclaresALeftOutTaskNew) {
 }
 
 TEST(TrainedVariation, MeanAndLargestOfTheOtherCycles) {
-  auto model = build_tensor_model(cycle_samples(0, 3, 2));
+  auto model = build_tensor_model(cluster_cycle(0, 3, 2));
   ASSERT_TRUE(model.ok());
-  const std::vector<StyleSample> validation = {sample(1, 0, 1), sample(1, 0, 2), sample(2, 1, 1)};
+  const std::vector<StyleSample> validation = {cluster_sample(1, 0, 1), cluster_sample(1, 0, 2),
+                                               cluster_sample(2, 1, 1)};
   std::vector<double> v;
   for (const StyleSample& s : validation)
     v.push_back(recognize_known(*model, kPeopleMode, s.vector)->variation[s.person == "person 1" ? 1 : 2]);
@@ -156,7 +133,7 @@ TEST(TrainedVariation, MeanAndLargestOfTheOtherCycles) {
   ASSERT_FALSE(incomplete.ok());  // no validation segment of person 0
   EXPECT_NE(incomplete.error().message.find("'person 0'"), std::string::npos) << incomplete.error().message;
   std::vector<StyleSample> all = validation;
-  all.push_back(sample(0, 1, 1));
+  all.push_back(cluster_sample(0, 1, 1));
   const double v0 = recognize_known(*model, kPeopleMode, all.back().vector)->variation[0];
   auto mean = trained_variation(*model, kPeopleMode, all);
   ASSERT_TRUE(mean.ok());
@@ -171,9 +148,9 @@ TEST(TrainedVariation, MeanAndLargestOfTheOtherCycles) {
 TEST(RecognizeAlien, ThresholdAndTieRule) {
   // Trained values set by hand around the probe's variations: the share decides admission, the least
   // variation wins among the admitted.
-  auto model = build_tensor_model(cycle_samples(0, 3, 3));
+  auto model = build_tensor_model(cluster_cycle(0, 3, 3));
   ASSERT_TRUE(model.ok());
-  const Eigen::VectorXd probe = sample(0, 0, 1).vector;
+  const Eigen::VectorXd probe = cluster_sample(0, 0, 1).vector;
   auto known = recognize_known(*model, kTaskMode, probe);
   ASSERT_TRUE(known.ok());
   const std::vector<double>& v = known->variation;
@@ -197,25 +174,25 @@ TEST(RecognizeAlien, ThresholdAndTieRule) {
 
 TEST(StyleModel, RejectsBadInput) {
   EXPECT_EQ(build_tensor_model({}).error().code, ErrorCode::kEmptyInput);
-  auto incomplete = cycle_samples(0, 2, 2);
+  auto incomplete = cluster_cycle(0, 2, 2);
   incomplete.pop_back();
   auto missing = build_tensor_model(incomplete);
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().code, ErrorCode::kNotEnoughData);
   EXPECT_NE(missing.error().message.find("task 1' by 'person 1"), std::string::npos)
       << missing.error().message;
-  auto twice = cycle_samples(0, 2, 2);
+  auto twice = cluster_cycle(0, 2, 2);
   twice.push_back(twice[0]);
   EXPECT_EQ(build_tensor_model(twice).error().code, ErrorCode::kInvalidArgument);
-  auto model = build_tensor_model(cycle_samples(0, 2, 2));
+  auto model = build_tensor_model(cluster_cycle(0, 2, 2));
   ASSERT_TRUE(model.ok());
   EXPECT_EQ(recognize_known(*model, kTaskMode, Eigen::VectorXd::Zero(5)).error().code,
             ErrorCode::kInvalidArgument);
-  EXPECT_EQ(recognize_known(*model, kPositionMode, sample(0, 0, 1).vector).error().code,
+  EXPECT_EQ(recognize_known(*model, kPositionMode, cluster_sample(0, 0, 1).vector).error().code,
             ErrorCode::kInvalidArgument);
-  EXPECT_EQ(recognize_alien(*model, kTaskMode, sample(0, 0, 1).vector, {1.0}).error().code,
+  EXPECT_EQ(recognize_alien(*model, kTaskMode, cluster_sample(0, 0, 1).vector, {1.0}).error().code,
             ErrorCode::kInvalidArgument);
-  auto no_validation = trained_variation(*model, kPeopleMode, {sample(0, 0, 1)});
+  auto no_validation = trained_variation(*model, kPeopleMode, {cluster_sample(0, 0, 1)});
   ASSERT_FALSE(no_validation.ok());
   EXPECT_EQ(no_validation.error().code, ErrorCode::kNotEnoughData);
 }

@@ -25,13 +25,17 @@ async function truthTakes() {
 const sum = (a) => a.reduce((s, v) => s + v, 0);
 const diagonal = (counts, n) => sum(Array.from({ length: n }, (_, k) => counts[k * n + k]));
 
-function assertConsistent(mode, name) {
+function assertConsistent(r, mode, name) {
   const n = mode.confusion.labels.length;
   assert.equal(mode.confusion.counts.constructor, Int32Array, name);
   assert.equal(mode.confusion.counts.length, n * n, name);
   assert.equal(sum(mode.confusion.counts), mode.probes, `${name}: every probe counted once`);
   assert.equal(diagonal(mode.confusion.counts, n), mode.correct, `${name}: the diagonal is the correct probes`);
   assert.equal(mode.accuracy, mode.correct / mode.probes, name);
+  const probes = mode.results.filter((x) => r.segments[x.segment].role === 'probe' && x.truth !== null);
+  assert.equal(probes.length, mode.probes, `${name}: the probes are the probe-role segments with a truth`);
+  assert.equal(probes.filter((x) => x.correct).length, mode.correct, `${name}: the core's verdicts add up`);
+  assert.ok(mode.results.every((x) => (x.truth === null) === (x.correct === null)), `${name}: a verdict needs a truth`);
 }
 
 test('recognizeStyle on the demo (truth keyposes): cycle 1 trains, cycles 2-4 are recognised (Table 4.1)', async () => {
@@ -53,7 +57,7 @@ test('recognizeStyle on the demo (truth keyposes): cycle 1 trains, cycles 2-4 ar
   for (const [name, mode] of [['task', r.task], ['person', r.person]]) {
     assert.equal(mode.results.length, r.segments.length, name);
     assert.equal(mode.probes, 192, name);
-    assertConsistent(mode, name);
+    assertConsistent(r, mode, name);
     const first = mode.results[40];
     assert.equal(first.segment, 40);
     assert.equal(first.scores.constructor, Float64Array);
@@ -85,7 +89,7 @@ test('recognizeStyle on keyposes extracted from the motion, the cycle found by i
   assert.equal(r.ok, true, JSON.stringify(r.error));
   assert.equal(r.model.tasks.length, 8, 'the cycle found is the dance\'s');
   assert.equal(r.task.probes, 192);
-  assertConsistent(r.task, 'task');
+  assertConsistent(r, r.task, 'task');
   assert.ok(r.task.accuracy >= 0.97, `task accuracy ${r.task.accuracy}`);
   assert.ok(r.person.accuracy >= 0.84, `person accuracy ${r.person.accuracy}`);
 });
@@ -100,10 +104,11 @@ test('recognizeStyle with a performer left out and alien recognition declares th
   assert.equal(r.segments.filter((s) => s.role === 'validation').length, 7 * 8, 'cycle 2 of the known people');
   assert.equal(r.person.trained.length, 7);
   assert.deepEqual(Array.from(r.person.confusion.labels).slice(-1), ['new']);
-  assertConsistent(r.person, 'person');
+  assertConsistent(r, r.person, 'person');
   const leftResults = r.person.results.filter((x) => r.segments[x.segment].person === left && r.segments[x.segment].role === 'probe');
   assert.equal(leftResults.length, 32);
   const declaredNew = leftResults.filter((x) => x.newCategory && x.predicted === null).length;
+  assert.ok(leftResults.every((x) => x.truthInModel === false && x.correct === x.newCategory), 'new is right for an unseen person');
   // The core's Table 4.2 test measured 75 % of new people detected at ε = 0.05.
   assert.ok(declaredNew / leftResults.length >= 0.6, `${declaredNew} of ${leftResults.length} declared new`);
   const n = r.person.confusion.labels.length;
@@ -121,6 +126,13 @@ test('recognizeStyle takes a threshold per mode: a wider task band admits more k
   const declaredNew = (r) => r.task.results.filter((x) => r.segments[x.segment].role === 'probe' && x.newCategory).length;
   assert.ok(declaredNew(wide) < declaredNew(narrow), `${declaredNew(wide)} < ${declaredNew(narrow)}`);
   assert.ok(wide.task.correct >= narrow.task.correct);
+  assert.deepEqual(wide.epsilon, { task: 0.12, person: 0.05 }, 'the shares used are reported');
+  // A member left out keeps the core's default share.
+  const defaults = core.recognizeStyle({ takes, alien: true, leaveOut });
+  const taskOnly = core.recognizeStyle({ takes, alien: true, leaveOut, epsilon: { task: 0.2 } });
+  assert.equal(taskOnly.epsilon.task, 0.2);
+  assert.equal(taskOnly.epsilon.person, defaults.epsilon.person);
+  assert.equal(taskOnly.person.correct, defaults.person.correct);
 });
 
 test('recognizeStyle probes a take without a person label but does not score it', async () => {
@@ -155,7 +167,7 @@ test('recognizeStyle answers bad input with an error object that names what is w
   assert.match(bad({ takes: [{ ...takes[0], keyposeFrames: 'x' }] }).message, /keyposeFrames must be an Int32Array/);
   assert.match(bad({ takes, epsilon: 2 }).message, /epsilon/);
   assert.match(bad({ takes, epsilon: { task: 0.12, person: -1 } }).message, /epsilon/);
-  assert.match(bad({ takes, trainCycle: -1 }).message, /trainCycle/);
+  assert.match(bad({ takes, trainCycle: -1 }).message, /train cycle/);
   assert.match(bad({ takes, ranks: [1, 2] }).message, /ranks/);
   assert.equal(bad({ takes, trainCycle: 9 }).code, 'not_enough_data');
   // Alien recognition needs a second cycle: the takes cut to their first cycle have none.

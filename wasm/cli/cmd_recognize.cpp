@@ -8,16 +8,17 @@
 // tensor; further segments of the same cell come from other cycles and set the trained values for --alien.
 // Prints {"mode", "alien", "model": {"people", "tasks", "ranks", "frames_per_segment"}, "results": [{"probe",
 // "truth", "predicted", "new_category", "scores", "variation", "accepted", "nearest_neighbour"}], "accuracy",
-// "nearest_neighbour_accuracy", "probes_with_truth", "recognition_ms"} (docs/cli.md).
-#include <algorithm>
+// "nearest_neighbour_accuracy", "probes_with_truth", "recognition_ms"} (docs/cli.md). This file reads the specs
+// and writes the JSON; the procedure is core/style/recognize_segments.
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,12 +27,7 @@
 #include "cli/commands.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
-#include "core/style/build_tensor_model.h"
-#include "core/style/nearest_neighbour.h"
-#include "core/style/recognize_alien.h"
-#include "core/style/recognize_known.h"
-#include "core/style/style_vector.h"
-#include "core/style/trained_variation.h"
+#include "core/style/recognize_segments.h"
 
 namespace keypose::cli {
 namespace {
@@ -39,11 +35,6 @@ namespace {
 constexpr const char* kUsage =
     "recognize --train SPEC.json --probe SPEC.json --mode task|person [--alien] [--epsilon SHARE] "
     "[--frames 24] [--ranks R1,R2,R3]";
-
-struct SpecSegment {
-  StyleSample sample;
-  bool has_task = false, has_person = false;
-};
 
 // A label from the spec: a string as is, a number as its JSON text, null or absent as none.
 Result<std::optional<std::string>> label_of(const nlohmann::json& entry, const char* key,
@@ -60,9 +51,10 @@ Result<std::optional<std::string>> label_of(const nlohmann::json& entry, const c
                     where + ": \"" + key + "\" must be a string, an integer or null");
 }
 
-// Every segment of a spec as a style sample; each motion file is read and prepared once.
-Result<std::vector<SpecSegment>> read_spec(const std::string& spec_path,
-                                           const StyleVectorOptions& vector_options) {
+// Every segment of a spec as a style segment (numbered from `first` in StyleSegment::take); each motion file
+// is read and prepared once.
+Result<std::vector<StyleSegment>> read_spec(const std::string& spec_path,
+                                            const StyleVectorOptions& vector_options, int first = 0) {
   auto bytes = read_file_bytes(spec_path);
   if (!bytes) return bytes.error();
   const nlohmann::json doc = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
@@ -71,7 +63,7 @@ Result<std::vector<SpecSegment>> read_spec(const std::string& spec_path,
     return make_error(ErrorCode::kMalformedFile, spec_path + ": expected {\"segments\": [...]}");
   const std::filesystem::path base = std::filesystem::path(spec_path).parent_path();
   std::map<std::string, MatrixRX> motions;
-  std::vector<SpecSegment> out;
+  std::vector<StyleSegment> out;
   const nlohmann::json& segments = doc["segments"];
   for (size_t s = 0; s < segments.size(); ++s) {
     const nlohmann::json& e = segments[s];
@@ -98,12 +90,14 @@ Result<std::vector<SpecSegment>> read_spec(const std::string& spec_path,
     if (!task) return task.error();
     auto person = label_of(e, "person", where);
     if (!person) return person.error();
-    SpecSegment segment;
-    segment.sample.vector = std::move(vector).value();
-    segment.has_task = task->has_value();
-    segment.has_person = person->has_value();
-    segment.sample.task = task->value_or("");
-    segment.sample.person = person->value_or("");
+    StyleSegment segment;
+    segment.take = first + static_cast<int>(s);
+    segment.range.start_frame = e["start_frame"].get<int>();
+    segment.range.end_frame = e["end_frame"].get<int>();
+    segment.task = task->value_or("");
+    segment.task_is_truth = task->has_value();
+    segment.person = *person;
+    segment.vector = std::move(vector).value();
     out.push_back(std::move(segment));
   }
   if (out.empty()) return make_error(ErrorCode::kEmptyInput, spec_path + ": no segments");
@@ -144,122 +138,88 @@ int run_recognize(const Args& input) {
   if (!args.empty() || !train_path || !probe_path || !mode_text) return usage_error(kUsage);
   if (*mode_text != "task" && *mode_text != "person") return usage_error(kUsage);
   const StyleMode mode = *mode_text == "task" ? kTaskMode : kPeopleMode;
-  AlienOptions alien_options;
-  StyleVectorOptions vector_options;
-  TensorModelOptions model_options;
+  StyleOptions options;
+  options.alien = alien;
+  options.recognize_tasks = mode == kTaskMode;
+  options.recognize_people = mode == kPeopleMode;
   try {
     size_t used = 0;
     if (epsilon_text) {
-      alien_options.threshold_share = std::stod(*epsilon_text, &used);
+      (mode == kTaskMode ? options.task_threshold_share : options.person_threshold_share) =
+          std::stod(*epsilon_text, &used);
       if (used != epsilon_text->size() || !alien) return usage_error(kUsage);
     }
     if (frames_text) {
-      vector_options.frames = std::stoi(*frames_text, &used);
-      if (used != frames_text->size() || vector_options.frames < 2) return usage_error(kUsage);
+      options.vector.frames = std::stoi(*frames_text, &used);
+      if (used != frames_text->size() || options.vector.frames < 2) return usage_error(kUsage);
     }
   } catch (...) {
     return usage_error(kUsage);
   }
-  if (ranks_text && !parse_ranks(*ranks_text, model_options.hosvd.ranks)) return usage_error(kUsage);
+  if (ranks_text && !parse_ranks(*ranks_text, options.model.hosvd.ranks)) return usage_error(kUsage);
 
-  auto train = read_spec(*train_path, vector_options);
+  auto train = read_spec(*train_path, options.vector);
   if (!train) return print_error(train.error());
-  auto probes = read_spec(*probe_path, vector_options);
+  auto probes = read_spec(*probe_path, options.vector, static_cast<int>(train->size()));
   if (!probes) return print_error(probes.error());
 
-  // The first segment of each cell builds the tensor; the rest (other cycles) set the trained values.
-  std::vector<StyleSample> tensor_samples, validation;
-  std::map<std::pair<std::string, std::string>, bool> cells;
+  // The training spec's first segment of each cell builds the tensor; the rest (other cycles) set the
+  // trained values. The probe spec's segments are the probes.
+  std::set<std::pair<std::string, std::string>> cells;
   for (size_t s = 0; s < train->size(); ++s) {
-    const SpecSegment& seg = (*train)[s];
-    if (!seg.has_task || !seg.has_person)
+    StyleSegment& seg = (*train)[s];
+    if (!seg.task_is_truth || !seg.person)
       return print_error(
           make_error(ErrorCode::kInvalidArgument,
                      *train_path + ": segments[" + std::to_string(s) + "] needs a task and a person label"));
-    auto& seen = cells[{seg.sample.person, seg.sample.task}];
-    (seen ? validation : tensor_samples).push_back(seg.sample);
-    seen = true;
+    seg.role = cells.insert({*seg.person, seg.task}).second ? SegmentRole::kTrain : SegmentRole::kValidation;
   }
-  auto model = build_tensor_model(tensor_samples, model_options);
-  if (!model) return print_error(model.error());
-  std::vector<double> trained;
-  if (alien) {
-    auto values = trained_variation(*model, mode, validation, alien_options.recognition);
-    if (!values)
-      return print_error(make_error(
-          values.error().code, values.error().message + " (give each category a second cycle in --train)"));
-    trained = std::move(values).value();
-  }
+  std::vector<StyleSegment> segments = std::move(train).value();
+  const size_t first_probe = segments.size();
+  for (StyleSegment& p : *probes) segments.push_back(std::move(p));
+  auto recognition = recognize_segments(std::move(segments), options);
+  if (!recognition) return print_error(recognition.error());
 
-  const std::vector<std::string>& labels = model->labels(mode);
-  auto is_category = [&](const std::string& label) {
-    return std::find(labels.begin(), labels.end(), label) != labels.end();
-  };
+  const ModeRecognition& m = mode == kTaskMode ? *recognition->task : *recognition->person;
   nlohmann::json results = nlohmann::json::array();
-  int with_truth = 0, correct = 0, nn_correct = 0;
-  double total_ms = 0;
-  for (size_t p = 0; p < probes->size(); ++p) {
-    const SpecSegment& probe = (*probes)[p];
-    const bool has_truth = mode == kTaskMode ? probe.has_task : probe.has_person;
-    const std::string truth = mode == kTaskMode ? probe.sample.task : probe.sample.person;
-    const auto start = std::chrono::steady_clock::now();
-    auto known = recognize_known(*model, mode, probe.sample.vector, alien_options.recognition);
-    if (!known) return print_error(known.error());
-    std::optional<AlienRecognition> verdict;
-    if (alien) {
-      auto a = recognize_alien(*model, mode, probe.sample.vector, trained, alien_options);
-      if (!a) return print_error(a.error());
-      verdict = std::move(a).value();
-    }
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    auto nn = nearest_neighbour(*model, mode, probe.sample.vector);
-    if (!nn) return print_error(nn.error());
-
-    const int predicted = verdict ? verdict->predicted : known->predicted;
+  for (size_t i = first_probe; i < m.segments.size(); ++i) {
+    const SegmentRecognition& s = m.segments[i];
     nlohmann::json r = {
-        {"probe", p},
-        {"truth", has_truth ? nlohmann::json(truth) : nlohmann::json(nullptr)},
-        {"predicted", predicted >= 0 ? nlohmann::json(labels[predicted]) : nlohmann::json(nullptr)},
-        {"new_category", verdict ? verdict->new_category : false},
-        {"scores", by_label(labels, known->scores)},
-        {"variation", by_label(labels, known->variation)},
-        {"nearest_neighbour", labels[nn->predicted]}};
-    if (verdict) {
+        {"probe", i - first_probe},
+        {"truth", s.truth ? nlohmann::json(*s.truth) : nlohmann::json(nullptr)},
+        {"predicted", s.predicted >= 0 ? nlohmann::json(m.labels[s.predicted]) : nlohmann::json(nullptr)},
+        {"new_category", s.new_category},
+        {"scores", by_label(m.labels, s.known.scores)},
+        {"variation", by_label(m.labels, s.known.variation)},
+        {"nearest_neighbour", m.labels[s.nearest_neighbour]}};
+    if (s.alien) {
       nlohmann::json accepted = nlohmann::json::array();
-      for (int k : verdict->accepted) accepted.push_back(labels[k]);
+      for (int k : s.alien->accepted) accepted.push_back(m.labels[k]);
       r["accepted"] = accepted;
-      r["variation_ratio"] = by_label(labels, verdict->ratio);
+      r["variation_ratio"] = by_label(m.labels, s.alien->ratio);
     }
     results.push_back(r);
-    if (has_truth) {
-      ++with_truth;
-      const bool known_label = is_category(truth);
-      if (verdict)
-        correct += known_label ? (predicted >= 0 && labels[predicted] == truth) : verdict->new_category;
-      else
-        correct += predicted >= 0 && labels[predicted] == truth;
-      nn_correct += labels[nn->predicted] == truth;
-    }
   }
-  nlohmann::json trained_json = alien ? by_label(labels, trained) : nlohmann::json(nullptr);
+  const auto optional_number = [](std::optional<double> v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  const TensorModel& model = recognition->model;
   return print_json(
       {{"mode", *mode_text},
        {"alien", alien},
-       {"epsilon", alien ? nlohmann::json(alien_options.threshold_share) : nlohmann::json(nullptr)},
+       {"epsilon", alien ? nlohmann::json(m.threshold_share) : nlohmann::json(nullptr)},
        {"model",
-        {{"people", model->people},
-         {"tasks", model->tasks},
-         {"ranks", model->hosvd.ranks},
-         {"frames_per_segment", model->frames_per_segment},
-         {"validation_segments", validation.size()},
-         {"trained_variation", trained_json}}},
+        {{"people", model.people},
+         {"tasks", model.tasks},
+         {"ranks", model.hosvd.ranks},
+         {"frames_per_segment", model.frames_per_segment},
+         {"validation_segments", recognition->validation_segments},
+         {"trained_variation", alien ? by_label(m.labels, m.trained) : nlohmann::json(nullptr)}}},
        {"results", results},
-       {"probes_with_truth", with_truth},
-       {"accuracy",
-        with_truth ? nlohmann::json(static_cast<double>(correct) / with_truth) : nlohmann::json(nullptr)},
-       {"nearest_neighbour_accuracy",
-        with_truth ? nlohmann::json(static_cast<double>(nn_correct) / with_truth) : nlohmann::json(nullptr)},
-       {"recognition_ms", probes->empty() ? 0.0 : total_ms / probes->size()}});
+       {"probes_with_truth", m.probes},
+       {"accuracy", optional_number(m.accuracy())},
+       {"nearest_neighbour_accuracy", optional_number(m.nearest_neighbour_accuracy())},
+       {"recognition_ms", recognition->recognition_ms}});
 }
 
 }  // namespace

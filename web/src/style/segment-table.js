@@ -11,8 +11,8 @@ function el(tag, className, text) {
 const ROLE_TEXT = { train: 'model', validation: 'F_k', probe: '' };
 
 function mark(result) {
-  if (!result || result.truth === null) return el('td', 'style-mark', '');
-  const right = result.predicted === result.truth || (result.newCategory && result.truthUnseen);
+  if (!result || result.correct === null) return el('td', 'style-mark', '');
+  const right = result.correct;
   const td = el('td', `style-mark ${right ? 'right' : 'wrong'}`, right ? '✓' : '✗');
   td.title = `recognised ${result.predicted ?? 'new'}${right ? '' : `, truth ${result.truth}`}`;
   return td;
@@ -25,8 +25,6 @@ function mark(result) {
  * @param {(segment: number) => void} onPick
  */
 export function renderSegmentRows(body, result, takeOf, onPick) {
-  const seen = { task: new Set(result.task.labels), person: new Set(result.person.labels) };
-  const withUnseen = (r, mode) => ({ ...r, truthUnseen: r.truth !== null && !seen[mode].has(r.truth) });
   const rows = result.segments.map((s, i) => {
     const take = takeOf(s.take);
     const tr = el('tr');
@@ -40,7 +38,7 @@ export function renderSegmentRows(body, result, takeOf, onPick) {
     if (s.role === 'validation') role.title = 'sets the trained variation F_k of alien recognition';
     tr.append(el('td', 'style-performer', take?.name ?? `take ${s.take + 1}`), el('td', 'num', String(s.cycle + 1)),
       el('td', '', s.task), el('td', 'num', span), role,
-      mark(withUnseen(result.task.results[i], 'task')), mark(withUnseen(result.person.results[i], 'person')));
+      mark(result.task.results[i]), mark(result.person.results[i]));
     tr.addEventListener('click', () => onPick(i));
     tr.addEventListener('keydown', (event) => {
       if (event.key === 'Enter' || event.key === ' ') {

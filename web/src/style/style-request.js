@@ -34,7 +34,8 @@ export function styleKeyposeFrames(state, take, analysis, source) {
 }
 
 /**
- * @param {object} options {source, trainCycle, alien, epsilon: {task, person}, leaveOut: {person?, task?},
+ * @param {object} options {source, trainCycle, alien, epsilon: {task?, person?} (what the user set; absent: the core's),
+ *   leaveOut: {person?, task?},
  *   probeOnlyTakeId?: a take sent without its person label: recognised, never trained on (e.g. a dropped new take)}
  * @returns {{args: object, transfer: ArrayBuffer[], takeIds: number[], skipped: string[]}} takeIds[i] is the state
  * id of args.takes[i]; skipped names the takes with too few keyposes to find their cycle

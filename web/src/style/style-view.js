@@ -52,13 +52,13 @@ function buildDom(container) {
   const alien = el('input');
   alien.type = 'checkbox';
   alien.name = 'style-alien';
-  // The method's thresholds: 0.05 to detect new persons (and tasks), 0.12 for task recognition (Table 4.3).
-  const epsilonInput = (mode, value) => {
+  // Empty: the core's threshold share (shown as the placeholder once a result says which it used).
+  const epsilonInput = (mode) => {
     const input = el('input');
-    Object.assign(input, { type: 'number', min: '0', max: '0.95', step: '0.01', value, name: `style-epsilon-${mode}`, disabled: true });
+    Object.assign(input, { type: 'number', min: '0', max: '0.95', step: '0.01', name: `style-epsilon-${mode}`, disabled: true });
     return input;
   };
-  const epsilon = { task: epsilonInput('task', '0.12'), person: epsilonInput('person', '0.05') };
+  const epsilon = { task: epsilonInput('task'), person: epsilonInput('person') };
   const leaveOut = el('select');
   leaveOut.name = 'style-leave-out';
   leaveOut.append(option('', 'nothing'));
@@ -72,8 +72,8 @@ function buildDom(container) {
     labelled('Keyposes ', source, 'Which keyposes cut the takes into segments'),
     labelled('Train on cycle ', trainCycle, 'The cycle of every performer whose segments build the tensor'),
     labelled('Alien ', alien, 'Alien components (4.4.2): a probe outside every trained range is declared new'),
-    labelled('ε task ', epsilon.task, 'Threshold share of the trained and the probe\'s variation in task recognition (0.12 in Table 4.3)'),
-    labelled('ε person ', epsilon.person, 'Threshold share of the trained and the probe\'s variation in person recognition (0.05 in the method)'),
+    labelled('ε task ', epsilon.task, 'Threshold share of the trained and the probe\'s variation in task recognition (empty: the method\'s, Table 4.3)'),
+    labelled('ε person ', epsilon.person, 'Threshold share of the trained and the probe\'s variation in person recognition (empty: the method\'s, Table 4.2)'),
     labelled('Leave out ', leaveOut, 'Keep one performer or task out of the model, to see it declared new'),
     labelled('Unlabelled ', probeOnly, 'A take recognised without its name: never trained on, no truth (e.g. a take you dropped)'),
     status);
@@ -168,13 +168,14 @@ export function mountStyleView(container, { state, core, player }) {
     const colon = dom.leaveOut.value.indexOf(':');
     const kind = colon > 0 ? dom.leaveOut.value.slice(0, colon) : '';
     const label = dom.leaveOut.value.slice(colon + 1);
-    const share = (input, fallback) => {
-      const value = Number(input.value);
-      return input.value !== '' && Number.isFinite(value) ? value : fallback;
-    };
+    // Only what the user typed: the core has the defaults.
+    const epsilon = {};
+    for (const mode of ['task', 'person']) {
+      const input = dom.epsilon[mode];
+      if (input.value !== '' && Number.isFinite(Number(input.value))) epsilon[mode] = Number(input.value);
+    }
     return {
-      source: dom.source.value, trainCycle: Number(dom.trainCycle.value), alien: dom.alien.checked,
-      epsilon: { task: share(dom.epsilon.task, 0.12), person: share(dom.epsilon.person, 0.05) },
+      source: dom.source.value, trainCycle: Number(dom.trainCycle.value), alien: dom.alien.checked, epsilon,
       leaveOut: kind === 'person' ? { person: label } : kind === 'task' ? { task: label } : {},
       probeOnlyTakeId: dom.probeOnly.value ? Number(dom.probeOnly.value) : null,
     };
@@ -191,8 +192,8 @@ export function mountStyleView(container, { state, core, player }) {
     for (const [mode, name] of MODES) {
       const r = result[mode].results[picked];
       const verdict = dom.verdicts[mode];
-      const unseen = r.truth !== null && !result[mode].labels.includes(r.truth);
-      const right = r.truth === null ? null : r.predicted === r.truth || (r.newCategory && unseen);
+      const unseen = r.truthInModel === false;
+      const right = r.correct;
       verdict.replaceChildren(
         el('span', `style-predicted${r.newCategory ? ' new' : ''}`, r.newCategory ? `new ${mode}` : r.predicted),
         el('span', `style-truth ${right === null ? '' : right ? 'right' : 'wrong'}`,
@@ -227,6 +228,7 @@ export function mountStyleView(container, { state, core, player }) {
     const tasks = [...new Set(segments.map((s) => s.task))].sort((a, b) => Number(a.slice(1)) - Number(b.slice(1)));
     fillSelect(dom.leaveOut, [['', 'nothing'], ...people.map((p) => [`person:${p}`, p]), ...tasks.map((t) => [`task:${t}`, `task ${t}`])]);
     renderSegmentRows(dom.rows, result, takeOf, pick);
+    for (const mode of ['task', 'person']) dom.epsilon[mode].placeholder = String(result.epsilon[mode]);
     for (const [mode, name] of MODES) {
       const m = result[mode];
       renderConfusion(dom.confusions[mode], m.confusion);

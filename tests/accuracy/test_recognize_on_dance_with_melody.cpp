@@ -10,13 +10,15 @@
 //    task and the person;
 //  - the same grid with each sequence held out in turn: its instances of the grid's figures probe the task
 //    on a "performer" the tensor has not seen.
-// Prints the table and asserts what was measured when written, less a margin.
+// The core's recognize_segments runs each protocol. Prints the table; the pins assert what was measured when
+// written, less a margin.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -24,10 +26,7 @@
 
 #include "core/body/prepare_body_motion.h"
 #include "core/io/read_take.h"
-#include "core/style/build_tensor_model.h"
-#include "core/style/nearest_neighbour.h"
-#include "core/style/recognize_known.h"
-#include "core/style/style_vector.h"
+#include "core/style/recognize_segments.h"
 #include "support/test_data.h"
 
 namespace keypose {
@@ -94,28 +93,32 @@ struct Score {
   double rate(int n) const { return probes ? static_cast<double>(n) / probes : 0; }
 };
 
+// train builds the tensor, probes are recognised as tasks (and, when people, as persons).
 Score evaluate(const std::vector<StyleSample>& train, const std::vector<StyleSample>& probes, bool people) {
+  std::vector<StyleSegment> segments;
+  for (const auto* samples : {&train, &probes})
+    for (const StyleSample& s : *samples) {
+      StyleSegment segment;
+      segment.task = s.task;
+      segment.person = s.person;
+      segment.role = samples == &train ? SegmentRole::kTrain : SegmentRole::kProbe;
+      segment.vector = s.vector;
+      segments.push_back(std::move(segment));
+    }
+  StyleOptions options;
+  options.recognize_people = people;
   Score score;
-  auto model = build_tensor_model(train);
-  EXPECT_TRUE(model.ok()) << model.error().message;
-  if (!model.ok()) return score;
-  score.tasks = model->tasks.size();
-  score.people = model->people.size();
-  for (const StyleSample& p : probes) {
-    auto r = recognize_known(*model, kTaskMode, p.vector);
-    auto nn = nearest_neighbour(*model, kTaskMode, p.vector);
-    EXPECT_TRUE(r.ok() && nn.ok());
-    if (!r.ok() || !nn.ok()) continue;
-    ++score.probes;
-    score.task_correct += model->tasks[r->predicted] == p.task;
-    score.task_nn += model->tasks[nn->predicted] == p.task;
-    if (!people) continue;
-    auto rp = recognize_known(*model, kPeopleMode, p.vector);
-    auto np = nearest_neighbour(*model, kPeopleMode, p.vector);
-    EXPECT_TRUE(rp.ok() && np.ok());
-    if (!rp.ok() || !np.ok()) continue;
-    score.person_correct += model->people[rp->predicted] == p.person;
-    score.person_nn += model->people[np->predicted] == p.person;
+  auto r = recognize_segments(std::move(segments), options);
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  if (!r.ok()) return score;
+  score.tasks = r->model.tasks.size();
+  score.people = r->model.people.size();
+  score.probes = r->task->probes;
+  score.task_correct = r->task->correct;
+  score.task_nn = r->task->nearest_neighbour_correct;
+  if (people) {
+    score.person_correct = r->person->correct;
+    score.person_nn = r->person->nearest_neighbour_correct;
   }
   return score;
 }
@@ -229,23 +232,39 @@ void print_row(char type, const std::string& protocol, const Score& s, bool peop
     std::printf(" - | - | - | - |\n");
 }
 
-TEST(RecognizeOnDanceWithMelody, FiguresAsTasksSequencesAsPeople) {
+struct Protocols {
+  std::map<char, Score> task, grid, held_out;
+};
+
+// Every protocol on every dance type, the table printed once.
+const Protocols& protocols() {
+  static const Protocols p = [] {
+    Protocols out;
+    std::printf(
+        "| dance | protocol | tasks | people | probes | task correct | task acc | task NN acc | task chance "
+        "| "
+        "person correct | person acc | person NN acc | person chance |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (char type : {'C', 'R', 'T', 'W'}) {
+      const auto sequences = read_sequences(type);
+      out.task[type] = task_only(sequences);
+      print_row(type, "task only", out.task[type], false);
+      std::string grid_sequences;
+      out.grid[type] = complete_grid(sequences, &grid_sequences, &out.held_out[type]);
+      if (out.grid[type].probes) print_row(type, "grid " + grid_sequences, out.grid[type], true);
+      if (out.held_out[type].probes)
+        print_row(type, "grid, one sequence held out", out.held_out[type], false);
+    }
+    return out;
+  }();
+  return p;
+}
+
+TEST(RecognizeOnDanceWithMelody, FigureAsTaskAccuracyPin) {
   KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
   KEYPOSE_REQUIRE_FILE(choreography, "choreonet/choreography/C.json");
-  std::printf(
-      "| dance | protocol | tasks | people | probes | task correct | task acc | task NN acc | task chance | "
-      "person correct | person acc | person NN acc | person chance |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::map<char, Score> task, grid, held_out;
-  for (char type : {'C', 'R', 'T', 'W'}) {
-    const auto sequences = read_sequences(type);
-    task[type] = task_only(sequences);
-    print_row(type, "task only", task[type], false);
-    std::string grid_sequences;
-    grid[type] = complete_grid(sequences, &grid_sequences, &held_out[type]);
-    if (grid[type].probes) print_row(type, "grid " + grid_sequences, grid[type], true);
-    if (held_out[type].probes) print_row(type, "grid, one sequence held out", held_out[type], false);
-  }
+  const Protocols& p = protocols();
+  auto task = p.task, grid = p.grid, held_out = p.held_out;
   // Measured when written (margins below): task only C 50/85, R 39/58, W 57/72 (tensor about the nearest
   // neighbour's 51, 42, 57); T_5 is the only tango sequence, so no figure is danced twice.
   EXPECT_EQ(task['C'].probes, 85u);
@@ -264,8 +283,14 @@ TEST(RecognizeOnDanceWithMelody, FiguresAsTasksSequencesAsPeople) {
   EXPECT_GE(held_out['C'].rate(held_out['C'].task_correct), 0.65);
   EXPECT_GE(held_out['R'].rate(held_out['R'].task_correct), 0.75);
   EXPECT_GE(held_out['W'].rate(held_out['W'].task_correct), 0.75);
-  // The sequence as "person": recognised in rumba (16/20, chance 1/2), not above chance in cha-cha (3/11,
-  // chance 1/3) nor waltz (1/11, chance 1/3): the sequences are not told apart by their style.
+}
+
+TEST(RecognizeOnDanceWithMelody, SequenceAsPersonAboveChanceOnlyInRumbaPin) {
+  KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
+  KEYPOSE_REQUIRE_FILE(choreography, "choreonet/choreography/C.json");
+  auto grid = protocols().grid;
+  // Measured when written: the sequence is recognised in rumba (16/20, chance 1/2), not above chance in
+  // cha-cha (3/11, chance 1/3) nor waltz (1/11, chance 1/3): the sequences are not told apart by their style.
   EXPECT_GE(grid['R'].rate(grid['R'].person_correct), 0.65);
   for (char type : {'C', 'W'})
     EXPECT_LT(grid[type].rate(grid[type].person_correct), 1.0 / grid[type].people + 0.1) << type;

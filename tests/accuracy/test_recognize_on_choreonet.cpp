@@ -2,8 +2,8 @@
 // figure id with several instances is one task (movement_interval.csv: "<dance>-<figure>-<instance>"); the
 // first instance of each goes into the tensor, the others are probes. The takes are nearly all one subject
 // (vskvsk2; the short mm_tg / ll_qq takes are vskvsk), so the tensor has one "person" and only the task is
-// recognised (person recognition would have two probes). Reports Table 4.1's task row with the nearest
-// neighbour baseline; asserts the accuracy measured when written, less a margin.
+// recognised (person recognition would have two probes). The core's recognize_segments runs Table 4.1's task
+// row with the nearest-neighbour baseline; the pin asserts the accuracy measured when written, less a margin.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -16,10 +16,7 @@
 
 #include "core/body/prepare_body_motion.h"
 #include "core/io/read_c3d.h"
-#include "core/style/build_tensor_model.h"
-#include "core/style/nearest_neighbour.h"
-#include "core/style/recognize_known.h"
-#include "core/style/style_vector.h"
+#include "core/style/recognize_segments.h"
 #include "support/test_data.h"
 
 namespace keypose {
@@ -31,7 +28,7 @@ struct Instance {
   int start = 0, end = 0;  // 80 Hz frames; end is exclusive in the csv
 };
 
-TEST(RecognizeOnChoreoNet, RepeatedFiguresAsTasks) {
+TEST(RecognizeOnChoreoNet, RepeatedFigureTaskAccuracyPin) {
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
   std::ifstream in(csv);
   std::string line;
@@ -51,7 +48,7 @@ TEST(RecognizeOnChoreoNet, RepeatedFiguresAsTasks) {
                                             static_cast<int>(std::stod(c[5]))});
   }
   std::map<std::string, MatrixRX> motions;
-  auto sample = [&](const Instance& i, const std::string& task) {
+  auto segment = [&](const Instance& i, const std::string& task, SegmentRole role) {
     auto found = motions.find(i.file);
     if (found == motions.end()) {
       auto take = read_c3d(testing::read_bytes(testing::data_path("choreonet/c3d/" + i.file + ".c3d")));
@@ -62,34 +59,36 @@ TEST(RecognizeOnChoreoNet, RepeatedFiguresAsTasks) {
     }
     auto v = style_vector(found->second, i.start, i.end - 1);
     EXPECT_TRUE(v.ok()) << i.file << " " << v.error().message;
-    return StyleSample{*v, "dancer", task};
+    StyleSegment out;
+    out.range.start_frame = i.start;
+    out.range.end_frame = i.end - 1;
+    out.task = task;
+    out.person = "dancer";
+    out.role = role;
+    out.vector = v.ok() ? *v : Eigen::VectorXd();
+    return out;
   };
-  std::vector<StyleSample> train, probes;
+  std::vector<StyleSegment> segments;
   for (auto& [task, instances] : figures) {
     if (instances.size() < 2) continue;
     std::sort(instances.begin(), instances.end(),
               [](const Instance& a, const Instance& b) { return a.instance < b.instance; });
     for (size_t n = 0; n < instances.size(); ++n)
-      (n == 0 ? train : probes).push_back(sample(instances[n], task));
+      segments.push_back(segment(instances[n], task, n == 0 ? SegmentRole::kTrain : SegmentRole::kProbe));
   }
-  auto model = build_tensor_model(train);
-  ASSERT_TRUE(model.ok()) << model.error().message;
-  int correct = 0, nn_correct = 0;
-  for (const StyleSample& p : probes) {
-    auto r = recognize_known(*model, kTaskMode, p.vector);
-    auto nn = nearest_neighbour(*model, kTaskMode, p.vector);
-    ASSERT_TRUE(r.ok() && nn.ok());
-    correct += model->tasks[r->predicted] == p.task;
-    nn_correct += model->tasks[nn->predicted] == p.task;
-  }
-  const double accuracy = static_cast<double>(correct) / probes.size();
+  StyleOptions options;
+  options.recognize_people = false;  // one person
+  auto r = recognize_segments(segments, options);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const ModeRecognition& task = *r->task;
   std::printf(
-      "ChoreoNet figures: %zu tasks, %zu probes: tensor %d (%.1f %%), nearest neighbour %d (%.1f %%)\n",
-      train.size(), probes.size(), correct, 100 * accuracy, nn_correct, 100.0 * nn_correct / probes.size());
+      "ChoreoNet figures: %zu tasks, %d probes: tensor %d (%.1f %%), nearest neighbour %d (%.1f %%)\n",
+      r->model.tasks.size(), task.probes, task.correct, 100 * task.accuracy().value_or(0),
+      task.nearest_neighbour_correct, 100 * task.nearest_neighbour_accuracy().value_or(0));
   // Measured when written: 26 tasks, 46 probes, 34 correct (73.9 %); nearest neighbour 31 (67.4 %).
-  EXPECT_EQ(train.size(), 26u);
-  EXPECT_EQ(probes.size(), 46u);
-  EXPECT_GE(accuracy, 0.65);
+  EXPECT_EQ(r->model.tasks.size(), 26u);
+  EXPECT_EQ(task.probes, 46);
+  EXPECT_GE(task.accuracy().value_or(0), 0.65);
 }
 
 }  // namespace
