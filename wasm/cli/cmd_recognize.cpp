@@ -8,8 +8,8 @@
 // tensor; further segments of the same cell come from other cycles and set the trained values for --alien.
 // Prints {"mode", "alien", "model": {"people", "tasks", "ranks", "frames_per_segment"}, "results": [{"probe",
 // "truth", "predicted", "new_category", "scores", "variation", "accepted", "nearest_neighbour"}], "accuracy",
-// "nearest_neighbour_accuracy", "probes_with_truth", "recognition_ms"} (docs/cli.md). This file reads the specs
-// and writes the JSON; the procedure is core/style/recognize_segments.
+// "nearest_neighbour_accuracy", "probes_with_truth", "recognition_ms"} (docs/cli.md). This file reads the
+// specs and writes the JSON; the procedure is core/style/recognize_segments.
 #include <array>
 #include <cmath>
 #include <filesystem>
