@@ -165,6 +165,8 @@ test('recognizeStyle answers bad input with an error object that names what is w
   assert.equal(e.code, 'invalid_argument');
   assert.match(e.message, /takes\[1\] \('Performer 2'\).*not increasing/);
   assert.match(bad({ takes: [{ ...takes[0], keyposeFrames: 'x' }] }).message, /keyposeFrames must be an Int32Array/);
+  assert.match(bad({ takes: [{ ...takes[0], keyposeFrames: [0, 10.5, 20] }] }).message, /takes\[0\].*whole frame numbers/);
+  assert.match(bad({ takes: [{ ...takes[0], person: 3 }] }).message, /takes\[0\]\.person must be a string/);
   assert.match(bad({ takes, epsilon: 2 }).message, /epsilon/);
   assert.match(bad({ takes, epsilon: { task: 0.12, person: -1 } }).message, /epsilon/);
   assert.match(bad({ takes, trainCycle: -1 }).message, /train cycle/);

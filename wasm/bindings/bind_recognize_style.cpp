@@ -39,6 +39,7 @@
 //     probes, correct, accuracy (null without probes), nearestNeighbourAccuracy},
 //   recognitionMs}               // mean time to recognise one segment in both modes
 // or {ok: false, error: {code, message}} naming the take or the argument at fault.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,8 @@ Result<std::vector<StyleTake>> takes_from_js(const val& takes) {
     if (take.typeOf().as<std::string>() != "object" || take.isNull())
       return make_error(ErrorCode::kInvalidArgument, where + " is not an object");
     StyleTake s;
+    if (present(take["person"]) && !take["person"].isString())
+      return make_error(ErrorCode::kInvalidArgument, where + ".person must be a string");
     s.person = string_option(take, "person", "");
     auto motion = body_motion_from_js(take["positions"], take["fps"], where);
     if (!motion) return motion.error();
@@ -106,7 +109,11 @@ Result<std::vector<StyleTake>> takes_from_js(const val& takes) {
     if (!is_typed_array(frames, "Int32Array") && !val::global("Array").call<bool>("isArray", frames))
       return make_error(ErrorCode::kInvalidArgument,
                         where + ": keyposeFrames must be an Int32Array of frames");
-    s.keypose_frames = emscripten::convertJSArrayToNumberVector<int>(frames);
+    for (double f : emscripten::convertJSArrayToNumberVector<double>(frames)) {
+      if (!std::isfinite(f) || f != std::floor(f))
+        return make_error(ErrorCode::kInvalidArgument, where + ": keyposeFrames must be whole frame numbers");
+      s.keypose_frames.push_back(static_cast<int>(f));
+    }
     out.push_back(std::move(s));
   }
   return out;
