@@ -30,10 +30,19 @@ file(READ ${KEYPOSE_SHARED_DIR}/body-model.json KEYPOSE_BODY_MODEL_JSON)
 configure_file(wasm/core/body/body_model_json.cpp.in ${KEYPOSE_GENERATED_DIR}/body_model_json.cpp @ONLY)
 
 # ccache, when installed (scripts/setup.sh installs it), compiles each unchanged source once: rebuilds, a second
-# checkout and a CI run on a machine that built before reuse the objects (scripts/build.sh sets its base dir).
+# checkout and a CI run on a machine that built before reuse the objects. Its base dir is the checkout, so paths
+# are hashed relative to it and another clone of the same sources hits the same cache (also for a bare
+# `cmake --build`, which the scripts do not wrap).
 find_program(KEYPOSE_CCACHE ccache)
 if(KEYPOSE_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${KEYPOSE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${KEYPOSE_CCACHE})
+endif()
+
+# The fuzz preset (clang 14, sanitizers) builds only the readers and their libFuzzer drivers.
+option(KEYPOSE_FUZZ "Build the libFuzzer targets of tests/fuzz instead of the core, CLI and tests" OFF)
+if(KEYPOSE_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(wasm)

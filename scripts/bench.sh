@@ -11,7 +11,10 @@ mkdir -p build/bench
 what="${1:-all}"
 
 if [ "$what" = native ] || [ "$what" = all ]; then
-  for bench in "${NATIVE_DIR:-build/native}"/tests/bench_*; do
+  native_dir="${NATIVE_DIR:-build/native}"
+  [ -f "$native_dir/CMakeCache.txt" ] || cmake --preset native >/dev/null
+  cmake --build "$native_dir" -j"$(nproc)" --target benches   # not in the default build (npm test runs none)
+  for bench in "$native_dir"/tests/bench_*; do
     [ -x "$bench" ] || continue
     "$bench" --benchmark_out="build/bench/$(basename "$bench").json" --benchmark_out_format=json
   done

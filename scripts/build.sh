@@ -4,8 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export NODE_PATH=/usr/share/nodejs   # emscripten's optimiser needs Debian's acorn (TOOLCHAIN.md)
 jobs=$(nproc)
-# ccache keys on paths relative to the checkout, so another clone of the same sources hits the same cache.
-export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 
 [ -f build/native/CMakeCache.txt ] || cmake --preset native >/dev/null
 cmake --build build/native -j"$jobs"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds every libFuzzer target in tests/fuzz/ (clang 14, ASan, UBSan) and runs each, seeded with the real files of
-# ../shared/data when present. A crash, leak or timeout fails the run.
+# Builds every libFuzzer target in tests/fuzz/ (CMake preset fuzz: clang 14, ASan, UBSan) and runs each, seeded
+# with the real files of ../shared/data when present. A crash, leak or timeout fails the run.
 # CI's short run is FUZZ_RUNS inputs per target with a fixed seed, so it is repeatable; the long run on demand:
 #   FUZZ_SECONDS=3600 bash scripts/fuzz.sh
 set -euo pipefail
@@ -9,10 +9,10 @@ seconds=${FUZZ_SECONDS:-}
 runs=${FUZZ_RUNS:-20000}
 if [ -n "$seconds" ]; then limit=(-max_total_time="$seconds"); label="${seconds}s"; else limit=(-runs="$runs" -seed=1); label="$runs runs"; fi
 out=build/fuzz
-mkdir -p "$out"
 data=${KEYPOSE_DATA:-../shared/data}
-generated=build/native/generated/body_model_json.cpp   # the embedded body model (made by the native configure)
-[ -f "$generated" ] || cmake --preset native >/dev/null
+# The fuzz preset compiles the readers once into a sanitizer library and links one small driver per reader.
+[ -f "$out/CMakeCache.txt" ] || cmake --preset fuzz >/dev/null
+cmake --build "$out" -j"$(nproc)"
 
 declare -A seeds=(
   [fuzz_read_c3d]="conformance"
@@ -22,17 +22,10 @@ declare -A seeds=(
   [fuzz_read_skeleton_json]=""
   [fuzz_read_magnetic_csv]=""
 )
-# The readers, and the body-model code the magnetic-capture reader converts with.
-core_sources=(wasm/core/result.cpp wasm/core/types.cpp $(ls wasm/core/io/*.cpp) wasm/core/body/body_model.cpp
-  wasm/core/body/magnetic_block_model.cpp "$generated")
 total=0
 for source in tests/fuzz/fuzz_*.cpp; do
   name=$(basename "$source" .cpp)
   binary="$out/$name"
-  if [ ! -x "$binary" ] || [ -n "$(find "$source" wasm/core -newer "$binary" -name '*.[ch]*' -print -quit)" ]; then
-    clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -I wasm -I /usr/include/eigen3 \
-      "$source" "${core_sources[@]}" -o "$binary"
-  fi
   corpus="$out/corpus-$name"
   mkdir -p "$corpus"
   seed_dir=""

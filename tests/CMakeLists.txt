@@ -20,12 +20,16 @@ foreach(kind unit accuracy)
   endforeach()
 endforeach()
 
+# The benchmarks are not tests (npm test never runs them): outside the default build, built by the target benches
+# (scripts/bench.sh, npm run bench).
 find_package(benchmark QUIET)
 file(GLOB KEYPOSE_NATIVE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
 if(benchmark_FOUND AND KEYPOSE_NATIVE_BENCHES)
+  add_custom_target(benches)
   foreach(bench_source ${KEYPOSE_NATIVE_BENCHES})
     get_filename_component(bench_name ${bench_source} NAME_WE)
-    add_executable(${bench_name} ${bench_source})
+    add_executable(${bench_name} EXCLUDE_FROM_ALL ${bench_source})
+    add_dependencies(benches ${bench_name})
     target_link_libraries(${bench_name} PRIVATE keypose_test_support benchmark::benchmark)
     target_include_directories(${bench_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   endforeach()

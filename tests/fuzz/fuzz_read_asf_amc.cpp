@@ -1,8 +1,6 @@
 // libFuzzer entry point for read_asf_amc: the input is split at the first "\n%%\n" into ASF and AMC text (or
 // in half when there is none). Any bytes must give a Take or an Error, never a crash or a hang.
-//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
-//     tests/fuzz/fuzz_read_asf_amc.cpp wasm/core/io/read_asf_amc.cpp wasm/core/result.cpp -o
-//     fuzz_read_asf_amc
+//   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

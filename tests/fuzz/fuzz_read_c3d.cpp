@@ -1,8 +1,7 @@
 // libFuzzer entry point for the C3D reader: any bytes give a Take or an Error, never a crash, hang or leak,
 // and a Take keeps its shape invariants (no NaN, valid and labels matching the positions).
-//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
-//     tests/fuzz/fuzz_read_c3d.cpp wasm/core/io/read_c3d.cpp wasm/core/result.cpp -o /tmp/fuzz_c3d
-//   /tmp/fuzz_c3d -max_total_time=60 corpus/ ../shared/data/conformance/   (the real C3D files as seeds)
+//   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
+//   build/fuzz/fuzz_read_c3d -max_total_time=60 corpus/ ../shared/data/conformance/   (the real C3D files as seeds)
 #include <cstddef>
 #include <cstdint>
 

@@ -1,12 +1,8 @@
 // libFuzzer entry point for the magnetic-capture CSV reader: any bytes give a Take or an Error, never a
 // crash, hang or leak, and a Take keeps its shape invariants (33 body markers, no NaN, a positive finite
 // rate).
-//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
-//     tests/fuzz/fuzz_read_magnetic_csv.cpp wasm/core/io/read_magnetic_csv.cpp
-//     wasm/core/io/tokenize_lines.cpp \
-//     wasm/core/body/magnetic_block_model.cpp wasm/core/body/body_model.cpp wasm/core/result.cpp \
-//     build/native/generated/body_model_json.cpp -o /tmp/fuzz_magnetic_csv
-//   /tmp/fuzz_magnetic_csv -max_total_time=60 corpus/   (seed: a file written by write_magnetic_csv)
+//   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
+//   build/fuzz/fuzz_read_magnetic_csv -max_total_time=60 corpus/   (seed: a file written by write_magnetic_csv)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,5 @@
 // libFuzzer entry point for read_skeleton_json: any bytes must give a Take or an Error, never a crash.
-//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
-//     tests/fuzz/fuzz_read_skeleton_json.cpp wasm/core/io/read_skeleton_json.cpp wasm/core/result.cpp \
-//     -o fuzz_read_skeleton_json
+//   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
 #include <cstddef>
 #include <cstdint>
 

@@ -1,8 +1,7 @@
 // libFuzzer entry point for the TRC reader: any bytes give a Take or an Error, never a crash, hang or leak,
 // and a Take keeps its shape invariants (no NaN, valid and labels matching the positions).
-//   clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address -I wasm -I /usr/include/eigen3 \
-//     tests/fuzz/fuzz_read_trc.cpp wasm/core/io/read_trc.cpp wasm/core/result.cpp -o /tmp/fuzz_trc
-//   /tmp/fuzz_trc -max_total_time=60 corpus/ seeds/   (seeds: the conformance TRC files)
+//   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
+//   build/fuzz/fuzz_read_trc -max_total_time=60 corpus/ seeds/   (seeds: the conformance TRC files)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
