@@ -32,10 +32,12 @@ configure_file(wasm/core/body/body_model_json.cpp.in ${KEYPOSE_GENERATED_DIR}/bo
 # ccache, when installed (scripts/setup.sh installs it), compiles each unchanged source once: rebuilds, a second
 # checkout and a CI run on a machine that built before reuse the objects. Its base dir is the checkout, so paths
 # are hashed relative to it and another clone of the same sources hits the same cache (also for a bare
-# `cmake --build`, which the scripts do not wrap).
+# `cmake --build`, which the scripts do not wrap). The sloppiness lets it cache the compiles that use the tests'
+# precompiled header (ccache's manual, "Precompiled headers").
 find_program(KEYPOSE_CCACHE ccache)
 if(KEYPOSE_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${KEYPOSE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      CCACHE_SLOPPINESS=pch_defines,time_macros ${KEYPOSE_CCACHE})
 endif()
 
 # The fuzz preset (clang 14, sanitizers) builds only the readers and their libFuzzer drivers.

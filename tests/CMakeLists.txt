@@ -7,14 +7,20 @@ include(GoogleTest)
 add_library(keypose_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/unit/support/test_data.cpp)
 target_include_directories(keypose_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(keypose_test_support PUBLIC keypose_core GTest::gtest)
-# PRIVATE: only the data finder needs the path, and an absolute path in every test would defeat ccache.
-target_compile_definitions(keypose_test_support PRIVATE KEYPOSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Only the data finder needs the path (an absolute path in every test, or in the precompiled header, would
+# defeat ccache across checkouts).
+set_source_files_properties(unit/support/test_data.cpp PROPERTIES
+  COMPILE_DEFINITIONS KEYPOSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# GoogleTest and Eigen parsed once, not in every test file (measured: 1-2.5 s of CPU less per test file, about
+# 10 % of the test build): the support library's precompiled header, reused by every test executable.
+target_precompile_headers(keypose_test_support PRIVATE <gtest/gtest.h> <Eigen/Dense> <string> <vector>)
 foreach(kind unit accuracy)
   file(GLOB kind_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/test_*.cpp)
   foreach(test_source ${kind_tests})
     get_filename_component(test_name ${test_source} NAME_WE)
     add_executable(${test_name} ${test_source})
     target_link_libraries(${test_name} PRIVATE keypose_test_support GTest::gtest_main)
+    target_precompile_headers(${test_name} REUSE_FROM keypose_test_support)
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "KEYPOSE_SOURCE_DIR=${CMAKE_SOURCE_DIR}" LABELS ${kind})
   endforeach()
