@@ -72,7 +72,7 @@ void print_table(const PrototypeComparison& c, const char* title) {
 
 class DemoPrototypes : public ::testing::TestWithParam<PrototypeApproach> {};
 
-TEST_P(DemoPrototypes, KeyposePrototypeRebuildsEveryPerformerBetterThanUniform) {
+TEST_P(DemoPrototypes, KeyposePrototypeRebuildsBetterInTotalFromTwoDimensions) {
   const std::vector<LowDimTake> takes = demo_takes();
   LowDimOptions options;
   options.approach = GetParam();

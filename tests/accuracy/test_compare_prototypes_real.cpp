@@ -396,8 +396,8 @@ void expect_figure_findings(const Experiment& e) {
   }
   // Approach 1, K' = 3: a tie within 5 % (the method: keyposes 4 % better).
   EXPECT_LT(std::abs(keypose_gain(e.method[0], 3)), 0.05) << keypose_gain(e.method[0], 3);
-  // Approach 2, K' = 3: the uniform prototype rebuilds better by 10 % or more (the method: keyposes 13 %
-  // better, for every performer).
+  // Approach 2, K' = 3: the uniform prototype rebuilds better by more than 5 % (measured 11-22 % on the
+  // three figure sets; the method: keyposes 13 % better, for every performer).
   EXPECT_LT(keypose_gain(e.method[1], 3), -0.05) << keypose_gain(e.method[1], 3);
 }
 

@@ -152,7 +152,7 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
 
 // The compression check on real takes: the motion rebuilt by interpolating between its keyposes, against as
 // many uniformly spaced poses (mean distance per marker and frame).
-TEST(KeyposesOnChoreoNet, KeyposesRebuildTheMotionBetterThanAsManyUniformPoses) {
+TEST(KeyposesOnChoreoNet, RebuildErrorOfKeyposesAgainstAsManyUniformPosesPin) {
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
   const auto figures = read_figures(csv);
   double keypose_sum = 0, uniform_sum = 0;
