@@ -1,7 +1,7 @@
 // libFuzzer entry point for the C3D reader: any bytes give a Take or an Error, never a crash, hang or leak,
 // and a Take keeps its shape invariants (no NaN, valid and labels matching the positions).
 //   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
-//   build/fuzz/fuzz_read_c3d -max_total_time=60 corpus/ ../shared/data/conformance/   (the real C3D files as seeds)
+//   build/fuzz/fuzz_read_c3d -max_total_time=60 corpus/ ../shared/data/conformance/   (real C3D seeds)
 #include <cstddef>
 #include <cstdint>
 

@@ -2,7 +2,7 @@
 // crash, hang or leak, and a Take keeps its shape invariants (33 body markers, no NaN, a positive finite
 // rate).
 //   bash scripts/fuzz.sh   (builds it with the CMake preset fuzz into build/fuzz/, then runs it)
-//   build/fuzz/fuzz_read_magnetic_csv -max_total_time=60 corpus/   (seed: a file written by write_magnetic_csv)
+//   build/fuzz/fuzz_read_magnetic_csv -max_total_time=60 corpus/   (seed: written by write_magnetic_csv)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
