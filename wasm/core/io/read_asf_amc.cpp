@@ -12,7 +12,10 @@
 
 #include <Eigen/Geometry>
 
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/text.h"
 #include "core/io/tokenize_lines.h"
+#include "core/io/units.h"
 
 namespace keypose {
 
@@ -38,12 +41,6 @@ struct Bone {
 
 using Line = TokenLine;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 Error asf_error(int line, const std::string& what) {
   return make_error(ErrorCode::kMalformedFile, "ASF line " + std::to_string(line) + ": " + what);
 }
@@ -52,7 +49,7 @@ Error amc_error(int line, const std::string& what) {
 }
 
 std::optional<Dof> parse_dof(std::string_view token) {
-  const std::string t = lower(token);
+  const std::string t = to_lower(token);
   if (t == "rx") return Dof::kRx;
   if (t == "ry") return Dof::kRy;
   if (t == "rz") return Dof::kRz;
@@ -80,7 +77,7 @@ Eigen::Matrix3d ordered_rotation(const Eigen::Vector3d& angles_rad, const std::s
 
 bool valid_order(std::string_view order) {
   if (order.size() != 3) return false;
-  std::string o = lower(order);
+  std::string o = to_lower(order);
   std::sort(o.begin(), o.end());
   return o == "xyz";
 }
@@ -122,20 +119,20 @@ Result<Asf> parse_asf(std::string_view text) {
     const std::string_view first = line.tokens[0];
     if (first[0] == ':') {
       if (bone) return asf_error(line.number, "bone '" + bone->name + "' has no 'end'");
-      section = lower(first);
+      section = to_lower(first);
       if (section == ":name" && line.tokens.size() > 1) asf.name = std::string(line.tokens[1]);
       if (section == ":bonedata") saw_bonedata = true;
       if (section == ":hierarchy") saw_hierarchy = true;
       continue;
     }
-    const std::string key = lower(first);
+    const std::string key = to_lower(first);
     if (section == ":units") {
       if (line.tokens.size() < 2) return asf_error(line.number, ":units " + key + " needs a value");
       if (key == "length") {
         if (!parse_finite_double(line.tokens[1], asf.length_unit) || asf.length_unit <= 0)
           return asf_error(line.number, ":units length must be a positive number");
       } else if (key == "angle") {
-        const std::string unit = lower(line.tokens[1]);
+        const std::string unit = to_lower(line.tokens[1]);
         if (unit != "deg" && unit != "rad")
           return asf_error(line.number, ":units angle must be deg or rad, not " + unit);
         asf.degrees = unit == "deg";
@@ -305,7 +302,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
   for (const Line& line : lines) {
     const std::string_view first = line.tokens[0];
     if (first[0] == ':') {
-      const std::string key = lower(first);
+      const std::string key = to_lower(first);
       if (key == ":degrees") degrees = true;
       if (key == ":radians") degrees = false;
       continue;
@@ -398,7 +395,8 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
 
   const double angle = degrees ? kPi / 180.0 : 1.0;
   const double asf_angle = asf.degrees ? kPi / 180.0 : 1.0;
-  const double metres = 0.0254 / asf.length_unit;
+  const double metres = find_length_unit("in")->metres / asf.length_unit;  // lengths are 1/length_unit inch
+  const Eigen::Matrix3d to_z_up = rotation_to_z_up(take.source_up_axis);
   std::vector<Eigen::Matrix3d> c(asf.bones.size()), c_inverse(asf.bones.size());
   for (std::size_t b = 0; b < asf.bones.size(); ++b) {
     c[b] = ordered_rotation(asf.bones[b].axis * asf_angle, asf.bones[b].axis_order);
@@ -411,8 +409,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
   std::vector<Eigen::Matrix3d> rotation(asf.bones.size());
   std::vector<Eigen::Vector3d> tip(asf.bones.size());
   auto store = [&](Eigen::Index frame, Eigen::Index joint, const Eigen::Vector3d& p) {
-    const Eigen::Vector3d v = p * metres;
-    take.positions.block<1, 3>(frame, 3 * joint) << v.x(), -v.z(), v.y();
+    take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose();
   };
   for (int f = 0; f < frames; ++f) {
     const double* row = values.data() + static_cast<std::size_t>(f) * value_count;

@@ -11,7 +11,10 @@
 
 #include <Eigen/Geometry>
 
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/text.h"
 #include "core/io/tokenize_lines.h"
+#include "core/io/units.h"
 
 namespace keypose {
 
@@ -35,9 +38,7 @@ struct Joint {
 using Line = TokenLine;
 
 bool iequals(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
+  return a.size() == b.size() && to_lower(a) == to_lower(b);
 }
 
 bool parse_channel(std::string_view token, Channel& out) {
@@ -183,12 +184,8 @@ Eigen::Matrix3d axis_rotation(Channel c, double degrees) {
   return Eigen::AngleAxisd(r, axis).toRotationMatrix();
 }
 
-struct UnitChoice {
-  const char* name;
-  double metres;
-};
-constexpr UnitChoice kUnits[] = {
-    {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"in/0.45", 0.0254 / 0.45}};
+// The units a BVH file's length is guessed among (metres per unit from core/io/units).
+constexpr const char* kGuessedUnits[] = {"m", "cm", "mm", "in", "in/0.45"};
 
 }  // namespace
 
@@ -206,8 +203,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
   double unit_metres = 0;
   std::string unit_name = options.unit;
   if (options.unit != "auto") {
-    for (const auto& u : kUnits)
-      if (options.unit == u.name) unit_metres = u.metres;
+    if (const auto u = find_length_unit(options.unit)) unit_metres = u->metres, unit_name = u->name;
     if (unit_metres == 0)
       return make_error(ErrorCode::kInvalidArgument,
                         "BVH: unknown unit '" + options.unit + "' (m, cm, mm, in, in/0.45)");
@@ -383,12 +379,13 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
       take.warnings.push_back("BVH: the skeleton has no height; length unit assumed to be cm");
     } else {
       double best = INFINITY;
-      for (const auto& u : kUnits) {
-        const double miss = std::abs(std::log(height * u.metres / 1.45));
+      for (const char* name : kGuessedUnits) {
+        const double metres = find_length_unit(name)->metres;
+        const double miss = std::abs(std::log(height * metres / 1.45));
         if (miss < best) {
           best = miss;
-          unit_metres = u.metres;
-          unit_name = u.name;
+          unit_metres = metres;
+          unit_name = name;
         }
       }
       char buffer[160];
@@ -402,14 +399,11 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
   take.source_unit = unit_name;
 
   // To metres, Z up: (x, y, z) → (x, −z, y) for Y-up files.
+  const Eigen::Matrix3d to_z_up = rotation_to_z_up(options.up_axis);
   for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
     for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(joints.size()); ++j) {
       auto p = take.positions.block<1, 3>(f, 3 * j);
-      const Eigen::Vector3d v = p.transpose() * unit_metres;
-      if (up == 1)
-        p << v.x(), -v.z(), v.y();
-      else
-        p = v.transpose();
+      p = (to_z_up * p.transpose() * unit_metres).transpose();
     }
   return take;
 }

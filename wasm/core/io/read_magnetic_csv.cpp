@@ -9,7 +9,10 @@
 #include <vector>
 
 #include "core/body/magnetic_block_model.h"
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/text.h"
 #include "core/io/tokenize_lines.h"
+#include "core/io/units.h"
 
 namespace keypose {
 
@@ -24,12 +27,6 @@ constexpr const char* kAxisSuffixes[6] = {"_x", "_y", "_z", "_rx", "_ry", "_rz"}
 
 using Line = TextLine;
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 std::vector<std::string_view> split_commas(std::string_view line) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;
@@ -42,12 +39,6 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   return fields;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // File text quoted in a message: at most 40 characters.
 std::string quoted(std::string_view s) {
   return "'" + std::string(s.substr(0, 40)) + "'";
@@ -55,7 +46,7 @@ std::string quoted(std::string_view s) {
 
 bool is_missing(std::string_view field) {
   if (field.empty()) return true;
-  const std::string s = lower(field);
+  const std::string s = to_lower(field);
   return s == "nan" || s == "-nan" || s == "+nan";
 }
 
@@ -73,16 +64,6 @@ std::string_view without_bom(std::string_view text) {
   return text;
 }
 
-// The rotation taking a file's axes with the given up axis to Z up (as read_trc does: a proper rotation).
-Eigen::Matrix3d to_z_up(char up) {
-  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
-  if (up == 'y')
-    a << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // +90° about X: (x, y, z) → (x, -z, y)
-  else if (up == 'x')
-    a << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // -90° about Y: (x, y, z) → (-z, y, x)
-  return a;
-}
-
 struct Header {
   std::map<std::string, std::pair<std::string, int>> keys;  // key → (value, line)
   std::map<int, std::pair<Eigen::Vector3d, int>> offsets;   // body marker → (offset in inches, line)
@@ -93,7 +74,7 @@ Result<bool> read_header_line(const Line& line, Header& header, std::vector<std:
   std::string_view body = trim(trim(line.text).substr(1));
   const auto colon = body.find(':');
   if (colon == std::string_view::npos) return true;
-  const std::string key = lower(trim(body.substr(0, colon)));
+  const std::string key = to_lower(trim(body.substr(0, colon)));
   const std::string_view value = trim(body.substr(colon + 1));
   if (key == "offset") {
     std::vector<std::string_view> parts;
@@ -151,19 +132,9 @@ Result<double> positive_key(const Header& header, const std::string& key, bool r
 
 }  // namespace
 
-double metres_per_unit(const std::string& unit) {
-  const std::string u = lower(unit);
-  if (u == "m" || u == "metres" || u == "meters") return 1.0;
-  if (u == "cm") return 0.01;
-  if (u == "mm") return 0.001;
-  if (u == "in" || u == "inch" || u == "inches") return kMetresPerInch;
-  return 0;
-}
-
 bool looks_like_magnetic_csv(ByteView bytes) {
   std::string_view text = without_bom(bytes.data ? bytes.text() : std::string_view{});
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  return text.substr(0, kMagic.size()) == kMagic;
+  return trim(text).substr(0, kMagic.size()) == kMagic;
 }
 
 Result<Take> read_magnetic_csv(ByteView bytes) {
@@ -199,14 +170,15 @@ Result<Take> read_magnetic_csv(ByteView bytes) {
   if (unit_it == header.keys.end())
     return fail(ErrorCode::kMalformedFile, column_line.number,
                 "the header has no '# unit: ...' line (m, cm, mm or in)");
-  const double unit = metres_per_unit(unit_it->second.first);
+  const auto length_unit = find_length_unit(unit_it->second.first);
+  const double unit = length_unit ? length_unit->metres : 0.0;
   if (!(unit > 0))
     return fail(ErrorCode::kMalformedFile, unit_it->second.second,
                 "unit is " + quoted(unit_it->second.first) + ", not one of m, cm, mm, in");
-  take.source_unit = lower(unit_it->second.first);
+  take.source_unit = to_lower(unit_it->second.first);
   char up = 'z';
   if (const auto it = header.keys.find("up"); it != header.keys.end()) {
-    const std::string u = lower(it->second.first);
+    const std::string u = to_lower(it->second.first);
     if (u != "x" && u != "y" && u != "z")
       return fail(ErrorCode::kMalformedFile, it->second.second,
                   "up is " + quoted(it->second.first) + ", not x, y or z");
@@ -254,7 +226,7 @@ Result<Take> read_magnetic_csv(ByteView bytes) {
   std::size_t time_column = names.size();
   std::vector<std::size_t> sensor_column(6 * kMagneticSensorCount, names.size());
   for (std::size_t c = 0; c < names.size(); ++c) {
-    const std::string name = lower(names[c]);
+    const std::string name = to_lower(names[c]);
     std::size_t* slot = nullptr;
     if (name == "time") {
       slot = &time_column;
@@ -335,7 +307,7 @@ Result<Take> read_magnetic_csv(ByteView bytes) {
     return fail(ErrorCode::kMalformedFile, column_line.number, "the time column gives no finite frame rate");
 
   // To metres and Z up: positions p → A·p·unit, frames R → A·R (the Euler angles re-expressed).
-  const Eigen::Matrix3d a = to_z_up(up);
+  const Eigen::Matrix3d a = rotation_to_z_up(up);
   SensorPoses poses;
   poses.positions = MatrixRX::Zero(frames, 3 * kMagneticSensorCount);
   poses.euler_deg = MatrixRX::Zero(frames, 3 * kMagneticSensorCount);

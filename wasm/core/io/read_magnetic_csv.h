@@ -8,8 +8,6 @@
 // in a sensor's columns marks that sensor missing in that frame (its markers are then not valid).
 #pragma once
 
-#include <string>
-
 #include "core/io/bytes.h"
 #include "core/result.h"
 #include "core/types.h"
@@ -33,8 +31,5 @@ Result<Take> read_magnetic_csv(ByteView bytes);
 
 // Cheap content check for format detection: the first line is the magic line.
 bool looks_like_magnetic_csv(ByteView bytes);
-
-// Metres per unit for "m", "cm", "mm", "in" (also "inch", "inches"); 0 for anything else.
-double metres_per_unit(const std::string& unit);
 
 }  // namespace keypose

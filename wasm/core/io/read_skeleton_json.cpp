@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/units.h"
+
 namespace keypose {
 
 namespace {
@@ -41,12 +44,8 @@ std::optional<Error> number_at(const json& v, const std::string& place, double& 
 }
 
 void store_z_up(Take& take, Eigen::Index frame, Eigen::Index joint, const Eigen::Vector3d& p, double metres,
-                bool y_up) {
-  const Eigen::Vector3d v = p * metres;
-  if (y_up)
-    take.positions.block<1, 3>(frame, 3 * joint) << v.x(), -v.z(), v.y();
-  else
-    take.positions.block<1, 3>(frame, 3 * joint) = v.transpose();
+                const Eigen::Matrix3d& to_z_up) {
+  take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose();
 }
 
 Result<Take> read_dance_layout(const json& doc, double fps) {
@@ -72,6 +71,8 @@ Result<Take> read_dance_layout(const json& doc, double fps) {
   take.fps = fps;
   take.source_unit = "cm";
   take.source_up_axis = 'y';
+  const double metres = find_length_unit(take.source_unit)->metres;
+  const Eigen::Matrix3d to_z_up = rotation_to_z_up(take.source_up_axis);
   take.labels = names;
   take.positions.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(3 * joints));
   take.valid = ValidityRX::Ones(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(joints));
@@ -94,7 +95,8 @@ Result<Take> read_dance_layout(const json& doc, double fps) {
       for (int k = 0; k < 3; ++k)
         if (auto e = number_at(p[k], where("skeletons", f, j) + "[" + std::to_string(k) + "]", v[k]))
           return *e;
-      store_z_up(take, static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(j), v + origin, 0.01, true);
+      store_z_up(take, static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(j), v + origin, metres,
+                 to_z_up);
     }
   }
   const json& length = member(doc, "length");
@@ -125,27 +127,19 @@ Result<Take> read_keypose_layout(const json& doc, double fps_default) {
   if (doc.contains("unit")) {
     const json& unit = member(doc, "unit");
     const std::string u = unit.is_string() ? unit.get<std::string>() : "";
-    if (u == "m")
-      metres = 1.0;
-    else if (u == "cm")
-      metres = 0.01;
-    else if (u == "mm")
-      metres = 0.001;
-    else if (u == "in")
-      metres = 0.0254;
-    else
-      return malformed("unit must be \"m\", \"cm\", \"mm\" or \"in\"");
-    take.source_unit = u;
+    const auto length_unit = find_length_unit(u);
+    if (!length_unit) return malformed("unit must be \"m\", \"cm\", \"mm\" or \"in\"");
+    metres = length_unit->metres;
+    take.source_unit = std::string(length_unit->name);
   }
-  bool y_up = false;
   take.source_up_axis = 'z';
   if (doc.contains("up")) {
     const json& up = member(doc, "up");
     const std::string u = up.is_string() ? up.get<std::string>() : "";
     if (u != "y" && u != "z") return malformed("up must be \"y\" or \"z\"");
-    y_up = u == "y";
     take.source_up_axis = u[0];
   }
+  const Eigen::Matrix3d to_z_up = rotation_to_z_up(take.source_up_axis);
   if (doc.contains("subject") && member(doc, "subject").is_string())
     take.subject = member(doc, "subject").get<std::string>();
   // names
@@ -187,7 +181,7 @@ Result<Take> read_keypose_layout(const json& doc, double fps_default) {
         take.valid(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(j)) = 0;
         ++invalid;
       } else {
-        store_z_up(take, static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(j), v, metres, y_up);
+        store_z_up(take, static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(j), v, metres, to_z_up);
       }
     }
   }

@@ -9,6 +9,7 @@
 #include "core/io/read_magnetic_csv.h"
 #include "core/io/read_skeleton_json.h"
 #include "core/io/read_trc.h"
+#include "core/io/text.h"
 
 namespace keypose {
 
@@ -17,9 +18,7 @@ namespace {
 std::string extension_of(const std::string& name) {
   const auto dot = name.find_last_of('.');
   if (dot == std::string::npos) return "";
-  std::string ext = name.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  return to_lower(std::string_view(name).substr(dot + 1));
 }
 
 std::string stem_of(const std::string& name) {

@@ -1,5 +1,4 @@
 #include "core/io/read_trc.h"
-#include "core/io/tokenize_lines.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,6 +9,11 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/text.h"
+#include "core/io/tokenize_lines.h"
+#include "core/io/units.h"
+
 namespace keypose {
 
 namespace {
@@ -18,12 +22,6 @@ using Line = TextLine;
 
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\v' || c == '\f';
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
 }
 
 bool blank(std::string_view s) {
@@ -53,12 +51,6 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   return fields;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // Locale-independent enough for C locale (the core never sets one); false when not a whole number.
 bool parse_number(std::string_view field, double& value) {
   if (field.empty() || field.size() > 64) return false;
@@ -72,7 +64,7 @@ bool parse_number(std::string_view field, double& value) {
 
 bool is_missing(std::string_view field) {
   if (field.empty()) return true;
-  const std::string s = lower(field);
+  const std::string s = to_lower(field);
   return s == "nan" || s == "-nan" || s == "+nan" || s == "-1.#ind" || s == "1.#qnan";
 }
 
@@ -80,22 +72,12 @@ Error fail(ErrorCode code, std::size_t line, const std::string& message) {
   return make_error(code, "TRC line " + std::to_string(line) + ": " + message);
 }
 
-void to_z_up(double& x, double& y, double& z, char up) {
-  const double ox = x, oy = y, oz = z;
-  if (up == 'y') {  // +90° about X
-    x = ox, y = -oz, z = oy;
-  } else if (up == 'x') {  // -90° about Y
-    x = -oz, y = oy, z = ox;
-  }
-}
-
 }  // namespace
 
 bool looks_like_trc(ByteView bytes) {
   std::string_view text = bytes.text();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
-  return text.substr(0, 12) == "PathFileType";
+  return trim(text).substr(0, 12) == "PathFileType";
 }
 
 Result<Take> read_trc(ByteView bytes) {
@@ -105,8 +87,7 @@ Result<Take> read_trc(ByteView bytes) {
 Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   std::string_view text = bytes.data ? bytes.text() : std::string_view{};
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  if (blank(text) || text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    return make_error(ErrorCode::kEmptyInput, "TRC: the input is empty");
+  if (blank(text)) return make_error(ErrorCode::kEmptyInput, "TRC: the input is empty");
   if (!looks_like_trc(ByteView(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())))
     return make_error(ErrorCode::kUnsupportedFormat,
                       "TRC: not a TRC file (line 1 does not start with PathFileType)");
@@ -124,7 +105,7 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   const auto values = split_fields(lines[2].text);
   std::map<std::string, std::string_view> header;
   for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
-    if (!names[i].empty()) header[lower(names[i])] = values[i];
+    if (!names[i].empty()) header[to_lower(names[i])] = values[i];
   if (header.find("datarate") == header.end() && header.find("numframes") == header.end() &&
       header.find("nummarkers") == header.end())
     return fail(ErrorCode::kMalformedFile, 2,
@@ -139,13 +120,8 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   double unit = 0.001;
   take.source_unit = "mm";
   if (auto it = header.find("units"); it != header.end() && !it->second.empty()) {
-    const std::string u = lower(it->second);
-    if (u == "mm" || u == "millimeters" || u == "millimetres")
-      unit = 0.001, take.source_unit = "mm";
-    else if (u == "cm" || u == "centimeters" || u == "centimetres")
-      unit = 0.01, take.source_unit = "cm";
-    else if (u == "m" || u == "meters" || u == "metres")
-      unit = 1.0, take.source_unit = "m";
+    if (const auto u = find_length_unit(it->second))
+      unit = u->metres, take.source_unit = std::string(u->name);
     else
       warnings.push_back("TRC line 3: Units is '" + std::string(it->second) +
                          "', not a known length unit; assumed mm");
@@ -161,12 +137,13 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   }
   if (up != 'x' && up != 'y' && up != 'z') up = 'y';
   take.source_up_axis = up;
+  const Eigen::Matrix3d to_z_up = rotation_to_z_up(up);
 
   // Line 4: Frame# Time NAME <empty> <empty> NAME ...; line 5: X1 Y1 Z1 ...
   if (lines.size() < 4)
     return fail(ErrorCode::kMalformedFile, 4, "missing the marker-name row (Frame# Time ...)");
   const auto name_fields = split_fields(lines[3].text);
-  if (name_fields.empty() || lower(name_fields[0]).rfind("frame", 0) != 0)
+  if (name_fields.empty() || to_lower(name_fields[0]).rfind("frame", 0) != 0)
     return fail(ErrorCode::kMalformedFile, 4,
                 "expected the marker-name row starting with Frame#, found '" +
                     std::string(trim(lines[3].text).substr(0, 60)) + "'");
@@ -236,8 +213,8 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
         }
       }
       if (ok) {
-        for (double& v : xyz) v *= unit;
-        to_z_up(xyz[0], xyz[1], xyz[2], up);
+        Eigen::Map<Eigen::Vector3d> p(xyz);
+        p = to_z_up * p * unit;
       } else {
         xyz[0] = xyz[1] = xyz[2] = 0;
       }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/io/read_magnetic_csv.h"
+#include "core/io/units.h"
 
 namespace keypose {
 
@@ -27,7 +28,8 @@ std::string one_line(const std::string& text) {
 }  // namespace
 
 std::string write_magnetic_csv(const SensorPoses& poses, double fps, const MagneticCsvWriteOptions& options) {
-  const double unit = metres_per_unit(options.unit);
+  const auto length_unit = find_length_unit(options.unit);
+  const double unit = length_unit ? length_unit->metres : 0.0;
   assert(unit > 0 && fps > 0);
   const int decimals = std::clamp(options.decimals, 0, 12);
   const Eigen::Index frames = poses.positions.rows();

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/io/rotation_to_z_up.h"
+#include "core/io/units.h"
+
 namespace keypose {
 namespace {
 
@@ -39,6 +42,9 @@ std::string write_trc(const Take& take, const TrcWriteOptions& options) {
   std::string name = options.file_name;
   if (name.empty()) name = (take.subject.empty() ? std::string("take") : take.subject) + ".trc";
   const std::string rate = rate_text(take.fps);
+  // Core Z up → TRC Y up (the inverse of the readers' rotation), metres → millimetres.
+  const Eigen::Matrix3d from_z_up = rotation_to_z_up('y').transpose();
+  const double per_metre = 1.0 / find_length_unit("mm")->metres;
 
   std::string out;
   out.reserve(static_cast<size_t>(frames) * (markers * 3 * (decimals + 8) + 24) + 4096);
@@ -69,10 +75,10 @@ std::string write_trc(const Take& take, const TrcWriteOptions& options) {
         out += "\t\t\t";
         continue;
       }
-      // Core Z-up (x, y, z) → TRC Y-up (x, z, -y), metres → millimetres.
-      for (double v : {x, z, -y}) {
+      const Eigen::Vector3d p = from_z_up * Eigen::Vector3d(x, y, z) * per_metre;
+      for (int k = 0; k < 3; ++k) {
         out += '\t';
-        append_number(out, v * 1000.0, decimals);
+        append_number(out, p[k], decimals);
       }
     }
     out += '\n';

@@ -1,0 +1,26 @@
+#include "core/io/text.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace keypose {
+namespace {
+
+TEST(Text, TrimRemovesWhiteSpaceAndNulPaddingAtBothEndsOnly) {
+  EXPECT_EQ(trim("  LFHD \t\r\n"), "LFHD");
+  EXPECT_EQ(trim(std::string("RASI\0\0\0", 7)), "RASI");  // C3D pads labels with NULs
+  EXPECT_EQ(trim(" a b "), "a b");
+  EXPECT_EQ(trim(" \t "), "");
+  EXPECT_EQ(trim(""), "");
+}
+
+TEST(Text, CaseChangesOnlyAsciiLetters) {
+  EXPECT_EQ(to_lower("DataRate 120 Hz"), "datarate 120 hz");
+  EXPECT_EQ(to_upper("point:labels2"), "POINT:LABELS2");
+  EXPECT_EQ(to_upper("+z"), "+Z");
+  EXPECT_EQ(to_lower("\xC3\x89"), "\xC3\x89");  // UTF-8 bytes kept as they are
+}
+
+}  // namespace
+}  // namespace keypose
