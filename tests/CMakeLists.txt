@@ -37,4 +37,21 @@ if(TARGET keypose)
            COMMAND keypose convert ${CMAKE_SOURCE_DIR}/tests/fuzz/seeds/fuzz_read_magnetic_csv/own-offsets.csv
                    ${CMAKE_CURRENT_BINARY_DIR}/own-offsets.trc)
   set_tests_properties(Cli.ConvertMagneticCsvToTrc PROPERTIES PASS_REGULAR_EXPRESSION "\"synthesized\": *0")
+  # Usage errors: one message format ("keypose CMD: --FLAG: 'VALUE' is not a number") and one exit code, 2.
+  add_test(NAME Cli.BadNumberExitsTwoInConvert
+           COMMAND sh -c "\"$<TARGET_FILE:keypose>\" convert in.c3d out.trc --sigma abc; echo exit=$?")
+  set_tests_properties(Cli.BadNumberExitsTwoInConvert PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"keypose convert: --sigma: 'abc' is not a number\".*exit=2")
+  add_test(NAME Cli.BadNumberExitsTwoInBeats
+           COMMAND sh -c "\"$<TARGET_FILE:keypose>\" beats music.wav --min-bpm 9O; echo exit=$?")
+  set_tests_properties(Cli.BadNumberExitsTwoInBeats PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"keypose beats: --min-bpm: '9O' is not a number\".*exit=2")
+  add_test(NAME Cli.UnknownOptionExitsTwo
+           COMMAND sh -c "\"$<TARGET_FILE:keypose>\" lowdim --dims 2 --synht; echo exit=$?")
+  set_tests_properties(Cli.UnknownOptionExitsTwo PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"keypose lowdim: unknown option '--synht'\".*exit=2")
+  add_test(NAME Cli.MissingRequiredOptionExitsTwo
+           COMMAND sh -c "\"$<TARGET_FILE:keypose>\" synth --performers 2; echo exit=$?")
+  set_tests_properties(Cli.MissingRequiredOptionExitsTwo PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"keypose synth: --out is required\".*exit=2")
 endif()

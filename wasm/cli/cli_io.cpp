@@ -28,7 +28,7 @@ Result<bool> write_file_text(const std::string& path, const std::string& text) {
 int print_error(const Error& error) {
   nlohmann::json doc = {{"error", {{"code", error_code_name(error.code)}, {"message", error.message}}}};
   std::cout << doc.dump(2) << std::endl;
-  return 2;
+  return kInputErrorExit;
 }
 
 int print_json(const nlohmann::json& doc) {
@@ -37,9 +37,10 @@ int print_json(const nlohmann::json& doc) {
   return 0;
 }
 
-int usage_error(const std::string& usage) {
+int usage_error(const std::string& usage, const std::string& message) {
+  print_error(make_error(ErrorCode::kInvalidArgument, message));
   std::fprintf(stderr, "usage: keypose %s\n", usage.c_str());
-  return 1;
+  return kUsageExit;
 }
 
 std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/commands.h"
 #include "core/result.h"
 
 namespace keypose::cli {
@@ -16,14 +17,16 @@ namespace keypose::cli {
 Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path);
 Result<bool> write_file_text(const std::string& path, const std::string& text);
 
-// Prints {"error": {"code", "message"}} on stdout and returns exit code 2.
+// Prints {"error": {"code", "message"}} on stdout and returns kInputErrorExit.
 int print_error(const Error& error);
 // Prints the JSON document (indented) on stdout and returns 0.
 int print_json(const nlohmann::json& doc);
-// Prints a usage line on stderr and returns 1.
-int usage_error(const std::string& usage);
+// A usage error: {"error": {"code": "invalid_argument", "message"}} on stdout, "usage: keypose USAGE" on
+// stderr; returns kUsageExit. Commands report through Options (cli/options.h), which calls this.
+int usage_error(const std::string& usage,
+                const std::string& message = "the arguments do not match the usage");
 
-// The value after `--name` in args (and removes both), or nullopt.
+// The value after `--name` in args (and removes both), or nullopt. Only for commands not yet on Options.
 std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name);
 // True (and removes it) when `--name` is in args.
 bool take_flag(std::vector<std::string>& args, const std::string& name);

@@ -8,6 +8,7 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
@@ -28,46 +29,34 @@ constexpr const char* kUsage =
     "[--window N] [--hop N] [--tracker dp|pulse] "
     "[--reference BEATS_FILE]";
 
-bool parse_number(const std::optional<std::string>& text, double& out) {
-  if (!text) return true;
-  try {
-    size_t used = 0;
-    out = std::stod(*text, &used);
-    return used == text->size();
-  } catch (...) {
-    return false;
-  }
-}
-
-int run_beats(const Args& raw_args) {
-  Args args = raw_args;
+int run_beats(const Args& args) {
   BeatTrackOptions options;
-  double window = options.onset.window_size, hop = options.onset.hop_size;
-  if (!parse_number(take_option(args, "--min-bpm"), options.tempo.min_bpm) ||
-      !parse_number(take_option(args, "--max-bpm"), options.tempo.max_bpm) ||
-      !parse_number(take_option(args, "--prior-bpm"), options.tempo.prior_bpm) ||
-      !parse_number(take_option(args, "--prior-octaves"), options.tempo.prior_octaves) ||
-      !parse_number(take_option(args, "--harmonic-weight"), options.tempo.harmonic_weight) ||
-      !parse_number(take_option(args, "--tightness"), options.tightness) ||
-      !parse_number(take_option(args, "--refine-share"), options.refine_share) ||
-      !parse_number(take_option(args, "--latency"), options.latency_s) ||
-      !parse_number(take_option(args, "--log-gain"), options.onset.log_gain) ||
-      !parse_number(take_option(args, "--max-hz"), options.onset.max_hz) ||
-      !parse_number(take_option(args, "--analysis-rate"), options.onset.analysis_rate_hz) ||
-      !parse_number(take_option(args, "--window"), window) || !parse_number(take_option(args, "--hop"), hop))
-    return usage_error(kUsage);
-  if (auto tracker = take_option(args, "--tracker")) {
-    if (*tracker == "pulse") {
-      options.tracker = BeatTracker::kPulseTrain;
-    } else if (*tracker != "dp") {
-      return usage_error(kUsage);
-    }
-  }
-  options.onset.window_size = static_cast<int>(window);
-  options.onset.hop_size = static_cast<int>(hop);
-  const auto reference_path = take_option(args, "--reference");
-  const auto mocap_path = take_option(args, "--from-motion");
-  if (args.size() != (mocap_path ? 0u : 1u)) return usage_error(kUsage);
+  std::string tracker = "dp";
+  std::optional<std::string> reference_path, mocap_path;
+  std::vector<std::string> audio;
+  Options parser("beats", kUsage);
+  parser.number("--min-bpm", options.tempo.min_bpm, "slowest tempo considered")
+      .number("--max-bpm", options.tempo.max_bpm, "fastest tempo considered")
+      .number("--prior-bpm", options.tempo.prior_bpm, "centre of the tempo prior")
+      .number("--prior-octaves", options.tempo.prior_octaves, "width of the tempo prior in octaves")
+      .number("--harmonic-weight", options.tempo.harmonic_weight, "weight of the tempo's harmonics")
+      .number("--tightness", options.tightness, "how strictly beats keep the tempo")
+      .number("--refine-share", options.refine_share, "share of a period a beat may move to its onset")
+      .number("--latency", options.latency_s, "seconds added to every beat")
+      .number("--log-gain", options.onset.log_gain, "log compression of the spectrogram")
+      .number("--max-hz", options.onset.max_hz, "highest frequency of the onset envelope")
+      .number("--analysis-rate", options.onset.analysis_rate_hz, "sample rate the audio is analysed at")
+      .integer("--window", options.onset.window_size, "STFT window in samples", {1})
+      .integer("--hop", options.onset.hop_size, "STFT hop in samples", {1})
+      .choice("--tracker", tracker, {"dp", "pulse"}, "dynamic programming or pulse train")
+      .text("--reference", reference_path, "a beat annotation file to score against")
+      .text("--from-motion", mocap_path, "a motion file: its beats from the motion, no audio")
+      .positionals(audio, 0, 1);
+  if (auto exit = parser.parse(args)) return *exit;
+  if (audio.size() != (mocap_path ? 0u : 1u))
+    return parser.fail(mocap_path ? "--from-motion takes no AUDIO"
+                                  : "expected an AUDIO file or --from-motion MOCAP");
+  if (tracker == "pulse") options.tracker = BeatTracker::kPulseTrain;
 
   Result<BeatGrid> grid = make_error(ErrorCode::kEmptyInput, "no input");
   double duration_s = 0;
@@ -82,10 +71,10 @@ int run_beats(const Args& raw_args) {
     duration_s = take->duration_s();
     grid = beats_from_motion(*energy, options);
   } else {
-    auto audio = read_audio(args[0]);
-    if (!audio) return print_error(audio.error());
-    duration_s = audio->duration_s();
-    grid = track_beats(*audio, options);
+    auto music = read_audio(audio[0]);
+    if (!music) return print_error(music.error());
+    duration_s = music->duration_s();
+    grid = track_beats(*music, options);
   }
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -7,9 +7,11 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/read_take_file.h"
 #include "core/body/body_model.h"
 #include "core/body/prepare_body_motion.h"
+#include "core/io/text.h"
 #include "core/io/write_csv.h"
 #include "core/io/write_trc.h"
 
@@ -23,9 +25,7 @@ std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
+  return to_lower(std::string_view(path).substr(dot + 1));
 }
 
 std::string base_name(const std::string& path) {
@@ -44,31 +44,20 @@ Take body_take(const BodyMotion& motion, const std::string& subject) {
   return take;
 }
 
-int run_convert(const Args& given) {
-  Args args = given;
-  const auto asf = take_option(args, "--asf");
-  const auto sigma_text = take_option(args, "--sigma");
-  if (args.size() != 2) return usage_error(kUsage);
-  const std::string& in = args[0];
-  const std::string& out = args[1];
+int run_convert(const Args& args) {
   PrepareOptions prepare;
-  if (sigma_text) {
-    std::size_t used = 0;
-    double sigma = -1;
-    try {
-      sigma = std::stod(*sigma_text, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != sigma_text->size() || !(sigma >= 0) || !std::isfinite(sigma))
-      return print_error(make_error(ErrorCode::kInvalidArgument,
-                                    "--sigma " + *sigma_text + ": expected seconds, a number >= 0"));
-    prepare.smooth_sigma_s = sigma;
-  }
+  std::optional<std::string> asf;
+  std::vector<std::string> files;
+  Options options("convert", kUsage);
+  options.number("--sigma", prepare.smooth_sigma_s, "Gaussian low-pass sigma in seconds (0: none)", {0})
+      .text("--asf", asf, "the ASF skeleton of an AMC take (else found beside it)")
+      .positionals(files, 2, 2);
+  if (auto exit = options.parse(args)) return *exit;
+  const std::string& in = files[0];
+  const std::string& out = files[1];
   const std::string ext = lower_extension(out);
   if (ext != "trc" && ext != "csv")
-    return print_error(make_error(ErrorCode::kInvalidArgument,
-                                  out + ": the output's extension says the format: .trc or .csv"));
+    return options.fail(out + ": the output's extension says the format: .trc or .csv");
 
   auto take = read_take_file(in, asf);
   if (!take) return print_error(take.error());

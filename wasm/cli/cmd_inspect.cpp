@@ -3,6 +3,7 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
 
@@ -11,11 +12,14 @@ namespace {
 
 constexpr const char* kUsage = "inspect FILE [--asf SKELETON.asf]   what a mocap file holds (JSON)";
 
-int run_inspect(const Args& given) {
-  Args args = given;
-  const auto asf = take_option(args, "--asf");
-  if (args.size() != 1) return usage_error(kUsage);
-  auto take = read_take_file(args[0], asf);
+int run_inspect(const Args& args) {
+  std::optional<std::string> asf;
+  std::vector<std::string> files;
+  Options options("inspect", kUsage);
+  options.text("--asf", asf, "the ASF skeleton of an AMC take (else found beside it)")
+      .positionals(files, 1, 1);
+  if (auto exit = options.parse(args)) return *exit;
+  auto take = read_take_file(files[0], asf);
   if (!take) return print_error(take.error());
   std::vector<std::string> warnings = take->warnings;
   int found = 0;

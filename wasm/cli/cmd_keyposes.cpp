@@ -16,6 +16,7 @@
 #include "cli/commands.h"
 #include "cli/find_audio_beside.h"
 #include "cli/music_offset_beside.h"
+#include "cli/options.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
@@ -36,24 +37,18 @@ constexpr const char* kUsage =
     "the same for local., speed.min_speed speed.max_speed speed.foot_moving speed.foot_length_m "
     "speed.distance_s speed.min_moving_parts, energy.smooth_sigma_s, smooth_sigma_s (motion))";
 
-bool parse_double(const std::string& text, double& out) {
-  try {
-    size_t used = 0;
-    out = std::stod(text, &used);
-    return used == text.size();
-  } catch (...) {
-    return false;
-  }
-}
-
-// Applies one --set name=value; false for an unknown name or a malformed number.
-bool apply_setting(const std::string& setting, KeyposeOptions& energy, SpeedKeyposeOptions& speed,
-                   PrepareOptions& prepare) {
+// Applies one --set name=value; what is wrong with it otherwise (an unknown name, a malformed number).
+std::optional<std::string> apply_setting(const std::string& setting, KeyposeOptions& energy,
+                                         SpeedKeyposeOptions& speed, PrepareOptions& prepare) {
   const auto eq = setting.find('=');
-  if (eq == std::string::npos) return false;
-  const std::string name = setting.substr(0, eq);
+  if (eq == std::string::npos) return "--set: '" + setting + "' is not name=value";
+  const std::string name = setting.substr(0, eq), text = setting.substr(eq + 1);
+  if (name == "speed.min_moving_parts") {
+    if (!parse_integer(text, speed.min_moving_parts)) return "--set: '" + text + "' is not a whole number";
+    return std::nullopt;
+  }
   double value = 0;
-  if (!parse_double(setting.substr(eq + 1), value)) return false;
+  if (!parse_number(text, value)) return "--set: '" + text + "' is not a number";
   std::map<std::string, double*> targets;
   for (auto [prefix, c] : {std::pair{"global.", &energy.global}, std::pair{"local.", &energy.local}}) {
     const std::string p = prefix;
@@ -71,14 +66,10 @@ bool apply_setting(const std::string& setting, KeyposeOptions& energy, SpeedKeyp
   targets["speed.distance_s"] = &speed.distance_s;
   targets["smooth_sigma_s"] = &prepare.smooth_sigma_s;
   targets["energy.smooth_sigma_s"] = &energy.energy.smooth_sigma_s;
-  if (name == "speed.min_moving_parts") {
-    speed.min_moving_parts = static_cast<int>(value);
-    return value == speed.min_moving_parts;
-  }
   const auto it = targets.find(name);
-  if (it == targets.end()) return false;
+  if (it == targets.end()) return "--set: unknown name '" + name + "' (the names are in the usage line)";
   *it->second = value;
-  return true;
+  return std::nullopt;
 }
 
 std::vector<double> scaled(const std::vector<double>& curve, double unit) {
@@ -104,26 +95,31 @@ nlohmann::json keyposes_json(const std::vector<Keypose>& keyposes) {
   return out;
 }
 
-int run_keyposes(const Args& input) {
-  Args args = input;
-  const auto music = take_option(args, "--music");
-  const auto beats_file = take_option(args, "--beats");
-  const bool from_motion = take_flag(args, "--beats-from-motion");
-  const std::string method = take_option(args, "--method").value_or("energy");
-  const std::string weights = take_option(args, "--weights").value_or("uniform");
-  const std::string formula = take_option(args, "--formula").value_or("sum-of-norms");
+int run_keyposes(const Args& args) {
+  std::optional<std::string> music, beats_file;
+  bool from_motion = false;
+  std::string method = "energy", weights = "uniform", formula = "sum-of-norms";
+  std::vector<std::string> settings, files;
+  Options parser("keyposes", kUsage);
+  parser.text("--music", music, "the take's music (else the audio file beside it)")
+      .text("--beats", beats_file, "a beat annotation file")
+      .flag("--beats-from-motion", from_motion, "beats from the motion, even with music beside the take")
+      .choice("--method", method, {"energy", "speed"}, "keypose method")
+      .choice("--weights", weights, {"uniform", "mass"}, "marker weights of the energy")
+      .choice("--formula", formula, {"sum-of-norms", "norm-of-sum"}, "energy formula")
+      .list("--set", settings, "name=value: a threshold or smoothing setting")
+      .positionals(files, 1, 1);
+  if (auto exit = parser.parse(args)) return *exit;
+  if (music.has_value() + beats_file.has_value() + from_motion > 1)
+    return parser.fail("--music, --beats and --beats-from-motion exclude each other");
   KeyposeOptions options;
   SpeedKeyposeOptions speed_options;
   PrepareOptions prepare;
-  while (auto setting = take_option(args, "--set"))
-    if (!apply_setting(*setting, options, speed_options, prepare)) return usage_error(kUsage);
-  if (args.size() != 1 || (music.has_value() + beats_file.has_value() + from_motion) > 1 ||
-      (method != "energy" && method != "speed") || (weights != "uniform" && weights != "mass") ||
-      (formula != "sum-of-norms" && formula != "norm-of-sum"))
-    return usage_error(kUsage);
+  for (const std::string& setting : settings)
+    if (auto error = apply_setting(setting, options, speed_options, prepare)) return parser.fail(*error);
   options.energy.weights = weights == "mass" ? EnergyWeights::kMass : EnergyWeights::kUniform;
   options.energy.formula = formula == "norm-of-sum" ? EnergyFormula::kNormOfSum : EnergyFormula::kSumOfNorms;
-  const std::string mocap = args[0];
+  const std::string mocap = files[0];
 
   auto take = read_take_file(mocap);
   if (!take) return print_error(take.error());

@@ -21,6 +21,7 @@
 #include "cli/commands.h"
 #include "cli/find_audio_beside.h"
 #include "cli/music_offset_beside.h"
+#include "cli/options.h"
 #include "cli/read_audio.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
@@ -38,29 +39,15 @@ constexpr const char* kUsage =
     "lowdim --dims K [--approach 1|2] [--phase 0.5] [--cycle 0] [--posture-only] [--music TAKE=AUDIO ...] "
     "[--range TAKE=START:END ...] (TAKE... | --synth [--performers 8])";
 
-template <typename T>
-bool parse_number(const std::string& text, T& out) {
-  try {
-    size_t used = 0;
-    if constexpr (std::is_same_v<T, int>) {
-      out = std::stoi(text, &used);
-    } else {
-      out = std::stod(text, &used);
-    }
-    return used == text.size();
-  } catch (...) {
-    return false;
+// Repeated `--name KEY=VALUE` values into a map; the first value without a key, if any.
+std::optional<std::string> keyed_values(const std::vector<std::string>& values,
+                                        std::map<std::string, std::string>& out) {
+  for (const std::string& value : values) {
+    const auto eq = value.rfind('=');
+    if (eq == std::string::npos || eq == 0) return value;
+    out[value.substr(0, eq)] = value.substr(eq + 1);
   }
-}
-
-// Repeated `--name KEY=VALUE` options into a map; false for one without '='.
-bool keyed_options(Args& args, const std::string& name, std::map<std::string, std::string>& out) {
-  while (auto value = take_option(args, name)) {
-    const auto eq = value->rfind('=');
-    if (eq == std::string::npos || eq == 0) return false;
-    out[value->substr(0, eq)] = value->substr(eq + 1);
-  }
-  return true;
+  return std::nullopt;
 }
 
 Result<LowDimTake> take_from_file(const std::string& path, const std::optional<std::string>& music) {
@@ -117,28 +104,30 @@ nlohmann::json rounded(const std::vector<double>& values, double scale = 1e6) {
 }
 
 int run_lowdim(const Args& input) {
-  Args args = input;
   int dims = 0, approach = 1, cycle = 0, performers = 8;
+  bool synth = false, posture_only = false;
   LowDimOptions options;
-  const auto dims_text = take_option(args, "--dims");
-  const auto approach_text = take_option(args, "--approach");
-  const auto phase_text = take_option(args, "--phase");
-  const auto cycle_text = take_option(args, "--cycle");
-  const auto performers_text = take_option(args, "--performers");
-  const bool synth = take_flag(args, "--synth");
-  const bool posture_only = take_flag(args, "--posture-only");
+  std::vector<std::string> music_values, range_values, args;
+  Options parser("lowdim", kUsage);
+  parser.integer("--dims", dims, "components K of the prototypes", {1})
+      .required()
+      .integer("--approach", approach, "1: joint prototype, 2: one per axis", {1, 2})
+      .number("--phase", options.uniform_phase, "phase of the uniformly spaced poses in an interval")
+      .integer("--cycle", cycle, "which cycle of each take", {0})
+      .flag("--posture-only", posture_only, "normalise each frame (posture without travel)")
+      .list("--music", music_values, "TAKE=AUDIO: the music of a take")
+      .list("--range", range_values, "TAKE=START:END: the frames of a take's cycle")
+      .flag("--synth", synth, "the demo's performers and ground-truth keyposes instead of TAKE files")
+      .integer("--performers", performers, "performers of the demo (with --synth)", {1})
+      .positionals(args, 0);
+  if (auto exit = parser.parse(input)) return *exit;
   std::map<std::string, std::string> music, ranges;
-  if (!keyed_options(args, "--music", music) || !keyed_options(args, "--range", ranges))
-    return usage_error(kUsage);
-  if (!dims_text || !parse_number(*dims_text, dims) || dims < 1) return usage_error(kUsage);
-  if (approach_text && (!parse_number(*approach_text, approach) || (approach != 1 && approach != 2)))
-    return usage_error(kUsage);
-  if (phase_text && !parse_number(*phase_text, options.uniform_phase)) return usage_error(kUsage);
-  if (cycle_text && (!parse_number(*cycle_text, cycle) || cycle < 0)) return usage_error(kUsage);
-  if (performers_text && (!parse_number(*performers_text, performers) || !synth)) return usage_error(kUsage);
-  if (synth == !args.empty()) return usage_error(kUsage);  // either TAKE files or --synth
-  for (const auto& a : args)
-    if (a.rfind("--", 0) == 0) return usage_error(kUsage);
+  if (auto bad = keyed_values(music_values, music))
+    return parser.fail("--music: '" + *bad + "' is not TAKE=AUDIO");
+  if (auto bad = keyed_values(range_values, ranges))
+    return parser.fail("--range: '" + *bad + "' is not TAKE=START:END");
+  if (parser.given("--performers") && !synth) return parser.fail("--performers goes with --synth");
+  if (synth == !args.empty()) return parser.fail("give either TAKE files or --synth");
   options.approach = approach == 2 ? PrototypeApproach::kPerAxis : PrototypeApproach::kJoint;
   options.max_dims = dims;
   options.cycle_index = cycle;
@@ -163,9 +152,9 @@ int run_lowdim(const Args& input) {
     if (r == ranges.end()) continue;
     const auto colon = r->second.find(':');
     CycleRange range;
-    if (colon == std::string::npos || !parse_number(r->second.substr(0, colon), range.start_frame) ||
-        !parse_number(r->second.substr(colon + 1), range.end_frame))
-      return usage_error(kUsage);
+    if (colon == std::string::npos || !parse_integer(r->second.substr(0, colon), range.start_frame) ||
+        !parse_integer(r->second.substr(colon + 1), range.end_frame))
+      return parser.fail("--range: '" + r->second + "' is not START:END (frames)");
     take.cycle = range;
   }
 

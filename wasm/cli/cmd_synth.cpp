@@ -3,10 +3,10 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
-#include <type_traits>
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "core/io/write_trc.h"
 #include "core/io/write_wav.h"
 #include "core/synth/synthesize_dance.h"
@@ -20,41 +20,24 @@ const char* const kUsage =
     "2] "
     "[--start-bpm 100] [--end-bpm 104] [--noise-mm 1]";
 
-// Parses the option's value into `target` when present; false on a malformed number.
-template <typename T>
-bool number_option(Args& args, const std::string& name, T& target) {
-  const auto text = take_option(args, name);
-  if (!text) return true;
-  try {
-    size_t used = 0;
-    if constexpr (std::is_same_v<T, int>) {
-      target = std::stoi(*text, &used);
-    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-      if (!text->empty() && text->front() == '-') return false;
-      target = std::stoull(*text, &used);
-    } else {
-      target = std::stod(*text, &used);
-    }
-    return used == text->size();
-  } catch (...) {
-    return false;
-  }
-}
-
-int run_synth(const Args& input) {
-  Args args = input;
-  const auto out_dir = take_option(args, "--out");
+int run_synth(const Args& args) {
+  std::optional<std::string> out_dir;
   SynthOptions options;
   double noise_mm = options.marker_noise_m * 1000;
-  const bool parsed =
-      number_option(args, "--performers", options.performers) &&
-      number_option(args, "--cycles", options.cycles) && number_option(args, "--seed", options.seed) &&
-      number_option(args, "--fps", options.fps) &&
-      number_option(args, "--keyposes", options.keyposes_per_cycle) &&
-      number_option(args, "--beats-per-keypose", options.beats_per_keypose) &&
-      number_option(args, "--start-bpm", options.start_bpm) &&
-      number_option(args, "--end-bpm", options.end_bpm) && number_option(args, "--noise-mm", noise_mm);
-  if (!parsed || !out_dir || out_dir->empty() || !args.empty()) return usage_error(kUsage);
+  Options parser("synth", kUsage);
+  parser.text("--out", out_dir, "the directory to write into")
+      .required()
+      .integer("--performers", options.performers, "virtual performers")
+      .integer("--cycles", options.cycles, "cycles of the choreography")
+      .integer("--seed", options.seed, "random seed")
+      .number("--fps", options.fps, "motion frame rate")
+      .integer("--keyposes", options.keyposes_per_cycle, "keyposes per cycle")
+      .integer("--beats-per-keypose", options.beats_per_keypose, "keyposes on every n-th beat")
+      .number("--start-bpm", options.start_bpm, "tempo of the first beat interval")
+      .number("--end-bpm", options.end_bpm, "tempo of the last beat interval")
+      .number("--noise-mm", noise_mm, "marker noise (standard deviation per coordinate, mm)", {0});
+  if (auto exit = parser.parse(args)) return *exit;
+  if (out_dir->empty()) return parser.fail("--out is empty");
   options.marker_noise_m = noise_mm / 1000;
 
   const auto start = std::chrono::steady_clock::now();

@@ -9,8 +9,11 @@ namespace keypose::cli {
 
 using Args = std::vector<std::string>;  // the arguments after the subcommand's name
 
-// Returns the process exit code: 0 success, 1 usage error, 2 input error (a JSON error object on stdout).
+// Returns the process exit code: 0 success, kUsageExit for a usage error and kInputErrorExit for bad input;
+// both print a JSON error object on stdout (docs/cli.md).
 using CommandFn = int (*)(const Args& args);
+constexpr int kUsageExit = 2;
+constexpr int kInputErrorExit = 2;
 
 struct Command {
   std::string name;

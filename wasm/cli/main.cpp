@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/cli_io.h"
 #include "cli/commands.h"
 
 namespace keypose::cli {
@@ -21,7 +22,7 @@ int usage() {
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::fprintf(stderr, "usage: keypose COMMAND [ARGS]   (JSON on stdout; see docs/cli.md)\n");
   for (const auto& c : commands) std::fprintf(stderr, "  keypose %s\n", c.usage.c_str());
-  return 1;
+  return keypose::cli::kUsageExit;
 }
 
 }  // namespace
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : keypose::cli::command_registry())
     if (c.name == name) return c.run(keypose::cli::Args(argv + 2, argv + argc));
-  std::fprintf(stderr, "keypose: unknown command '%s'\n", name.c_str());
+  keypose::cli::print_error(
+      keypose::make_error(keypose::ErrorCode::kInvalidArgument, "keypose: unknown command '" + name + "'"));
   return usage();
 }
