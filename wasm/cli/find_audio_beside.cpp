@@ -1,16 +1,15 @@
 #include "cli/find_audio_beside.h"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <vector>
+
+#include "core/io/text.h"
 
 namespace keypose::cli {
 namespace {
 
 bool is_audio(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = to_lower(p.extension().string());
   return ext == ".wav" || ext == ".flac" || ext == ".ogg" || ext == ".mp3";
 }
 

@@ -39,6 +39,20 @@ std::string quoted(const std::string& text) {
   return "'" + text + "'";
 }
 
+// Sets `target` from a value that `parse` reads and `bounds` admit; else says what is wrong with the value.
+template <typename T>
+std::function<std::optional<std::string>(const std::string&)> bounded(T& target, Bounds bounds,
+                                                                      bool (*parse)(const std::string&, T&),
+                                                                      const char* not_parsed) {
+  return [&target, bounds, parse, not_parsed](const std::string& value) -> std::optional<std::string> {
+    T v{};
+    if (!parse(value, v)) return quoted(value) + " " + not_parsed;
+    if (auto range = out_of(bounds, v); !range.empty()) return range;
+    target = v;
+    return std::nullopt;
+  };
+}
+
 }  // namespace
 
 bool parse_number(const std::string& text, double& out) {
@@ -73,24 +87,12 @@ Options::Spec* Options::find(const std::string& flag) {
 
 Options& Options::number(const std::string& flag, double& target, const std::string& help, Bounds bounds) {
   return add({flag, "X", help, shown(target), false, false, false,
-              [&target, bounds](const std::string& value) -> std::optional<std::string> {
-                double v = 0;
-                if (!parse_number(value, v)) return quoted(value) + " is not a number";
-                if (auto range = out_of(bounds, v); !range.empty()) return range;
-                target = v;
-                return std::nullopt;
-              }});
+              bounded(target, bounds, parse_number, "is not a number")});
 }
 
 Options& Options::integer(const std::string& flag, int& target, const std::string& help, Bounds bounds) {
   return add({flag, "N", help, std::to_string(target), false, false, false,
-              [&target, bounds](const std::string& value) -> std::optional<std::string> {
-                int v = 0;
-                if (!parse_integer(value, v)) return quoted(value) + " is not a whole number";
-                if (auto range = out_of(bounds, v); !range.empty()) return range;
-                target = v;
-                return std::nullopt;
-              }});
+              bounded(target, bounds, parse_integer, "is not a whole number")});
 }
 
 Options& Options::integer(const std::string& flag, std::uint64_t& target, const std::string& help) {

@@ -77,13 +77,9 @@ Result<bool> read_header_line(const Line& line, Header& header, std::vector<std:
   const std::string key = to_lower(trim(body.substr(0, colon)));
   const std::string_view value = trim(body.substr(colon + 1));
   if (key == "offset") {
-    std::vector<std::string_view> parts;
-    for (std::size_t i = 0; i < value.size();) {
-      while (i < value.size() && std::isspace(static_cast<unsigned char>(value[i]))) ++i;
-      const std::size_t start = i;
-      while (i < value.size() && !std::isspace(static_cast<unsigned char>(value[i]))) ++i;
-      if (i > start) parts.push_back(value.substr(start, i - start));
-    }
+    const std::vector<TokenLine> tokens = tokenize_lines(value);  // one line: the value has no line break
+    const std::vector<std::string_view> parts =
+        tokens.empty() ? std::vector<std::string_view>{} : tokens[0].tokens;
     if (parts.size() != 4)
       return fail(ErrorCode::kMalformedFile, line.number,
                   "an offset line gives a marker and x y z in inches, found " + quoted(value));
