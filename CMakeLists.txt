@@ -28,6 +28,9 @@ set(KEYPOSE_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KEYPOSE_SHARED_DIR}/body-model.json)
 file(READ ${KEYPOSE_SHARED_DIR}/body-model.json KEYPOSE_BODY_MODEL_JSON)
 configure_file(wasm/core/body/body_model_json.cpp.in ${KEYPOSE_GENERATED_DIR}/body_model_json.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${KEYPOSE_SHARED_DIR}/defaults.json)
+file(READ ${KEYPOSE_SHARED_DIR}/defaults.json KEYPOSE_DEFAULTS_JSON)
+configure_file(wasm/core/defaults/defaults_json.cpp.in ${KEYPOSE_GENERATED_DIR}/defaults_json.cpp @ONLY)
 
 # ccache, when installed (scripts/setup.sh installs it), compiles each unchanged source once: rebuilds, a second
 # checkout and a CI run on a machine that built before reuse the objects (scripts/build.sh sets its base dir).

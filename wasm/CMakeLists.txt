@@ -1,6 +1,7 @@
 # The analysis core: every .cpp under core/ (one function per file), no I/O, no emscripten header.
 file(GLOB_RECURSE KEYPOSE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_library(keypose_core STATIC ${KEYPOSE_CORE_SOURCES} ${KEYPOSE_GENERATED_DIR}/body_model_json.cpp)
+add_library(keypose_core STATIC ${KEYPOSE_CORE_SOURCES} ${KEYPOSE_GENERATED_DIR}/body_model_json.cpp
+    ${KEYPOSE_GENERATED_DIR}/defaults_json.cpp)
 target_include_directories(keypose_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(keypose_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(keypose_core PUBLIC KEYPOSE_VERSION="${PROJECT_VERSION}")

@@ -6,7 +6,7 @@
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
-#include "bindings/keypose_options_from_js.h"
+#include "bindings/option_declarations.h"
 #include "core/body/body_model.h"
 #include "core/keypose/extract_keyposes.h"
 
@@ -34,7 +34,12 @@ val extract_keyposes_js(const val& positions, const val& fps, const val& beat_ti
   beats.times_s = doubles_from(beat_times);
   beats.confidence.assign(beats.times_s.size(), 1.0);
 
-  auto result = extract_keyposes(*motion, beats, keypose_options_from_js(options));
+  KeyposeOptions o;
+  OptionReader read(options, "extractKeyposes");
+  declare_keypose_options(read, o);
+  if (!read.ok()) return error_object(read.error());
+
+  auto result = extract_keyposes(*motion, beats, o);
   if (!result) return error_object(result.error());
 
   val energy = val::object();

@@ -58,7 +58,10 @@ std::string read_take(const val& t, int index, LowDimTake& out) {
   const std::string where = "lowDim: takes[" + std::to_string(index) + "]";
   if (t.isUndefined() || t.isNull() || t.typeOf().as<std::string>() != "object")
     return where + " is not an object";
-  out.name = string_option(t, "name", "takes[" + std::to_string(index) + "]");
+  out.name = "takes[" + std::to_string(index) + "]";
+  OptionReader read(t, where);
+  read.text("name", out.name);
+  if (!read.ok()) return read.error().message;
   const std::string named = where + " ('" + out.name + "')";
   auto motion = body_motion_from_js(t["positions"], t["fps"], named);
   if (!motion) return motion.error().message;
@@ -198,8 +201,10 @@ val low_dim_js(const val& args) {
   for (int d : dims)
     if (d < 1)
       return invalid_argument("lowDim: args.dims holds " + std::to_string(d) + ", each must be >= 1");
-  const double approach = number_option(args, "approach", 1);
-  if (approach != 1 && approach != 2) return invalid_argument("lowDim: args.approach must be 1 or 2");
+  int approach = 1;
+  OptionReader read(args, "lowDim");
+  read.integer("approach", approach, Range::between(1, 2));
+  if (!read.ok()) return error_object(read.error());
 
   std::vector<LowDimTake> takes(take_count);
   std::vector<double> fps(take_count);

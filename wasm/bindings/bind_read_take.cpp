@@ -1,4 +1,5 @@
-// readTake(bytes, fileName, companionBytes, companionName) → {ok, take: body motion + file facts}
+// readTake(bytes, fileName, companion) → {ok, take: body motion + file facts}; companion: the ASF's bytes for
+// an AMC (a Uint8Array), else undefined or empty
 //
 // Memory: the file's bytes are released as soon as they are read, and a take whose preparation would need
 // more heap than kHeapBudgetBytes is refused with too_large (naming its size) before prepare_body_motion
@@ -65,8 +66,7 @@ Result<Take> read_take_bytes(const val& bytes, const std::string& file_name, con
   return read_take(data, file_name, extra);
 }
 
-val read_take_js(const val& bytes, const val& file_name, const val& companion,
-                 const val& /*companion_name*/) {
+val read_take_js(const val& bytes, const val& file_name, const val& companion) {
   if (!is_typed_array(bytes, "Uint8Array"))
     return invalid_argument("readTake(bytes, fileName): bytes must be a Uint8Array");
   if (!file_name.isString()) return invalid_argument("readTake(bytes, fileName): fileName must be a string");

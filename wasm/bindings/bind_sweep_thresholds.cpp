@@ -1,12 +1,12 @@
 // sweepThresholds(positions, fps, beatTimes, referenceTimes, options) → {ok, rows: [{prime, height,
 // global: {precision, recall, fMeasure, extracted, matched, reference}, combined: {...}}]}: precision and
 // recall as Th_Pr^G and Diff_Ht^G vary (the method's figures 2.27–2.30), for a take with known keyposes.
-// options: the keypose options (keypose_options_from_js) plus {primes, heights, heightsAtBasePrime: arrays,
+// options: the keypose options (declare_keypose_options) plus {primes, heights, heightsAtBasePrime: arrays,
 // toleranceS}.
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
-#include "bindings/keypose_options_from_js.h"
+#include "bindings/option_declarations.h"
 #include "core/keypose/compute_energy.h"
 #include "core/keypose/keypose_accuracy.h"
 
@@ -24,25 +24,18 @@ val scores_object(const AccuracyScores& s) {
   return out;
 }
 
-std::vector<double> list_option(const val& options, const char* name, const std::vector<double>& fallback) {
-  if (options.isUndefined() || options.isNull()) return fallback;
-  const val list = options[name];
-  if (list.isUndefined()) return fallback;
-  return doubles_from(list);
-}
-
 val sweep_thresholds_js(const val& positions, const val& fps, const val& beat_times,
                         const val& reference_times, const val& options) {
   auto motion = body_motion_from_js(positions, fps, "sweepThresholds(positions, fps, ...)");
   if (!motion) return error_object(motion.error());
   if (!is_typed_array(beat_times, "Float64Array") || !is_typed_array(reference_times, "Float64Array"))
     return invalid_argument("sweepThresholds: beatTimes and referenceTimes must be Float64Arrays of seconds");
-  const KeyposeOptions base = keypose_options_from_js(options);
+  KeyposeOptions base;
   SweepOptions sweep;
-  sweep.primes = list_option(options, "primes", sweep.primes);
-  sweep.heights = list_option(options, "heights", sweep.heights);
-  sweep.heights_at_base_prime = list_option(options, "heightsAtBasePrime", sweep.heights_at_base_prime);
-  sweep.tolerance_s = number_option(options, "toleranceS", sweep.tolerance_s);
+  OptionReader read(options, "sweepThresholds");
+  declare_keypose_options(read, base);
+  declare_sweep_options(read, sweep);
+  if (!read.ok()) return error_object(read.error());
 
   auto energy = compute_energy(*motion, base.energy);
   if (!energy) return error_object(energy.error());

@@ -11,15 +11,16 @@ namespace keypose::bindings {
 namespace {
 
 val synthesize_demo(const val& options) {
-  if (!options.isUndefined() && !options.isNull() && options.typeOf().as<std::string>() != "object")
-    return invalid_argument("synthesizeDemo(options): options must be an object");
   SynthOptions o;
-  o.performers = static_cast<int>(number_option(options, "performers", o.performers));
-  o.cycles = static_cast<int>(number_option(options, "cycles", o.cycles));
-  o.keyposes_per_cycle = static_cast<int>(number_option(options, "keyposesPerCycle", o.keyposes_per_cycle));
-  o.fps = number_option(options, "fps", o.fps);
-  o.seed = static_cast<std::uint64_t>(number_option(options, "seed", static_cast<double>(o.seed)));
-  o.music = bool_option(options, "music", o.music);
+  // The finer ranges (1..32 performers, ...) are synthesize_dance's, which names the option it refuses.
+  OptionReader read(options, "synthesizeDemo");
+  read.integer("performers", o.performers, Range::at_least(1))
+      .integer("cycles", o.cycles, Range::at_least(1))
+      .integer("keyposesPerCycle", o.keyposes_per_cycle, Range::at_least(1))
+      .number("fps", o.fps, Range::above(0))
+      .integer("seed", o.seed)
+      .boolean("music", o.music);
+  if (!read.ok()) return error_object(read.error());
   auto dance = synthesize_dance(o);
   if (!dance) return error_object(dance.error());
 

@@ -1,9 +1,11 @@
-// trackBeats(samples, sampleRate, options) → {ok, beats, onset: {values, rate}}
+// trackBeats(samples, sampleRate, options: {minBpm, maxBpm, priorBpm, priorOctaves}) → {ok, beats, onset:
+// {values, rate}}
 #include <cmath>
 
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
+#include "bindings/option_declarations.h"
 #include "core/rhythm/track_beats.h"
 
 namespace keypose::bindings {
@@ -16,9 +18,9 @@ val track_beats_js(const val& samples, const val& sample_rate, const val& option
     return invalid_argument("trackBeats(samples, sampleRate): sampleRate must be a positive number");
   AudioSignal audio{floats_from(samples), sample_rate.as<double>()};
   BeatTrackOptions o;
-  o.tempo.min_bpm = number_option(options, "minBpm", o.tempo.min_bpm);
-  o.tempo.max_bpm = number_option(options, "maxBpm", o.tempo.max_bpm);
-  o.tempo.prior_bpm = number_option(options, "priorBpm", o.tempo.prior_bpm);
+  OptionReader read(options, "trackBeats");
+  declare_tempo_options(read, o.tempo);
+  if (!read.ok()) return error_object(read.error());
   auto onset = onset_strength(audio, o.onset);
   if (!onset) return error_object(onset.error());
   auto beats = track_beats(*onset, o);  // the same path as native (it checks the off-beat bass band too)

@@ -47,22 +47,154 @@ std::vector<double> doubles_from(const val& array) {
   return emscripten::convertJSArrayToNumberVector<double>(array);
 }
 
-double number_option(const val& options, const char* name, double fallback) {
-  if (options.isUndefined() || options.isNull()) return fallback;
-  const val v = options[name];
-  return v.isNumber() ? v.as<double>() : fallback;
+std::string describe_js(const val& v) {
+  if (v.isUndefined()) return "undefined";
+  if (v.isNull()) return "null";
+  if (v.isString()) return "string " + val::global("JSON").call<std::string>("stringify", v);
+  if (v.isTrue() || v.isFalse()) return std::string("boolean ") + (v.isTrue() ? "true" : "false");
+  if (v.isNumber()) return val::global("String")(v).as<std::string>();
+  if (val::global("Array").call<bool>("isArray", v)) return "an array";
+  if (val::global("ArrayBuffer").call<bool>("isView", v))
+    return "a " + v["constructor"]["name"].as<std::string>();
+  return "a " + v.typeOf().as<std::string>();
 }
 
-bool bool_option(const val& options, const char* name, bool fallback) {
-  if (options.isUndefined() || options.isNull()) return fallback;
-  const val v = options[name];
-  return v.isTrue() ? true : v.isFalse() ? false : fallback;
+OptionReader::OptionReader(const val& options, std::string function_name)
+    : options_(options), function_name_(std::move(function_name)) {
+  if (!options.isUndefined() && !options.isNull() &&
+      (options.typeOf().as<std::string>() != "object" || val::global("Array").call<bool>("isArray", options)))
+    fail_with("options must be an object, got " + describe_js(options));
 }
 
-std::string string_option(const val& options, const char* name, const std::string& fallback) {
-  if (options.isUndefined() || options.isNull()) return fallback;
-  const val v = options[name];
-  return v.isString() ? v.as<std::string>() : fallback;
+OptionReader OptionReader::reporter(val out) {
+  OptionReader r;
+  r.out_ = std::move(out);
+  return r;
+}
+
+val OptionReader::member(const char* name) const {
+  if (error_ || options_.isUndefined() || options_.isNull()) return val::undefined();
+  return options_[name];
+}
+
+void OptionReader::fail_with(const std::string& what) {
+  if (!error_) error_ = make_error(ErrorCode::kInvalidArgument, function_name_ + ": " + what);
+}
+
+void OptionReader::fail(const char* name, const std::string& expected, const val& got) {
+  fail_with(std::string("option ") + name + " must be " + expected + ", got " + describe_js(got));
+}
+
+namespace {
+
+std::string number_text(double v) {
+  return val::global("String")(val(v)).as<std::string>();
+}
+
+std::string range_text(const Range& r) {
+  const bool low = std::isfinite(r.min), high = std::isfinite(r.max);
+  if (low && high) return "between " + number_text(r.min) + " and " + number_text(r.max);
+  if (low) return (r.min_open ? "above " : "at least ") + number_text(r.min);
+  if (high) return "at most " + number_text(r.max);
+  return "finite";
+}
+
+bool within(double v, const Range& r) {
+  return std::isfinite(v) && (r.min_open ? v > r.min : v >= r.min) && v <= r.max;
+}
+
+}  // namespace
+
+bool OptionReader::in_range(const char* name, double v, const Range& range, const std::string& entry) {
+  if (within(v, range)) return true;
+  fail_with(std::string("option ") + name + entry + " must be " + range_text(range) + ", got " +
+            number_text(v));
+  return false;
+}
+
+OptionReader& OptionReader::number(const char* name, double& target, Range range) {
+  if (!out_.isUndefined()) {
+    report(name, val(target));
+    return *this;
+  }
+  const val v = member(name);
+  if (v.isUndefined()) return *this;
+  if (!v.isNumber()) {
+    fail(name, "a number", v);
+    return *this;
+  }
+  if (in_range(name, v.as<double>(), range)) target = v.as<double>();
+  return *this;
+}
+
+std::optional<double> OptionReader::whole_number(const char* name, Range range) {
+  const val v = member(name);
+  if (v.isUndefined()) return std::nullopt;
+  const double d = v.isNumber() ? v.as<double>() : 0;
+  if (!v.isNumber() || !std::isfinite(d) || std::floor(d) != d) {
+    fail(name, "a whole number", v);
+    return std::nullopt;
+  }
+  if (!in_range(name, d, range)) return std::nullopt;
+  return d;
+}
+
+OptionReader& OptionReader::boolean(const char* name, bool& target) {
+  if (!out_.isUndefined()) {
+    report(name, val(target));
+    return *this;
+  }
+  const val v = member(name);
+  if (v.isUndefined()) return *this;
+  if (!v.isTrue() && !v.isFalse()) {
+    fail(name, "true or false", v);
+    return *this;
+  }
+  target = v.isTrue();
+  return *this;
+}
+
+OptionReader& OptionReader::text(const char* name, std::string& target) {
+  if (!out_.isUndefined()) {
+    report(name, val(target));
+    return *this;
+  }
+  const val v = member(name);
+  if (v.isUndefined()) return *this;
+  if (!v.isString()) {
+    fail(name, "a string", v);
+    return *this;
+  }
+  target = v.as<std::string>();
+  return *this;
+}
+
+OptionReader& OptionReader::numbers(const char* name, std::vector<double>& target, Range range) {
+  if (!out_.isUndefined()) {
+    report(name, float64_from(target));
+    return *this;
+  }
+  const val v = member(name);
+  if (v.isUndefined()) return *this;
+  const bool typed = is_typed_array(v, "Float64Array") || is_typed_array(v, "Float32Array");
+  if (!typed && !val::global("Array").call<bool>("isArray", v)) {
+    fail(name, "an array of numbers", v);
+    return *this;
+  }
+  std::vector<double> values;
+  const int n = v["length"].as<int>();
+  for (int i = 0; i < n; ++i) {
+    const val entry = v[i];
+    const std::string where = "[" + std::to_string(i) + "]";
+    if (!entry.isNumber()) {
+      fail_with(std::string("option ") + name + where + " must be a number, got " + describe_js(entry));
+      return *this;
+    }
+    if (!in_range(name, entry.as<double>(), range, where)) return *this;
+    values.push_back(entry.as<double>());
+  }
+  target = std::move(values);
+  return *this;
 }
 
 Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,

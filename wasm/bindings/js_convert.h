@@ -2,8 +2,14 @@
 // them), {ok: true, ...} or {ok: false, error: {code, message}}.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <emscripten/val.h>
@@ -65,11 +71,100 @@ std::vector<std::uint8_t> bytes_from(const val& u8);
 std::vector<float> floats_from(const val& f32);
 std::vector<double> doubles_from(const val& array);
 
-// An option object's member, or the default when it is absent; wrong types give nullopt-like failure via
-// ok=false.
-double number_option(const val& options, const char* name, double fallback);
-bool bool_option(const val& options, const char* name, bool fallback);
-std::string string_option(const val& options, const char* name, const std::string& fallback);
+// The declarative option reader. Each option is declared once, with its name, its type and its range; its
+// target already holds the default (the core's options struct, from shared/defaults.json) and keeps it when
+// the option is absent. A wrong type or an out-of-range value is an invalid_argument error that names the
+// function, the option and what it got ("extractKeyposes: option globalPrime must be a number, got string
+// \"3\""); the first one is kept and the rest of the declarations are skipped. The same declarations,
+// run by a reporter, list the defaults (coreDefaults()).
+struct Range {
+  double min = -HUGE_VAL, max = HUGE_VAL;
+  bool min_open = false;  // min itself excluded
+  static Range any() { return {}; }
+  static Range at_least(double min) { return {min, HUGE_VAL, false}; }
+  static Range above(double min) { return {min, HUGE_VAL, true}; }
+  static Range between(double min, double max) { return {min, max, false}; }
+};
+
+class OptionReader {
+ public:
+  // Reads `options` (undefined or null: every default) for the messages of `function_name`.
+  OptionReader(const val& options, std::string function_name);
+  // Writes every declared option's current value into `out` instead of reading.
+  static OptionReader reporter(val out);
+
+  OptionReader& number(const char* name, double& target, Range range = Range::any());
+  template <typename I>  // int, std::uint64_t, ...: a whole number within I and what JS holds exactly (2^53)
+  OptionReader& integer(const char* name, I& target, Range range = Range::any());
+  OptionReader& boolean(const char* name, bool& target);
+  OptionReader& text(const char* name, std::string& target);
+  OptionReader& numbers(const char* name, std::vector<double>& target, Range range = Range::any());
+  template <typename E>
+  OptionReader& choice(const char* name, E& target, std::initializer_list<std::pair<const char*, E>> choices);
+
+  bool ok() const { return !error_; }
+  const Error& error() const { return *error_; }
+
+ private:
+  OptionReader() = default;
+  // The member to read (undefined when absent, when reporting, or after an error).
+  val member(const char* name) const;
+  void fail(const char* name, const std::string& expected, const val& got);
+  void fail_with(const std::string& what);
+  bool in_range(const char* name, double v, const Range& range, const std::string& entry = "");
+  void report(const char* name, const val& value) { out_.set(name, value); }
+  // The whole number options[name] within range, or nullopt (absent, or an error recorded).
+  std::optional<double> whole_number(const char* name, Range range);
+
+  val options_ = val::undefined();
+  val out_ = val::undefined();
+  std::string function_name_;
+  std::optional<Error> error_;
+};
+
+// How a JS value is named in a message: string "3", boolean true, null, an array, -1.
+std::string describe_js(const val& v);
+
+template <typename I>
+OptionReader& OptionReader::integer(const char* name, I& target, Range range) {
+  if (!out_.isUndefined()) {
+    report(name, val(static_cast<double>(target)));
+    return *this;
+  }
+  constexpr double kExact = 9007199254740991.0;  // 2^53 - 1
+  range.min = std::max(range.min, std::max(static_cast<double>(std::numeric_limits<I>::lowest()), -kExact));
+  range.max = std::min(range.max, std::min(static_cast<double>(std::numeric_limits<I>::max()), kExact));
+  if (const auto d = whole_number(name, range)) target = static_cast<I>(*d);
+  return *this;
+}
+
+template <typename E>
+OptionReader& OptionReader::choice(const char* name, E& target,
+                                   std::initializer_list<std::pair<const char*, E>> choices) {
+  if (!out_.isUndefined()) {
+    for (const auto& [label, value] : choices)
+      if (value == target) report(name, val(std::string(label)));
+    return *this;
+  }
+  const val v = member(name);
+  if (v.isUndefined()) return *this;
+  std::string list;
+  for (const auto& [label, value] : choices)
+    list += std::string(list.empty() ? "" : ", ") + "\"" + label + "\"";
+  if (!v.isString()) {
+    fail(name, "one of " + list, v);
+    return *this;
+  }
+  for (const auto& [label, value] : choices)
+    if (v.as<std::string>() == label) {
+      target = value;
+      return *this;
+    }
+  // A string is shown as it was written: "Mass", not string "Mass".
+  fail_with(std::string("option ") + name + " must be one of " + list + ", got \"" + v.as<std::string>() +
+            "\"");
+  return *this;
+}
 
 // Body positions (Float32Array, #frames·99, metres) and a frame rate as a BodyMotion (all markers found), or
 // an invalid_argument error that names `function_name` and what is wrong.

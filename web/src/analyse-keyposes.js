@@ -6,6 +6,10 @@ import { StateEvent } from './app-state.js';
 
 const SETTLE_MS = 60;  // slider moves closer together than this are one request
 
+/**
+ * @param {import('./app-state.js').AppState} state
+ * @param {import('./core/core-client.js').CoreClient} core
+ */
 export function keepKeyposesCurrent(state, core) {
   let generation = 0;
   let timer = null;
@@ -16,7 +20,7 @@ export function keepKeyposesCurrent(state, core) {
       state.clearKeyposes();
       return;
     }
-    const takes = [...state.takes].sort((p, q) => (q.id === state.selectedTakeId) - (p.id === state.selectedTakeId));
+    const takes = [...state.takes].sort((p, q) => Number(q.id === state.selectedTakeId) - Number(p.id === state.selectedTakeId));
     for (const take of takes) {
       const positions = take.positions.slice();  // the take keeps its copy; this one moves to the worker
       const beatTimes = Float64Array.from(beats.times);

@@ -1,4 +1,5 @@
 // The one mutable state of the app. Views subscribe to named change events and never call the worker.
+import defaults from '@shared/defaults.json';
 
 /** @typedef {{times: Float64Array, confidence: Float64Array, tempoBpm: number, source: string}} BeatGrid */
 
@@ -17,12 +18,19 @@ export const StateEvent = Object.freeze({
   CYCLES: 'cycles',         // a dance cycle marked by the user changed
 });
 
-/** The method's thresholds (section 2.3.3) in the app's option names; the worker takes them as they are. */
+/**
+ * The method's thresholds (section 2.3.3) in the app's option names, from shared/defaults.json (the file the core
+ * embeds, so both start from the same numbers); the worker takes them as they are.
+ * @type {Readonly<Required<import('./core/boundary').KeyposeOptions>>}
+ */
 export const DEFAULT_KEYPOSE_OPTIONS = Object.freeze({
-  globalPrime: 2.5, globalHeight: 4.8, localPrime: 1.5, localHeight: 5.4,
-  // Diff_Dt and Diff_In: the method's 25 and 50 frames at 120 fps, in seconds.
-  globalDistanceS: 25 / 120, localDistanceS: 25 / 120, globalIntervalS: 50 / 120, localIntervalS: 50 / 120,
-  weights: 'uniform',
+  ...defaults.keypose, weights: /** @type {'uniform' | 'mass'} */ (defaults.keypose.weights),
+});
+
+/** The threshold values the sweep varies (the method's figures 2.27–2.30), from shared/defaults.json. */
+export const DEFAULT_SWEEP = Object.freeze({
+  primes: Object.freeze([...defaults.sweep.primes]),
+  heightsAtBasePrime: Object.freeze([...defaults.sweep.heightsAtBasePrime]),
 });
 
 export class AppState {
@@ -38,6 +46,7 @@ export class AppState {
     this.busy = null;           // {label} while long work runs
     this.keyposeOptions = { ...DEFAULT_KEYPOSE_OPTIONS };
     this.trackedBeats = null;   // the grid the tracker found, kept so that user edits can be undone
+    this.demoTruth = null;      // the built-in demo's ground truth (beats, performers' keyposes), else null
     this.compareTakeId = null;  // a second performer whose keyposes are shown beside the selected one's
     this.cycles = new Map();    // take id → {start, end} frames: a dance cycle the user marked (else found)
     this.keyposes = new Map();  // take id → {energy: {global, local, fps}, candidates: {global, local}, keyposes: [{frame, time, beat, source}]}

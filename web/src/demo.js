@@ -3,6 +3,11 @@ import { bufferFromSamples } from './audio/decode-audio.js';
 import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
 
+/**
+ * @param {{state: import('./app-state.js').AppState, core: import('./core/core-client.js').CoreClient, player: any,
+ *   analyseMusic: (samples: Float32Array, sampleRate: number, name: string) => Promise<void>}} context
+ * @param {import('./core/boundary').SynthesizeDemoOptions} [options]
+ */
 export async function loadDemo({ state, core, player, analyseMusic }, options = {}) {
   state.setBusy({ label: 'Synthesising the demo dance…' });
   try {

@@ -37,6 +37,10 @@ export function asfFor(amcName, asfFiles) {
 }
 
 export class FileLoader {
+  /**
+   * @param {{state: import('./app-state.js').AppState, core: import('./core/core-client.js').CoreClient, player: any,
+   *   analyseMusic: (samples: Float32Array, sampleRate: number, name: string, startS?: number) => Promise<void>}} context
+   */
   constructor({ state, core, player, analyseMusic }) {
     this.state = state;
     this.core = core;

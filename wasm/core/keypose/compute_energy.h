@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/defaults/shared_defaults.h"
 #include "core/result.h"
 #include "core/types.h"
 
@@ -30,7 +31,7 @@ enum class EnergyFormula {
 };
 
 struct EnergyOptions {
-  EnergyWeights weights = EnergyWeights::kUniform;
+  EnergyWeights weights = shared_defaults().mass_weights ? EnergyWeights::kMass : EnergyWeights::kUniform;
   EnergyFormula formula = EnergyFormula::kSumOfNorms;
   // Gaussian low-pass of the energy curves, sigma in seconds (0 = off). A held pose is a flat stretch of
   // marker noise; without it the lowest noise dip, anywhere in the hold, would be the candidate. The default

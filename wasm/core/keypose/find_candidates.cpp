@@ -10,8 +10,11 @@ namespace keypose {
 
 CandidateOptions local_candidate_options() {
   CandidateOptions o;
-  o.prime_threshold = 1.5;
-  o.height_threshold = 5.4;
+  const KeyposeThresholdDefaults& local = shared_defaults().local;
+  o.prime_threshold = local.prime;
+  o.height_threshold = local.height;
+  o.distance_s = local.distance_s;
+  o.interval_s = local.interval_s;
   return o;
 }
 

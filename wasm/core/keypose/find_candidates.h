@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/defaults/shared_defaults.h"
 #include "core/result.h"
 
 namespace keypose {
@@ -16,14 +17,18 @@ enum class EnergyScale {
   kNone,    // the raw curve (m/s), for curves already in the units the thresholds were chosen for
 };
 
-// Defaults are the method's (Table C.6, Aizu-bandaisan): global Th_Pr = 2.5, Diff_Ht = 4.8; distance 25 and
-// interval 50 frames at the method's 120 fps, here in seconds. Use local_candidate_options() for the local
-// curve.
+// Defaults are the method's global ones (Table C.6, Aizu-bandaisan), from shared/defaults.json: Th_Pr = 2.5,
+// Diff_Ht = 4.8; distance 25 and interval 50 frames at the method's 120 fps, here in seconds. Use
+// local_candidate_options() for the local curve.
 struct CandidateOptions {
-  double prime_threshold = 2.5;    // Th_Pr: a local minimum at or below this is a candidate
-  double height_threshold = 4.8;   // Diff_Ht: else its rise to the neighbouring maxima must reach this
-  double distance_s = 25.0 / 120;  // Diff_Dt: the minimum is searched within ± this of the beat
-  double interval_s = 50.0 / 120;  // Diff_In: consecutive candidates at least this far apart
+  // Th_Pr: a local minimum at or below this is a candidate
+  double prime_threshold = shared_defaults().global.prime;
+  // Diff_Ht: else its rise to the neighbouring maxima must reach this
+  double height_threshold = shared_defaults().global.height;
+  // Diff_Dt: the minimum is searched within ± this of the beat
+  double distance_s = shared_defaults().global.distance_s;
+  // Diff_In: consecutive candidates at least this far apart
+  double interval_s = shared_defaults().global.interval_s;
   EnergyScale scale = EnergyScale::kMean;
   // Decision: the curve is scaled to a mean of 10, so Th_Pr^G = 2.5 means "a quarter of the take's mean
   // energy" and Diff_Ht^G = 4.8 "a rise of half the mean". Under this scale the method's four numbers
@@ -39,7 +44,7 @@ struct CandidateOptions {
   double still_below = 1e-3;
 };
 
-// The method's local-curve thresholds: Th_Pr^L = 1.5, Diff_Ht^L = 5.4.
+// The method's local-curve thresholds (shared/defaults.json): Th_Pr^L = 1.5, Diff_Ht^L = 5.4.
 CandidateOptions local_candidate_options();
 
 struct Candidate {

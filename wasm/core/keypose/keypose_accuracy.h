@@ -27,11 +27,12 @@ AccuracyScores keypose_accuracy(const std::vector<double>& reference_s,
 
 struct SweepOptions {
   // Every pair (prime, height) of the two lists is a row. The defaults reproduce figures 2.27–2.30: the prime
-  // threshold varied at Diff_Ht^G = 4.8, and the height threshold varied at Th_Pr^G = 2.5.
-  std::vector<double> primes = {0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10};
-  std::vector<double> heights = {4.8};
-  std::vector<double> heights_at_base_prime = {1, 2, 3, 4, 4.8, 6, 8, 10, 12};
-  double tolerance_s = 0.1;
+  // threshold varied at Diff_Ht^G = 4.8, and the height threshold varied at Th_Pr^G = 2.5
+  // (shared/defaults.json).
+  std::vector<double> primes = shared_defaults().sweep_primes;
+  std::vector<double> heights = {shared_defaults().global.height};
+  std::vector<double> heights_at_base_prime = shared_defaults().sweep_heights_at_base_prime;
+  double tolerance_s = shared_defaults().sweep_tolerance_s;
 };
 
 struct SweepRow {

@@ -4,19 +4,20 @@
 
 #include <vector>
 
+#include "core/defaults/shared_defaults.h"
 #include "core/result.h"
 
 namespace keypose {
 
 struct TempoOptions {
-  double min_bpm = 50;  // search range of the beat rate
-  double max_bpm = 220;
+  double min_bpm = shared_defaults().min_bpm;  // search range of the beat rate (50-220, shared/defaults.json)
+  double max_bpm = shared_defaults().max_bpm;
   // Log-Gaussian prior on the beat rate: weight exp(−½ (log2(bpm / prior_bpm) / prior_octaves)²).
   // prior_octaves <= 0 switches it off. 120 BPM ± 0.6 octave (measured): one octave let a strongly accented
   // 2/4 guitar at 120 BPM fall to 60; waltzes at 84 and cha-chas at 125 stay right; prior 100 took a 3/4 at
   // 140 BPM for 93.
-  double prior_bpm = 120;
-  double prior_octaves = 0.6;
+  double prior_bpm = shared_defaults().prior_bpm;
+  double prior_octaves = shared_defaults().prior_octaves;
   // Adds the autocorrelation at 2 and 3 periods (half and third weight): a beat that the bar and the half bar
   // confirm wins over the off-beat eighths. 0 uses the plain autocorrelation.
   double harmonic_weight = 0.5;

@@ -1,14 +1,22 @@
 // The page's side of the core worker: id-matched promises, transfer lists, and a clean restart when the worker
-// dies (its pending calls are rejected with a message that says what happened).
+// dies (its pending calls are rejected with a message that says what happened). Messages and their results are
+// declared in boundary.d.ts.
 import { CoreError, ErrorCode } from './error-codes.js';
+
+/**
+ * @typedef {import('./boundary').CoreCalls} CoreCalls
+ * @typedef {{resolve: (result: any) => void, reject: (error: Error) => void}} PendingCall
+ */
 
 export class CoreClient {
   /** @param {() => Worker} createWorker */
   constructor(createWorker) {
     this.createWorker = createWorker;
-    this.pending = new Map();  // id → {resolve, reject, onProgress}
+    /** @type {Map<number, PendingCall>} */
+    this.pending = new Map();
     this.nextId = 1;
-    this.onRestart = null;     // (reason) => void, told when the worker had to be restarted
+    /** @type {((reason: string) => void) | null} told when the worker had to be restarted */
+    this.onRestart = null;
     this.start();
   }
 
@@ -21,33 +29,38 @@ export class CoreClient {
     };
   }
 
+  /** @param {import('./boundary').CoreReply} message */
   receive(message) {
     const call = this.pending.get(message.id);
     if (!call) return;
-    if (message.progress) {
-      call.onProgress?.(message.progress);
-      return;
-    }
     this.pending.delete(message.id);
-    if (message.ok) call.resolve(message.result);
-    else call.reject(new CoreError(message.error.code, message.error.message));
+    if ('error' in message) call.reject(new CoreError(message.error.code, message.error.message));
+    else call.resolve(message.result);
   }
 
   /**
    * Runs one core stage in the worker.
-   * @param {string} type a CoreMessage
-   * @param {object} args plain data; typed arrays in `transfer` are moved, not copied
-   * @param {{transfer?: Transferable[], onProgress?: (p: {label: string}) => void}} [options]
+   * @template {keyof CoreCalls} T
+   * @param {T} type a CoreMessage
+   * @param {CoreCalls[T]['args']} args plain data; typed arrays in `transfer` are moved, not copied
+   * @param {{transfer?: Transferable[]}} [options]
+   * @returns {Promise<{ok: true} & CoreCalls[T]['result']>}
    */
-  call(type, args, { transfer = [], onProgress } = {}) {
+  call(type, args, { transfer = [] } = {}) {
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
-      this.pending.set(id, { resolve, reject, onProgress });
-      this.worker.postMessage({ id, type, args }, transfer);
+      this.pending.set(id, { resolve, reject });
+      /** @type {import('./boundary').CoreRequest<T>} */
+      const request = { id, type, args };
+      this.worker.postMessage(request, transfer);
     });
   }
 
-  /** Stops whatever the worker is doing; pending calls fail with `reason`, and a fresh worker takes over. */
+  /**
+   * Stops whatever the worker is doing; pending calls fail with `reason`, and a fresh worker takes over.
+   * @param {string} reason
+   * @param {string} [code]
+   */
   restart(reason, code = ErrorCode.WORKER_CRASHED) {
     this.worker.terminate();
     const calls = [...this.pending.values()];

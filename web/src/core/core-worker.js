@@ -1,5 +1,6 @@
 // The worker that owns the wasm core. Each message runs one stage; results go back with their typed arrays
 // transferred. The wasm bytes are fetched here and handed to the module (no reliance on its own loader).
+// Every stage is typed against boundary.d.ts: the message's args (CoreCalls) and the binding (CoreModule).
 import createCore from '@wasm/keypose_core.mjs';
 import wasmUrl from '@wasm/keypose_core.wasm?url';
 import { CoreMessage } from './messages.js';
@@ -23,10 +24,16 @@ function transferables(value, found = new Set()) {
   return [...found];
 }
 
+/**
+ * @typedef {import('./boundary').CoreCalls} CoreCalls
+ * @typedef {import('./boundary').CoreModule} CoreModule
+ * @type {{[T in keyof CoreCalls]: (core: CoreModule, args: CoreCalls[T]['args']) =>
+ *   import('./boundary').Outcome<CoreCalls[T]['result']>}}
+ */
 const stages = {
   [CoreMessage.SYNTHESIZE_DEMO]: (core, { options }) => core.synthesizeDemo(options ?? {}),
   [CoreMessage.READ_TAKE]: (core, { bytes, fileName, companion }) =>
-    core.readTake(bytes, fileName, companion?.bytes ?? new Uint8Array(0), companion?.fileName ?? ''),
+    core.readTake(bytes, fileName, companion?.bytes),
   [CoreMessage.TRACK_BEATS]: (core, { samples, sampleRate, options }) =>
     core.trackBeats(samples, sampleRate, options ?? {}),
   [CoreMessage.EXTRACT_KEYPOSES]: (core, { positions, fps, beatTimes, options }) =>
@@ -38,18 +45,24 @@ const stages = {
   [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
 };
 
+/** @param {MessageEvent<import('./boundary').CoreRequest>} event */
 self.onmessage = async ({ data: { id, type, args } }) => {
   try {
     const stage = stages[type];
     if (!stage) throw new Error(`unknown message '${type}'`);
     const core = await loadCore();
-    const result = stage(core, args);
-    if (!result.ok) {
-      self.postMessage({ id, ok: false, error: result.error });
+    const result = stage(core, /** @type {any} the stage of this very type */ (args));
+    if ('error' in result) {
+      reply({ id, ok: false, error: result.error });
       return;
     }
-    self.postMessage({ id, ok: true, result }, transferables(result));
+    reply({ id, ok: true, result }, transferables(result));
   } catch (error) {
-    self.postMessage({ id, ok: false, error: { code: 'worker_crashed', message: String(error?.message ?? error) } });
+    reply({ id, ok: false, error: { code: 'worker_crashed', message: String(error?.message ?? error) } });
   }
 };
+
+/** @param {import('./boundary').CoreReply} message @param {Transferable[]} [transfer] */
+function reply(message, transfer = []) {
+  self.postMessage(message, { transfer });
+}

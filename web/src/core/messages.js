@@ -1,11 +1,12 @@
-// The messages the page sends to the core worker: one per core stage.
-export const CoreMessage = Object.freeze({
-  SYNTHESIZE_DEMO: 'synthesizeDemo',  // {options} → {performers, music, beats, truth}
-  READ_TAKE: 'readTake',              // {bytes: Uint8Array, fileName, companions?: [{fileName, bytes}]} → {take}
-  TRACK_BEATS: 'trackBeats',          // {samples: Float32Array, sampleRate, options} → {beats, onset}
-  EXTRACT_KEYPOSES: 'extractKeyposes', // {positions: Float32Array, fps, beatTimes: Float64Array, options} → {energy, candidates, keyposes}
-  SWEEP_THRESHOLDS: 'sweepThresholds', // {positions, fps, beatTimes, referenceTimes, options} → {rows: [{prime, height, global, combined}]}
-  STYLE_RECOGNIZE: 'recognizeStyle',  // {takes: [{positions, fps, keyposeFrames, person?}], trainCycle, alien, epsilon, leaveOut} → see wasm/bindings/bind_recognize_style.cpp
-  WRITE_TRC: 'writeTrc',              // {positions: Float32Array (#frames·99), fps} → {text}
-  LOW_DIM: 'lowDim',                  // {takes: [{positions, fps, keyposeFrames}], dims, approach} → see docs/architecture.md
-});
+// The messages the page sends to the core worker: one per core stage. Each one's args and result are declared
+// in boundary.d.ts (CoreCalls), which `npm run lint` checks the worker and every caller against.
+export const CoreMessage = Object.freeze(/** @type {const} @satisfies {Record<string, import('./boundary').CoreMessageType>} */ ({
+  SYNTHESIZE_DEMO: 'synthesizeDemo',
+  READ_TAKE: 'readTake',
+  TRACK_BEATS: 'trackBeats',
+  EXTRACT_KEYPOSES: 'extractKeyposes',
+  SWEEP_THRESHOLDS: 'sweepThresholds',
+  STYLE_RECOGNIZE: 'recognizeStyle',
+  WRITE_TRC: 'writeTrc',
+  LOW_DIM: 'lowDim',
+}));

@@ -16,6 +16,8 @@ export function keyposeOrderColor(order, count) {
 export class EigenSpaceView {
   constructor(container) {
     this.container = container;
+    /** @type {(() => void) | null} made on the first render request */
+    this.renderSoon = null;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.domElement.className = 'lowdim-canvas';

@@ -8,7 +8,13 @@ import { downloadText, safeFileName } from '../export/download.js';
 // the figure on the floor instead, with the waist at the body model's rest height.
 const restWaistHeight = centerMarkers.reduce((sum, m) => sum + bodyModel.markers[m].rest[2], 0) / centerMarkers.length;
 
-/** Downloads normalised `positions` (#frames·99) as TRC, lifted by the rest waist height. */
+/**
+ * Downloads normalised `positions` (#frames·99) as TRC, lifted by the rest waist height.
+ * @param {import('../core/core-client.js').CoreClient} core
+ * @param {Float32Array} positions
+ * @param {number} fps
+ * @param {string} fileStem
+ */
 export async function exportTrc(core, positions, fps, fileStem) {
   const copy = positions.slice();
   for (let i = 2; i < copy.length; i += 3) copy[i] += restWaistHeight;

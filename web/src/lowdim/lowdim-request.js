@@ -15,8 +15,10 @@ export function keyposeFrames(analysis) {
 }
 
 /**
- * @returns {{args: object, transfer: ArrayBuffer[], takeIds: number[]}} takeIds[i] is the state id of
- * args.takes[i]
+ * @param {import('../app-state.js').AppState} state
+ * @param {number} approach 1 or 2
+ * @returns {{args: import('../core/boundary').LowDimArgs, transfer: ArrayBuffer[], takeIds: number[]}} takeIds[i]
+ * is the state id of args.takes[i]
  */
 export function buildLowDimRequest(state, approach) {
   const takes = [];

@@ -113,6 +113,10 @@ function buildDom(container) {
     eigenLegend, space, variance, errors };
 }
 
+/**
+ * @param {HTMLElement} container
+ * @param {{state: import('../app-state.js').AppState, core: import('../core/core-client.js').CoreClient}} context
+ */
 export function mountLowDimView(container, { state, core }) {
   const dom = buildDom(container);
   const figures = new ReconstructionFigures(dom.figures);

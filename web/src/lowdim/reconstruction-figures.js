@@ -22,6 +22,8 @@ export class ReconstructionFigures {
   /** @param {HTMLElement} container an element with a size; the canvas and the labels go inside it */
   constructor(container) {
     this.container = container;
+    /** @type {(() => void) | null} made on the first render request */
+    this.renderSoon = null;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.domElement.className = 'lowdim-canvas';
@@ -79,8 +81,8 @@ export class ReconstructionFigures {
   }
 
   /**
-   * @param {{original: Float32Array, keypose: Float32Array[], uniform: Float32Array[], dims: number[],
-   *   frameCount: number}} data one take's cycle from lowDim
+   * @param {{original: Float32Array, keypose: Float32Array[], uniform: Float32Array[], dims: number[]}} data one
+   *   take's cycle from lowDim
    */
   setData(data) {
     this.data = data;
@@ -170,7 +172,7 @@ export class ReconstructionFigures {
   placeLabels() {
     const { clientWidth: w, clientHeight: h } = this.container;
     const v = new THREE.Vector3();
-    for (const label of this.labels.children) {
+    for (const label of /** @type {HTMLCollectionOf<HTMLElement>} */ (this.labels.children)) {
       v.set(Number(label.dataset.x), 0, Number(label.dataset.z)).project(this.camera);
       label.style.left = `${((v.x + 1) / 2) * w}px`;
       label.style.top = `${((1 - v.y) / 2) * h}px`;

@@ -4,10 +4,11 @@ import { CoreMessage } from '../core/messages.js';
 
 /**
  * @param {import('../core/core-client.js').CoreClient} core
- * @param {object} config a parsed study
+ * @param {{stimuli: {demoOptions?: import('../core/boundary').SynthesizeDemoOptions, performers?: number[]},
+ *   dimensions: number[], approach: number}} config a parsed study
  * @param {(label: string) => void} [onProgress]
- * @returns {Promise<{performers: {index: number, name: string}[], sequence: (take: number, dims: number) => {original,
- *   keypose, uniform, frozen, fps}}>}
+ * @returns {Promise<{performers: {index: number, name: string}[], performerCount: number,
+ *   sequence: (take: number, dims: number) => {original, keypose, uniform, frozen, fps}}>}
  */
 export async function makeStudyStimuli(core, config, onProgress = () => {}) {
   onProgress('Preparing the dancers…');

@@ -1,12 +1,17 @@
 // Precision and recall of the keyposes against a take's known keyposes (the demo's ground truth), for the current
 // thresholds and as Th_Pr^G and Diff_Ht^G vary (the method's figures 2.27–2.30).
-import { StateEvent } from '../app-state.js';
+import { DEFAULT_SWEEP, StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
 import { drawSweepPlot } from '../view/sweep-plot.js';
 
-const PRIMES = [0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10];
-const HEIGHTS = [1, 2, 3, 4, 4.8, 6, 8, 10, 12];
+const PRIMES = [...DEFAULT_SWEEP.primes];
+const HEIGHTS = [...DEFAULT_SWEEP.heightsAtBasePrime];
 
+/**
+ * @param {HTMLElement} element
+ * @param {import('../app-state.js').AppState} state
+ * @param {import('../core/core-client.js').CoreClient} core
+ */
 export function mountSweepPanel(element, state, core) {
   const summary = document.createElement('p');
   summary.id = 'accuracy-summary';

@@ -1,0 +1,299 @@
+// The typed boundary between the page, the core worker and the wasm module: one declaration per binding
+// (its arguments and its result) and per worker message. `npm run lint` type-checks the worker, the client
+// and every module that posts a message against it (tsconfig.json), so a field that one side renames fails
+// the lint. docs/architecture.md describes the same functions (tests/wasm/architecture-doc.test.mjs).
+
+// ---- Shapes shared by several results ----
+
+/** A failure: the code is one of error-codes.js, the message says what and where. */
+export interface CoreFailure {
+  ok: false;
+  error: { code: string; message: string };
+}
+/** A binding's answer: its result with ok: true, or a failure. */
+export type Outcome<T> = ({ ok: true } & T) | CoreFailure;
+
+/** Body positions #frames·33·3 (metres, Z up, body-model order) with what was found and filled. */
+export interface BodyMotion {
+  positions: Float32Array;
+  frameCount: number;
+  fps: number;
+  found: Uint8Array;        // 33: the marker was in the file
+  synthesized: Uint8Array;  // 33: the marker was made from others
+  filledShare: number;
+  warnings: string[];
+}
+
+export interface BeatGrid {
+  times: Float64Array;       // seconds
+  confidence: Float64Array;
+  tempoBpm: number;
+  source: string;
+}
+
+/** The keypose options (shared/defaults.json's keypose section); absent members are the method's defaults. */
+export interface KeyposeOptions {
+  globalPrime?: number;
+  globalHeight?: number;
+  globalDistanceS?: number;
+  globalIntervalS?: number;
+  localPrime?: number;
+  localHeight?: number;
+  localDistanceS?: number;
+  localIntervalS?: number;
+  weights?: 'uniform' | 'mass';
+}
+
+export interface SynthesizeDemoOptions {
+  performers?: number;
+  cycles?: number;
+  keyposesPerCycle?: number;
+  fps?: number;
+  seed?: number;
+  music?: boolean;
+}
+
+export interface TempoOptions {
+  minBpm?: number;
+  maxBpm?: number;
+  priorBpm?: number;
+  priorOctaves?: number;
+}
+
+export interface SweepOptions extends KeyposeOptions {
+  primes?: number[];
+  heights?: number[];
+  heightsAtBasePrime?: number[];
+  toleranceS?: number;
+}
+
+// ---- Binding results (what each function of the module returns on success) ----
+
+export interface SynthesizeDemoResult {
+  performers: (BodyMotion & { name: string; format: string; labels: string[] })[];
+  music: { samples: Float32Array; sampleRate: number };
+  beats: BeatGrid;
+  truthJson: string;  // synth/truth_json: where every keypose of every performer is
+}
+
+export interface ReadTakeResult {
+  take: BodyMotion & {
+    name: string;
+    format: string;
+    labels: string[];
+    unit: string;
+    upAxis: string;
+    sourceMarkerCount: number;
+  };
+}
+
+export interface TrackBeatsResult {
+  beats: BeatGrid;
+  onset: { values: Float32Array; rate: number };
+}
+
+export interface Keypose {
+  frame: number;
+  time: number;
+  beat: number;
+  source: string;  // 'global' | 'local'
+}
+
+export interface ExtractKeyposesResult {
+  energy: { global: Float32Array; local: Float32Array; fps: number };  // in threshold units
+  candidates: { global: Int32Array; local: Int32Array };               // frames
+  keyposes: Keypose[];
+}
+
+export interface AccuracyScores {
+  precision: number;
+  recall: number;
+  fMeasure: number;
+  extracted: number;
+  matched: number;
+  reference: number;
+}
+
+export interface SweepThresholdsResult {
+  rows: { prime: number; height: number; global: AccuracyScores; combined: AccuracyScores }[];
+}
+
+export interface LowDimTakeArgs {
+  positions: Float32Array;
+  fps: number;
+  keyposeFrames: Int32Array;  // ascending
+  cycle?: { start: number; end: number };
+  name?: string;
+}
+
+export interface LowDimArgs {
+  takes: LowDimTakeArgs[];
+  dims: Int32Array;
+  approach: number;  // 1 (joint) or 2 (per axis)
+}
+
+export interface SpacePoints {
+  points: Float32Array;  // #poses·3
+  take: Int32Array;
+  order: Int32Array;
+}
+
+export interface LowDimResult {
+  dims: Int32Array;  // as used: each clipped to maxDims
+  maxDims: number;
+  variance: { keypose: Float64Array; uniform: Float64Array };
+  takes: {
+    name: string;
+    cycle: { start: number; end: number; period: number; score: number };
+    fps: number;
+    keyposeFrames: Int32Array;
+    uniformFrames: Int32Array;
+    original: Float32Array;
+    keypose: Float32Array[];  // one per dims entry
+    uniform: Float32Array[];
+    endEffectorError: { keypose: Float64Array; uniform: Float64Array };
+    markerError: { keypose: Float64Array; uniform: Float64Array };
+    eigenCurve: Float32Array;
+    eigenCurveUniform: Float32Array;
+  }[];
+  eigenKeyposes: SpacePoints;
+  eigenUniformPoses: SpacePoints;
+  eigenAxes: string[];
+  prototype: {
+    approach: number;
+    mean: Float32Array;
+    components: Float32Array;  // #components·dim, row-major
+    componentCount: number;
+    dim: number;
+    eigenvalues: Float64Array;
+  };
+}
+
+/** The contract at the top of wasm/bindings/bind_recognize_style.cpp. */
+export interface RecognizeStyleArgs {
+  takes: { positions: Float32Array; fps: number; keyposeFrames: Int32Array; person?: string }[];
+  period?: number;
+  trainCycle?: number;
+  alien?: boolean;
+  validationCycle?: number;
+  epsilon?: number | { task: number; person: number };
+  leaveOut?: { person?: string; task?: string };
+  frames?: number;
+  ranks?: number[];
+}
+
+export interface StyleRecognition {
+  labels: string[];
+  trained: Float64Array | null;
+  results: {
+    segment: number;
+    truth: string | null;
+    predicted: string | null;  // null: a new category
+    newCategory: boolean;
+    scores: Float64Array;
+    variation: Float64Array;
+    accepted: string[];
+    nearestNeighbour: string;
+  }[];
+  confusion: { labels: string[]; counts: Int32Array };
+  probes: number;
+  correct: number;
+  accuracy: number | null;
+  nearestNeighbourAccuracy: number | null;
+}
+
+export interface RecognizeStyleResult {
+  segments: {
+    take: number;
+    startFrame: number;
+    endFrame: number;
+    task: string;
+    person: string | null;
+    cycle: number;
+    role: 'train' | 'validation' | 'probe';
+  }[];
+  model: { people: string[]; tasks: string[]; ranks: Int32Array; framesPerSegment: number };
+  task: StyleRecognition;
+  person: StyleRecognition;
+  recognitionMs: number;
+}
+
+export interface WriteTrcResult {
+  text: string;
+}
+
+export interface BeatScoresResult {
+  fMeasure: number;
+  precision: number;
+  recall: number;
+  cmlc: number;
+  cmlt: number;
+  amlc: number;
+  amlt: number;
+  referenceCount: number;
+  estimatedCount: number;
+}
+
+/** What coreDefaults() reports: the core's options structs as they start (shared/defaults.json). */
+export interface CoreDefaults {
+  keypose: Required<KeyposeOptions>;
+  beats: Required<TempoOptions>;
+  sweep: { primes: Float64Array; heights: Float64Array; heightsAtBasePrime: Float64Array; toleranceS: number };
+}
+
+/** The wasm module's functions (wasm/bindings/), as docs/architecture.md lists them. */
+export interface CoreModule {
+  version(): string;
+  errorCodes(): string[];
+  coreDefaults(): CoreDefaults;
+  synthesizeDemo(options: SynthesizeDemoOptions): Outcome<SynthesizeDemoResult>;
+  readTake(bytes: Uint8Array, fileName: string, companion: Uint8Array | undefined): Outcome<ReadTakeResult>;
+  trackBeats(samples: Float32Array, sampleRate: number, options: TempoOptions): Outcome<TrackBeatsResult>;
+  extractKeyposes(positions: Float32Array, fps: number, beatTimes: Float64Array,
+                  options: KeyposeOptions): Outcome<ExtractKeyposesResult>;
+  sweepThresholds(positions: Float32Array, fps: number, beatTimes: Float64Array, referenceTimes: Float64Array,
+                  options: SweepOptions): Outcome<SweepThresholdsResult>;
+  lowDim(args: LowDimArgs): Outcome<LowDimResult>;
+  recognizeStyle(args: RecognizeStyleArgs): Outcome<RecognizeStyleResult>;
+  writeTrc(positions: Float32Array, fps: number): Outcome<WriteTrcResult>;
+  scoreBeats(referenceTimes: Float64Array, estimatedTimes: Float64Array): Outcome<BeatScoresResult>;
+  scoreTempo(estimatedBpm: number, referenceBpm: number): Outcome<{ acc1: boolean; acc2: boolean }>;
+}
+
+// ---- Worker messages: the args the page posts and the result it gets back, per message type ----
+
+export interface CoreCalls {
+  synthesizeDemo: { args: { options?: SynthesizeDemoOptions }; result: SynthesizeDemoResult };
+  readTake: {
+    // companion: the ASF skeleton an AMC file needs (its name is for the page's messages)
+    args: { bytes: Uint8Array; fileName: string; companion?: { fileName: string; bytes: Uint8Array } };
+    result: ReadTakeResult;
+  };
+  trackBeats: { args: { samples: Float32Array; sampleRate: number; options?: TempoOptions }; result: TrackBeatsResult };
+  extractKeyposes: {
+    args: { positions: Float32Array; fps: number; beatTimes: Float64Array; options?: KeyposeOptions };
+    result: ExtractKeyposesResult;
+  };
+  sweepThresholds: {
+    args: { positions: Float32Array; fps: number; beatTimes: Float64Array; referenceTimes: Float64Array;
+            options?: SweepOptions };
+    result: SweepThresholdsResult;
+  };
+  recognizeStyle: { args: RecognizeStyleArgs; result: RecognizeStyleResult };
+  writeTrc: { args: { positions: Float32Array; fps: number }; result: WriteTrcResult };
+  lowDim: { args: LowDimArgs; result: LowDimResult };
+}
+
+export type CoreMessageType = keyof CoreCalls;
+
+/** page → worker */
+export interface CoreRequest<T extends CoreMessageType = CoreMessageType> {
+  id: number;
+  type: T;
+  args: CoreCalls[T]['args'];
+}
+
+/** worker → page: the result carries ok: true as the binding returned it. */
+export type CoreReply<T extends CoreMessageType = CoreMessageType> =
+  | { id: number; ok: true; result: { ok: true } & CoreCalls[T]['result'] }
+  | ({ id: number } & CoreFailure);

@@ -1,0 +1,13 @@
+// What the app imports through Vite: the emscripten module factory (its functions are boundary.d.ts's
+// CoreModule), asset URLs and style sheets.
+declare module '@wasm/keypose_core.mjs' {
+  const createCore: (options: { wasmBinary: ArrayBuffer }) => Promise<import('./boundary').CoreModule>;
+  export default createCore;
+}
+
+declare module '*?url' {
+  const url: string;
+  export default url;
+}
+
+declare module '*.css';
