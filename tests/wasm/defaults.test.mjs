@@ -38,7 +38,7 @@ test('the app starts from the core defaults: app-state keypose options and sweep
 // The CLI takes the core's structs as they start: its keyposes without options equal those with every
 // threshold of defaults.json set explicitly, and a changed threshold changes them (so the comparison can fail).
 test('the CLI extracts with the thresholds of shared/defaults.json when none is given', (t) => {
-  const cli = path.join(repoRoot, 'build/native/wasm/keypose');
+  const cli = path.join(repoRoot, 'build/native/keypose');
   if (!fs.existsSync(cli)) {
     if (process.env.KEYPOSE_REQUIRE_DATA === '1') throw new Error(`missing the native CLI: ${cli}`);
     t.skip(`the native CLI is not built (${cli})`);
@@ -64,7 +64,9 @@ test('the CLI extracts with the thresholds of shared/defaults.json when none is 
     };
     const implicit = run([]);
     assert.deepEqual(run([...set(explicit), '--weights', k.weights]), implicit);
-    assert.notDeepEqual(run(set({ ...explicit, 'global.prime': k.globalPrime + 3 })).candidates, implicit.candidates);
+    // Candidates at least 100 s apart: one global candidate is left.
+    assert.equal(run(set({ ...explicit, 'global.interval_s': 100 })).candidates.global.length, 1);
+    assert.ok(implicit.candidates.global.length > 1);
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }

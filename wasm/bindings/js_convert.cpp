@@ -127,7 +127,7 @@ OptionReader& OptionReader::number(const char* name, double& target, Range range
   return *this;
 }
 
-std::optional<double> OptionReader::whole_number(const char* name, Range range) {
+std::optional<double> OptionReader::whole_number(const char* name, const Range& range, const Range& holds) {
   const val v = member(name);
   if (v.isUndefined()) return std::nullopt;
   const double d = v.isNumber() ? v.as<double>() : 0;
@@ -135,7 +135,7 @@ std::optional<double> OptionReader::whole_number(const char* name, Range range) 
     fail(name, "a whole number", v);
     return std::nullopt;
   }
-  if (!in_range(name, d, range)) return std::nullopt;
+  if (!in_range(name, d, range) || !in_range(name, d, holds)) return std::nullopt;
   return d;
 }
 

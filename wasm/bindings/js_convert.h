@@ -113,8 +113,9 @@ class OptionReader {
   void fail_with(const std::string& what);
   bool in_range(const char* name, double v, const Range& range, const std::string& entry = "");
   void report(const char* name, const val& value) { out_.set(name, value); }
-  // The whole number options[name] within range, or nullopt (absent, or an error recorded).
-  std::optional<double> whole_number(const char* name, Range range);
+  // The whole number options[name] within range and within what the target type holds, or nullopt (absent,
+  // or an error recorded).
+  std::optional<double> whole_number(const char* name, const Range& range, const Range& holds);
 
   val options_ = val::undefined();
   val out_ = val::undefined();
@@ -132,9 +133,9 @@ OptionReader& OptionReader::integer(const char* name, I& target, Range range) {
     return *this;
   }
   constexpr double kExact = 9007199254740991.0;  // 2^53 - 1
-  range.min = std::max(range.min, std::max(static_cast<double>(std::numeric_limits<I>::lowest()), -kExact));
-  range.max = std::min(range.max, std::min(static_cast<double>(std::numeric_limits<I>::max()), kExact));
-  if (const auto d = whole_number(name, range)) target = static_cast<I>(*d);
+  const Range holds = Range::between(std::max(static_cast<double>(std::numeric_limits<I>::lowest()), -kExact),
+                                     std::min(static_cast<double>(std::numeric_limits<I>::max()), kExact));
+  if (const auto d = whole_number(name, range, holds)) target = static_cast<I>(*d);
   return *this;
 }
 
