@@ -184,5 +184,60 @@ TEST(KeyposesOnChoreoNet, KeyposesRebuildTheMotionBetterThanAsManyUniformPoses) 
   EXPECT_GE(keypose_wins, 4);
 }
 
+// The beat-aligned optimal selection with as many keyposes as the energy method finds, on the same takes and
+// beats: its rebuild error against the energy keyposes' and as many uniform poses', and its figure-boundary
+// precision / recall beside the energy method's.
+TEST(KeyposesOnChoreoNet, OptimalKeyposesAgainstEnergyAndUniform) {
+  KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
+  const auto figures = read_figures(csv);
+  double energy_sum = 0, optimal_sum = 0, uniform_sum = 0;
+  int takes = 0, beats_uniform = 0, beats_energy = 0;
+  AccuracyScores energy_total, optimal_total;
+  std::printf("take          K   energy / optimal / uniform mm   boundaries energy / optimal correct\n");
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;
+    auto take = read_c3d(testing::read_bytes(path));
+    ASSERT_TRUE(take.ok()) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file;
+    const TakeTruth truth = truth_of(figs, take->duration_s());
+    auto energy = extract_keyposes(*motion, truth.beats);
+    ASSERT_TRUE(energy.ok()) << file;
+    KeyposeOptions o;
+    o.method = KeyposeMethod::kOptimal;
+    auto optimal = extract_keyposes(*motion, truth.beats, o);
+    ASSERT_TRUE(optimal.ok()) << file << ": " << optimal.error().message;
+    std::vector<int> ef, kf;
+    for (const auto& k : energy->keyposes) ef.push_back(k.frame);
+    for (const auto& k : optimal->keyposes) kf.push_back(k.frame);
+    auto e = interpolation_error(motion->positions, ef);
+    auto k = interpolation_error(motion->positions, kf);
+    ASSERT_TRUE(e.ok() && k.ok()) << file;
+    const AccuracyScores eb = keypose_accuracy(truth.boundaries_s, times_of(energy->keyposes), kTolerance);
+    const AccuracyScores kb = keypose_accuracy(truth.boundaries_s, times_of(optimal->keyposes), kTolerance);
+    std::printf("%-12s %3d  %6.1f / %6.1f / %6.1f          %3d / %3d of %d\n", file.c_str(), e->pose_count,
+                e->keypose_mm, k->keypose_mm, e->uniform_mm, eb.matched, kb.matched, eb.reference_count);
+    energy_sum += e->keypose_mm;
+    optimal_sum += k->keypose_mm;
+    uniform_sum += e->uniform_mm;
+    beats_uniform += k->keypose_mm < e->uniform_mm;
+    beats_energy += k->keypose_mm < e->keypose_mm;
+    energy_total = add(energy_total, eb);
+    optimal_total = add(optimal_total, kb);
+    ++takes;
+  }
+  ASSERT_GT(takes, 10);
+  std::printf(
+      "mean over %d takes: %.1f (energy) / %.1f (optimal) / %.1f mm (uniform); optimal better than "
+      "uniform on %d, than energy on %d\n",
+      takes, energy_sum / takes, optimal_sum / takes, uniform_sum / takes, beats_uniform, beats_energy);
+  std::printf("figure boundaries: energy P %.2f R %.2f, optimal P %.2f R %.2f (%d / %d extracted)\n",
+              energy_total.precision, energy_total.recall, optimal_total.precision, optimal_total.recall,
+              energy_total.extracted_count, optimal_total.extracted_count);
+  EXPECT_LT(optimal_sum, energy_sum);
+  EXPECT_LT(optimal_sum, uniform_sum);
+}
+
 }  // namespace
 }  // namespace keypose

@@ -46,8 +46,8 @@ const Demo& demo() {
   return d;
 }
 
-// Extracted times within the danced span. The ready pose, held on the beats before the first keypose and
-// after the last, is a real hold but not labelled either way by the truth, so it is not scored.
+// Extracted times within the danced span (for the speed baseline, which marks the still ready pose before the
+// first keypose and after the last; the truth does not label it).
 std::vector<double> danced_times(const std::vector<Keypose>& k, const std::vector<double>& truth) {
   std::vector<double> t;
   for (const auto& p : k)
@@ -65,11 +65,16 @@ AccuracyScores add(AccuracyScores a, const AccuracyScores& b) {
   return a;
 }
 
-AccuracyScores energy_scores(const KeyposeOptions& options, int performer) {
-  const Demo& d = demo();
-  auto k = extract_keyposes(d.motions[performer], d.beats, options);
-  EXPECT_TRUE(k.ok());
-  return keypose_accuracy(d.truth_s[performer], danced_times(k->keyposes, d.truth_s[performer]), kTolerance);
+std::vector<double> times_of(const std::vector<Keypose>& k) {
+  std::vector<double> t;
+  for (const auto& p : k) t.push_back(p.time_s);
+  return t;
+}
+
+std::vector<int> frames_of(const std::vector<Keypose>& k) {
+  std::vector<int> f;
+  for (const auto& p : k) f.push_back(p.frame);
+  return f;
 }
 
 AccuracyScores speed_scores(int performer) {
@@ -79,25 +84,107 @@ AccuracyScores speed_scores(int performer) {
   return keypose_accuracy(d.truth_s[performer], danced_times(k->keyposes, d.truth_s[performer]), kTolerance);
 }
 
-TEST(KeyposesOnDemo, EnergyFindsEveryPerformersKeyposes) {
+// Every keypose extracted is scored: the still ready pose before and after the dance is no keypose
+// (merge_still_keyposes), so the defaults give exactly the demo's 33 per performer. The speed baseline has no
+// such rule and is scored within the danced span.
+TEST(KeyposesOnDemo, EnergyFindsExactlyEveryPerformersKeyposes) {
   ASSERT_EQ(demo().motions.size(), 8u);
   AccuracyScores energy_total, speed_total;
   std::printf("performer  true  energy(extracted/correct)  speed(extracted/correct)\n");
   for (int p = 0; p < 8; ++p) {
-    const AccuracyScores e = energy_scores({}, p);
+    const Demo& d = demo();
+    auto k = extract_keyposes(d.motions[p], d.beats);
+    ASSERT_TRUE(k.ok());
+    const AccuracyScores e = keypose_accuracy(d.truth_s[p], times_of(k->keyposes), kTolerance);
     const AccuracyScores s = speed_scores(p);
     std::printf("%9d  %4d  %9d / %-9d  %9d / %d\n", p + 1, e.reference_count, e.extracted_count, e.matched,
                 s.extracted_count, s.matched);
-    EXPECT_GE(e.recall, 0.9) << "performer " << p + 1;
-    EXPECT_GE(e.precision, 0.9) << "performer " << p + 1;
+    EXPECT_EQ(e.reference_count, 33) << "performer " << p + 1;
+    EXPECT_EQ(e.extracted_count, e.reference_count) << "performer " << p + 1;
+    EXPECT_EQ(e.matched, e.reference_count) << "performer " << p + 1;
     energy_total = add(energy_total, e);
     speed_total = add(speed_total, s);
   }
   std::printf("energy: precision %.3f recall %.3f   speed: precision %.3f recall %.3f\n",
               energy_total.precision, energy_total.recall, speed_total.precision, speed_total.recall);
-  EXPECT_GE(energy_total.recall, 0.97);
-  EXPECT_GE(energy_total.precision, 0.97);
   EXPECT_GE(energy_total.f_measure, speed_total.f_measure);
+}
+
+// The measurement behind KeyposeOptions::still_m: with the merge off, the RMS marker motion between
+// consecutive keyposes in the ready pose (before the first or after the last true keypose) against that
+// between consecutive danced ones, at the demo's 1 mm marker noise and at 3 mm.
+TEST(KeyposesOnDemo, StillPosesAreOneKeypose) {
+  for (double noise_m : {0.001, 0.003}) {
+    SynthOptions so;
+    so.marker_noise_m = noise_m;
+    auto dance = synthesize_dance(so);
+    ASSERT_TRUE(dance.ok());
+    double ready_max = 0, danced_min = 1e9;
+    int unmerged_min = 1 << 30, unmerged_max = 0;
+    for (size_t p = 0; p < dance->performers.size(); ++p) {
+      auto motion = prepare_body_motion(dance->performers[p]);
+      ASSERT_TRUE(motion.ok());
+      KeyposeOptions all;
+      all.still_m = 0;
+      auto k = extract_keyposes(*motion, dance->beats, all);
+      ASSERT_TRUE(k.ok());
+      const int count = static_cast<int>(k->keyposes.size());
+      unmerged_min = std::min(unmerged_min, count);
+      unmerged_max = std::max(unmerged_max, count);
+      const auto& truth = dance->truth.performers[p].keypose_times_s;
+      const MatrixRX& x = motion->positions;
+      auto motion_between = [&](int a, int b) {
+        double largest = 0;
+        for (int t = a; t <= b; ++t) largest = std::max(largest, (x.row(t) - x.row(a)).squaredNorm() / 33);
+        return std::sqrt(largest);
+      };
+      auto danced = [&](double t) { return t >= truth.front() - 0.3 && t <= truth.back() + 0.3; };
+      std::vector<int> ends{0};  // the take's first frame, the keyposes, its last frame
+      for (const Keypose& kp : k->keyposes) ends.push_back(kp.frame);
+      ends.push_back(static_cast<int>(x.rows()) - 1);
+      for (size_t i = 0; i + 1 < ends.size(); ++i) {
+        const double ta = ends[i] / motion->fps, tb = ends[i + 1] / motion->fps;
+        const double m = motion_between(ends[i], ends[i + 1]);
+        if (danced(ta) && danced(tb)) danced_min = std::min(danced_min, m);
+        if (!danced(ta) && !danced(tb)) ready_max = std::max(ready_max, m);
+      }
+    }
+    std::printf(
+        "noise %.0f mm: %d-%d keyposes per performer unmerged; RMS motion between ready-pose keyposes at "
+        "most %.1f mm, between danced keyposes at least %.1f mm (still_m %.0f mm)\n",
+        noise_m * 1000, unmerged_min, unmerged_max, ready_max * 1000, danced_min * 1000,
+        KeyposeOptions{}.still_m * 1000);
+    EXPECT_LT(ready_max, KeyposeOptions{}.still_m);
+    EXPECT_GT(danced_min, 2 * KeyposeOptions{}.still_m);
+    EXPECT_GT(unmerged_max, 33);  // without the rule the ready pose is marked on several beats
+  }
+}
+
+// The optimal selection with as many keyposes as the truth has: how many of them are the demo's holds, and
+// its rebuild error beside the energy keyposes' and as many uniform poses'.
+TEST(KeyposesOnDemo, OptimalKeyposesRebuildBetterAndFindTheHolds) {
+  const Demo& d = demo();
+  AccuracyScores total;
+  for (int p = 0; p < 8; ++p) {
+    KeyposeOptions o;
+    o.method = KeyposeMethod::kOptimal;
+    auto k = extract_keyposes(d.motions[p], d.beats, o);
+    ASSERT_TRUE(k.ok()) << k.error().message;
+    ASSERT_EQ(k->keyposes.size(), 33u);  // as many as the energy method finds
+    const AccuracyScores a = keypose_accuracy(d.truth_s[p], times_of(k->keyposes), kTolerance);
+    auto energy = extract_keyposes(d.motions[p], d.beats);
+    ASSERT_TRUE(energy.ok());
+    auto e = interpolation_error(d.motions[p].positions, frames_of(energy->keyposes));
+    auto opt = interpolation_error(d.motions[p].positions, frames_of(k->keyposes));
+    ASSERT_TRUE(e.ok() && opt.ok());
+    std::printf(
+        "performer %d: optimal %d / %d correct; rebuild %.1f mm (optimal) %.1f (energy) %.1f (uniform)\n",
+        p + 1, a.matched, a.extracted_count, opt->keypose_mm, e->keypose_mm, e->uniform_mm);
+    EXPECT_LT(opt->keypose_mm, e->uniform_mm);
+    total = add(total, a);
+  }
+  std::printf("optimal on the demo: precision %.3f recall %.3f\n", total.precision, total.recall);
+  EXPECT_GE(total.f_measure, 0.5);  // pin-like floor: printed above; the holds are corners of the motion
 }
 
 // The measurement behind the default formula, weights and smoothing (compute_energy.h): the demo with its

@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "core/keypose/merge_still_keyposes.h"
+
 namespace keypose {
 
 const char* keypose_source_name(KeyposeSource source) {
@@ -14,8 +16,14 @@ const char* keypose_source_name(KeyposeSource source) {
       return "local";
     case KeyposeSource::kSpeed:
       return "speed";
+    case KeyposeSource::kOptimal:
+      return "optimal";
   }
   return "unknown";
+}
+
+const char* keypose_method_name(KeyposeMethod method) {
+  return method == KeyposeMethod::kOptimal ? "optimal" : "energy";
 }
 
 std::vector<Keypose> select_keyposes(const std::vector<Candidate>& global,
@@ -56,7 +64,24 @@ Result<KeyposeExtraction> extract_keyposes(const BodyMotion& motion, const BeatG
   out.local_unit = energy_unit(out.energy.local, options.local);
   out.global_candidates = std::move(*global);
   out.local_candidates = std::move(*local);
-  out.keyposes = select_keyposes(out.global_candidates, out.local_candidates, out.energy.fps);
+  out.keyposes = merge_still_keyposes(
+      motion.positions, select_keyposes(out.global_candidates, out.local_candidates, out.energy.fps),
+      options.still_m);
+  out.energy_keypose_count = static_cast<int>(out.keyposes.size());
+  if (options.method == KeyposeMethod::kEnergy) return out;
+
+  OptimalKeyposeOptions optimal = options.optimal;
+  if (optimal.count == 0 && optimal.budget_mm == 0) optimal.count = std::max(1, out.energy_keypose_count);
+  for (const auto* candidates : {&out.global_candidates, &out.local_candidates})
+    for (const Candidate& c : *candidates) optimal.candidate_frames.push_back(c.frame);
+  auto selected = optimal_keyposes(motion, beats, optimal);
+  if (!selected) return selected.error();
+  out.method = KeyposeMethod::kOptimal;
+  out.optimal_rms_mm = selected->rms_mm;
+  out.keyposes.clear();
+  for (size_t i = 0; i < selected->frames.size(); ++i)
+    out.keyposes.push_back({selected->frames[i], selected->frames[i] / out.energy.fps, selected->beats[i],
+                            KeyposeSource::kOptimal});
   return out;
 }
 

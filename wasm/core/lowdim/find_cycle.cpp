@@ -1,6 +1,7 @@
 #include "core/lowdim/find_cycle.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -63,6 +64,16 @@ Result<DanceCycles> find_cycle(const MatrixRX& p, const std::vector<int>& kp, co
       out.score = out.scores[period];
       break;
     }
+  if (options.max_score > 0 && out.score > options.max_score) {
+    char score[16], limit[16];
+    std::snprintf(score, sizeof score, "%.2f", out.score);
+    std::snprintf(limit, sizeof limit, "%.2f", options.max_score);
+    return make_error(ErrorCode::kNotEnoughData,
+                      "find_cycle: the keyposes do not repeat (the best period, " +
+                          std::to_string(out.period) + " keyposes, scores " + score + ", above " + limit +
+                          "; 0 is an exact repeat, 1 no more alike than any two keyposes): mark the dance "
+                          "cycle by hand (Eigen motion view: Start here / End here)");
+  }
   for (int c = 0; (c + 1) * out.period < n; ++c) {
     out.start_keyposes.push_back(c * out.period);
     out.cycles.push_back({kp[c * out.period], kp[(c + 1) * out.period]});

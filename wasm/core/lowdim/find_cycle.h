@@ -22,6 +22,11 @@ struct CycleOptions {
   // The shortest period whose score is within this of the best is chosen (a multiple of the true period
   // scores as well as the period itself).
   double tolerance = 0.1;
+  // A "cycle" whose best score is above this does not repeat: refused (kNotEnoughData) with a message that
+  // asks the user to mark one. Measured: the demo's true cycles score 0.10–0.25 (test_find_cycle), whole
+  // dance-with-melody sequences 0.81–0.98 (test_compare_prototypes_real), so 0.5 ("the keyposes a period
+  // apart are at most half as far apart as any two") separates them. 0 or less: never refuse.
+  double max_score = 0.5;
 };
 
 struct DanceCycles {
@@ -35,7 +40,9 @@ struct DanceCycles {
 // body_positions: #frames by 3·33; keypose_frames: increasing frame indices. The score of period p is the
 // mean over j of d(j, j + p) divided by the mean d over all keypose pairs, d = RMS marker distance between
 // the two keypose postures (each normalised in its own body frame, so travel, heading and body size do not
-// count). kNotEnoughData with fewer than 2·min_period keyposes; kInvalidArgument for frames out of range.
+// count). kNotEnoughData with fewer than 2·min_period keyposes or when the best period scores above
+// options.max_score (no repeat: the message asks for a marked cycle); kInvalidArgument for frames out of
+// range.
 Result<DanceCycles> find_cycle(const MatrixRX& body_positions, const std::vector<int>& keypose_frames,
                                const CycleOptions& options = {});
 
