@@ -31,3 +31,29 @@ test('the demo gets keyposes on its beats, and . and , step between them', async
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(screenshotDir, 'keyposes-timeline.png') });
 });
+
+test('the demo gets exactly its 33 keyposes each; the optimal method replaces them and the strip says which made them', async ({ page }) => {
+  await openApp(page);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
+  const counts = await page.evaluate(() => [...window.keyposeStudio.state.keyposes.values()].map((a) => a.keyposes.length));
+  expect(counts).toEqual(Array(8).fill(33));  // the still ready pose before and after the dance is no keypose
+  const row = page.locator('#keypose-strip .strip-row').first();
+  await expect(row.locator('.strip-method')).toHaveText('energy');
+
+  await page.locator('#keypose-method-select').selectOption('optimal');
+  await expect(row.locator('.strip-method')).toHaveText('optimal', { timeout: 30_000 });
+  await expect(row.locator('.keypose-thumb')).toHaveCount(33);  // as many as the energy method found
+  await expect(row.locator('.keypose-thumb').first()).toHaveAttribute('data-source', 'optimal');
+  await expect(row.locator('.keypose-thumb').first()).toHaveAttribute('title', /by the optimal selection/);
+
+  await page.locator('#keypose-count').fill('10');
+  await page.locator('#keypose-count').dispatchEvent('change');
+  await expect(row.locator('.keypose-thumb')).toHaveCount(10, { timeout: 30_000 });
+  const options = await page.evaluate(() => window.keyposeStudio.state.keyposeOptions);
+  expect(options).toMatchObject({ method: 'optimal', count: 10 });
+
+  await page.locator('#keypose-method-select').selectOption('energy');
+  await expect(row.locator('.strip-method')).toHaveText('energy', { timeout: 30_000 });
+  await expect(row.locator('.keypose-thumb')).toHaveCount(33);
+  await expect(page.locator('#keypose-count')).toBeDisabled();
+});

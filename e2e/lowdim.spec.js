@@ -5,7 +5,7 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
 import { openApp, watchRequests } from './support/app.js';
-import { screenshotDir } from './support/fixtures.js';
+import { requireData, screenshotDir } from './support/fixtures.js';
 
 // Pixels of a WebGL canvas (drawing buffer preserved) that differ from its background colour.
 const drawnPixels = (page, selector) => page.evaluate((s) => {
@@ -159,4 +159,26 @@ test('a cycle marked at the playhead replaces the one found, and Auto brings the
   await expect(view.locator('.lowdim-status')).toContainText(`frames ${Math.round(start * fps)}–${Math.round(end * fps)}`);
   await view.locator('.lowdim-cycle-auto').click();
   await expect(view.locator('.lowdim-status')).toContainText('cycle (found)', { timeout: 60_000 });
+});
+
+test('a take whose keyposes do not repeat gets no made-up cycle: the view asks for one to be marked', async ({ page }) => {
+  test.setTimeout(180_000);
+  const skeletons = requireData(test, 'dance-with-melody/DANCE_C_2/skeletons.json');
+  const audio = requireData(test, 'dance-with-melody/DANCE_C_2/audio.mp3');
+  const config = requireData(test, 'dance-with-melody/DANCE_C_2/config.json');
+  await openApp(page);
+  await page.locator('#file-input').setInputFiles([skeletons, audio, config]);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
+  await page.getByRole('button', { name: 'Eigen motion' }).click();
+  const view = page.locator('#lowdim-view');
+  await expect(view).toHaveAttribute('data-state', 'error', { timeout: 60_000 });
+  await expect(view.locator('.lowdim-status')).toContainText('do not repeat');
+  await expect(view.locator('.lowdim-status')).toContainText('Start here / End here');
+  // Marking a cycle by hand works: 4 s from the playhead at 2 s.
+  await page.evaluate(() => window.keyposeStudio.player.seek(2));
+  await view.locator('.lowdim-cycle-start').click();
+  await page.evaluate(() => window.keyposeStudio.player.seek(12));
+  await view.locator('.lowdim-cycle-end').click();
+  await expect(view).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
+  await expect(view.locator('.lowdim-status')).toContainText('cycle (marked)');
 });

@@ -210,8 +210,9 @@ TEST(OptimalKeyposesReal, RebuildAgainstEnergyKeyposesAndUniformPosesOnEverySet)
   }
   std::printf("optimal: slowest %.0f ms per minute of motion (energy curves included)\n",
               slowest_ms_per_minute);
-  EXPECT_GE(beats_energy, static_cast<int>(0.9 * takes.size()));
-  EXPECT_GE(beats_uniform, static_cast<int>(0.5 * takes.size()));
+  // Measured: better than both on all 32 takes; asserted with room for one take on either side.
+  EXPECT_GE(beats_energy, static_cast<int>(takes.size()) - 1);
+  EXPECT_GE(beats_uniform, static_cast<int>(0.9 * takes.size()));
 }
 
 }  // namespace

@@ -43,9 +43,13 @@ BeatGrid even_beats(double first_s, double period_s, int count) {
   return grid;
 }
 
-// The energy method's keyposes (frames, increasing, unique) of a body motion with its beats.
-std::vector<int> keypose_frames_of(const BodyMotion& motion, const BeatGrid& beats) {
-  auto extracted = extract_keyposes(motion, beats);
+// The keyposes (frames, increasing, unique) of a body motion with its beats, by the energy method or the
+// optimal selection with as many keyposes.
+std::vector<int> keypose_frames_of(const BodyMotion& motion, const BeatGrid& beats,
+                                   KeyposeMethod method = KeyposeMethod::kEnergy) {
+  KeyposeOptions options;
+  options.method = method;
+  auto extracted = extract_keyposes(motion, beats, options);
   EXPECT_TRUE(extracted.ok()) << extracted.error().message;
   std::vector<int> frames;
   if (!extracted.ok()) return frames;
@@ -73,7 +77,8 @@ Result<BodyMotion> read_motion(const std::string& path, const std::string& compa
 constexpr double kMelodyFps = 25;
 
 std::vector<LowDimTake> dance_with_melody(char type, const std::vector<int>& ids,
-                                          const std::string& figure = "") {
+                                          const std::string& figure = "",
+                                          KeyposeMethod method = KeyposeMethod::kEnergy) {
   std::vector<LowDimTake> takes;
   const std::string choreography =
       testing::data_path(std::string("choreonet/choreography/") + type + ".json");
@@ -109,7 +114,7 @@ std::vector<LowDimTake> dance_with_melody(char type, const std::vector<int>& ids
       cycle = CycleRange{static_cast<int>(std::lround(cycle->start_frame * frames_per_beat)),
                          static_cast<int>(std::lround(cycle->end_frame * frames_per_beat))};
     const BeatGrid grid = even_beats(0, frames_per_beat / kMelodyFps, beats);
-    takes.push_back({name, motion->positions, keypose_frames_of(*motion, grid), cycle});
+    takes.push_back({name, motion->positions, keypose_frames_of(*motion, grid, method), cycle});
   }
   return takes;
 }
@@ -140,7 +145,8 @@ std::vector<FigureClip> read_figure_clips(const std::string& csv) {
 // ChoreoNet: every instance of one figure in movement_interval.csv (80 Hz frames of the raw C3D) as one
 // performer's cycle. Keyposes are extracted over the whole take with the beat grid of all its labelled
 // figures (each figure's span over its number of beats).
-std::vector<LowDimTake> choreonet_figure(const std::string& figure) {
+std::vector<LowDimTake> choreonet_figure(const std::string& figure,
+                                         KeyposeMethod method = KeyposeMethod::kEnergy) {
   std::vector<LowDimTake> takes;
   const std::vector<FigureClip> clips =
       read_figure_clips(testing::data_path("choreonet/movement_interval.csv"));
@@ -166,7 +172,7 @@ std::vector<LowDimTake> choreonet_figure(const std::string& figure) {
       grid.times_s = unique;
       grid.confidence.assign(unique.size(), 1.0);
       grid.source = BeatSource::kFile;
-      std::vector<int> keyposes = keypose_frames_of(*motion, grid);
+      std::vector<int> keyposes = keypose_frames_of(*motion, grid, method);
       analysed[clip.file] = {std::move(motion).value(), std::move(keyposes)};
     }
     const auto& [motion, keyposes] = analysed[clip.file];
@@ -186,7 +192,7 @@ std::vector<LowDimTake> choreonet_figure(const std::string& figure) {
 // The CMU salsa couple (60 lead, 61 follow, one take, 120 fps, no music). Beats from the lead's motion for
 // both: the couple dances to one beat, and the follower's energy alone gives the tempo estimator no
 // periodicity ("estimate_tempo: the curve has no positive periodicity").
-std::vector<LowDimTake> cmu_salsa() {
+std::vector<LowDimTake> cmu_salsa(KeyposeMethod method = KeyposeMethod::kEnergy) {
   std::vector<LowDimTake> takes;
   std::optional<BeatGrid> lead_beats;
   for (const char* subject : {"60", "61"}) {
@@ -206,7 +212,8 @@ std::vector<LowDimTake> cmu_salsa() {
       lead_beats = *beats;
     }
     // The whole take as the cycle: find_cycle finds no repeat in it (its best period scores near 1).
-    takes.push_back({std::string(subject) + "_12", motion->positions, keypose_frames_of(*motion, *lead_beats),
+    takes.push_back({std::string(subject) + "_12", motion->positions,
+                     keypose_frames_of(*motion, *lead_beats, method),
                      CycleRange{0, static_cast<int>(motion->positions.rows())}});
   }
   return takes;
@@ -430,24 +437,84 @@ TEST(ComparePrototypesReal, DanceWithMelodyRumbaFigure) {
   EXPECT_GT(keypose_gain(c.posture[1], 3), 0);  // and approach 2 at K' = 3 (not at K' >= 4)
 }
 
-TEST(ComparePrototypesReal, DanceWithMelodyFoundCycles) {
+// Whole dance-with-melody sequences do not repeat: find_cycle refuses them (and asks for a marked cycle), as
+// compare_prototypes and `keypose lowdim` without --range then do. Printed: the score each would have had.
+TEST(ComparePrototypesReal, DanceWithMelodyWholeSequencesAreRefusedAsCycles) {
   KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
   KEYPOSE_REQUIRE_FILE(choreography, "choreonet/choreography/C.json");
   for (char type : {'C', 'R'}) {
     const auto takes =
         dance_with_melody(type, type == 'C' ? std::vector<int>{2, 4, 6, 7, 8} : std::vector<int>{2, 3, 4, 5});
     ASSERT_EQ(takes.size(), type == 'C' ? 5u : 4u);
-    const auto c =
-        run_experiment(std::string("dance-with-melody ") + type + ", cycles from find_cycle", takes);
-    ASSERT_EQ(c.method.size(), 2u);
-    ASSERT_EQ(c.posture.size(), 2u);
-    // find_cycle finds no repetition in these figure sequences: every take's best period scores near 1 (no
-    // more alike than any two keyposes) and is a short one, 2-4 keyposes (1-11 s).
-    for (const TakeComparison& t : c.method[0].takes) {
-      EXPECT_GT(t.cycle_score, 0.75) << t.name;
-      EXPECT_LE(t.cycle_period, 4) << t.name;
+    for (const LowDimTake& t : takes) {
+      auto refused = find_cycle(t.positions, t.keypose_frames);
+      ASSERT_FALSE(refused.ok()) << t.name;
+      EXPECT_EQ(refused.error().code, ErrorCode::kNotEnoughData) << t.name;
+      EXPECT_NE(refused.error().message.find("mark the dance cycle"), std::string::npos) << t.name;
+      CycleOptions never_refuse;
+      never_refuse.max_score = 0;
+      auto scored = find_cycle(t.positions, t.keypose_frames, never_refuse);
+      ASSERT_TRUE(scored.ok()) << t.name;
+      std::printf("%s: %zu keyposes, best period %d scores %.2f: refused\n", t.name.c_str(),
+                  t.keypose_frames.size(), scored->period, scored->score);
+      EXPECT_GT(scored->score, CycleOptions{}.max_score) << t.name;
+    }
+    auto c = compare(takes, PrototypeApproach::kJoint);
+    ASSERT_FALSE(c.ok());
+    EXPECT_NE(c.error().message.find("do not repeat"), std::string::npos) << c.error().message;
+  }
+}
+
+// The eigen prototype from three keypose sources, K' = 3, the method's normalisation: the energy keyposes,
+// the optimal selection with as many keyposes (over the whole take), and as many uniform poses per cycle.
+TEST(ComparePrototypesReal, ThreeKeyposeSourcesOnEverySet) {
+  KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
+  KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
+  KEYPOSE_REQUIRE_FILE(amc, "cmu-amc/60_12.amc");
+  struct Set {
+    std::string name;
+    std::vector<LowDimTake> energy, optimal;
+  };
+  const std::vector<Set> sets = {
+      {"cha-cha C-26", dance_with_melody('C', {2, 4, 6, 7, 8}, "C-26"),
+       dance_with_melody('C', {2, 4, 6, 7, 8}, "C-26", KeyposeMethod::kOptimal)},
+      {"rumba R-19", dance_with_melody('R', {2, 3, 4, 5}, "R-19"),
+       dance_with_melody('R', {2, 3, 4, 5}, "R-19", KeyposeMethod::kOptimal)},
+      {"tango T-3", choreonet_figure("T-3"), choreonet_figure("T-3", KeyposeMethod::kOptimal)},
+      {"salsa couple", cmu_salsa(), cmu_salsa(KeyposeMethod::kOptimal)},
+  };
+  std::printf(
+      "K'=3, method normalisation, total end-effector error (m): energy kp / uniform | optimal kp / "
+      "uniform (kp per cycle: energy, optimal)\n");
+  int optimal_wins = 0, energy_wins = 0, rows = 0;
+  for (const Set& set : sets) {
+    ASSERT_FALSE(set.energy.empty()) << set.name;
+    for (auto approach : {PrototypeApproach::kJoint, PrototypeApproach::kPerAxis}) {
+      auto e = compare(set.energy, approach);
+      auto k = compare(set.optimal, approach);
+      ASSERT_TRUE(e.ok()) << set.name << ": " << e.error().message;
+      if (!k.ok()) {
+        std::printf("%-14s ap. %s: optimal keyposes: %s\n", set.name.c_str(), approach_name(approach),
+                    k.error().message.c_str());
+        continue;
+      }
+      size_t e_kp = 0, k_kp = 0;
+      for (const auto& t : e->takes) e_kp += t.keypose_frames.size();
+      for (const auto& t : k->takes) k_kp += t.keypose_frames.size();
+      std::printf(
+          "%-14s ap. %s: %7.1f / %7.1f (%+.1f %%) | %7.1f / %7.1f (%+.1f %%)  (%zu, %zu)  rho3 %.3f / "
+          "%.3f\n",
+          set.name.c_str(), approach_name(approach), e->keypose_total_mm[2] / 1000,
+          e->uniform_total_mm[2] / 1000, 100 * keypose_gain(*e, 3), k->keypose_total_mm[2] / 1000,
+          k->uniform_total_mm[2] / 1000, 100 * keypose_gain(*k, 3), e_kp, k_kp, e->rho_keypose[2],
+          k->rho_keypose[2]);
+      optimal_wins += keypose_gain(*k, 3) > 0;
+      energy_wins += keypose_gain(*e, 3) > 0;
+      ++rows;
     }
   }
+  std::printf("keyposes better than uniform at K'=3: energy %d of %d, optimal %d of %d\n", energy_wins, rows,
+              optimal_wins, rows);
 }
 
 TEST(ComparePrototypesReal, ChoreoNetTangoFigure) {

@@ -186,7 +186,9 @@ TEST(KeyposesOnChoreoNet, KeyposesRebuildTheMotionBetterThanAsManyUniformPoses) 
 
 // The beat-aligned optimal selection with as many keyposes as the energy method finds, on the same takes and
 // beats: its rebuild error against the energy keyposes' and as many uniform poses', and its figure-boundary
-// precision / recall beside the energy method's.
+// precision / recall beside the energy method's. Several takes have long stretches outside every labelled
+// figure (14: the first 13 s), where there is no beat and so no keypose, while uniform poses go there too;
+// the second table is each take trimmed to its first..last beat (as a user would trim it).
 TEST(KeyposesOnChoreoNet, OptimalKeyposesAgainstEnergyAndUniform) {
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
   const auto figures = read_figures(csv);
@@ -237,6 +239,54 @@ TEST(KeyposesOnChoreoNet, OptimalKeyposesAgainstEnergyAndUniform) {
               energy_total.extracted_count, optimal_total.extracted_count);
   EXPECT_LT(optimal_sum, energy_sum);
   EXPECT_LT(optimal_sum, uniform_sum);
+  EXPECT_EQ(beats_energy, takes);  // measured: 13 of 13
+  EXPECT_GE(beats_uniform, 10);    // measured: 10 of 13 (the misses: beatless stretches, above)
+  EXPECT_LT(optimal_total.precision, energy_total.precision);  // measured: 0.07 vs 0.19
+
+  // The same takes trimmed to their beats.
+  double trimmed_energy = 0, trimmed_optimal = 0, trimmed_uniform = 0;
+  int trimmed_beats_uniform = 0, trimmed_takes = 0;
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;
+    auto take = read_c3d(testing::read_bytes(path));
+    ASSERT_TRUE(take.ok()) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file;
+    const TakeTruth truth = truth_of(figs, take->duration_s());
+    const int first = std::max(0, static_cast<int>(std::floor(truth.beats.times_s.front() * kFps)));
+    const int last = std::min(static_cast<int>(motion->positions.rows()) - 1,
+                              static_cast<int>(std::ceil(truth.beats.times_s.back() * kFps)));
+    BodyMotion trimmed = *motion;
+    trimmed.positions = motion->positions.middleRows(first, last - first + 1);
+    BeatGrid beats = truth.beats;
+    for (double& t : beats.times_s) t -= first / kFps;
+    auto energy = extract_keyposes(trimmed, beats);
+    KeyposeOptions o;
+    o.method = KeyposeMethod::kOptimal;
+    auto optimal = extract_keyposes(trimmed, beats, o);
+    ASSERT_TRUE(energy.ok() && optimal.ok()) << file;
+    if (energy->keyposes.empty()) continue;
+    std::vector<int> ef, kf;
+    for (const auto& k : energy->keyposes) ef.push_back(k.frame);
+    for (const auto& k : optimal->keyposes) kf.push_back(k.frame);
+    auto e = interpolation_error(trimmed.positions, ef);
+    auto k = interpolation_error(trimmed.positions, kf);
+    ASSERT_TRUE(e.ok() && k.ok()) << file;
+    std::printf("trimmed %-12s frames %5d..%5d %3d keyposes: %6.1f / %6.1f / %6.1f mm\n", file.c_str(), first,
+                last, e->pose_count, e->keypose_mm, k->keypose_mm, e->uniform_mm);
+    trimmed_energy += e->keypose_mm;
+    trimmed_optimal += k->keypose_mm;
+    trimmed_uniform += e->uniform_mm;
+    trimmed_beats_uniform += k->keypose_mm < e->uniform_mm;
+    ++trimmed_takes;
+  }
+  std::printf(
+      "trimmed to the beats, mean over %d takes: %.1f (energy) / %.1f (optimal) / %.1f mm (uniform); "
+      "optimal better than uniform on %d\n",
+      trimmed_takes, trimmed_energy / trimmed_takes, trimmed_optimal / trimmed_takes,
+      trimmed_uniform / trimmed_takes, trimmed_beats_uniform);
+  EXPECT_LT(trimmed_optimal, trimmed_uniform);
 }
 
 }  // namespace

@@ -160,9 +160,11 @@ TEST(KeyposesOnDemo, StillPosesAreOneKeypose) {
   }
 }
 
-// The optimal selection with as many keyposes as the truth has: how many of them are the demo's holds, and
-// its rebuild error beside the energy keyposes' and as many uniform poses'.
-TEST(KeyposesOnDemo, OptimalKeyposesRebuildBetterAndFindTheHolds) {
+// The optimal selection with as many keyposes as the energy method finds (33): its rebuild error beside the
+// energy keyposes' and as many uniform poses', and how many of them are the demo's holds. It rebuilds better
+// than both on every performer, but it is not the method's keypose: the demo's transitions dip the knees
+// midway, so a corner of the motion lies between the holds as well, and a rebuild gains from it as much.
+TEST(KeyposesOnDemo, OptimalKeyposesRebuildBetterButMissMostHoldsPin) {
   const Demo& d = demo();
   AccuracyScores total;
   for (int p = 0; p < 8; ++p) {
@@ -180,11 +182,12 @@ TEST(KeyposesOnDemo, OptimalKeyposesRebuildBetterAndFindTheHolds) {
     std::printf(
         "performer %d: optimal %d / %d correct; rebuild %.1f mm (optimal) %.1f (energy) %.1f (uniform)\n",
         p + 1, a.matched, a.extracted_count, opt->keypose_mm, e->keypose_mm, e->uniform_mm);
+    EXPECT_LT(opt->keypose_mm, e->keypose_mm);
     EXPECT_LT(opt->keypose_mm, e->uniform_mm);
     total = add(total, a);
   }
   std::printf("optimal on the demo: precision %.3f recall %.3f\n", total.precision, total.recall);
-  EXPECT_GE(total.f_measure, 0.5);  // pin-like floor: printed above; the holds are corners of the motion
+  EXPECT_NEAR(total.precision, 0.23, 0.05);  // pin: measured 0.231 (61 of 264 holds)
 }
 
 // The measurement behind the default formula, weights and smoothing (compute_energy.h): the demo with its

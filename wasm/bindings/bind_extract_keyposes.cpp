@@ -1,6 +1,8 @@
-// extractKeyposes(positions, fps, beatTimes, options) → {ok, energy: {global, local}, candidates: {global,
-// local}, keyposes: [{frame, time, beat, source}]}. Energies are in threshold units (energy / the take's
-// energy unit), so the curve and the thresholds the user moves share one scale.
+// extractKeyposes(positions, fps, beatTimes, options) → {ok, method, energy: {global, local}, candidates:
+// {global, local}, keyposes: [{frame, time, beat, source}], optimalRmsMm}. Energies are in threshold units
+// (energy / the take's energy unit), so the curve and the thresholds the user moves share one scale.
+// options.method 'energy' (default) | 'optimal'; for 'optimal', count (K, 0: by budgetMm, both 0: as many
+// as the energy method finds) and budgetMm (RMS rebuild error, mm).
 #include <cmath>
 
 #include <emscripten/bind.h>
@@ -34,7 +36,14 @@ val extract_keyposes_js(const val& positions, const val& fps, const val& beat_ti
   beats.times_s = doubles_from(beat_times);
   beats.confidence.assign(beats.times_s.size(), 1.0);
 
-  auto result = extract_keyposes(*motion, beats, keypose_options_from_js(options));
+  KeyposeOptions keypose_options = keypose_options_from_js(options);
+  if (string_option(options, "method", "energy") == "optimal")
+    keypose_options.method = KeyposeMethod::kOptimal;
+  const double count = number_option(options, "count", 0);  // not a whole count: the core says so (-1)
+  keypose_options.optimal.count =
+      std::isfinite(count) && count >= 0 && count < 1e9 ? static_cast<int>(count) : -1;
+  keypose_options.optimal.budget_mm = number_option(options, "budgetMm", 0);
+  auto result = extract_keyposes(*motion, beats, keypose_options);
   if (!result) return error_object(result.error());
 
   val energy = val::object();
@@ -54,6 +63,8 @@ val extract_keyposes_js(const val& positions, const val& fps, const val& beat_ti
     keyposes.call<void>("push", item);
   }
   val out = ok_object();
+  out.set("method", std::string(keypose_method_name(result->method)));
+  out.set("optimalRmsMm", result->optimal_rms_mm);
   out.set("energy", energy);
   out.set("candidates", candidates);
   out.set("keyposes", keyposes);

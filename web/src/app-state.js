@@ -23,6 +23,9 @@ export const DEFAULT_KEYPOSE_OPTIONS = Object.freeze({
   // Diff_Dt and Diff_In: the method's 25 and 50 frames at 120 fps, in seconds.
   globalDistanceS: 25 / 120, localDistanceS: 25 / 120, globalIntervalS: 50 / 120, localIntervalS: 50 / 120,
   weights: 'uniform',
+  // Which method makes the keyposes: 'energy' (the method) or 'optimal' (the K near-beat poses that rebuild
+  // the motion best; count K, else an RMS error budget in mm, both 0: as many as the energy method finds).
+  method: 'energy', count: 0, budgetMm: 0,
 });
 
 export class AppState {

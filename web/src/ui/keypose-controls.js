@@ -1,5 +1,7 @@
-// The keypose panel: the four thresholds of the method (and the distance and interval windows) as sliders that
-// re-extract live, the weights, a reset to the method's values, the exports, and the performer to compare with.
+// The keypose panel: the method that makes the keyposes (the energy method, or the optimal selection with its
+// K or error budget), the four thresholds of the energy method (and the distance and interval windows) as
+// sliders that re-extract live, the weights, a reset to the method's values, the exports, and the performer to
+// compare with.
 import { DEFAULT_KEYPOSE_OPTIONS, StateEvent } from '../app-state.js';
 
 const SLIDERS = [
@@ -32,6 +34,53 @@ function slider(spec, state) {
   state.on(StateEvent.KEYPOSE_OPTIONS, show);
   show();
   wrap.append(name, input, value);
+  return wrap;
+}
+
+/** A whole number ≥ 0 from a number field; an empty or bad field is 0 ("as many as the energy method"). */
+function countOrZero(input) {
+  const v = Math.floor(Number(input.value));
+  return Number.isFinite(v) && v > 0 ? v : 0;
+}
+
+function methodControls(state) {
+  const wrap = document.createElement('div');
+  wrap.className = 'keypose-method';
+  const method = document.createElement('label');
+  method.className = 'inline';
+  method.textContent = 'Keyposes by ';
+  const select = document.createElement('select');
+  select.id = 'keypose-method-select';
+  select.title = 'Energy: the method\'s stops near the beats. Optimal: the near-beat poses that rebuild the motion best by interpolation';
+  for (const [value, text] of [['energy', 'energy (the method)'], ['optimal', 'optimal rebuild']]) select.append(new Option(text, value));
+  method.append(select);
+  const number = (id, label, title, step) => {
+    const field = document.createElement('label');
+    field.className = 'inline';
+    field.title = title;
+    field.textContent = label;
+    const input = document.createElement('input');
+    Object.assign(input, { type: 'number', id, min: '0', step, placeholder: 'auto' });
+    input.className = 'method-number';
+    field.append(input);
+    return { field, input };
+  };
+  const count = number('keypose-count', 'K ', 'How many keyposes the optimal selection picks (empty: as many as the energy method finds)', '1');
+  const budget = number('keypose-budget', 'or ≤ mm ', 'With no K: the fewest keyposes whose rebuild stays within this RMS error per marker', '1');
+  const apply = () => state.setKeyposeOptions({ method: select.value, count: countOrZero(count.input), budgetMm: Math.max(0, Number(budget.input.value) || 0) });
+  select.addEventListener('change', apply);
+  count.input.addEventListener('change', apply);
+  budget.input.addEventListener('change', apply);
+  const show = () => {
+    const o = state.keyposeOptions;
+    select.value = o.method === 'optimal' ? 'optimal' : 'energy';
+    count.input.value = o.count > 0 ? String(o.count) : '';
+    budget.input.value = o.budgetMm > 0 ? String(o.budgetMm) : '';
+    count.input.disabled = budget.input.disabled = select.value !== 'optimal';
+  };
+  state.on(StateEvent.KEYPOSE_OPTIONS, show);
+  show();
+  wrap.append(method, count.field, budget.field);
   return wrap;
 }
 
@@ -84,7 +133,7 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   state.on(StateEvent.SELECTION, enableExports);
   enableExports();
 
-  element.replaceChildren(sliders, weights, reset, compare, exports);
+  element.replaceChildren(methodControls(state), sliders, weights, reset, compare, exports);
 }
 
 function button(text, title, onClick, id) {

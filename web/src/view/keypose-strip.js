@@ -35,7 +35,18 @@ export class KeyposeStrip {
     row.dataset.takeId = String(take.id);
     const label = document.createElement('span');
     label.className = 'strip-label';
-    label.textContent = take.name;
+    const name = document.createElement('span');
+    name.textContent = take.name;
+    label.append(name);
+    if (analysis) {
+      const method = document.createElement('span');
+      method.className = 'strip-method';
+      method.textContent = analysis.method === 'optimal' ? 'optimal' : 'energy';
+      label.append(method);
+    }
+    if (analysis) label.title = analysis.method === 'optimal'
+      ? `${take.name}: keyposes by the optimal selection (rebuild error ${analysis.optimalRmsMm.toFixed(1)} mm RMS)`
+      : `${take.name}: keyposes by the energy method`;
     row.append(label);
     if (!analysis) {
       const wait = document.createElement('span');
@@ -50,7 +61,9 @@ export class KeyposeStrip {
       button.type = 'button';
       button.className = 'keypose-thumb';
       button.dataset.time = String(time);
-      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, from the ${k.source} energy`;
+      button.dataset.source = k.source;
+      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, ` +
+        (k.source === 'optimal' ? 'by the optimal selection' : `from the ${k.source} energy`);
       const img = document.createElement('img');
       img.alt = `Keypose ${i + 1} of ${take.name}`;
       img.width = THUMB.width;
