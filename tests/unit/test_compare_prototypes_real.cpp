@@ -467,6 +467,8 @@ TEST(ComparePrototypesReal, DanceWithMelodyWholeSequencesAreRefusedAsCycles) {
 
 // The eigen prototype from three keypose sources, K' = 3, the method's normalisation: the energy keyposes,
 // the optimal selection with as many keyposes (over the whole take), and as many uniform poses per cycle.
+// A tango instance without an energy keypose is left out of the energy row only, so the two rows can hold
+// different cycles; each source is compared with its own uniform baseline.
 TEST(ComparePrototypesReal, ThreeKeyposeSourcesOnEverySet) {
   KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
@@ -515,6 +517,8 @@ TEST(ComparePrototypesReal, ThreeKeyposeSourcesOnEverySet) {
   }
   std::printf("keyposes better than uniform at K'=3: energy %d of %d, optimal %d of %d\n", energy_wins, rows,
               optimal_wins, rows);
+  EXPECT_EQ(rows, 8);
+  EXPECT_GT(optimal_wins, energy_wins);  // measured: 4 of 8 against 0 of 8
 }
 
 TEST(ComparePrototypesReal, ChoreoNetTangoFigure) {

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "core/body/body_model.h"
+#include "core/keypose/segment_error_table.h"
 
 namespace keypose {
 namespace {
@@ -44,14 +45,15 @@ bool is_hand(int m) {
 
 // The body travels along X in steps that stop on every beat; optionally it also turns at a constant rate
 // about its waist while the arms rise and fall in steps (stopping on every beat).
-BodyMotion dance(double seconds, bool spin) {
+// After freeze_s the body holds still to the end.
+BodyMotion dance(double seconds, bool spin, double freeze_s = 1e9) {
   BodyMotion motion;
   motion.fps = kFps;
   const int frames = static_cast<int>(seconds * kFps);
   motion.positions.resize(frames, 3 * kBodyMarkerCount);
   const Eigen::Vector3d c = body_model().rest_center();
   for (int f = 0; f < frames; ++f) {
-    const double t = f / kFps, s = stepwise(t);
+    const double t = std::min(f / kFps, freeze_s), s = stepwise(t);
     const double arms = std::fmod(std::floor(s), 2.0) == 0 ? s - std::floor(s) : 1 - (s - std::floor(s));
     for (int m = 0; m < kBodyMarkerCount; ++m) {
       Eigen::Vector3d p = body_model().markers[static_cast<size_t>(m)].rest;
@@ -112,6 +114,60 @@ TEST(ExtractKeyposes, ArmsStoppingWhileTheBodyTurnsAreLocalKeyposes) {
     EXPECT_EQ(k->keyposes[j].source, KeyposeSource::kLocal);
     EXPECT_NEAR(k->keyposes[j].time_s, beats.times_s[j], 1.5 / kFps);
   }
+}
+
+TEST(ExtractKeyposes, StillPosesToTheEndOfTheTakeAreNoKeyposes) {
+  // The steps stop for good at 3.0 s (beat 5): the keyposes at beats 5..9 are one held pose the take ends in.
+  const BeatGrid beats = beats_every_period(9);
+  auto k = extract_keyposes(dance(6.3, false, 3.0), beats);
+  ASSERT_TRUE(k.ok()) << k.error().message;
+  ASSERT_EQ(k->keyposes.size(), 4u);
+  EXPECT_EQ(k->keyposes.back().beat, 3);
+  KeyposeOptions keep_all;
+  keep_all.still_m = 0;
+  auto all = extract_keyposes(dance(6.3, false, 3.0), beats, keep_all);
+  ASSERT_TRUE(all.ok());
+  EXPECT_GT(all->keyposes.size(), 6u);  // without the rule the hold is a keypose on (almost) every beat
+}
+
+TEST(ExtractKeyposes, OptimalMethodReplacesTheKeyposesAndKeepsTheEnergy) {
+  const BeatGrid beats = beats_every_period(9);
+  KeyposeOptions o;
+  o.method = KeyposeMethod::kOptimal;
+  auto k = extract_keyposes(dance(6.3, false), beats, o);
+  ASSERT_TRUE(k.ok()) << k.error().message;
+  EXPECT_EQ(k->method, KeyposeMethod::kOptimal);
+  EXPECT_EQ(k->energy_keypose_count, 9);
+  ASSERT_EQ(k->keyposes.size(), 9u);  // as many as the energy method found
+  for (size_t j = 0; j < 9; ++j) {
+    EXPECT_EQ(k->keyposes[j].source, KeyposeSource::kOptimal);
+    EXPECT_EQ(k->keyposes[j].beat, static_cast<int>(j));
+    // Near its beat (within Diff_Dt), but not on the stop: the steps go one way, so a stop is no corner and
+    // the rebuild gains from poses either side of it.
+    EXPECT_NEAR(k->keyposes[j].time_s, beats.times_s[j], 25.0 / 120 + 0.5 / kFps);
+  }
+  // The energy keyposes are among its choices, so it rebuilds at least as well (RMS over frames, markers).
+  auto energy = extract_keyposes(dance(6.3, false), beats);
+  ASSERT_TRUE(energy.ok());
+  const SegmentErrorTable table(dance(6.3, false).positions);
+  double squared = 0;
+  int before = 0;
+  for (const Keypose& e : energy->keyposes) {
+    squared += table.squared_error(before, e.frame);
+    before = e.frame;
+  }
+  squared += table.squared_error(before, table.frames() - 1);
+  const double energy_rms_mm = 1000 * std::sqrt(squared / (table.frames() * 33.0));
+  std::printf("stepping dance: optimal %.2f mm RMS, energy keyposes %.2f mm\n", k->optimal_rms_mm,
+              energy_rms_mm);
+  EXPECT_LE(k->optimal_rms_mm, energy_rms_mm + 1e-9);
+  EXPECT_FALSE(k->global_candidates.empty());  // the energy and its candidates stay for the timeline
+  EXPECT_EQ(k->energy.global.size(), 756u);
+  o.optimal.count = 3;
+  auto three = extract_keyposes(dance(6.3, false), beats, o);
+  ASSERT_TRUE(three.ok());
+  EXPECT_EQ(three->keyposes.size(), 3u);
+  EXPECT_GT(three->optimal_rms_mm, k->optimal_rms_mm);
 }
 
 TEST(ExtractKeyposes, NoBeatsNoKeyposesAndErrorsPassOn) {
