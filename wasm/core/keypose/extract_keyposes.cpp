@@ -71,6 +71,7 @@ Result<KeyposeExtraction> extract_keyposes(const BodyMotion& motion, const BeatG
   if (options.method == KeyposeMethod::kEnergy) return out;
 
   OptimalKeyposeOptions optimal = options.optimal;
+  optimal.distance_s = options.global.distance_s;  // one Diff_Dt for both methods (the app's slider)
   if (optimal.count == 0 && optimal.budget_mm == 0) optimal.count = std::max(1, out.energy_keypose_count);
   for (const auto* candidates : {&out.global_candidates, &out.local_candidates})
     for (const Candidate& c : *candidates) optimal.candidate_frames.push_back(c.frame);

@@ -47,7 +47,8 @@ struct KeyposeOptions {
   // 10 cm RMS apart; 3 cm leaves room for a real hold's sway. 0 keeps every keypose.
   double still_m = 0.03;
   KeyposeMethod method = KeyposeMethod::kEnergy;
-  // For kOptimal. count 0 and budget_mm 0: as many keyposes as the energy method finds (at least one).
+  // For kOptimal. count 0 and budget_mm 0: as many keyposes as the energy method finds (at least one). Its
+  // distance_s is replaced by global.distance_s, so one Diff_Dt bounds both methods.
   OptimalKeyposeOptions optimal;
 };
 

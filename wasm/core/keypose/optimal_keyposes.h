@@ -18,7 +18,8 @@ struct OptimalKeyposeOptions {
   double distance_s = 25.0 / 120;  // Diff_Dt: a keypose lies within ± this of its beat, at most one per beat
   // The dynamic programme runs over this many frames per beat window, evenly spread (fewer when K is small
   // and the table would grow past ~400 000 segments); every keypose is then moved to the best frame of its
-  // window with its neighbours fixed, until none moves. Measured on ChoreoNet and the demo (accuracy test).
+  // window with its neighbours fixed, until none moves (so the result is optimal over the DP frames, within
+  // max_gap_beats, and locally optimal over every frame).
   int frames_per_beat = 5;
   // Consecutive keyposes are at most this many beat windows apart (raised when `count` needs longer
   // stretches): it bounds the table, and a pose per two bars is what a keypose summary is for.
