@@ -19,7 +19,10 @@ test('extractKeyposes with method optimal: as many keyposes as the energy method
   assert.equal(five.keyposes.length, 5);
   assert.ok(five.optimalRmsMm > optimal.optimalRmsMm);
   const budget = core.extractKeyposes(p.positions, p.fps, demo.beats.times, { method: 'optimal', budgetMm: five.optimalRmsMm });
-  assert.ok(budget.keyposes.length <= 5 && budget.optimalRmsMm <= five.optimalRmsMm + 1e-9);
+  // The fewest keyposes at most max_gap_beats (8) apart that meet the budget: within it, and more than none.
+  assert.equal(budget.ok, true, JSON.stringify(budget.error));
+  assert.ok(budget.optimalRmsMm <= five.optimalRmsMm + 1e-9);
+  assert.ok(budget.keyposes.length >= 1 && budget.keyposes.length <= optimal.keyposes.length);
   const bad = core.extractKeyposes(p.positions, p.fps, demo.beats.times, { method: 'optimal', count: -2 });
   assert.equal(bad.ok, false);
   assert.equal(bad.error.code, 'invalid_argument');
