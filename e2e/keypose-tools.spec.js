@@ -64,7 +64,7 @@ test('two demo performers compared side by side, and the precision/recall sweep 
   const second = await page.evaluate(() => window.keyposeStudio.state.takes[1]);
   await page.locator('#compare-select').selectOption(String(second.id));
   await expect(page.locator('#keypose-strip .strip-row')).toHaveCount(2);
-  await expect(page.locator('#keypose-strip .strip-row').nth(1).locator('.strip-label')).toHaveText(second.name);
+  await expect(page.locator('#keypose-strip .strip-row').nth(1).locator('.strip-name')).toHaveText(second.name);
 
   await page.locator('#accuracy-details summary').click();
   await expect(page.locator('#accuracy-summary')).toContainText(/precision 0\.\d\d|precision 1\.00/);

@@ -36,6 +36,7 @@ export class KeyposeStrip {
     const label = document.createElement('span');
     label.className = 'strip-label';
     const name = document.createElement('span');
+    name.className = 'strip-name';
     name.textContent = take.name;
     label.append(name);
     if (analysis) {
