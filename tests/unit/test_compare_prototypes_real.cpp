@@ -1,11 +1,12 @@
 // Real data: the low-dimensional motion experiment of dissertation 3.4-3.5 (keypose-based vs uniformly
 // sampled eigen prototypes). Performers: the dance-with-melody cha-cha and rumba sequences (one instance of
-// one figure per sequence, and the cycles find_cycle picks), the instances of ChoreoNet's tango figure T-3
-// that hold a keypose, and the CMU salsa couple. Beats from the data's own annotations (the choreography's
-// beat counts over the music span, the figures' beat counts), from the lead's motion for the salsa (no
-// music). Asserted: what the method guarantees for any data (ρ, exact rebuilding of the training poses,
-// nested subspaces, the all-frames PCA as the squared-error bound) and what these data show, including where
-// the keypose prototype is not better. The printed tables are the numbers of the README's real-data section.
+// one figure per sequence; whole sequences, which find_cycle refuses as cycles), the instances of ChoreoNet's
+// tango figure T-3 that hold a keypose, and the CMU salsa couple. Beats from the data's own annotations (the
+// choreography's beat counts over the music span, the figures' beat counts), from the lead's motion for the
+// salsa (no music). Asserted: what the method guarantees for any data (ρ, exact rebuilding of the training
+// poses, nested subspaces, the all-frames PCA as the squared-error bound) and what these data show, including
+// where the keypose prototype is not better. The printed tables are the numbers of the README's real-data
+// section.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
