@@ -184,5 +184,110 @@ TEST(KeyposesOnChoreoNet, RebuildErrorOfKeyposesAgainstAsManyUniformPosesPin) {
   EXPECT_GE(keypose_wins, 4);
 }
 
+// The beat-aligned optimal selection with as many keyposes as the energy method finds, on the same takes and
+// beats: its rebuild error against the energy keyposes' and as many uniform poses', and its figure-boundary
+// precision / recall beside the energy method's. Several takes have long stretches outside every labelled
+// figure (14: the first 13 s), where there is no beat and so no keypose, while uniform poses go there too;
+// the second table is each take trimmed to its first..last beat (as a user would trim it).
+TEST(KeyposesOnChoreoNet, OptimalKeyposesAgainstEnergyAndUniform) {
+  KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
+  const auto figures = read_figures(csv);
+  double energy_sum = 0, optimal_sum = 0, uniform_sum = 0;
+  int takes = 0, beats_uniform = 0, beats_energy = 0;
+  AccuracyScores energy_total, optimal_total;
+  std::printf("take          K   energy / optimal / uniform mm   boundaries energy / optimal correct\n");
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;
+    auto take = read_c3d(testing::read_bytes(path));
+    ASSERT_TRUE(take.ok()) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file;
+    const TakeTruth truth = truth_of(figs, take->duration_s());
+    auto energy = extract_keyposes(*motion, truth.beats);
+    ASSERT_TRUE(energy.ok()) << file;
+    KeyposeOptions o;
+    o.method = KeyposeMethod::kOptimal;
+    auto optimal = extract_keyposes(*motion, truth.beats, o);
+    ASSERT_TRUE(optimal.ok()) << file << ": " << optimal.error().message;
+    std::vector<int> ef, kf;
+    for (const auto& k : energy->keyposes) ef.push_back(k.frame);
+    for (const auto& k : optimal->keyposes) kf.push_back(k.frame);
+    auto e = interpolation_error(motion->positions, ef);
+    auto k = interpolation_error(motion->positions, kf);
+    ASSERT_TRUE(e.ok() && k.ok()) << file;
+    const AccuracyScores eb = keypose_accuracy(truth.boundaries_s, times_of(energy->keyposes), kTolerance);
+    const AccuracyScores kb = keypose_accuracy(truth.boundaries_s, times_of(optimal->keyposes), kTolerance);
+    std::printf("%-12s %3d  %6.1f / %6.1f / %6.1f          %3d / %3d of %d\n", file.c_str(), e->pose_count,
+                e->keypose_mm, k->keypose_mm, e->uniform_mm, eb.matched, kb.matched, eb.reference_count);
+    energy_sum += e->keypose_mm;
+    optimal_sum += k->keypose_mm;
+    uniform_sum += e->uniform_mm;
+    beats_uniform += k->keypose_mm < e->uniform_mm;
+    beats_energy += k->keypose_mm < e->keypose_mm;
+    energy_total = add(energy_total, eb);
+    optimal_total = add(optimal_total, kb);
+    ++takes;
+  }
+  ASSERT_GT(takes, 10);
+  std::printf(
+      "mean over %d takes: %.1f (energy) / %.1f (optimal) / %.1f mm (uniform); optimal better than "
+      "uniform on %d, than energy on %d\n",
+      takes, energy_sum / takes, optimal_sum / takes, uniform_sum / takes, beats_uniform, beats_energy);
+  std::printf("figure boundaries: energy P %.2f R %.2f, optimal P %.2f R %.2f (%d / %d extracted)\n",
+              energy_total.precision, energy_total.recall, optimal_total.precision, optimal_total.recall,
+              energy_total.extracted_count, optimal_total.extracted_count);
+  EXPECT_LT(optimal_sum, energy_sum);
+  EXPECT_LT(optimal_sum, uniform_sum);
+  EXPECT_EQ(beats_energy, takes);  // measured: 13 of 13
+  EXPECT_GE(beats_uniform, 10);    // measured: 10 of 13 (the misses: beatless stretches, above)
+  EXPECT_LT(optimal_total.precision, energy_total.precision);  // measured: 0.07 vs 0.19
+
+  // The same takes trimmed to their beats.
+  double trimmed_energy = 0, trimmed_optimal = 0, trimmed_uniform = 0;
+  int trimmed_beats_uniform = 0, trimmed_takes = 0;
+  for (const auto& [file, figs] : figures) {
+    const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
+    if (path.empty()) continue;
+    auto take = read_c3d(testing::read_bytes(path));
+    ASSERT_TRUE(take.ok()) << file;
+    auto motion = prepare_body_motion(*take);
+    ASSERT_TRUE(motion.ok()) << file;
+    const TakeTruth truth = truth_of(figs, take->duration_s());
+    const int first = std::max(0, static_cast<int>(std::floor(truth.beats.times_s.front() * kFps)));
+    const int last = std::min(static_cast<int>(motion->positions.rows()) - 1,
+                              static_cast<int>(std::ceil(truth.beats.times_s.back() * kFps)));
+    BodyMotion trimmed = *motion;
+    trimmed.positions = motion->positions.middleRows(first, last - first + 1);
+    BeatGrid beats = truth.beats;
+    for (double& t : beats.times_s) t -= first / kFps;
+    auto energy = extract_keyposes(trimmed, beats);
+    KeyposeOptions o;
+    o.method = KeyposeMethod::kOptimal;
+    auto optimal = extract_keyposes(trimmed, beats, o);
+    ASSERT_TRUE(energy.ok() && optimal.ok()) << file;
+    if (energy->keyposes.empty()) continue;
+    std::vector<int> ef, kf;
+    for (const auto& k : energy->keyposes) ef.push_back(k.frame);
+    for (const auto& k : optimal->keyposes) kf.push_back(k.frame);
+    auto e = interpolation_error(trimmed.positions, ef);
+    auto k = interpolation_error(trimmed.positions, kf);
+    ASSERT_TRUE(e.ok() && k.ok()) << file;
+    std::printf("trimmed %-12s frames %5d..%5d %3d keyposes: %6.1f / %6.1f / %6.1f mm\n", file.c_str(), first,
+                last, e->pose_count, e->keypose_mm, k->keypose_mm, e->uniform_mm);
+    trimmed_energy += e->keypose_mm;
+    trimmed_optimal += k->keypose_mm;
+    trimmed_uniform += e->uniform_mm;
+    trimmed_beats_uniform += k->keypose_mm < e->uniform_mm;
+    ++trimmed_takes;
+  }
+  std::printf(
+      "trimmed to the beats, mean over %d takes: %.1f (energy) / %.1f (optimal) / %.1f mm (uniform); "
+      "optimal better than uniform on %d\n",
+      trimmed_takes, trimmed_energy / trimmed_takes, trimmed_optimal / trimmed_takes,
+      trimmed_uniform / trimmed_takes, trimmed_beats_uniform);
+  EXPECT_LT(trimmed_optimal, trimmed_uniform);
+}
+
 }  // namespace
 }  // namespace keypose

@@ -1,6 +1,8 @@
-// extractKeyposes(positions, fps, beatTimes, options) → {ok, energy: {global, local}, candidates: {global,
-// local}, keyposes: [{frame, time, beat, source}]}. Energies are in threshold units (energy / the take's
-// energy unit), so the curve and the thresholds the user moves share one scale.
+// extractKeyposes(positions, fps, beatTimes, options) → {ok, method, energy: {global, local}, candidates:
+// {global, local}, keyposes: [{frame, time, beat, source}], optimalRmsMm}. Energies are in threshold units
+// (energy / the take's energy unit), so the curve and the thresholds the user moves share one scale.
+// options.method 'energy' (default) | 'optimal'; for 'optimal', count (K, 0: by budgetMm, both 0: as many
+// as the energy method finds) and budgetMm (RMS rebuild error, mm).
 #include <cmath>
 
 #include <emscripten/bind.h>
@@ -59,6 +61,8 @@ val extract_keyposes_js(const val& positions, const val& fps, const val& beat_ti
     keyposes.call<void>("push", item);
   }
   val out = ok_object();
+  out.set("method", std::string(keypose_method_name(result->method)));
+  out.set("optimalRmsMm", result->optimal_rms_mm);
   out.set("energy", energy);
   out.set("candidates", candidates);
   out.set("keyposes", keyposes);

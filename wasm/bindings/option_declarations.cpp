@@ -18,7 +18,11 @@ void declare_keypose_options(OptionReader& options, KeyposeOptions& o) {
   declare_thresholds(options, "global", o.global);
   declare_thresholds(options, "local", o.local);
   options.choice("weights", o.energy.weights,
-                 {{"uniform", EnergyWeights::kUniform}, {"mass", EnergyWeights::kMass}});
+                 {{"uniform", EnergyWeights::kUniform}, {"mass", EnergyWeights::kMass}})
+      .number("stillM", o.still_m, Range::at_least(0))
+      .choice("method", o.method, {{"energy", KeyposeMethod::kEnergy}, {"optimal", KeyposeMethod::kOptimal}})
+      .integer("count", o.optimal.count, Range::at_least(0))
+      .number("budgetMm", o.optimal.budget_mm, Range::at_least(0));
 }
 
 void declare_tempo_options(OptionReader& options, TempoOptions& o) {

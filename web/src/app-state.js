@@ -25,6 +25,7 @@ export const StateEvent = Object.freeze({
  */
 export const DEFAULT_KEYPOSE_OPTIONS = Object.freeze({
   ...defaults.keypose, weights: /** @type {'uniform' | 'mass'} */ (defaults.keypose.weights),
+  method: /** @type {'energy' | 'optimal'} */ (defaults.keypose.method),
 });
 
 /** The threshold values the sweep varies (the method's figures 2.27–2.30), from shared/defaults.json. */

@@ -31,6 +31,12 @@ SharedDefaults parse_defaults() {
   const std::string weights = keypose.at("weights").get<std::string>();
   assert((weights == "uniform" || weights == "mass") && "defaults.json: weights must be uniform or mass");
   d.mass_weights = weights == "mass";
+  d.still_m = keypose.at("stillM").get<double>();
+  const std::string method = keypose.at("method").get<std::string>();
+  assert((method == "energy" || method == "optimal") && "defaults.json: method must be energy or optimal");
+  d.optimal_method = method == "optimal";
+  d.optimal_count = keypose.at("count").get<int>();
+  d.optimal_budget_mm = keypose.at("budgetMm").get<double>();
   d.min_bpm = beats.at("minBpm").get<double>();
   d.max_bpm = beats.at("maxBpm").get<double>();
   d.prior_bpm = beats.at("priorBpm").get<double>();

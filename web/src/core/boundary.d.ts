@@ -42,6 +42,13 @@ export interface KeyposeOptions {
   localDistanceS?: number;
   localIntervalS?: number;
   weights?: 'uniform' | 'mass';
+  /** Consecutive keyposes within this RMS marker motion (m) are one still pose. */
+  stillM?: number;
+  /** 'energy' (the method) or 'optimal' (the K near-beat poses that rebuild the motion best). */
+  method?: 'energy' | 'optimal';
+  /** K for the optimal method; 0: by budgetMm, both 0: as many as the energy method finds. */
+  count?: number;
+  budgetMm?: number;
 }
 
 export interface SynthesizeDemoOptions {
@@ -96,13 +103,15 @@ export interface Keypose {
   frame: number;
   time: number;
   beat: number;
-  source: string;  // 'global' | 'local'
+  source: string;  // 'global' | 'local' | 'optimal'
 }
 
 export interface ExtractKeyposesResult {
   energy: { global: Float32Array; local: Float32Array; fps: number };  // in threshold units
   candidates: { global: Int32Array; local: Int32Array };               // frames
   keyposes: Keypose[];
+  method: 'energy' | 'optimal';  // which method made the keyposes
+  optimalRmsMm: number;          // the optimal method's rebuild error (mm per marker; 0 for energy)
 }
 
 export interface AccuracyScores {
