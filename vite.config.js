@@ -3,25 +3,17 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { contentSecurityPolicy as studyContentSecurityPolicy } from './web/src/study/study-csp.js';
 
 const here = (p) => fileURLToPath(new URL(p, import.meta.url));
 
-// No inline script, no eval, nothing from another origin. 'wasm-unsafe-eval' is what compiling WebAssembly needs.
-export const contentSecurityPolicy = [
-  "default-src 'self'",
-  "script-src 'self' 'wasm-unsafe-eval'",
-  "worker-src 'self'",
-  "style-src 'self'",
-  "img-src 'self' data: blob:",
-  "media-src 'self' blob:",
-  "connect-src 'self'",
-  "object-src 'none'",
-  "base-uri 'none'",
-  "form-action 'none'",
-].join('; ');
+// No inline script, no eval, nothing from another origin (web/src/study/study-csp.js, which also builds an exported
+// study folder's policy from its collection target).
+export const contentSecurityPolicy = studyContentSecurityPolicy();
 
 // The study's service worker must keep its name (its URL is its identity) and know the hashed files it
-// caches for offline use: it is emitted unhashed with the bundle's file list written into it.
+// caches for offline use: it is emitted unhashed with the bundle's file list written into it, and the same list
+// goes to study-app-files.json for the designer's folder export.
 function studyServiceWorker() {
   return {
     name: 'study-service-worker',
@@ -32,6 +24,9 @@ function studyServiceWorker() {
         .replace('self.__STUDY_PRECACHE__', JSON.stringify(['./study.html', ...files.filter((f) => f !== 'study.html')]))
         .replace('self.__STUDY_BUILD__', JSON.stringify(String(Date.now())));
       this.emitFile({ type: 'asset', fileName: 'study-sw.js', source });
+      // What an exported study folder copies of the app (study-folder.js): everything but the studio's page.
+      const appFiles = ['study.html', 'study-sw.js', ...files.filter((f) => f !== 'study.html' && f !== 'index.html')];
+      this.emitFile({ type: 'asset', fileName: 'study-app-files.json', source: `${JSON.stringify(appFiles)}\n` });
     },
   };
 }

@@ -2,8 +2,9 @@
 // Lines, delete). Participants never see it; in kiosk mode it sits behind the owner PIN.
 import { toCsv, toJsonLines } from './data-writers.js';
 import { downloadText } from '../export/download.js';
-import { renderResults } from './results-view.js';
-import { renderStudyDesigner } from './study-designer.js';
+import { CONDITION_COLUMNS, conditionRows, renderResults } from './results-view.js';
+import { folderTakes, renderStudyDesigner } from './study-designer.js';
+import { summarizeResults } from './summarize-results.js';
 import { TRIAL_COLUMNS } from './trial-row.js';
 
 const el = (tag, text, className) => {
@@ -18,14 +19,23 @@ const exportName = (id, ext) => `${id}-trials-${new Date().toISOString().slice(0
 /** Stored rows as exported: the internal key of the store left out. */
 const exported = (rows) => rows.map(({ row_key: _key, session_key: _session, ...row }) => row);
 
+/** One row per row_id: a batch appended twice (JATOS after a lost acknowledgement) is counted once. */
+const firstPerRowId = (rows) => {
+  const seen = new Set();
+  return rows.filter((r) => !r.row_id || (!seen.has(r.row_id) && seen.add(r.row_id)));
+};
+
 /**
  * @param {HTMLElement} container
- * @param {{config, performers, store, onUse: (config) => void, onClose: () => void}} options
+ * @param {{config, performers, store, core, source: string, baseUrl: string, onUse: (config) => void, onClose: () => void}} options
+ *   source: where the study came from (folder, link, device, default)
  */
-export async function renderOwnerView(container, { config, performers, store, onUse, onClose }) {
+export async function renderOwnerView(container, { config, performers, store, core, source, baseUrl, onUse, onClose }) {
   container.replaceChildren();
   const head = el('div', undefined, 'owner-head');
   head.append(el('h2', `Study owner · ${config.id}`));
+  const names = performers.filter((p) => !config.stimuli.performers || config.stimuli.performers.includes(p.index)).map((p) => p.name);
+  head.append(el('p', `${config.stimuli.source === 'file' ? 'Takes' : 'Demo performers'}: ${names.join(', ')} · ${config.dimensions.join(', ')} dims · approach ${config.approach} · from ${source}`, 'muted owner-study'));
   const close = el('button', 'Back to the study');
   close.type = 'button';
   close.addEventListener('click', onClose);
@@ -49,7 +59,12 @@ export async function renderOwnerView(container, { config, performers, store, on
   const refresh = async () => {
     const rows = await store.trials(config.id);
     const sessions = await store.sessions(config.id);
-    renderResults(panels.results, rows);
+    renderResults(panels.results, firstPerRowId(rows));
+    const byCondition = el('button', 'Export results per condition (CSV)');
+    byCondition.type = 'button';
+    byCondition.addEventListener('click', () => downloadText(toCsv(conditionRows(summarizeResults(firstPerRowId(rows))), CONDITION_COLUMNS), exportName(`${config.id}-conditions`, 'csv'), 'text/csv'));
+    panels.results.append(el('div', undefined, 'owner-actions'));
+    panels.results.lastChild.append(byCondition);
     renderData(panels.data, rows, sessions);
   };
   const renderData = (panel, rows, sessions) => {
@@ -76,7 +91,8 @@ export async function renderOwnerView(container, { config, performers, store, on
     actions.append(csv, jsonl, all, remove);
     panel.append(actions);
   };
-  renderStudyDesigner(panels.design, { config, performers, onUse });
+  const takes = source === 'folder' && config.stimuli.source === 'file' ? folderTakes(config, baseUrl) : [];
+  renderStudyDesigner(panels.design, { config, performers, onUse, core, takes });
   select('results');
   await refresh();
 }

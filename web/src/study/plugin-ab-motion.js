@@ -29,6 +29,8 @@ const info = {
     left_label: { type: ParameterType.STRING, default: 'A' },
     right_label: { type: ParameterType.STRING, default: 'B' },
     original_label: { type: ParameterType.STRING, default: 'Original' },
+    /** Whether the buttons name their keys; false on touch screens, where they say "tap" instead. */
+    key_hints: { type: ParameterType.BOOL, default: true },
     /** Keys (KeyboardEvent.key, lower case) that choose each side. */
     left_keys: { type: ParameterType.KEYS, default: ['f', 'arrowleft'] },
     right_keys: { type: ParameterType.KEYS, default: ['j', 'arrowright'] },
@@ -100,8 +102,8 @@ export class AbMotionPlugin {
       b.append(element('span', 'ab-choice-label', label), element('span', 'ab-choice-keys', keyHint));
       return b;
     };
-    const leftButton = button('left', `${trial.left_label} matches best`, 'key F or ←');
-    const rightButton = button('right', `${trial.right_label} matches best`, 'key J or →');
+    const leftButton = button('left', `${trial.left_label} matches best`, trial.key_hints ? 'key F or ←' : 'tap here');
+    const rightButton = button('right', `${trial.right_label} matches best`, trial.key_hints ? 'key J or →' : 'tap here');
     choices.append(leftButton, rightButton);
     root.append(stageBox, controls, choices);
     displayElement.append(root);

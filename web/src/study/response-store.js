@@ -43,9 +43,25 @@ export async function openResponseStore() {
   };
 
   return {
-    /** Stores one trial row (its session_key and trial_id make it unique: a repeat overwrites). */
+    /**
+     * Stores one trial row (its session_key and trial_id make it unique: a repeat overwrites). Its key is also
+     * its row_id, sent with it to the collection target, which keeps one row per id however often it is sent.
+     */
     saveTrial(row) {
-      return write('trials', { ...row, row_key: `${row.session_key}/${row.trial_id ?? row.trial_index}` });
+      const key = `${row.session_key}/${row.trial_id ?? row.trial_index}`;
+      return write('trials', { ...row, row_key: key, row_id: key });
+    },
+    /** The study's rows that no collection target has acknowledged yet, oldest first. */
+    async undelivered(studyId) {
+      return (await this.trials(studyId)).filter((r) => !r.delivered_at);
+    },
+    /** Marks rows as acknowledged by the collection target (they are kept; only the mark is added). */
+    markDelivered(rows, at = new Date().toISOString()) {
+      const transaction = db.transaction('trials', 'readwrite', { durability: 'strict' });
+      for (const row of rows) transaction.objectStore('trials').put({ ...row, delivered_at: at });
+      const promise = committed(transaction).finally(() => pending.delete(promise));
+      pending.add(promise);
+      return promise;
     },
     saveSession(session) {
       return write('sessions', { ...session, updated_at: new Date().toISOString() });

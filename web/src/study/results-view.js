@@ -1,5 +1,6 @@
 // The owner's view of a study's results: per sequence and in total, how often the keypose-based motion was
 // chosen, the exact two-sided binomial test against chance, response times, and who was excluded.
+import { conditionPlot } from './condition-plot.js';
 import { summarizeResults } from './summarize-results.js';
 
 const el = (tag, text, className) => {
@@ -17,26 +18,45 @@ export function formatPValue(p) {
 
 const seconds = (ms) => (ms === null ? '–' : `${(ms / 1000).toFixed(1)} s`);
 
-/** Fills `container` with the results of `rows` (stored trial rows of one study). */
-export function renderResults(container, rows) {
-  const summary = summarizeResults(rows);
-  container.replaceChildren();
-  container.append(el('p', `${summary.participants} participant${summary.participants === 1 ? '' : 's'} counted · ${rows.length} stored rows`, 'muted'));
+function resultsTable(first, groups, total, key) {
   const table = el('table', undefined, 'results-table');
   const head = el('tr');
-  for (const h of ['Sequence', 'Chose keypose-based', '%', 'Binomial test (vs 50 %)', 'Median RT', 'Mean RT']) head.append(el('th', h));
+  for (const h of [first, 'Chose keypose-based', '%', 'Binomial test (vs 50 %)', 'Median RT', 'Mean RT']) head.append(el('th', h));
   table.append(el('thead'));
   table.tHead.append(head);
   const body = el('tbody');
-  for (const s of [...summary.sequences, summary.total]) {
-    const tr = el('tr', undefined, s === summary.total ? 'results-total' : '');
-    tr.dataset.sequence = s === summary.total ? 'total' : s.id;
+  for (const s of [...groups, total]) {
+    const tr = el('tr', undefined, s === total ? 'results-total' : '');
+    tr.dataset[key] = s === total ? 'total' : s.id;
     tr.append(el('td', s.label), el('td', `${s.keypose} / ${s.n}`), el('td', s.percent === null ? '–' : `${Math.round(s.percent)} %`),
       el('td', formatPValue(s.pValue)), el('td', seconds(s.medianRtMs)), el('td', seconds(s.meanRtMs)));
     body.append(tr);
   }
   table.append(body);
-  container.append(table);
+  return table;
+}
+
+/** The per-condition table as exported: one row per approach × dimensions, then the total. */
+export function conditionRows(summary) {
+  return [...summary.conditions, { ...summary.total, id: 'total', approach: '', dimensions: '' }].map((c) => ({
+    condition: c.id, approach: c.approach, dimensions: c.dimensions, chose_keypose: c.keypose, n: c.n,
+    percent: c.percent === null ? '' : c.percent.toFixed(1), p_value_two_sided: c.pValue ?? '',
+    median_rt_ms: c.medianRtMs ?? '', mean_rt_ms: c.meanRtMs === null ? '' : Math.round(c.meanRtMs),
+  }));
+}
+
+export const CONDITION_COLUMNS = Object.freeze(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms']);
+
+/** Fills `container` with the results of `rows` (stored trial rows of one study). */
+export function renderResults(container, rows) {
+  const summary = summarizeResults(rows);
+  container.replaceChildren();
+  container.append(el('p', `${summary.participants} participant${summary.participants === 1 ? '' : 's'} counted · ${rows.length} stored rows`, 'muted'));
+  container.append(el('h3', 'Per condition (pooled over performers)'));
+  container.append(conditionPlot(summary.conditions));
+  container.append(resultsTable('Condition', summary.conditions, summary.total, 'condition'));
+  container.append(el('h3', 'Per sequence'));
+  container.append(resultsTable('Sequence', summary.sequences, summary.total, 'sequence'));
   container.append(el('h3', 'Excluded (failed the attention check)'));
   if (!summary.excluded.length) container.append(el('p', 'None.', 'muted'));
   else {

@@ -1,5 +1,5 @@
 // Checks a value against the subset of JSON Schema that shared/study-schema.json uses (type, const, enum,
-// minimum/maximum, pattern, maxLength, items/minItems/uniqueItems, properties/required/additionalProperties,
+// minimum/maximum, pattern, maxLength, items/minItems/maxItems/uniqueItems, properties/required/additionalProperties,
 // default) and fills in the defaults. Every error names the field and says what is wrong and what was found.
 
 const describe = (value) => {
@@ -63,6 +63,9 @@ export function validateAgainstSchema(value, schema, path = '') {
   if (Array.isArray(value)) {
     if (schema.minItems !== undefined && value.length < schema.minItems) {
       fail(`${label} must have at least ${schema.minItems} entr${schema.minItems === 1 ? 'y' : 'ies'}`);
+    }
+    if (schema.maxItems !== undefined && value.length > schema.maxItems) {
+      fail(`${label} must have at most ${schema.maxItems} entries, got ${value.length}`);
     }
     if (schema.uniqueItems && new Set(value.map((v) => JSON.stringify(v))).size !== value.length) {
       fail(`${label} lists the same entry twice: ${describe(value)}`);

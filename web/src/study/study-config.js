@@ -20,7 +20,7 @@ export const defaultStudyConfig = Object.freeze({
 export function parseStudyConfig(value, known = {}) {
   const { value: config, errors } = validateAgainstSchema(value, schema);
   if (errors.length) return { ok: false, errors };
-  const count = known.performerCount;
+  const count = known.performerCount ?? config.stimuli.takes?.length;
   if (count !== undefined) {
     config.stimuli.performers?.forEach((p, i) => {
       if (p >= count) {
@@ -37,7 +37,36 @@ export function parseStudyConfig(value, known = {}) {
       errors.push({ path: field, message: `${field} must be an http(s) address, got ${JSON.stringify(config[field])}` });
     }
   }
+  errors.push(...stimulusErrors(config), ...collectionErrors(config));
   return errors.length ? { ok: false, errors } : { ok: true, config };
+}
+
+function stimulusErrors(config) {
+  const { source, takes } = config.stimuli;
+  if (source === 'demo') {
+    return takes ? [{ path: 'stimuli.takes', message: 'stimuli.takes is for source "file"; the demo makes its own takes' }] : [];
+  }
+  return takes ? [] : [{ path: 'stimuli.takes', message: 'stimuli.takes is missing: source "file" needs the take files of the study folder' }];
+}
+
+function collectionErrors(config) {
+  const c = config.collection;
+  if (config.postEndpoint && c.target !== 'browser' && c.target !== 'post') {
+    return [{ path: 'postEndpoint', message: `postEndpoint is set, but collection.target is "${c.target}": use one of them` }];
+  }
+  if (c.target === 'post' && !isHttpUrl(c.endpoint)) {
+    return [{ path: 'collection.endpoint', message: `collection.endpoint must be an http(s) address for target "post", got ${JSON.stringify(c.endpoint)}` }];
+  }
+  if (c.target === 'datapipe' && !c.experimentId) {
+    return [{ path: 'collection.experimentId', message: 'collection.experimentId is missing: target "datapipe" needs the experiment id DataPipe gave you' }];
+  }
+  return [];
+}
+
+/** Where the study's answers go: {target, endpoint, experimentId}; the older postEndpoint is a "post" target. */
+export function collectionOf(config) {
+  if (config.postEndpoint && config.collection.target === 'browser') return { target: 'post', endpoint: config.postEndpoint, experimentId: '' };
+  return config.collection;
 }
 
 /** Parses the text of a study file; JSON syntax errors are reported like field errors. */

@@ -1,30 +1,74 @@
-// The study's stimuli, made by the analysis core in its worker: the demo's performers, each one's keyposes, and
+// The study's stimuli, made by the analysis core in its worker: the takes (the demo's performers, or the take
+// files of a study folder, read by the core's readTake like the studio reads them), each one's keyposes, and
 // for every performer × dimensions the original cycle with its keypose-based and uniform-based reconstructions.
 import { CoreMessage } from '../core/messages.js';
+
+/** Reads the bytes of a file of the study folder (same origin as the page: the page's CSP allows no other). */
+async function fetchBytes(url) {
+  const response = await fetch(url, { credentials: 'same-origin' });
+  if (!response.ok) throw new Error(`${url.pathname} could not be loaded (${response.status} ${response.statusText})`.trim());
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+const baseName = (path) => path.split('/').pop();
+
+/** The demo's performers with keyposes found on its beats. */
+async function demoTakes(core, config, chosen, onProgress) {
+  const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options: config.stimuli.demoOptions ?? {} });
+  const performers = demo.performers.map((p, index) => ({ index, name: p.name || `Performer ${index + 1}`, file: null }));
+  const list = chosen ?? performers.map((p) => p.index);
+  for (const index of list) {
+    if (index >= performers.length) throw new Error(`the study asks for performer ${index}, but the demo has ${performers.length} (0 to ${performers.length - 1})`);
+  }
+  const takes = [];
+  for (const [n, index] of list.entries()) {
+    onProgress(`Finding keyposes (${n + 1} of ${list.length})…`);
+    const p = demo.performers[index];
+    const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: p.positions, fps: p.fps, beatTimes: demo.beats.times });
+    takes.push({ positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(keyposes, (k) => k.frame), name: performers[index].name });
+  }
+  return { performers, list, takes };
+}
+
+/** The study folder's takes: each file read by the core, with the keyposes the designer found for it. */
+async function fileTakes(core, config, chosen, onProgress, baseUrl) {
+  const entries = config.stimuli.takes;
+  const performers = entries.map((t, index) => ({ index, name: t.name, file: t.file }));
+  const list = chosen ?? performers.map((p) => p.index);
+  const takes = [];
+  for (const [n, index] of list.entries()) {
+    const entry = entries[index];
+    onProgress(`Loading the dancers (${n + 1} of ${list.length})…`);
+    const bytes = await fetchBytes(new URL(entry.file, baseUrl));
+    const companion = entry.companion ? { fileName: baseName(entry.companion), bytes: await fetchBytes(new URL(entry.companion, baseUrl)) } : undefined;
+    const { take } = await core.call(CoreMessage.READ_TAKE, { bytes, fileName: baseName(entry.file), companion },
+      { transfer: [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])] });
+    let frames = entry.keyposeFrames;
+    if (!frames) {
+      const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: take.positions, fps: take.fps, beatTimes: new Float64Array(0) });
+      frames = keyposes.map((k) => k.frame);
+    }
+    const last = Math.max(...frames);
+    if (last >= take.frameCount) throw new Error(`${entry.file}: keyposeFrames reaches frame ${last}, but the take has ${take.frameCount} frames`);
+    takes.push({ positions: take.positions, fps: take.fps, keyposeFrames: Int32Array.from(frames), name: entry.name });
+  }
+  return { performers, list, takes };
+}
 
 /**
  * @param {import('../core/core-client.js').CoreClient} core
  * @param {object} config a parsed study
  * @param {(label: string) => void} [onProgress]
- * @returns {Promise<{performers: {index: number, name: string}[], sequence: (take: number, dims: number) => {original,
- *   keypose, uniform, frozen, fps}}>}
+ * @param {{baseUrl?: string}} [where] the address of study.json (take files are relative to it)
+ * @returns {Promise<{performers: {index: number, name: string, file: string|null}[], performerCount: number,
+ *   bytes: number, sequence: (take: number, dims: number) => {original, keypose, uniform, frozen, fps}}>}
  */
-export async function makeStudyStimuli(core, config, onProgress = () => {}) {
+export async function makeStudyStimuli(core, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
   onProgress('Preparing the dancers…');
-  const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options: config.stimuli.demoOptions ?? {} });
-  const performers = demo.performers.map((p, index) => ({ index, name: p.name || `Performer ${index + 1}` }));
-  const chosen = config.stimuli.performers ?? performers.map((p) => p.index);
-  for (const index of chosen) {
-    if (index >= performers.length) throw new Error(`the study asks for performer ${index}, but the demo has ${performers.length} (0 to ${performers.length - 1})`);
-  }
-
-  const takes = [];
-  for (const [n, index] of chosen.entries()) {
-    onProgress(`Finding keyposes (${n + 1} of ${chosen.length})…`);
-    const p = demo.performers[index];
-    const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: p.positions, fps: p.fps, beatTimes: demo.beats.times });
-    takes.push({ positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(keyposes, (k) => k.frame), name: performers[index].name });
-  }
+  const chosen = config.stimuli.performers;
+  const { performers, list, takes } = config.stimuli.source === 'file'
+    ? await fileTakes(core, config, chosen, onProgress, baseUrl)
+    : await demoTakes(core, config, chosen, onProgress);
   onProgress('Making the low-dimensional motions…');
   const dims = Int32Array.from(config.dimensions);
   const lowDim = await core.call(CoreMessage.LOW_DIM, { takes, dims, approach: config.approach });
@@ -35,10 +79,13 @@ export async function makeStudyStimuli(core, config, onProgress = () => {}) {
     }
   });
 
-  const byTake = new Map(chosen.map((index, i) => [index, lowDim.takes[i]]));
+  const byTake = new Map(list.map((index, i) => [index, lowDim.takes[i]]));
+  // What a participant's browser holds of the stimuli (for the prepared-here-or-precomputed measurement).
+  const bytes = lowDim.takes.reduce((sum, t) => sum + t.original.byteLength + [...t.keypose, ...t.uniform].reduce((s, a) => s + a.byteLength, 0), 0);
   return {
     performers,
     performerCount: performers.length,
+    bytes,
     sequence(take, dimensions) {
       const t = byTake.get(take);
       const d = config.dimensions.indexOf(dimensions);

@@ -29,8 +29,9 @@ const page = (html, button, data) => ({
  * @param {(step: string, data: object) => Promise<void>} p.onStepDone stores a finished step's data and marks it
  *   done; jsPsych waits for it before the next trial, so a response is on disk before the next one can be given
  * @param {() => void} p.onDeclined
+ * @param {boolean} [p.touch] a touch screen: "tap", no keys
  */
-export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDeclined }) {
+export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDeclined, touch = false }) {
   const isDone = (step) => session.completed.includes(step);
   const timeline = [];
   const after = (step) => (data) => onStepDone(step, data);
@@ -51,14 +52,16 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
   }
   const tests = session.plan.filter((t) => t.kind !== TrialKind.PRACTICE);
   if (!isDone('instructions')) {
-    timeline.push(page(`<h2>How it works</h2>
+    const rounds = `<p class="muted">${config.practice ? 'First, one practice round. Then ' : ''}${tests.length} rounds.</p>`;
+    const html = config.instructionsText ? `<h2>How it works</h2>${paragraphsHtml(config.instructionsText)}${rounds}` : `<h2>How it works</h2>
       <p>You will see three dancers. The one in the <strong>middle</strong> is the original dance.
       The dancers on the left (A) and on the right (B) try to copy it, each in its own way.</p>
-      <p>Watch them — each dance plays twice, and you can replay it as often as you like — then choose the side
+      <p>Watch them — each dance plays ${config.playsPerTrial === 1 ? 'once' : `${config.playsPerTrial} times`}, and you can replay it as often as you like — then choose the side
       that moves <strong>most like the original</strong>.</p>
-      <p>Answer with the large buttons, or with the keys <kbd>F</kbd> (left) and <kbd>J</kbd> (right).
-      There are no right or wrong answers; go with your impression.</p>
-      <p class="muted">${config.practice ? 'First, one practice round. Then ' : ''}${tests.length} rounds.</p>`,
+      <p>${touch ? 'Tap the large button under the side you choose.' : 'Answer with the large buttons, or with the keys <kbd>F</kbd> (left) and <kbd>J</kbd> (right).'}
+      ${config.watchBeforeAnswer ? 'The buttons work once the dance has played through once.' : ''}
+      There are no right or wrong answers; go with your impression.</p>${rounds}`;
+    timeline.push(page(html,
     'Start', { trial_id: 'instructions', trial_kind: 'instructions' }));
     timeline[timeline.length - 1].on_finish = after('instructions');
   }
@@ -77,12 +80,14 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       left_method: planned.left_method,
       right_method: planned.right_method,
       plays: config.playsPerTrial,
-      prompt: planned.kind === TrialKind.PRACTICE ? 'Practice: which side moves most like the original in the middle?'
-        : 'Which side moves most like the original in the middle?',
+      response_after_plays: config.watchBeforeAnswer ? 1 : 0,
+      key_hints: !touch,
+      prompt: `${planned.kind === TrialKind.PRACTICE ? 'Practice: which' : 'Which'} side moves most like the original in the middle?${touch ? ' Tap it.' : ''}`,
       data: {
         trial_id: planned.trial_id, trial_number: planned.trial_number, trial_kind: planned.kind,
         is_practice: planned.kind === TrialKind.PRACTICE, is_attention_check: planned.kind === TrialKind.ATTENTION,
         sequence_id: planned.sequence_id, stimulus_take: stimuli.performers[planned.take].name, stimulus_take_index: planned.take,
+        stimulus_file: stimuli.performers[planned.take].file ?? null, dimensions: planned.dimensions,
         repetition: planned.repetition, keypose_side: planned.keypose_side,
         left_dimensions: dimsOf(planned.left_method), right_dimensions: dimsOf(planned.right_method),
       },

@@ -23,7 +23,7 @@ function summarize(rows, label) {
 
 /**
  * @param {object[]} rows stored trial rows (trial-row.js) of one study
- * @returns {{sequences: object[], total: object, participants: number, excluded: {participant_id, session_id, reason}[]}}
+ * @returns {{sequences: object[], conditions: object[], total: object, participants: number, excluded: {participant_id, session_id, reason}[]}}
  */
 export function summarizeResults(rows) {
   const sessionOf = (r) => `${r.participant_id}\u0000${r.session_id}`;
@@ -43,8 +43,20 @@ export function summarizeResults(rows) {
   const sequences = [...bySequence.entries()]
     .sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))
     .map(([id, s]) => ({ id, ...summarize(s.rows, `${s.take} · ${s.dims} dims`) }));
+  // Pooled over performers: one condition per approach × dimensions (the factors the study varies).
+  const byCondition = new Map();
+  for (const r of counted) {
+    const dims = r.dimensions ?? r.left_dimensions;
+    const key = `${r.approach}/${dims}`;
+    if (!byCondition.has(key)) byCondition.set(key, { approach: Number(r.approach), dimensions: Number(dims), rows: [] });
+    byCondition.get(key).rows.push(r);
+  }
+  const conditions = [...byCondition.values()]
+    .sort((a, b) => a.approach - b.approach || a.dimensions - b.dimensions)
+    .map((c) => ({ id: `${c.approach}/${c.dimensions}`, approach: c.approach, dimensions: c.dimensions, ...summarize(c.rows, `approach ${c.approach} · ${c.dimensions} dims`) }));
   return {
     sequences,
+    conditions,
     total: summarize(counted, 'Total'),
     participants: new Set(counted.map(sessionOf)).size,
     excluded: [...failed.values()],

@@ -8,6 +8,8 @@ export const TRIAL_COLUMNS = Object.freeze([
   'repetition', 'left_method', 'right_method', 'left_dimensions', 'right_dimensions', 'keypose_side',
   'response_side', 'response_source', 'chosen_method', 'chose_keypose', 'attention_passed', 'plays_watched', 'replays',
   'looked_at', 'kiosk', 'app_version', 'user_agent', 'saved_at',
+  // Added with study folders and collection targets (after the older columns, so old analyses still read).
+  'stimulus_file', 'dimensions', 'row_id', 'delivered_at',
 ]);
 
 // jsPsych's node id says nothing a researcher needs; html-button-response's `stimulus` is the page's own HTML.

@@ -1,0 +1,58 @@
+// The places a study's answers can go besides the participant's browser, each with one `send(rows, signal)`
+// that resolves only when the place has acknowledged the rows: a POST endpoint (JSON Lines, 2xx), JATOS
+// (jatos.appendResultData of jatos.js, which the JATOS server serves) and DataPipe (the OSF, through the
+// @jspsych-contrib/plugin-pipe's own request). "browser" has no target: nothing leaves the browser.
+import PipePlugin from '@jspsych-contrib/plugin-pipe';
+import { toJsonLines } from './data-writers.js';
+
+/** POST the rows as JSON Lines; any 2xx acknowledges them (the server keeps one row per row_id). */
+export function postTarget(endpoint, fetchImpl = (...a) => fetch(...a)) {
+  return {
+    kind: 'post',
+    async send(rows, signal) {
+      const response = await fetchImpl(endpoint, {
+        method: 'POST', headers: { 'Content-Type': 'application/x-ndjson' }, body: toJsonLines(rows), credentials: 'omit', signal,
+      });
+      if (!response.ok) throw new Error(`the study's server answered ${response.status} ${response.statusText}`.trim());
+    },
+  };
+}
+
+/**
+ * JATOS keeps one result text per component run; each batch is appended to it as JSON Lines. JATOS has no
+ * per-row key, so a batch whose acknowledgement was lost is appended again on retry: analyses keep the first
+ * row of each row_id (docs/study.md).
+ */
+export function jatosTarget(jatos) {
+  return {
+    kind: 'jatos',
+    async send(rows) {
+      await jatos.appendResultData(toJsonLines(rows));
+    },
+  };
+}
+
+/**
+ * DataPipe writes one OSF file per row (named by its row_id); a file that exists already is not written
+ * again, so a retry never duplicates. The plugin's saveData returns the error instead of throwing it.
+ */
+export function dataPipeTarget(experimentId, saveData = (...a) => PipePlugin.saveData(...a)) {
+  return {
+    kind: 'datapipe',
+    async send(rows) {
+      for (const row of rows) {
+        const result = await saveData(experimentId, `${row.row_id.replace(/[^\w.-]+/g, '_')}.json`, JSON.stringify(row));
+        if (result instanceof Error) throw new Error(`DataPipe could not be reached (${result.message})`);
+        if (result?.error && !/exist/i.test(String(result.error))) throw new Error(`DataPipe refused the answer: ${result.error}`);
+      }
+    },
+  };
+}
+
+/** @param {{target: string, endpoint: string, experimentId: string}} collection @returns the target, or null */
+export function makeCollectionTarget(collection, { jatos } = {}) {
+  if (collection.target === 'post') return postTarget(collection.endpoint);
+  if (collection.target === 'jatos') return jatosTarget(jatos);
+  if (collection.target === 'datapipe') return dataPipeTarget(collection.experimentId);
+  return null;
+}

@@ -1,0 +1,77 @@
+// The end page, which says only what is true: "saved" (and the redirect to the completion URL) once the
+// collection target has acknowledged every answer of the session; while it has not, what is happening, the
+// next automatic try, "Try again now" and "Download my answers"; with no target, that the answers are kept
+// only in this browser.
+import { download } from '../export/download.js';
+import { toCsv } from './data-writers.js';
+import { deliveredRow } from './delivery-queue.js';
+import { TRIAL_COLUMNS } from './trial-row.js';
+
+const $ = (id) => document.getElementById(id);
+
+export const DeliveryState = Object.freeze({ SENDING: 'sending', RETRYING: 'retrying', SAVED: 'saved', BROWSER_ONLY: 'browser-only' });
+
+/**
+ * @param {object} p
+ * @param {object} p.store the response store
+ * @param {object} p.session the finished session
+ * @param {boolean} p.hasTarget whether the study has a collection target
+ * @param {(text: string) => void} p.onSaved called once, when every row is acknowledged (redirect, JATOS end)
+ * @param {() => void} [p.retryNow]
+ * @returns {{update: (status) => Promise<void>}} to be called with every status of the delivery queue
+ */
+export function showFinishPage({ store, session, hasTarget, onSaved, retryNow }) {
+  const title = $('finished-title');
+  const text = $('finished-text');
+  const actions = $('finished-actions');
+  let done = false;
+  const set = (state, heading, message) => {
+    document.body.dataset.delivery = state;
+    title.textContent = heading;
+    text.textContent = message;
+  };
+  const button = (label, onClick) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'study-secondary';
+    b.textContent = label;
+    b.addEventListener('click', onClick);
+    return b;
+  };
+  const downloadAnswers = async () => {
+    const rows = (await store.trials(session.study_id)).filter((r) => r.session_key === session.session_key).map(deliveredRow);
+    download(new Blob([toCsv(rows, TRIAL_COLUMNS)], { type: 'text/csv' }), `${session.study_id}-${session.participant_id}-answers.csv`);
+  };
+  actions.replaceChildren();
+
+  if (!hasTarget) {
+    set(DeliveryState.BROWSER_ONLY, 'Thank you!', 'Your answers are stored only in this browser, on this device: they have not been sent anywhere. The study team collects them from this device.');
+    actions.append(button('Download my answers', downloadAnswers));
+    onSaved(null);
+    return { update: async () => {} };
+  }
+  set(DeliveryState.SENDING, 'Almost done', 'Sending your answers to the study team… Please keep this page open.');
+  const failing = [button('Try again now', () => retryNow?.()), button('Download my answers', downloadAnswers)];
+
+  return {
+    async update(status) {
+      if (done) return;
+      const left = (await store.undelivered(session.study_id)).filter((r) => r.session_key === session.session_key).length;
+      if (left === 0) {
+        done = true;
+        actions.replaceChildren();
+        set(DeliveryState.SAVED, 'Thank you!', 'Your answers are saved.');
+        onSaved('saved');
+        return;
+      }
+      if (status.lastError) {
+        const wait = status.retryAt ? Math.max(1, Math.round((status.retryAt - Date.now()) / 1000)) : 0;
+        set(DeliveryState.RETRYING, 'Your answers are not saved yet',
+          `${left} of your answers have not reached the study team yet (${status.lastError}). They are kept in this browser and sent again automatically${wait ? ` in ${wait} s` : ''}. Please keep this page open; if it does not work, download your answers and send the file to the study team.`);
+        if (actions.children.length !== failing.length) actions.replaceChildren(...failing);
+      } else {
+        set(DeliveryState.SENDING, 'Almost done', `Sending your answers to the study team (${left} left)… Please keep this page open.`);
+      }
+    },
+  };
+}

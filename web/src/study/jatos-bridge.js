@@ -1,0 +1,49 @@
+// The study on a JATOS server: jatos.js is served by JATOS itself (the page's own origin, so the CSP needs
+// nothing more), loaded only for a study whose answers go to JATOS. It gives the participant's ids (the
+// study link's URL parameters, e.g. Prolific's), the study session data used to resume, and the end of the run.
+
+/** Loads ./jatos.js (relative to the page, where JATOS serves it) and waits for jatos.onLoad. */
+export function loadJatos(timeoutMs = 15000) {
+  return new Promise((resolve, reject) => {
+    const script = document.createElement('script');
+    script.src = 'jatos.js';
+    const timer = setTimeout(() => reject(new Error('jatos.js did not start: is the study running on its JATOS server?')), timeoutMs);
+    script.onerror = () => {
+      clearTimeout(timer);
+      reject(new Error('jatos.js could not be loaded: this study collects its answers on JATOS; open it through its JATOS study link'));
+    };
+    script.onload = () => window.jatos.onLoad(() => {
+      clearTimeout(timer);
+      resolve(window.jatos);
+    });
+    document.head.append(script);
+  });
+}
+
+/** The URL parameters JATOS passed on from the study link (Prolific's PROLIFIC_PID…, MTurk's workerId…). */
+export function jatosParams(jatos) {
+  const params = new URLSearchParams();
+  for (const [key, value] of Object.entries(jatos.urlQueryParameters ?? {})) params.set(key, String(value));
+  return params;
+}
+
+/** Without a recruitment platform's ids: JATOS's own worker and study-run ids. */
+export function jatosIdentity(jatos) {
+  return { platform: 'jatos', participant_id: `jatos-${jatos.workerId}`, platform_study_id: String(jatos.studyId ?? ''), session_id: `jatos-${jatos.studyResultId}` };
+}
+
+/** The session kept in JATOS's study session data (resume on another device or after storage was cleared). */
+export function sessionFromJatos(jatos, fingerprint) {
+  const saved = jatos.studySessionData?.keyposeSession;
+  return saved && saved.fingerprint === fingerprint ? saved : null;
+}
+
+export function keepSessionInJatos(jatos, session) {
+  return Promise.resolve(jatos.setStudySessionData({ ...(jatos.studySessionData ?? {}), keyposeSession: session })).catch(() => {});
+}
+
+/** The end of the run on JATOS, after every answer was acknowledged: to the completion URL, or JATOS's end page. */
+export function endOnJatos(jatos, completionUrl) {
+  if (completionUrl) return jatos.endStudyAndRedirect(completionUrl, true);
+  return jatos.endStudy(true);
+}

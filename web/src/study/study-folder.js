@@ -1,0 +1,108 @@
+// A study as a folder any static host can serve: study.json, the take files (with their music) under takes/,
+// and the built study page, whose study.html carries the study's own Content-Security-Policy (study-csp.js)
+// and names its study.json. Zipped with fflate (zipSync: one call, no streams needed for a few MB). The same
+// folder under a directory of its own plus a .jas description is a JATOS study archive (.jzip).
+import { zipSync } from 'fflate';
+import { safeFileName } from '../export/download.js';
+import { collectionOf, compactStudyConfig } from './study-config.js';
+import { contentSecurityPolicy, targetOrigin, withPolicyMeta } from './study-csp.js';
+
+const encoder = new TextEncoder();
+
+/** The path of each take's files in the folder: takes/<n>-<name>/<file name>. */
+export function takePaths(takes) {
+  return takes.map((t, i) => {
+    const dir = `takes/${i + 1}-${safeFileName(t.name)}`;
+    const path = (file) => (file ? `${dir}/${safeFileName(file.name)}` : undefined);
+    return { file: path(t.files.motion), music: path(t.files.music), companion: path(t.files.companion) };
+  });
+}
+
+/** The study's stimuli block for the takes of a folder (the designer's takes, in performer order). */
+export function fileStimuli(takes, performers) {
+  const paths = takePaths(takes);
+  return {
+    source: 'file',
+    takes: takes.map((t, i) => {
+      const entry = { file: paths[i].file, name: t.name, keyposeFrames: [...t.keyposeFrames] };
+      if (paths[i].companion) entry.companion = paths[i].companion;
+      if (paths[i].music) {
+        entry.music = paths[i].music;
+        entry.musicStartS = Math.round(t.musicStartS * 1000) / 1000;
+      }
+      return entry;
+    }),
+    ...(performers ? { performers } : {}),
+  };
+}
+
+/** The exported page: the study's policy (only its target's origin added) and the study it runs. */
+export function studyPageHtml(html, config) {
+  const origin = targetOrigin(collectionOf(config));
+  const named = html.replace(/<head>/i, (head) => `${head}\n  <meta name="keypose-study" content="study.json">`);
+  return withPolicyMeta(named, contentSecurityPolicy(origin ? [origin] : []));
+}
+
+// The folder's front door for hosts that serve index.html (a meta refresh: no script).
+const INDEX_HTML = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><meta http-equiv="refresh" content="0; url=study.html"><title>Study</title></head>
+<body><p><a href="study.html">Open the study</a></p></body></html>
+`;
+
+/**
+ * @param {object} p
+ * @param {object} p.config a parsed study whose stimuli are fileStimuli(takes)
+ * @param {{files: {motion: {name}, music?, companion?}}[]} p.takes with p.readFile giving each file's bytes
+ * @param {(file) => Promise<Uint8Array>} p.readFile
+ * @param {Map<string, Uint8Array>} p.appFiles the built study page (study.html and what it loads)
+ * @returns {Promise<Map<string, Uint8Array>>} path in the folder → bytes
+ */
+export async function studyFolderFiles({ config, takes, readFile, appFiles }) {
+  const files = new Map();
+  for (const [path, bytes] of appFiles) files.set(path, bytes);
+  const page = appFiles.get('study.html');
+  if (!page) throw new Error('the built study page (study.html) is missing from the app files');
+  files.set('study.html', encoder.encode(studyPageHtml(new TextDecoder().decode(page), config)));
+  files.set('index.html', encoder.encode(INDEX_HTML));
+  files.set('study.json', encoder.encode(`${JSON.stringify(compactStudyConfig(config), null, 2)}\n`));
+  const paths = takePaths(takes);
+  for (const [i, take] of takes.entries()) {
+    for (const role of ['motion', 'music', 'companion']) {
+      if (take.files[role]) files.set(paths[i][role === 'motion' ? 'file' : role], await readFile(take.files[role]));
+    }
+  }
+  return files;
+}
+
+// Already-compressed files (music, wasm) are stored; text is deflated.
+const STORED = /\.(mp3|ogg|oga|m4a|aac|opus|webm|flac|wasm|png|jpg|zip)$/i;
+
+export function zipFolder(files, prefix = '') {
+  const entries = {};
+  for (const [path, bytes] of files) entries[`${prefix}${path}`] = [bytes, { level: STORED.test(path) ? 0 : 6 }];
+  return zipSync(entries);
+}
+
+/** JATOS's study description (.jas, format version 3): one component, the study page, reloadable (resume). */
+export function jatosStudyDescription(config, { dirName, uuid = crypto.randomUUID(), componentUuid = crypto.randomUUID(), batchUuid = crypto.randomUUID() }) {
+  return {
+    version: '3',
+    data: {
+      uuid, title: config.title, description: `Keypose Studio perception study ${config.id}`, groupStudy: false, linearStudy: false,
+      allowPreview: false, dirName, comments: '', jsonData: null, endRedirectUrl: '', studyEntryMsg: null,
+      componentList: [{ uuid: componentUuid, title: 'Motion study', htmlFilePath: 'study.html', reloadable: true, active: true, comments: '', jsonData: null }],
+      batchList: [{
+        uuid: batchUuid, title: 'Default', active: true, maxActiveMembers: null, maxTotalMembers: null, maxTotalWorkers: null,
+        allowedWorkerTypes: ['Jatos', 'PersonalSingle', 'PersonalMultiple', 'GeneralSingle', 'GeneralMultiple', 'MTurk'], comments: null, jsonData: null,
+      }],
+    },
+  };
+}
+
+/** The .jzip: <dirName>/ holding the study folder, and <dirName>.jas describing it. */
+export function jatosArchive(files, config, ids = {}) {
+  const dirName = safeFileName(config.id);
+  const all = new Map([...files].map(([path, bytes]) => [`${dirName}/${path}`, bytes]));
+  all.set(`${dirName}.jas`, encoder.encode(JSON.stringify(jatosStudyDescription(config, { dirName, ...ids }), null, 2)));
+  return zipFolder(all);
+}
