@@ -49,6 +49,7 @@ test('a study folder made from a real waltz with its music is served by a static
   await expect(page.locator('input[name="performer"]')).toHaveCount(1);
   await expect(page.locator('.designer-performers')).toContainText('DANCE_W_14');
   await page.locator('input[name="id"]').fill('waltz-folder');
+  await page.locator('input[name="dimensions"]').fill('2');  // one take's eigen prototypes have 2 dimensions
   await page.locator('input[name="askWhatLookedAt"]').uncheck();
   await page.locator('input[name="watchBeforeAnswer"]').check();
   // A completion URL with nowhere for the answers to go is warned about.
@@ -94,7 +95,9 @@ test('a study folder made from a real waltz with its music is served by a static
     for (let i = 0; i < 3; i++) {  // practice, the one test, the attention check
       await expect(page.locator('.ab-trial')).toBeVisible();
       await expect(page.locator('.ab-choice-keys').first()).toHaveText('key F or ←');
-      await page.waitForTimeout(200);
+      // "Watch at least once": the answer buttons open after one full play of the cycle.
+      await expect(page.locator('.ab-choice-left')).toBeDisabled();
+      await expect(page.locator('.ab-choice-left')).toBeEnabled({ timeout: 30_000 });
       await page.keyboard.press(keys[i]);
       if (i === 0) await page.getByRole('button', { name: 'Continue' }).click();
     }
@@ -117,6 +120,7 @@ test('a study folder made from a real waltz with its music is served by a static
       await expect(tapper.locator('.ab-choice-keys').first()).toHaveText('tap here');
       await expect(tapper.locator('.ab-prompt, .ab-trial').first()).toContainText('Tap it.');
       if (i === 0) await tapper.screenshot({ path: path.join(screenshotDir, 'study-phone-trial.png') });
+      await expect(tapper.locator('.ab-choice-left')).toBeEnabled({ timeout: 30_000 });
       await tapper.locator(i % 2 ? '.ab-choice-right' : '.ab-choice-left').tap();
       if (i === 0) await tapper.getByRole('button', { name: 'Continue' }).tap();
     }
@@ -128,14 +132,14 @@ test('a study folder made from a real waltz with its music is served by a static
     const ab = rows.filter((r) => r.trial_type === 'ab-motion');
     expect(ab).toHaveLength(6);
     for (const r of ab) {
-      expect(r).toMatchObject({ study_id: 'waltz-folder', stimulus_take: 'DANCE_W_14', stimulus_file: 'takes/1-DANCE_W_14/skeletons.json', stimulus_take_index: 0, dimensions: 3, approach: 1 });
+      expect(r).toMatchObject({ study_id: 'waltz-folder', stimulus_take: 'DANCE_W_14', stimulus_file: 'takes/1-DANCE_W_14/skeletons.json', stimulus_take_index: 0, dimensions: 2, approach: 1 });
       expect(r.plays_watched).toBeGreaterThanOrEqual(1);  // "watch at least once before answering"
     }
     expect(ab.filter((r) => r.participant_id === 'pid-keys').every((r) => r.response_source === 'keyboard')).toBe(true);
     expect(ab.filter((r) => r.participant_id === 'pid-touch').every((r) => r.response_source === 'touch')).toBe(true);
     for (const r of ab.filter((x) => x.trial_kind === 'test')) {
       expect([r.left_method, r.right_method].sort()).toEqual(['keypose', 'uniform']);
-      expect([r.left_dimensions, r.right_dimensions]).toEqual([3, 3]);
+      expect([r.left_dimensions, r.right_dimensions]).toEqual([2, 2]);
     }
     // The folder's policy is in force and no wider: another origin is refused.
     await page.goto(`${server.origin}/study.html`);
