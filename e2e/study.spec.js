@@ -84,12 +84,12 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   await page.screenshot({ path: path.join(screenshotDir, 'study-question.png') });
   await page.getByRole('button', { name: 'Continue' }).click();
   await page.waitForURL('**/prolific-complete?cc=ABC123');
-  // Posted (to the owner's endpoint on this origin) before the redirect: every trial of the session, one a line.
-  expect(posted).toHaveLength(1);
-  expect(posted[0].type).toBe('application/x-ndjson');
-  const postedRows = posted[0].body.trim().split('\n').map((l) => JSON.parse(l));
+  // Posted (to the owner's endpoint on this origin) as each answer was stored, and before the redirect: every
+  // trial of the session, one a line, each with its row_id.
+  expect(posted.every((p) => p.type === 'application/x-ndjson')).toBe(true);
+  const postedRows = [...new Map(posted.flatMap((p) => p.body.trim().split('\n').map((l) => JSON.parse(l))).map((r) => [r.row_id, r])).values()];
   expect(postedRows.filter((r) => r.trial_type === 'ab-motion')).toHaveLength(5);
-  expect(postedRows.every((r) => r.participant_id === 'pid-42' && !('row_key' in r))).toBe(true);
+  expect(postedRows.every((r) => r.participant_id === 'pid-42' && !('row_key' in r) && r.row_id.startsWith('e2e-mouse/pid-42/se-9/'))).toBe(true);
 
   // The owner opens the same study on this browser and exports.
   await page.goto(studyLink(study, '?owner=1'));
