@@ -6,6 +6,7 @@ import { expect, test } from '@playwright/test';
 import path from 'node:path';
 import { contentSecurityPolicy } from '../web/src/study/study-csp.js';
 import { startStudyServer } from './support/study-server.js';
+import { studyShot } from './support/study-shots.js';
 
 const dist = path.join(path.dirname(new URL(import.meta.url).pathname), '..', 'dist');
 const PORT = 8151;
@@ -60,6 +61,7 @@ async function expectNotSavedWhileDown(page, completionPath) {
   await expect(page.locator('#finished-title')).toHaveText('Your answers are not saved yet');
   await expect(page.locator('#finished-text')).toContainText('sent again automatically');
   await expect(page.getByRole('button', { name: 'Download my answers' })).toBeVisible();
+  await page.screenshot({ path: studyShot('study-not-saved-yet.png') });
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download my answers' }).click()]);
   expect(download.suggestedFilename()).toMatch(/answers\.csv$/);
   await page.waitForTimeout(1500);

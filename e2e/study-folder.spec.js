@@ -6,7 +6,8 @@ import { expect, test } from '@playwright/test';
 import { unzipSync } from 'fflate';
 import fs from 'node:fs';
 import path from 'node:path';
-import { requireData, screenshotDir } from './support/fixtures.js';
+import { requireData } from './support/fixtures.js';
+import { studyShot } from './support/study-shots.js';
 import { startStudyServer } from './support/study-server.js';
 
 const PORT = 8152;
@@ -62,7 +63,7 @@ test('a study folder made from a real waltz with its music is served by a static
   await expect(page.locator('.designer-warnings')).toContainText(`allows sending to http://127.0.0.1:${PORT} only`);
   // This page (connect-src 'self') could not send there, and take files need their folder: no link, no "use here".
   await expect(page.getByRole('button', { name: 'Use this study on this device' })).toBeDisabled();
-  await page.screenshot({ path: path.join(screenshotDir, 'study-designer-takes.png'), fullPage: true });
+  await page.screenshot({ path: studyShot('study-designer-takes.png'), fullPage: true });
 
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download study folder (.zip)' }).click()]);
   expect(download.suggestedFilename()).toBe('waltz-folder-study-folder.zip');
@@ -119,7 +120,7 @@ test('a study folder made from a real waltz with its music is served by a static
       await expect(tapper.locator('.ab-trial')).toBeVisible();
       await expect(tapper.locator('.ab-choice-keys').first()).toHaveText('tap here');
       await expect(tapper.locator('.ab-prompt, .ab-trial').first()).toContainText('Tap it.');
-      if (i === 0) await tapper.screenshot({ path: path.join(screenshotDir, 'study-phone-trial.png') });
+      if (i === 0) await tapper.screenshot({ path: studyShot('study-phone-trial.png') });
       await expect(tapper.locator('.ab-choice-left')).toBeEnabled({ timeout: 30_000 });
       await tapper.locator(i % 2 ? '.ab-choice-right' : '.ab-choice-left').tap();
       if (i === 0) await tapper.getByRole('button', { name: 'Continue' }).tap();

@@ -5,6 +5,7 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
 import { readCsvRows } from '../tests/web/support/read-csv.mjs';
+import { studyShot } from './support/study-shots.js';
 
 const screenshotDir = path.join(path.dirname(new URL(import.meta.url).pathname), 'screenshots');
 
@@ -65,7 +66,7 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   await page.goto(studyLink(study, '?PROLIFIC_PID=pid-42&STUDY_ID=st-7&SESSION_ID=se-9'));
   await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(page.locator('#owner-button')).toBeHidden();
-  await page.screenshot({ path: path.join(screenshotDir, 'study-welcome.png') });
+  await page.screenshot({ path: studyShot('study-welcome.png') });
   await page.locator('#start-button').click();
   await expect(page.getByRole('button', { name: 'I agree — continue' })).toBeVisible();
   await page.screenshot({ path: path.join(screenshotDir, 'study-consent.png') });
@@ -78,7 +79,7 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   await expect(page.locator('.ab-trial canvas')).toBeVisible();
   await page.locator('.ab-replay').click();
   await page.waitForTimeout(600);
-  await page.screenshot({ path: path.join(screenshotDir, 'study-trial.png') });
+  await page.screenshot({ path: studyShot('study-trial.png') });
   await answerTrialsWithMouse(page, 5);
   await page.getByText('Hands and arms').click();
   await page.screenshot({ path: path.join(screenshotDir, 'study-question.png') });
@@ -125,8 +126,16 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   expect(jsonl.filter((r) => r.trial_type === 'ab-motion').every((r) => typeof r.rt === 'number')).toBe(true);
 
   await page.getByRole('button', { name: 'Results' }).click();
-  await expect(page.locator('.results-table tr[data-sequence="total"]')).toContainText('/ 3');
-  await page.screenshot({ path: path.join(screenshotDir, 'study-results.png') });
+  await expect(page.locator('.results-table tr[data-sequence="total"]').first()).toContainText('/ 3');
+  // Pooled per condition (approach 1, 3 dims: all three performers), plotted, and exported.
+  await expect(page.locator('.results-table tr[data-condition="1/3"]')).toContainText('/ 3');
+  await expect(page.locator('.condition-plot rect.plot-bar')).toHaveCount(1);
+  await expect(page.locator('.owner-study')).toContainText('Demo performers');
+  const conditions = readCsv(await exportFrom(page, 'Export results per condition (CSV)'));
+  expect(conditions.header).toEqual(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms']);
+  expect(conditions.rows.map((r) => [r.condition, r.n])).toEqual([['1/3', '3'], ['total', '3']]);
+  expect(Number(conditions.rows[0].p_value_two_sided)).toBeGreaterThan(0);
+  await page.screenshot({ path: studyShot('study-results.png'), fullPage: true });
   await page.getByRole('button', { name: 'Design' }).click();
   await page.screenshot({ path: path.join(screenshotDir, 'study-designer.png'), fullPage: true });
   expect(problems).toEqual([]);

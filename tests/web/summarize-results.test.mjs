@@ -42,3 +42,14 @@ test('no rows: zero counts and no p-value', () => {
   const s = summarizeResults([]);
   assert.deepEqual([s.total.n, s.total.pValue, s.total.percent, s.sequences.length], [0, null, null, 0]);
 });
+
+test('results pool per condition (approach × dimensions) over performers, each with its exact binomial test', async () => {
+  const { summarizeResults: summarize } = await import('../../web/src/study/summarize-results.js');
+  const row = (take, dims, keypose, n) => ({ participant_id: `p${n}`, session_id: 's', trial_kind: 'test', response_side: 'left', approach: 1, dimensions: dims,
+    left_dimensions: dims, sequence_id: `${take}-k${dims}`, stimulus_take: `T${take}`, chose_keypose: keypose, rt: 500 });
+  const rows = [row(0, 1, true, 1), row(1, 1, false, 2), row(0, 3, true, 3), row(1, 3, true, 4), row(2, 3, true, 5)];
+  const { conditions } = summarize(rows);
+  assert.deepEqual(conditions.map((c) => [c.id, c.keypose, c.n]), [['1/1', 1, 2], ['1/3', 3, 3]]);
+  assert.ok(Math.abs(conditions[1].pValue - 0.25) < 1e-12);  // 3 of 3 against 0.5, two-sided
+  assert.equal(conditions[0].label, 'approach 1 · 1 dims');
+});

@@ -2,7 +2,6 @@
 // that resolves only when the place has acknowledged the rows: a POST endpoint (JSON Lines, 2xx), JATOS
 // (jatos.appendResultData of jatos.js, which the JATOS server serves) and DataPipe (the OSF, through the
 // @jspsych-contrib/plugin-pipe's own request). "browser" has no target: nothing leaves the browser.
-import PipePlugin from '@jspsych-contrib/plugin-pipe';
 import { toJsonLines } from './data-writers.js';
 
 /** POST the rows as JSON Lines; any 2xx acknowledges them (the server keeps one row per row_id). */
@@ -36,7 +35,10 @@ export function jatosTarget(jatos) {
  * DataPipe writes one OSF file per row (named by its row_id); a file that exists already is not written
  * again, so a retry never duplicates. The plugin's saveData returns the error instead of throwing it.
  */
-export function dataPipeTarget(experimentId, saveData = (...a) => PipePlugin.saveData(...a)) {
+// The plugin is loaded only for a DataPipe study (it brings jsPsych's page code along).
+const pipeSave = async (...args) => (await import('@jspsych-contrib/plugin-pipe')).default.saveData(...args);
+
+export function dataPipeTarget(experimentId, saveData = pipeSave) {
   return {
     kind: 'datapipe',
     async send(rows) {
