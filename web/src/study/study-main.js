@@ -106,11 +106,17 @@ async function main() {
     config, store, stimuli, core, session: null, identity, kiosk, jatos, target, source: chosen.source, baseUrl: chosen.baseUrl,
     prepareMs: performance.now() - prepareStart, deliveryStatus: null, finishPage: null,
   };
+  // A target this page's policy refuses (a header CSP narrower than the study's) is named as the reason.
+  let refused = null;
+  document.addEventListener('securitypolicyviolation', (event) => {
+    if (event.effectiveDirective === 'connect-src') refused = event.blockedURI;
+  });
   page.delivery = target && createDeliveryQueue({
     store, studyId: config.id, target,
     onChange: (s) => {
-      page.deliveryStatus = s;
-      page.finishPage?.update(s);
+      page.deliveryStatus = refused && s.lastError
+        ? { ...s, lastError: `this page's Content-Security-Policy does not allow sending to ${refused}; tell the study team` } : s;
+      page.finishPage?.update(page.deliveryStatus);
     },
   });
   // Answers left unsent by an earlier visit (a reload, a closed tab) go out now.
