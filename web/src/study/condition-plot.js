@@ -13,7 +13,7 @@ const svg = (tag, attributes = {}, text) => {
 /** @param {{id, label, n, keypose, percent}[]} conditions from summarizeResults */
 export function conditionPlot(conditions, { width = 560, barHeight = 28 } = {}) {
   const left = 170;
-  const right = 60;
+  const right = 110;  // room for "100 % (n 999)"
   const top = 24;
   const height = top + conditions.length * (barHeight + 10) + 24;
   const plotWidth = width - left - right;

@@ -57,6 +57,7 @@ export function showFinishPage({ store, session, hasTarget, onSaved, retryNow })
     async update(status) {
       if (done) return;
       const left = (await store.undelivered(session.study_id)).filter((r) => r.session_key === session.session_key).length;
+      if (done) return;  // another status arrived while this one was counting
       if (left === 0) {
         done = true;
         actions.replaceChildren();
