@@ -50,7 +50,6 @@ test('a study folder made from a real waltz with its music is served by a static
   await expect(page.locator('input[name="performer"]')).toHaveCount(1);
   await expect(page.locator('.designer-performers')).toContainText('DANCE_W_14');
   await page.locator('input[name="id"]').fill('waltz-folder');
-  await page.locator('input[name="dimensions"]').fill('2');  // one take's eigen prototypes have 2 dimensions
   await page.locator('input[name="askWhatLookedAt"]').uncheck();
   await page.locator('input[name="watchBeforeAnswer"]').check();
   // A completion URL with nowhere for the answers to go is warned about.
@@ -63,6 +62,10 @@ test('a study folder made from a real waltz with its music is served by a static
   await expect(page.locator('.designer-warnings')).toContainText(`allows sending to http://127.0.0.1:${PORT} only`);
   // This page (connect-src 'self') could not send there, and take files need their folder: no link, no "use here".
   await expect(page.getByRole('button', { name: 'Use this study on this device' })).toBeDisabled();
+  // The core's lowDim on this one take, as participants' browsers will run it: more dimensions than it has are refused.
+  await page.getByRole('button', { name: 'Download study folder (.zip)' }).click();
+  await expect(page.locator('.designer-notes')).toContainText('The study folder was not made: dimensions asks for 3, but the eigen prototypes of these takes have only 2');
+  await page.locator('input[name="dimensions"]').fill('2');
   await page.screenshot({ path: studyShot('study-designer-takes.png'), fullPage: true });
 
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download study folder (.zip)' }).click()]);

@@ -2,6 +2,7 @@
 // dimensions, approach, sequences, repetitions, seed, consent and instructions, where the answers go, the
 // completion URL, kiosk settings; every change checked against the schema with its messages shown. A study
 // is saved as a JSON file, carried in a link, or downloaded as a study folder (.zip) or JATOS archive (.jzip).
+import { CoreMessage } from '../core/messages.js';
 import { download, downloadText } from '../export/download.js';
 import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash, parseStudyConfig, parseStudyJson } from './study-config.js';
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
@@ -49,6 +50,21 @@ async function builtAppFiles() {
   const files = new Map();
   for (const path of await list.json()) files.set(path, await readFile({ url: new URL(path, location.href).href }));
   return files;
+}
+
+/**
+ * Why the study's takes cannot give its reconstructions, or null: the core's lowDim on the chosen takes, as each
+ * participant's browser will run it (it clips dimensions to what the eigen prototypes have).
+ */
+async function stimulusProblem(core, study, takes) {
+  const chosen = (study.stimuli.performers ?? takes.map((_, i) => i)).map((i) => takes[i]);
+  if (!chosen.every((t) => t.positions)) return null;  // takes of a loaded folder: checked when they were made
+  const lowDim = await core.call(CoreMessage.LOW_DIM, {
+    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames) })),
+    dims: Int32Array.from(study.dimensions), approach: study.approach,
+  });
+  const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
+  return wrong === undefined ? null : `dimensions asks for ${wrong}, but the eigen prototypes of these takes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims} (or add takes)`;
 }
 
 /**
@@ -216,9 +232,15 @@ export function renderStudyDesigner(container, options) {
   const exportFolder = async (jatos) => {
     if (!validate()) return;
     const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
-    notes.textContent = 'Putting the study folder together…';
+    notes.textContent = 'Checking the stimuli…';
     try {
-      const source = takes.length ? takes : [];
+      const problem = takes.length ? await stimulusProblem(core, study, takes) : null;
+      if (problem) {
+        notes.textContent = `The study folder was not made: ${problem}.`;
+        return;
+      }
+      notes.textContent = 'Putting the study folder together…';
+      const source = takes;
       const files = await studyFolderFiles({ config: study, takes: source, readFile, appFiles: await builtAppFiles() });
       const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
       download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);

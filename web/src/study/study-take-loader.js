@@ -11,7 +11,7 @@ const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus|webm)$/i;
 /**
  * @param {import('../core/core-client.js').CoreClient} core
  * @param {File[]} files one take: its motion file, optionally its music (and dance-with-melody's config.json, an ASF)
- * @returns {Promise<{take?: {name, fps, frameCount, keyposeFrames: number[], musicStartS: number, files: {motion: File,
+ * @returns {Promise<{take?: {name, fps, frameCount, keyposeFrames: number[], positions: Float32Array, musicStartS: number, files: {motion: File,
  *   music?: File, companion?: File}}, messages: {level: string, text: string}[]}>}
  */
 export async function openStudyTake(core, files) {
@@ -44,7 +44,7 @@ export async function openStudyTake(core, files) {
     messages,
     take: {
       name: take.name && take.name !== motion.name.replace(/\.[^.]+$/, '') ? take.name : motion.name.replace(/\.[^.]+$/, ''),
-      fps: take.fps, frameCount: take.frameCount, keyposeFrames: keyposes.map((k) => k.frame),
+      fps: take.fps, frameCount: take.frameCount, keyposeFrames: keyposes.map((k) => k.frame), positions: take.positions,
       musicStartS: state.music?.startS ?? 0, files: { motion, ...(music ? { music } : {}), ...(companion ? { companion } : {}) },
     },
   };
