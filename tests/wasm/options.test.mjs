@@ -83,3 +83,15 @@ test('lowDim refuses an approach other than 1 or 2 and a take name that is not a
   assertRefused(core.lowDim({ takes: [take], dims, approach: '1' }), 'lowDim: option approach must be a whole number, got string "1"');
   assertRefused(core.lowDim({ takes: [{ ...take, name: 42 }], dims, approach: 1 }), 'lowDim: takes[0]: option name must be a string, got 42');
 });
+
+test('recognizeStyle refuses options of the wrong type, naming the option (nested ones with their parent)', async () => {
+  const { core, p } = await demoPerformer();
+  const truth = JSON.parse(demo.truthJson).performers[0];
+  const takes = [{ positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(truth.keyposes.frames), person: 'A' }];
+  const recognize = (options) => core.recognizeStyle({ takes, ...options });
+  assertRefused(recognize({ alien: 'yes' }), 'recognizeStyle: option alien must be true or false, got string "yes"');
+  assertRefused(recognize({ epsilon: '0.1' }), 'recognizeStyle: option epsilon must be a number, got string "0.1"');
+  assertRefused(recognize({ epsilon: { task: '0.1' } }), 'recognizeStyle: epsilon: option task must be a number, got string "0.1"');
+  assertRefused(recognize({ leaveOut: { person: 3 } }), 'recognizeStyle: leaveOut: option person must be a string, got 3');
+  assertRefused(recognize({ trainCycle: 0.5 }), 'recognizeStyle: option trainCycle must be a whole number, got 0.5');
+});

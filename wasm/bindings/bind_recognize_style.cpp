@@ -57,25 +57,34 @@ bool present(const val& v) {
   return !v.isUndefined() && !v.isNull();
 }
 
-// The options of args (the one place that reads them); an absent member keeps the core's default, the
-// core checks the ranges.
+// The options of args (the one place that reads them, with the OptionReader: a wrong type is an error that
+// names the option); an absent member keeps the core's default, the core checks the ranges.
 Result<StyleOptions> style_options_from_js(const val& args) {
   StyleOptions o;
-  o.segmentation.period = static_cast<int>(number_option(args, "period", o.segmentation.period));
-  o.train_cycle = static_cast<int>(number_option(args, "trainCycle", o.train_cycle));
-  if (present(args["validationCycle"]))
-    o.validation_cycle = static_cast<int>(number_option(args, "validationCycle", 0));
-  o.alien = bool_option(args, "alien", o.alien);
+  OptionReader read(args, kName);
+  read.integer("period", o.segmentation.period)
+      .integer("trainCycle", o.train_cycle)
+      .boolean("alien", o.alien)
+      .integer("frames", o.vector.frames);
+  if (present(args["validationCycle"])) {
+    int cycle = 0;
+    read.integer("validationCycle", cycle);
+    o.validation_cycle = cycle;
+  }
+  // epsilon: one share for both modes, or {task?, person?}.
   const val epsilon = args["epsilon"];
-  const bool per_mode = present(epsilon) && !epsilon.isNumber();
-  o.task_threshold_share =
-      number_option(per_mode ? epsilon : args, per_mode ? "task" : "epsilon", o.task_threshold_share);
-  o.person_threshold_share =
-      number_option(per_mode ? epsilon : args, per_mode ? "person" : "epsilon", o.person_threshold_share);
-  const val leave_out = args["leaveOut"];
-  o.leave_out_person = string_option(leave_out, "person", o.leave_out_person);
-  o.leave_out_task = string_option(leave_out, "task", o.leave_out_task);
-  o.vector.frames = static_cast<int>(number_option(args, "frames", o.vector.frames));
+  if (present(epsilon) && epsilon.typeOf().as<std::string>() == "object") {
+    OptionReader per_mode(epsilon, std::string(kName) + ": epsilon");
+    per_mode.number("task", o.task_threshold_share).number("person", o.person_threshold_share);
+    if (!per_mode.ok()) return per_mode.error();
+  } else if (present(epsilon)) {
+    read.number("epsilon", o.task_threshold_share);
+    o.person_threshold_share = o.task_threshold_share;
+  }
+  OptionReader leave_out(args["leaveOut"], std::string(kName) + ": leaveOut");
+  leave_out.text("person", o.leave_out_person).text("task", o.leave_out_task);
+  if (!read.ok()) return read.error();
+  if (!leave_out.ok()) return leave_out.error();
   const val ranks = args["ranks"];
   if (present(ranks)) {
     const std::vector<int> r = emscripten::convertJSArrayToNumberVector<int>(ranks);
@@ -101,7 +110,7 @@ Result<std::vector<StyleTake>> takes_from_js(const val& takes) {
     StyleTake s;
     if (present(take["person"]) && !take["person"].isString())
       return make_error(ErrorCode::kInvalidArgument, where + ".person must be a string");
-    s.person = string_option(take, "person", "");
+    if (present(take["person"])) s.person = take["person"].as<std::string>();
     auto motion = body_motion_from_js(take["positions"], take["fps"], where);
     if (!motion) return motion.error();
     s.positions = std::move(motion->positions);

@@ -176,7 +176,7 @@ export interface RecognizeStyleArgs {
   trainCycle?: number;
   alien?: boolean;
   validationCycle?: number;
-  epsilon?: number | { task: number; person: number };
+  epsilon?: number | { task?: number; person?: number };
   leaveOut?: { person?: string; task?: string };
   frames?: number;
   ranks?: number[];
@@ -188,8 +188,10 @@ export interface StyleRecognition {
   results: {
     segment: number;
     truth: string | null;
+    truthInModel: boolean;
     predicted: string | null;  // null: a new category
     newCategory: boolean;
+    correct: boolean | null;   // null without a truth
     scores: Float64Array;
     variation: Float64Array;
     accepted: string[];
@@ -213,6 +215,7 @@ export interface RecognizeStyleResult {
     role: 'train' | 'validation' | 'probe';
   }[];
   model: { people: string[]; tasks: string[]; ranks: Int32Array; framesPerSegment: number };
+  epsilon: { task: number; person: number };  // the threshold shares used
   task: StyleRecognition;
   person: StyleRecognition;
   recognitionMs: number;
