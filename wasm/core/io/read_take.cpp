@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
 
 #include "core/io/read_asf_amc.h"
 #include "core/io/read_bvh.h"
@@ -44,14 +45,14 @@ MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name) 
   if (looks_like_trc(bytes)) return MotionFormat::kTrc;
   if (looks_like_magnetic_csv(bytes)) return MotionFormat::kMagneticCsv;
   if (starts_with_json_object(bytes)) return MotionFormat::kSkeletonJson;
+  // Content decides; the extension only when no reader recognises the bytes (a truncated file, say).
+  static const std::pair<const char*, MotionFormat> kByExtension[] = {
+      {"c3d", MotionFormat::kC3d},        {"bvh", MotionFormat::kBvh}, {"trc", MotionFormat::kTrc},
+      {"amc", MotionFormat::kAmc},        {"asf", MotionFormat::kAsf}, {"json", MotionFormat::kSkeletonJson},
+      {"csv", MotionFormat::kMagneticCsv}};
   const std::string ext = extension_of(file_name);
-  if (ext == "c3d") return MotionFormat::kC3d;
-  if (ext == "bvh") return MotionFormat::kBvh;
-  if (ext == "trc") return MotionFormat::kTrc;
-  if (ext == "amc") return MotionFormat::kAmc;
-  if (ext == "asf") return MotionFormat::kAsf;
-  if (ext == "json") return MotionFormat::kSkeletonJson;
-  if (ext == "csv") return MotionFormat::kMagneticCsv;
+  for (const auto& [extension, format] : kByExtension)
+    if (ext == extension) return format;
   return MotionFormat::kUnknown;
 }
 
