@@ -28,6 +28,9 @@ const FILES = [
     bpmFile: 'beats/gtzan_country.00000.bpm' },
   { audio: 'beats/bayesbeat/guitar_duple.flac', beats: 'beats/bayesbeat/guitar_duple.beats' },
   { audio: 'beats/bayesbeat/guitar_triple.flac', beats: 'beats/bayesbeat/guitar_triple.beats' },
+  // Pop in 4/4 (steady) and expressive solo piano (rubato): the development files of the varying-tempo tracker.
+  { audio: 'beats/more/tbd_easy_example.flac', beats: 'beats/more/tbd_easy_example.beats' },
+  { audio: 'beats/more/fmp_chopin.wav', beats: 'beats/more/fmp_chopin.beats' },
 ];
 // Ours is quick: more runs give a steadier median. MultiFeature takes seconds per file.
 const RUNS = { ours: 7, 'essentia BeatTrackerDegara': 5, 'essentia BeatTrackerMultiFeature': 3 };

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rhythm/beat_scores.h"
+#include "core/rhythm/onset_strength.h"
 
 namespace keypose {
 namespace {
@@ -209,6 +210,84 @@ TEST(TrackBeats, PulseTrainTrackerOfTheMethodFindsASteadyBeat) {
   EXPECT_GE(score(truth, *grid).f_measure, 0.95);
 }
 
+// Beat times of a rubato: the tempo swings as bpm(t) = centre + swing · sin(2π t / cycle) (phrases that push
+// and hold back), the phase the integral of the rate.
+std::vector<double> rubato_beats(double start, double seconds, double centre, double swing, double cycle) {
+  std::vector<double> beats;
+  for (double t = start; t < start + seconds;) {
+    beats.push_back(t);
+    t += 60.0 / (centre + swing * std::sin(2 * M_PI * (t - start) / cycle));
+  }
+  return beats;
+}
+
+// 110 BPM ± 30 in 12-s phrases (80 to 140 BPM: no fixed period fits), clicks on every beat. The automatic
+// choice sees the unsteady tempo and takes the varying DP, which follows it beat by beat; the steady DP,
+// asked for by name, cannot (the contrast that shows the test is not vacuous).
+TEST(TrackBeats, RubatoFromEightyTo140BpmIsFollowedByTheVaryingTempoTracker) {
+  std::mt19937 rng(15);
+  AudioSignal a = silence(37);
+  const std::vector<double> truth = rubato_beats(0.5, 36, 110, 30, 12);
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  const auto onset = onset_strength(a);
+  ASSERT_TRUE(onset.ok());
+  const auto automatic = track_beats(*onset);
+  ASSERT_TRUE(automatic.ok()) << automatic.error().message;
+  const BeatScores s = score(truth, *automatic);
+  EXPECT_GE(s.f_measure, 0.95);
+  EXPECT_GE(s.cmlt, 0.9);
+  BeatTrackOptions varying;
+  varying.tracker = BeatTracker::kVaryingTempo;
+  const auto by_name = track_beats(*onset, varying);
+  ASSERT_TRUE(by_name.ok());
+  EXPECT_EQ(by_name->times_s, automatic->times_s);  // the automatic choice took the varying DP
+  BeatTrackOptions steady;
+  steady.tracker = BeatTracker::kDynamicProgramming;
+  const auto fixed = track_beats(*onset, steady);
+  ASSERT_TRUE(fixed.ok());
+  EXPECT_LT(score(truth, *fixed).f_measure, s.f_measure - 0.1);
+}
+
+// On a steady click train the automatic choice keeps the steady DP: the same beats as asking for it.
+TEST(TrackBeats, SteadyMusicKeepsTheSteadyTrackerUnderTheAutomaticChoice) {
+  std::mt19937 rng(16);
+  AudioSignal a = silence(30);
+  const std::vector<double> truth = drifting_beats(0.4, 29, 96, 98);
+  for (size_t i = 0; i < truth.size(); ++i) add_click(a, truth[i], i % 4 == 0 ? 0.7f : 0.4f, false, rng);
+  BeatTrackOptions steady;
+  steady.tracker = BeatTracker::kDynamicProgramming;
+  const auto automatic = track_beats(a), fixed = track_beats(a, steady);
+  ASSERT_TRUE(automatic.ok() && fixed.ok());
+  EXPECT_EQ(automatic->times_s, fixed->times_s);
+  EXPECT_GE(score(truth, *automatic).f_measure, 0.97);
+}
+
+// 7/8 as 2 + 2 + 3 eighths (0.25 s each, a bar of 1.75 s), loud on the bar, medium on each group, soft
+// elsewhere: the eighth pulse (240 BPM) is above the range, the uneven groups are no isochronous beat, so the
+// beat is every second eighth at 120 BPM. Every tracked beat must land on a click (the accents must not pull
+// it between them), with the tempo at 120 and the beats crossing the odd bar lines without a break.
+TEST(TrackBeats, SevenEightPatternKeepsTheBeatsOnThePulse) {
+  std::mt19937 rng(17);
+  AudioSignal a = silence(29);
+  std::vector<double> eighths;
+  for (int k = 0; 0.3 + 0.25 * k < 28.5; ++k) {
+    const int in_bar = k % 7;
+    const float gain = in_bar == 0 ? 0.8f : (in_bar == 2 || in_bar == 4) ? 0.5f : 0.25f;
+    eighths.push_back(0.3 + 0.25 * k);
+    add_click(a, eighths.back(), gain, false, rng);
+  }
+  for (BeatTracker tracker : {BeatTracker::kAutomatic, BeatTracker::kVaryingTempo}) {
+    BeatTrackOptions o;
+    o.tracker = tracker;
+    const auto grid = track_beats(a, o);
+    ASSERT_TRUE(grid.ok()) << grid.error().message;
+    EXPECT_NEAR(grid->tempo_bpm, 120, 2) << static_cast<int>(tracker);
+    const BeatScores s = score(eighths, *grid);
+    EXPECT_GE(s.precision, 0.97) << static_cast<int>(tracker);  // on the clicks
+    EXPECT_GE(s.recall, 0.47) << static_cast<int>(tracker);     // every second one, all along
+  }
+}
+
 TEST(TrackBeats, SilenceIsAClearErrorNotNaN) {
   const auto grid = track_beats(silence(10));
   ASSERT_FALSE(grid.ok());
@@ -271,6 +350,12 @@ TEST(TrackBeatsInCurve, RejectsBadInput) {
   BeatTrackOptions o;
   o.refine_share = 0.7;
   EXPECT_EQ(track_beats_in_curve(curve, 100, o).error().code, ErrorCode::kInvalidArgument);
+  BeatTrackOptions v;
+  v.varying.steps_per_octave = 0;
+  EXPECT_EQ(track_beats_in_curve(curve, 100, v).error().code, ErrorCode::kInvalidArgument);
+  BeatTrackOptions st;
+  st.steadiness.min_share = 1.5;
+  EXPECT_EQ(track_beats_in_curve(curve, 100, st).error().code, ErrorCode::kInvalidArgument);
 }
 
 }  // namespace

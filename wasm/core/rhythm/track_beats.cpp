@@ -46,6 +46,8 @@ std::vector<double> gaussian_blur(const std::vector<double>& x, double sigma) {
 }
 
 // Ellis 2007: cumulative score C(t) = s(t) + max_p [C(p) − α log²((t − p)/τ)], p in [t − 2τ, t − τ/2].
+// The search window, the default tightness 100, the 1 % start gate and the last-beat rule below follow
+// librosa's beat_track (librosa.beat.__beat_track_dp and __last_beat), which implements Ellis' paper.
 std::vector<int> dynamic_programming_beats(const std::vector<double>& local, double period,
                                            double tightness) {
   const int n = static_cast<int>(local.size());
@@ -145,7 +147,8 @@ std::vector<double> beat_strength(const std::vector<int>& beats, const std::vect
   return out;
 }
 
-// Drops leading and trailing beats that sit on nothing (silence before and after the music). The onset
+// Drops leading and trailing beats that sit on nothing (silence before and after the music), as librosa's
+// __trim_beats does (it thresholds at half the RMS of the smoothed beat scores). The onset
 // under the beat itself decides: a neighbour's strength must not keep a beat in silence. The threshold,
 // 7.5 % of the beats' RMS onset, keeps a fade-out's beats: measured 0.15 dropped the Ballroom waltz's last
 // two annotated beats (F 0.971 -> 1.000 at 0.05-0.10; the other files unchanged).
@@ -203,6 +206,20 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
         ErrorCode::kInvalidArgument,
         "track_beats: need tightness >= 0, 0 <= refine_share < 0.5, 0 < pulse_search_share < 0.5, "
         "detrend_s >= 0");
+  const VaryingTempoOptions& v = options.varying;
+  if (!(v.range_octaves > 0 && v.range_octaves <= 3) || v.steps_per_octave < 1 || v.steps_per_octave > 256 ||
+      !(v.max_change > 0) || !(v.change_weight >= 0) || !(v.tempo_weight >= 0) || !(v.beat_cost >= 0) ||
+      std::isnan(v.level_jump_cost))
+    return make_error(
+        ErrorCode::kInvalidArgument,
+        "track_beats: varying tempo needs 0 < range_octaves <= 3, 1 <= steps_per_octave <= 256, "
+        "max_change > 0 and non-negative weights");
+  const TempoSteadinessOptions& st = options.steadiness;
+  if (!(st.window_s > 0) || !(st.hop_s > 0) || !(st.tolerance >= 0 && st.tolerance < 0.5) ||
+      !(st.min_share >= 0 && st.min_share <= 1))
+    return make_error(ErrorCode::kInvalidArgument,
+                      "track_beats: steadiness needs window_s > 0, hop_s > 0, 0 <= tolerance < 0.5, "
+                      "0 <= min_share <= 1");
   if (curve.empty()) return make_error(ErrorCode::kEmptyInput, "track_beats: the onset curve is empty");
   for (size_t i = 0; i < curve.size(); ++i)
     if (!std::isfinite(curve[i]))
@@ -218,11 +235,25 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
   if (!tempo) return tempo.error();
   const double period = tempo->period_frames;
 
-  // A soft version of the curve: the DP rewards being near a peak, not only exactly on it.
+  // A soft version of the curve: the DP rewards being near a peak, not only exactly on it. σ = period / 32 is
+  // librosa's local score (__beat_local_score), as is the scaling to unit deviation in normalise_curve.
   const std::vector<double> local = gaussian_blur(onset, period / 32);
-  std::vector<int> frames = options.tracker == BeatTracker::kDynamicProgramming
-                                ? dynamic_programming_beats(local, period, options.tightness)
-                                : pulse_train_beats(local, period, options.pulse_search_share);
+  const double shortest = 60 * curve_rate / options.tempo.max_bpm,
+               longest = 60 * curve_rate / options.tempo.min_bpm;
+  std::vector<int> frames;
+  if (options.tracker == BeatTracker::kPulseTrain) {
+    frames = pulse_train_beats(local, period, options.pulse_search_share);
+  } else if (options.tracker == BeatTracker::kDynamicProgramming) {
+    frames = dynamic_programming_beats(local, period, options.tightness);
+  } else if (options.tracker == BeatTracker::kVaryingTempo) {
+    frames = track_beats_varying_tempo(local, period, options.varying, shortest, longest).frames;
+  } else {
+    const double steadiness =
+        measure_tempo_steadiness(onset, curve_rate, tempo->bpm, options.tempo, options.steadiness);
+    frames = steadiness >= options.steadiness.min_share
+                 ? dynamic_programming_beats(local, period, options.tightness)
+                 : track_beats_varying_tempo(local, period, options.varying, shortest, longest).frames;
+  }
   trim_weak_ends(frames, local);
   if (low_band && low_band->size() == curve.size())
     lock_to_bass(frames, *low_band, period, options.offbeat_margin);

@@ -6,7 +6,9 @@
 
 #include "core/result.h"
 #include "core/rhythm/estimate_tempo.h"
+#include "core/rhythm/measure_tempo_steadiness.h"
 #include "core/rhythm/onset_strength.h"
+#include "core/rhythm/track_beats_varying_tempo.h"
 #include "core/types.h"
 
 namespace keypose {
@@ -18,13 +20,20 @@ enum class BeatTracker {
   // The dissertation as written: phase from the cross-correlation of D with a pulse train of the period,
   // then each beat moved to the local maximum of D near its prediction (previous beat + period).
   kPulseTrain,
+  // A DP over beat time × local interval (track_beats_varying_tempo.h, after Krebs, Böck & Widmer 2015): the
+  // tempo may move from beat to beat. For rubato and expressive performances.
+  kVaryingTempo,
+  // The steady DP when the song keeps its tempo (measure_tempo_steadiness.h), else the varying one.
+  kAutomatic,
 };
 
 struct BeatTrackOptions {
   OnsetStrengthOptions onset;  // track_beats only
   TempoOptions tempo;
-  BeatTracker tracker = BeatTracker::kDynamicProgramming;
-  double tightness = 100;  // DP: weight of the period deviation; larger keeps the tempo steadier
+  BeatTracker tracker = BeatTracker::kAutomatic;
+  VaryingTempoOptions varying;        // kVaryingTempo and kAutomatic
+  TempoSteadinessOptions steadiness;  // kAutomatic
+  double tightness = 100;             // DP: weight of the period deviation; larger keeps the tempo steadier
   // Each beat moves to the local maximum of the raw curve within ± this · period (the method's refinement).
   // 0 by default: the DP already puts beats on peaks of the (lightly smoothed) curve, and measured ±8 % moved
   // GTZAN country's beats onto off-grid strums (F 0.944 -> 0.917).
