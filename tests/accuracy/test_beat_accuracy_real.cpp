@@ -1,4 +1,5 @@
-// Beat-tracking accuracy on real, human-annotated music (mir_eval scores), and the time it takes.
+// Beat-tracking accuracy on real, human-annotated music (mir_eval scores), and the time it takes, with the
+// default (automatic) tracker: the six development files of issue 17 and madmom's short clip.
 // The FLAC guitar takes (bayesbeat) are decoded by libsndfile (beat_audio_for_tests.h).
 #include <chrono>
 #include <cstdio>
@@ -31,7 +32,7 @@ double read_bpm(const std::string& path) {
 }
 
 Scored score_file(const std::string& wav, const std::string& beats, double reference_bpm,
-                  const BeatScoreOptions& score_options = {}) {
+                  const BeatScoreOptions& score_options = {}, const BeatTrackOptions& track_options = {}) {
   const bool is_wav = wav.size() > 4 && wav.compare(wav.size() - 4, 4, ".wav") == 0;
   const AudioSignal audio =
       is_wav ? testing::decode_wav_for_tests(testing::read_bytes(wav)) : testing::decode_with_sndfile(wav);
@@ -40,7 +41,7 @@ Scored score_file(const std::string& wav, const std::string& beats, double refer
   EXPECT_TRUE(reference.ok()) << beats;
   Scored out;
   const auto start = std::chrono::steady_clock::now();
-  auto grid = track_beats(audio, {});
+  auto grid = track_beats(audio, track_options);
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(grid.ok()) << (grid.ok() ? "" : grid.error().message);
   if (!grid.ok() || !reference.ok()) return out;
@@ -103,30 +104,69 @@ TEST(BeatAccuracyReal, GuitarTriple) {
   EXPECT_TRUE(s.tempo.acc1);
 }
 
-TEST(BeatAccuracyReal, MeanFOverTheAnnotatedFilesReachesTheIssuesTarget) {
+// Pop in 4/4 at 100 BPM (the TempoBeatDownbeat tutorial's easy example). Measured: F 0.984 CMLt 0.968, tempo
+// 99.6; essentia.js 1.000 with both trackers. The one miss is mir_eval's 5 s trim: our beat at 4.998 s is
+// dropped while its annotation at 5.010 s is kept (the beats are 17 ms early on average here; a latency of
+// +3 ms would score 1.000, +5 ms costs GTZAN a beat, so none is set).
+TEST(BeatAccuracyReal, TbdPopSteady) {
+  KEYPOSE_REQUIRE_SNDFILE();
+  KEYPOSE_REQUIRE_FILE(flac, "beats/more/tbd_easy_example.flac");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/more/tbd_easy_example.beats");
+  const Scored s = score_file(flac, beats, 100);
+  EXPECT_GE(s.scores.f_measure, 0.98);
+  EXPECT_GE(s.scores.cmlt, 0.96);
+  EXPECT_TRUE(s.tempo.acc1);
+}
+
+// Solo piano with expressive tempo (the FMP notebooks' Chopin): intervals from 0.33 s to 1.2 s, the middle
+// section annotated at twice the outer sections' pulse. Its local tempo leaves the song's (steadiness 0.46,
+// below 0.5), so the automatic choice takes the varying-tempo DP. Measured: F 0.876 (the steady DP 0.539);
+// essentia.js BeatTrackerMultiFeature 0.674, BeatTrackerDegara 0.467.
+TEST(BeatAccuracyReal, FmpChopinRubato) {
+  KEYPOSE_REQUIRE_FILE(wav, "beats/more/fmp_chopin.wav");
+  KEYPOSE_REQUIRE_FILE(beats, "beats/more/fmp_chopin.beats");
+  const Scored s = score_file(wav, beats, 157.9);
+  EXPECT_GE(s.scores.f_measure, 0.85);
+  BeatTrackOptions steady;
+  steady.tracker = BeatTracker::kDynamicProgramming;
+  const Scored fixed = score_file(wav, beats, 157.9, {}, steady);
+  EXPECT_LT(fixed.scores.f_measure, s.scores.f_measure - 0.2);  // what the varying DP is for
+}
+
+TEST(BeatAccuracyReal, MeanFOverTheSixDevelopmentFilesReachesTheIssuesTarget) {
   KEYPOSE_REQUIRE_SNDFILE();
   KEYPOSE_REQUIRE_FILE(waltz, "beats/ballroom_Waltz_Media-105901.wav");
   KEYPOSE_REQUIRE_FILE(country, "beats/gtzan_country.00000.wav");
   KEYPOSE_REQUIRE_FILE(duple, "beats/bayesbeat/guitar_duple.flac");
   KEYPOSE_REQUIRE_FILE(triple, "beats/bayesbeat/guitar_triple.flac");
+  KEYPOSE_REQUIRE_FILE(pop, "beats/more/tbd_easy_example.flac");
+  KEYPOSE_REQUIRE_FILE(piano, "beats/more/fmp_chopin.wav");
   double sum = 0;
-  for (const auto& [audio, bpm] : {std::pair{waltz, 84.0}, {country, 85.53}, {duple, 120.0}, {triple, 140.0}})
+  for (const auto& [audio, bpm] : {std::pair{waltz, 84.0},
+                                   {country, 85.53},
+                                   {duple, 120.0},
+                                   {triple, 140.0},
+                                   {pop, 100.0},
+                                   {piano, 157.9}})
     sum += score_file(audio, audio.substr(0, audio.find_last_of('.')) + ".beats", bpm).scores.f_measure;
-  EXPECT_GE(sum / 4, 0.98);  // measured 0.990; the issue asks for 0.95
+  std::printf("mean F over the six files: %.3f\n", sum / 6);
+  EXPECT_GE(sum / 6, 0.95);  // measured 0.970; the issue asks for 0.9
 }
 
-// madmom's sample is 2.8 s: every beat is before mir_eval's 5 s, so it is scored without trimming. Measured:
-// the clip's onsets come every 0.52 s (115 BPM) while the 4 annotated beats are 0.69 s apart (87.5 BPM), so
-// the tempo is wrong (4/3) and only the first and last annotated beats are hit (F 0.4). Pinned as it is.
-TEST(BeatAccuracyReal, MadmomSampleShortClip) {
+// madmom's sample is 2.8 s: every beat is before mir_eval's 5 s, so it is scored without trimming. The clip's
+// onsets come every 0.52 s (115 BPM) while the 4 annotated beats are 0.69 s apart (87.5 BPM): the tempo is
+// 4/3 of the annotated one and only the first and last annotated beats are hit. Pinned as measured (F 0.4;
+// the clip is shorter than the steadiness windows, so the steady DP tracks it), so a change shows.
+TEST(BeatAccuracyReal, MadmomSampleShortClipPin) {
   KEYPOSE_REQUIRE_FILE(wav, "beats/madmom/sample.wav");
   KEYPOSE_REQUIRE_FILE(beats, "beats/madmom/sample.beats");
   BeatScoreOptions all;
   all.min_beat_time_s = 0;
   const Scored s = score_file(wav, beats, 87.5, all);
-  EXPECT_GE(s.scores.f_measure, 0.4);
-  EXPECT_GT(s.tempo_bpm, 50);
-  EXPECT_LT(s.tempo_bpm, 220);
+  std::printf("madmom sample pin: F %.3f, tempo %.1f BPM (annotated 87.5)\n", s.scores.f_measure,
+              s.tempo_bpm);
+  EXPECT_NEAR(s.scores.f_measure, 0.4, 0.05);
+  EXPECT_NEAR(s.tempo_bpm / 87.5, 4.0 / 3, 0.05);
 }
 
 }  // namespace

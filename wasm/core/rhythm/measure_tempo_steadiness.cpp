@@ -16,7 +16,7 @@ double measure_tempo_steadiness(const std::vector<double>& curve, double curve_r
     if (!local) continue;
     ++windows;
     const double ratio = local->bpm / song_bpm;
-    for (double multiple : {1.0, 2.0, 3.0, 0.5, 1.0 / 3})
+    for (double multiple : {1.0, 2.0, 3.0, 0.5, 1.0 / 3, 1.5, 2.0 / 3})
       if (std::abs(ratio / multiple - 1) <= options.tolerance) {
         ++agree;
         break;

@@ -13,13 +13,15 @@ namespace keypose {
 struct TempoSteadinessOptions {
   double window_s = 6;  // long enough for a few beats at 50 BPM, short enough to see a phrase's rubato
   double hop_s = 2;
-  // A window agrees when its tempo is within this share of the song's × 1, 2, 3, ½ or ⅓ (mir_eval's acc2,
-  // with its 4 % widened a little for the few beats in a window).
+  // A window agrees when its tempo is within this share of the song's × 1, 2, 3, ½, ⅓ (mir_eval's acc2
+  // levels, its 4 % widened a little for the few beats in a window), 3/2 or 2/3 (a waltz's hemiola, duple
+  // against triple).
   double tolerance = 0.05;
-  // kAutomatic keeps the steady DP when at least this share of windows agrees. Measured on the six
-  // development files: 0.85-1.00 on the steady ones (GTZAN's opening ritardando is the 0.85), 0.54 on the
-  // Chopin piano.
-  double min_share = 0.75;
+  // kAutomatic keeps the steady DP when at least this share of windows agrees. Measured: the five steady
+  // development files 0.85-1.00 (GTZAN's opening ritardando is the 0.85), the dance-with-melody songs
+  // 0.55-1.00 (waltz W_14 0.545, rumba R_4 0.61, which the varying DP tracks at 1.5 and 2 times their tempo),
+  // the Chopin piano 0.46. The margin to the dance songs is thin: a song just below it gets the varying DP.
+  double min_share = 0.5;
 };
 
 // curve: #frames at curve_rate (the normalised onset curve); song_bpm: its tempo (estimate_tempo on all of

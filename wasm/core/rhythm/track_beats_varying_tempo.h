@@ -14,7 +14,9 @@ struct VaryingTempoOptions {
   // Beat intervals from period · 2^−range to period · 2^range (the steady DP's τ/2 .. 2τ at 1). 1.3: the
   // Chopin piano moves between 0.33 s and 0.8 s around its 0.67 s period.
   double range_octaves = 1.3;
-  int steps_per_octave = 32;  // log-spaced interval states (2.2 % apart; equal rounded intervals merge)
+  // Log-spaced interval states (3.5 % apart; equal rounded intervals merge). 20 scores the Chopin piano as 32
+  // does (F 0.876; 16: 0.815) at 40 % of the cost.
+  int steps_per_octave = 20;
   // Largest change of ln(interval) from one beat to the next (0.25: ±28 %); the state graph's edges.
   double max_change = 0.25;
   // Cost per ln²(interval / previous interval): how steadily the local tempo must move.
@@ -37,7 +39,7 @@ struct VaryingTempoPath {
 // local: #frames of non-negative beat evidence (the normalised, lightly smoothed onset curve); period_frames:
 // the song's beat period in frames (estimate_tempo). Like the steady DP, no chain starts before the first
 // frame above 1 % of the maximum; the last beat is the best-scoring end in the last longest interval. The
-// intervals are on the states' lattice (2.2 % apart by default: a beat may sit a frame off an exact impulse
+// intervals are on the states' lattice (3.5 % apart by default: a beat may sit a frame off an exact impulse
 // train whose interval falls between two states). Empty when local is empty or period_frames < 1; options are
 // assumed valid (checked by track_beats). Intervals are also kept within [shortest_frames, longest_frames]
 // (the tempo range of TempoOptions).
