@@ -208,8 +208,8 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
         "detrend_s >= 0");
   const VaryingTempoOptions& v = options.varying;
   if (!(v.range_octaves > 0 && v.range_octaves <= 3) || v.steps_per_octave < 1 || v.steps_per_octave > 256 ||
-      !(v.max_change > 0) || !(v.change_weight >= 0) || !(v.tempo_weight >= 0) || !(v.beat_cost >= 0) ||
-      std::isnan(v.level_jump_cost))
+      !(v.max_change > 0) || !(v.level_jump_window >= 0) || !(v.change_weight >= 0) ||
+      !(v.tempo_weight >= 0) || !(v.beat_cost >= 0) || std::isnan(v.level_jump_cost))
     return make_error(
         ErrorCode::kInvalidArgument,
         "track_beats: varying tempo needs 0 < range_octaves <= 3, 1 <= steps_per_octave <= 256, "

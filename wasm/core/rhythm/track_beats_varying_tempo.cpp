@@ -44,7 +44,8 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
     for (double centre : centres) {
       Edges e{states, -1, centre, centre == 0 ? 0 : options.level_jump_cost};
       for (int j = 0; j < states; ++j)
-        if (std::abs(std::log(double(interval[i]) / interval[j]) - centre) <= options.max_change + 1e-9)
+        if (std::abs(std::log(double(interval[i]) / interval[j]) - centre) <=
+            (centre == 0 ? options.max_change : options.level_jump_window) + 1e-9)
           e.first = std::min(e.first, j), e.last = std::max(e.last, j);
       if (e.first <= e.last) edges[i].push_back(e);
     }

@@ -29,6 +29,9 @@ struct VaryingTempoOptions {
   double beat_cost = 1.5;
   // Cost of a change of metrical level (the interval halves or doubles from one beat to the next); < 0: none.
   double level_jump_cost = 3;
+  // A level change lands within ± this of ln 2 (0.1: ±10 % of double or half). Measured: as ±max_change on
+  // the Chopin piano (F 0.876) at 3/4 of the DP's time.
+  double level_jump_window = 0.1;
 };
 
 struct VaryingTempoPath {
