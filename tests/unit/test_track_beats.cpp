@@ -239,6 +239,10 @@ TEST(TrackBeats, RubatoFromEightyTo140BpmIsFollowedByTheVaryingTempoTracker) {
   const BeatScores s = score(truth, *grid);
   EXPECT_GE(s.f_measure, 0.95);
   EXPECT_GE(s.cmlt, 0.9);
+  // Confidence judges each interval against the local one, not the song's period: the clean clicks stay sure.
+  double sure = 0;
+  for (size_t i = 2; i + 2 < grid->confidence.size(); ++i) sure += grid->confidence[i] > 0.6;
+  EXPECT_GE(sure / (grid->confidence.size() - 4), 0.9);
   BeatTrackOptions steady;
   steady.tracker = BeatTracker::kDynamicProgramming;
   const auto fixed = track_beats(*onset, steady);

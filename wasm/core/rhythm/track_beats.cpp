@@ -241,6 +241,7 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
   const double shortest = 60 * curve_rate / options.tempo.max_bpm,
                longest = 60 * curve_rate / options.tempo.min_bpm;
   std::vector<int> frames;
+  bool varying = options.tracker == BeatTracker::kVaryingTempo;
   if (options.tracker == BeatTracker::kPulseTrain) {
     frames = pulse_train_beats(local, period, options.pulse_search_share);
   } else if (options.tracker == BeatTracker::kDynamicProgramming) {
@@ -250,9 +251,9 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
   } else {
     const double steadiness =
         measure_tempo_steadiness(onset, curve_rate, tempo->bpm, options.tempo, options.steadiness);
-    frames = steadiness >= options.steadiness.min_share
-                 ? dynamic_programming_beats(local, period, options.tightness)
-                 : track_beats_varying_tempo(local, period, options.varying, shortest, longest).frames;
+    varying = steadiness < options.steadiness.min_share;
+    frames = varying ? track_beats_varying_tempo(local, period, options.varying, shortest, longest).frames
+                     : dynamic_programming_beats(local, period, options.tightness);
   }
   trim_weak_ends(frames, local);
   if (low_band && low_band->size() == curve.size())
@@ -294,10 +295,22 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
   grid.confidence.resize(count);
   for (size_t i = 0; i < count; ++i) {
     const double s = 1 - std::exp(-1.5 * strength[i] / median);
+    // The interval expected here: the song's period, or on a varying-tempo path the local one (the median of
+    // the four intervals around the beat), so that a rubato's beats are not doubted for following it.
+    double expected_s = period_s;
+    if (varying) {
+      std::vector<double> around;
+      for (size_t k = i >= 2 ? i - 2 : 0; k <= i + 1 && k + 1 < count; ++k)
+        around.push_back(grid.times_s[k + 1] - grid.times_s[k]);
+      if (!around.empty()) {
+        std::sort(around.begin(), around.end());
+        expected_s = around[around.size() / 2];
+      }
+    }
     double fit = 0, fits = 0;
     for (size_t j : {i - 1, i + 1}) {
       if (j >= count) continue;  // wraps for i == 0
-      const double l = std::log(std::abs(grid.times_s[j] - grid.times_s[i]) / period_s) / 0.1;
+      const double l = std::log(std::abs(grid.times_s[j] - grid.times_s[i]) / expected_s) / 0.1;
       fit += std::exp(-0.5 * l * l);
       fits += 1;
     }

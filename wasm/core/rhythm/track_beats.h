@@ -1,5 +1,6 @@
 // Beat times from music (or from any strength curve, e.g. motion energy): the method's onset curve, its
-// autocorrelation for the period, then beats placed along the curve so that slow tempo drift is followed.
+// autocorrelation for the period, then beats placed along the curve so that slow tempo drift is followed; by
+// default (kAutomatic) with the varying-tempo DP instead when the song's local tempo strays from its own.
 #pragma once
 
 #include <vector>
@@ -50,7 +51,8 @@ struct BeatTrackOptions {
 
 // curve: #frames at curve_rate frames per second, frame t at t / curve_rate seconds (non-negative strength).
 // Returns beats in seconds; tempo_bpm = 60 / median inter-beat interval; confidence in [0, 1] per beat =
-// (1 − exp(−1.5 · onset near the beat / the median beat's)) · fit of its intervals to the period (±10 %).
+// (1 − exp(−1.5 · onset near the beat / the median beat's)) · fit of its intervals to the period (±10 %; on a
+// varying-tempo path to the median of the four intervals around it).
 // Leading/trailing beats on silence are dropped. kNotEnoughData when the curve is silent/constant or shorter
 // than two periods of tempo.min_bpm; kEmptyInput for no frames; kInvalidArgument for bad options or NaN.
 Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double curve_rate,
