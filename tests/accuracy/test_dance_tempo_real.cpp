@@ -8,7 +8,9 @@
 // no metrical multiple of the implied tempo (x0.88-1.33), and the tracker without its prior finds the same
 // period (62 BPM, half of it), so the music itself has it. 124 BPM is the usual competition tempo of a
 // cha-cha (30-32 bars of 4 a minute), while 98 and 141 are not: the figure counts of these sequences may not
-// fit their music. Which one is right was not checked by ear. Pinned as measured, so a change shows.
+// fit their music. Which one is right was not checked by ear. Pinned as measured, so a change shows. With the
+// automatic tracker every song keeps the steady DP (steadiness 0.545-1.00 against the threshold 0.5; below
+// it, W_14 was tracked at 1.5 and R_4 at 2 times the implied tempo by the varying DP).
 #include <cstdio>
 #include <map>
 #include <string>
