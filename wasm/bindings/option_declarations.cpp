@@ -17,8 +17,9 @@ void declare_thresholds(OptionReader& options, const std::string& curve, Candida
 void declare_keypose_options(OptionReader& options, KeyposeOptions& o) {
   declare_thresholds(options, "global", o.global);
   declare_thresholds(options, "local", o.local);
-  options.choice("weights", o.energy.weights,
-                 {{"uniform", EnergyWeights::kUniform}, {"mass", EnergyWeights::kMass}})
+  options
+      .choice("weights", o.energy.weights,
+              {{"uniform", EnergyWeights::kUniform}, {"mass", EnergyWeights::kMass}})
       .number("stillM", o.still_m, Range::at_least(0))
       .choice("method", o.method, {{"energy", KeyposeMethod::kEnergy}, {"optimal", KeyposeMethod::kOptimal}})
       .integer("count", o.optimal.count, Range::at_least(0))

@@ -43,25 +43,4 @@ int usage_error(const std::string& usage, const std::string& message) {
   return kUsageExit;
 }
 
-std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name) {
-  for (size_t i = 0; i + 1 < args.size(); ++i) {
-    if (args[i] == name) {
-      std::string value = args[i + 1];
-      args.erase(args.begin() + i, args.begin() + i + 2);
-      return value;
-    }
-  }
-  return std::nullopt;
-}
-
-bool take_flag(std::vector<std::string>& args, const std::string& name) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == name) {
-      args.erase(args.begin() + i);
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace keypose::cli

@@ -26,9 +26,4 @@ int print_json(const nlohmann::json& doc);
 int usage_error(const std::string& usage,
                 const std::string& message = "the arguments do not match the usage");
 
-// The value after `--name` in args (and removes both), or nullopt. Only for commands not yet on Options.
-std::optional<std::string> take_option(std::vector<std::string>& args, const std::string& name);
-// True (and removes it) when `--name` is in args.
-bool take_flag(std::vector<std::string>& args, const std::string& name);
-
 }  // namespace keypose::cli

@@ -1,7 +1,8 @@
-// keypose beats AUDIO [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--tracker dp|pulse] [--reference FILE]
-// keypose beats --from-motion MOCAP [same options]: the grid of a take without music, from its motion.
-// Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source": "music"|"motion"}; with --reference (a
-// beat annotation file) also "scores" (mir_eval F-measure, CMLt, AMLt; beats before 5 s ignored).
+// keypose beats AUDIO [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--tracker auto|dp|varying|pulse]
+// [--reference FILE] keypose beats --from-motion MOCAP [same options]: the grid of a take without music, from
+// its motion. Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source": "music"|"motion"}; with
+// --reference (a beat annotation file) also "scores" (mir_eval F-measure, CMLt, AMLt; beats before 5 s
+// ignored).
 #include <chrono>
 #include <optional>
 #include <string>
@@ -26,12 +27,12 @@ constexpr const char* kUsage =
     "beats (AUDIO | --from-motion MOCAP) [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--prior-octaves S] "
     "[--harmonic-weight H] "
     "[--tightness T] [--refine-share R] [--latency S] [--log-gain G] [--max-hz F] [--analysis-rate HZ] "
-    "[--window N] [--hop N] [--tracker dp|pulse] "
+    "[--window N] [--hop N] [--tracker auto|dp|varying|pulse] "
     "[--reference BEATS_FILE]";
 
 int run_beats(const Args& args) {
   BeatTrackOptions options;
-  std::string tracker = "dp";
+  std::string tracker = "auto";
   std::optional<std::string> reference_path, mocap_path;
   std::vector<std::string> audio;
   Options parser("beats", kUsage);
@@ -48,7 +49,9 @@ int run_beats(const Args& args) {
       .number("--analysis-rate", options.onset.analysis_rate_hz, "sample rate the audio is analysed at")
       .integer("--window", options.onset.window_size, "STFT window in samples", {1})
       .integer("--hop", options.onset.hop_size, "STFT hop in samples", {1})
-      .choice("--tracker", tracker, {"dp", "pulse"}, "dynamic programming or pulse train")
+      .choice("--tracker", tracker, {"auto", "dp", "varying", "pulse"},
+              "auto: dp when the tempo is steady, else varying; dp: steady tempo; varying: tempo that moves; "
+              "pulse: the dissertation's pulse train")
       .text("--reference", reference_path, "a beat annotation file to score against")
       .text("--from-motion", mocap_path, "a motion file: its beats from the motion, no audio")
       .positionals(audio, 0, 1);
@@ -57,6 +60,8 @@ int run_beats(const Args& args) {
     return parser.fail(mocap_path ? "--from-motion takes no AUDIO"
                                   : "expected an AUDIO file or --from-motion MOCAP");
   if (tracker == "pulse") options.tracker = BeatTracker::kPulseTrain;
+  if (tracker == "dp") options.tracker = BeatTracker::kDynamicProgramming;
+  if (tracker == "varying") options.tracker = BeatTracker::kVaryingTempo;
 
   Result<BeatGrid> grid = make_error(ErrorCode::kEmptyInput, "no input");
   double duration_s = 0;

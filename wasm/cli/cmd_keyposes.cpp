@@ -1,4 +1,5 @@
-// keypose keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|speed]
+// keypose keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|optimal|speed]
+//                        [--count K | --budget-mm E] (optimal: K keyposes, or the fewest within E mm RMS)
 //                        [--weights uniform|mass] [--formula sum-of-norms|norm-of-sum] [--set name=value ...]
 // Prints {"fps", "beats": [s], "beat_source", "energy": {"global": [...], "local": [...], "global_unit",
 // "local_unit"}, "candidates": {"global": [frames], "local": [frames]} (speed method: one list per part),
@@ -31,7 +32,8 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|speed] "
+    "keyposes MOCAP [--music AUDIO | --beats FILE | --beats-from-motion] [--method energy|optimal|speed] "
+    "[--count K | --budget-mm E] "
     "[--weights uniform|mass] [--formula sum-of-norms|norm-of-sum] [--set name=value ...]  (names: "
     "global.prime global.height global.distance_s global.interval_s global.scale_level global.height_span_s, "
     "the same for local., speed.min_speed speed.max_speed speed.foot_moving speed.foot_length_m "
@@ -98,13 +100,19 @@ nlohmann::json keyposes_json(const std::vector<Keypose>& keyposes) {
 int run_keyposes(const Args& args) {
   std::optional<std::string> music, beats_file;
   bool from_motion = false;
-  std::string method = "energy", weights = "uniform", formula = "sum-of-norms";
+  KeyposeOptions options;  // its defaults are shared/defaults.json's
+  std::string method = keypose_method_name(options.method);
+  std::string weights = options.energy.weights == EnergyWeights::kMass ? "mass" : "uniform";
+  std::string formula = options.energy.formula == EnergyFormula::kNormOfSum ? "norm-of-sum" : "sum-of-norms";
   std::vector<std::string> settings, files;
   Options parser("keyposes", kUsage);
   parser.text("--music", music, "the take's music (else the audio file beside it)")
       .text("--beats", beats_file, "a beat annotation file")
       .flag("--beats-from-motion", from_motion, "beats from the motion, even with music beside the take")
-      .choice("--method", method, {"energy", "speed"}, "keypose method")
+      .choice("--method", method, {"energy", "optimal", "speed"},
+              "keypose method (optimal: the near-beat poses that rebuild the motion best)")
+      .integer("--count", options.optimal.count, "optimal: K keyposes (0: by --budget-mm)", {0})
+      .number("--budget-mm", options.optimal.budget_mm, "optimal: the largest RMS rebuild error, mm", {0})
       .choice("--weights", weights, {"uniform", "mass"}, "marker weights of the energy")
       .choice("--formula", formula, {"sum-of-norms", "norm-of-sum"}, "energy formula")
       .list("--set", settings, "name=value: a threshold or smoothing setting")
@@ -112,7 +120,10 @@ int run_keyposes(const Args& args) {
   if (auto exit = parser.parse(args)) return *exit;
   if (music.has_value() + beats_file.has_value() + from_motion > 1)
     return parser.fail("--music, --beats and --beats-from-motion exclude each other");
-  KeyposeOptions options;
+  if (method != "optimal" && (parser.given("--count") || parser.given("--budget-mm")))
+    return parser.fail("--count and --budget-mm go with --method optimal");
+  if (parser.given("--count") && parser.given("--budget-mm"))
+    return parser.fail("--count and --budget-mm exclude each other");
   SpeedKeyposeOptions speed_options;
   PrepareOptions prepare;
   for (const std::string& setting : settings)
@@ -159,7 +170,8 @@ int run_keyposes(const Args& args) {
   nlohmann::json doc = {{"fps", motion->fps},     {"frames", motion->positions.rows()},
                         {"beats", beats.times_s}, {"beat_source", beat_source_name(beats.source)},
                         {"method", method},       {"warnings", motion->warnings}};
-  if (method == "energy") {
+  if (method != "speed") {
+    options.method = method == "optimal" ? KeyposeMethod::kOptimal : KeyposeMethod::kEnergy;
     auto k = extract_keyposes(*motion, beats, options);
     if (!k) return print_error(k.error());
     doc["energy"] = {{"global", scaled(k->energy.global, k->global_unit)},
@@ -169,6 +181,7 @@ int run_keyposes(const Args& args) {
     doc["candidates"] = {{"global", frames_of(k->global_candidates)},
                          {"local", frames_of(k->local_candidates)}};
     doc["keyposes"] = keyposes_json(k->keyposes);
+    if (options.method == KeyposeMethod::kOptimal) doc["optimal_rms_mm"] = k->optimal_rms_mm;
   } else {
     auto k = speed_keyposes(*motion, beats, speed_options);
     if (!k) return print_error(k.error());

@@ -1,4 +1,5 @@
-// keypose lowdim --dims K [--approach 1|2] [--phase 0.5] [--cycle 0] [--posture-only]
+// keypose lowdim --dims K [--approach 1|2] [--phase 0.5] [--cycle 0] [--posture-only] [--keyposes
+// energy|optimal]
 //                [--music TAKE=AUDIO ...] [--range TAKE=START:END ...] TAKE...
 // keypose lowdim --dims K [--approach 1|2] ... --synth [--performers 8]
 // The low-dimensional motion experiment (dissertation 3.4-3.5): one cycle of each take normalised, eigen
@@ -7,7 +8,8 @@
 // "end_effector_error": {"keypose": [mm per take at K], "uniform": [...]}, "mean_marker_error_mm": {...},
 // "takes": [{"name", "cycle": {"start", "end", "period", "score"}, "keypose_frames", "uniform_frames",
 // "end_effector_error_by_dims": {"keypose": [K' = 1..K], "uniform": [...]}, "link_deviation": {...}}],
-// "analysis_ms"}. Keyposes come from the energy method with beats from the music beside the take (same stem),
+// "analysis_ms"}. Keyposes come from the energy method (or, with --keyposes optimal, the beat-aligned optimal
+// selection, as many as the energy method finds) with beats from the music beside the take (same stem),
 // from --music, else from the motion; --synth uses the demo's performers and ground-truth keyposes instead.
 #include <algorithm>
 #include <chrono>
@@ -36,7 +38,8 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "lowdim --dims K [--approach 1|2] [--phase 0.5] [--cycle 0] [--posture-only] [--music TAKE=AUDIO ...] "
+    "lowdim --dims K [--approach 1|2] [--phase 0.5] [--cycle 0] [--posture-only] [--keyposes energy|optimal] "
+    "[--music TAKE=AUDIO ...] "
     "[--range TAKE=START:END ...] (TAKE... | --synth [--performers 8])";
 
 // Repeated `--name KEY=VALUE` values into a map; the first value without a key, if any.
@@ -50,7 +53,8 @@ std::optional<std::string> keyed_values(const std::vector<std::string>& values,
   return std::nullopt;
 }
 
-Result<LowDimTake> take_from_file(const std::string& path, const std::optional<std::string>& music) {
+Result<LowDimTake> take_from_file(const std::string& path, const std::optional<std::string>& music,
+                                  const KeyposeOptions& keypose_options) {
   auto take = read_take_file(path);
   if (!take) return take.error();
   auto motion = prepare_body_motion(*take);
@@ -68,7 +72,7 @@ Result<LowDimTake> take_from_file(const std::string& path, const std::optional<s
     beats = beats_from_motion(*energy);
   }
   if (!beats) return make_error(beats.error().code, path + ": beats: " + beats.error().message);
-  auto extracted = extract_keyposes(*motion, *beats);
+  auto extracted = extract_keyposes(*motion, *beats, keypose_options);
   if (!extracted)
     return make_error(extracted.error().code, path + ": keyposes: " + extracted.error().message);
   LowDimTake out;
@@ -106,6 +110,8 @@ nlohmann::json rounded(const std::vector<double>& values, double scale = 1e6) {
 int run_lowdim(const Args& input) {
   int dims = 0, approach = 1, cycle = 0, performers = 8;
   bool synth = false, posture_only = false;
+  KeyposeOptions keypose_options;  // shared/defaults.json's
+  std::string keypose_method = keypose_method_name(keypose_options.method);
   LowDimOptions options;
   std::vector<std::string> music_values, range_values, args;
   Options parser("lowdim", kUsage);
@@ -115,12 +121,17 @@ int run_lowdim(const Args& input) {
       .number("--phase", options.uniform_phase, "phase of the uniformly spaced poses in an interval")
       .integer("--cycle", cycle, "which cycle of each take", {0})
       .flag("--posture-only", posture_only, "normalise each frame (posture without travel)")
+      .choice("--keyposes", keypose_method, {"energy", "optimal"},
+              "the method that finds the prototype's keyposes")
       .list("--music", music_values, "TAKE=AUDIO: the music of a take")
       .list("--range", range_values, "TAKE=START:END: the frames of a take's cycle")
       .flag("--synth", synth, "the demo's performers and ground-truth keyposes instead of TAKE files")
       .integer("--performers", performers, "performers of the demo (with --synth)", {1})
       .positionals(args, 0);
   if (auto exit = parser.parse(input)) return *exit;
+  keypose_options.method = keypose_method == "optimal" ? KeyposeMethod::kOptimal : KeyposeMethod::kEnergy;
+  if (synth && parser.given("--keyposes"))
+    return parser.fail("--keyposes does not go with --synth (the demo's keyposes are its ground truth)");
   std::map<std::string, std::string> music, ranges;
   if (auto bad = keyed_values(music_values, music))
     return parser.fail("--music: '" + *bad + "' is not TAKE=AUDIO");
@@ -141,8 +152,8 @@ int run_lowdim(const Args& input) {
   } else {
     for (const std::string& path : args) {
       const auto m = music.find(path);
-      auto take =
-          take_from_file(path, m == music.end() ? std::nullopt : std::optional<std::string>(m->second));
+      auto take = take_from_file(
+          path, m == music.end() ? std::nullopt : std::optional<std::string>(m->second), keypose_options);
       if (!take) return print_error(take.error());
       takes.push_back(std::move(take).value());
     }

@@ -25,6 +25,7 @@
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/read_take_file.h"
 #include "core/body/prepare_body_motion.h"
 #include "core/style/recognize_segments.h"
@@ -127,36 +128,36 @@ nlohmann::json by_label(const std::vector<std::string>& labels, const std::vecto
 }
 
 int run_recognize(const Args& input) {
-  Args args = input;
-  const auto train_path = take_option(args, "--train");
-  const auto probe_path = take_option(args, "--probe");
-  const auto mode_text = take_option(args, "--mode");
-  const auto epsilon_text = take_option(args, "--epsilon");
-  const auto frames_text = take_option(args, "--frames");
-  const auto ranks_text = take_option(args, "--ranks");
-  const bool alien = take_flag(args, "--alien");
-  if (!args.empty() || !train_path || !probe_path || !mode_text) return usage_error(kUsage);
-  if (*mode_text != "task" && *mode_text != "person") return usage_error(kUsage);
-  const StyleMode mode = *mode_text == "task" ? kTaskMode : kPeopleMode;
+  std::optional<std::string> train_path, probe_path, ranks_text;
+  std::string mode_text = "task";
+  bool alien = false;
+  double epsilon = 0;
   StyleOptions options;
+  std::vector<std::string> none;
+  Options parser("recognize", kUsage);
+  parser.text("--train", train_path, "the training spec (JSON)")
+      .required()
+      .text("--probe", probe_path, "the probe spec (JSON)")
+      .required()
+      .choice("--mode", mode_text, {"task", "person"}, "what to recognise")
+      .required()
+      .flag("--alien", alien, "also decide whether a probe is new (eqs 4.4-4.5)")
+      .number("--epsilon", epsilon, "with --alien: the threshold share (default: the core's for the mode)",
+              {0, 1})
+      .integer("--frames", options.vector.frames, "frames per segment's style vector", {2})
+      .text("--ranks", ranks_text, "R1,R2,R3: HOSVD truncation")
+      .positionals(none, 0, 0);
+  if (auto exit = parser.parse(input)) return *exit;
+  const StyleMode mode = mode_text == "task" ? kTaskMode : kPeopleMode;
   options.alien = alien;
   options.recognize_tasks = mode == kTaskMode;
   options.recognize_people = mode == kPeopleMode;
-  try {
-    size_t used = 0;
-    if (epsilon_text) {
-      (mode == kTaskMode ? options.task_threshold_share : options.person_threshold_share) =
-          std::stod(*epsilon_text, &used);
-      if (used != epsilon_text->size() || !alien) return usage_error(kUsage);
-    }
-    if (frames_text) {
-      options.vector.frames = std::stoi(*frames_text, &used);
-      if (used != frames_text->size() || options.vector.frames < 2) return usage_error(kUsage);
-    }
-  } catch (...) {
-    return usage_error(kUsage);
+  if (parser.given("--epsilon")) {
+    if (!alien) return parser.fail("--epsilon goes with --alien");
+    (mode == kTaskMode ? options.task_threshold_share : options.person_threshold_share) = epsilon;
   }
-  if (ranks_text && !parse_ranks(*ranks_text, options.model.hosvd.ranks)) return usage_error(kUsage);
+  if (ranks_text && !parse_ranks(*ranks_text, options.model.hosvd.ranks))
+    return parser.fail("--ranks: '" + *ranks_text + "' is not R1,R2,R3");
 
   auto train = read_spec(*train_path, options.vector);
   if (!train) return print_error(train.error());
@@ -205,7 +206,7 @@ int run_recognize(const Args& input) {
   };
   const TensorModel& model = recognition->model;
   return print_json(
-      {{"mode", *mode_text},
+      {{"mode", mode_text},
        {"alien", alien},
        {"epsilon", alien ? nlohmann::json(m.threshold_share) : nlohmann::json(nullptr)},
        {"model",

@@ -16,7 +16,9 @@ namespace keypose {
 
 struct OptimalKeyposeOptions {
   int count = shared_defaults().optimal_count;  // K keyposes; 0: the fewest whose rebuild meets budget_mm
-  double budget_mm = shared_defaults().optimal_budget_mm;  // when count is 0: the largest RMS rebuild error (mm per marker) accepted
+  double budget_mm =
+      shared_defaults()
+          .optimal_budget_mm;      // when count is 0: the largest RMS rebuild error (mm per marker) accepted
   double distance_s = 25.0 / 120;  // Diff_Dt: a keypose lies within ± this of its beat, at most one per beat
   // The dynamic programme runs over this many frames per beat window, evenly spread (fewer when K is small
   // and the table would grow past ~400 000 segments); every keypose is then moved to the best frame of its
