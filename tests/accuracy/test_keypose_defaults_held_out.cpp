@@ -3,6 +3,7 @@
 // performers, and the demo's 264 / 264 is measured on the same 8. Here a setting is tuned on performers 1-4
 // only, over the same choices and a grid of global thresholds, and then both it and the defaults are scored
 // on performers 5-8 and on demos drawn with other seeds (other bodies, timing offsets, paths and noise).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -127,9 +128,10 @@ void print(const char* what, const Score& s) {
               s.extracted, s.matched, s.f(), s.offset_ms());
 }
 
-// The defaults, not tuned on performers 5-8, score there as well as (within 0.01 of F) the best setting
-// tuned on performers 1-4 of the same demo: they do not owe their score to the performers they were chosen
-// on. At the demo's 1 mm noise and at 3 mm, where the choices separate.
+// The defaults, not tuned on performers 5-8, find every keypose there, at the demo's 1 mm noise and at 3 mm,
+// and place them within 2 ms as close to the truth as the best setting tuned on performers 1-4 (measured:
+// 14.9 / 13.9 ms at 1 mm, 19.1 / 19.1 ms at 3 mm). The demo cannot tell the settings apart by F: the tuned
+// one finds every keypose too.
 TEST(KeyposeDefaultsHeldOut, DefaultsOnPerformersFiveToEightMatchASettingTunedOnOneToFour) {
   for (double noise_m : {0.001, 0.003}) {
     const DemoSet set = demo_set(1, noise_m);
@@ -140,13 +142,15 @@ TEST(KeyposeDefaultsHeldOut, DefaultsOnPerformersFiveToEightMatchASettingTunedOn
     const Score tuned_held_out = score(set, 4, 8, tuned.options);
     print("defaults, performers 5-8", defaults_held_out);
     print("tuned, performers 5-8", tuned_held_out);
-    EXPECT_GE(defaults_held_out.f(), tuned_held_out.f() - 0.01) << noise_m;
+    EXPECT_EQ(defaults_held_out.matched, defaults_held_out.reference) << noise_m;
+    EXPECT_EQ(defaults_held_out.extracted, defaults_held_out.reference) << noise_m;
+    EXPECT_LE(defaults_held_out.offset_ms(), tuned_held_out.offset_ms() + 2) << noise_m;
   }
 }
 
-// Demos drawn with seeds the defaults never saw: every performer differs in body, timing and path. Every
-// keypose is still found within ±0.1 s at 1 mm noise; at 3 mm the F-measure stays high.
-TEST(KeyposeDefaultsHeldOut, DefaultsOnDemosWithOtherSeeds) {
+// Demos drawn with seeds the defaults never saw: every performer differs in body, timing and path. The
+// defaults find every keypose of all three (792) within ±0.1 s, and nothing else, at 1 mm and at 3 mm noise.
+TEST(KeyposeDefaultsHeldOut, DefaultsFindEveryKeyposeOfDemosWithOtherSeeds) {
   for (double noise_m : {0.001, 0.003}) {
     Score total;
     for (std::uint64_t seed : {2, 3, 4}) {
@@ -161,7 +165,8 @@ TEST(KeyposeDefaultsHeldOut, DefaultsOnDemosWithOtherSeeds) {
       total.offset_sum_s += s.offset_sum_s;
     }
     print("all three seeds", total);
-    EXPECT_GE(total.f(), noise_m < 0.002 ? 0.99 : 0.9) << noise_m;
+    EXPECT_EQ(total.matched, total.reference) << noise_m;
+    EXPECT_EQ(total.extracted, total.reference) << noise_m;
   }
 }
 
