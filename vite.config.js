@@ -48,6 +48,25 @@ function jsPsychWithoutDataFonts() {
   };
 }
 
+// MediaPipe Pose (issue 18) loads its script, wasm, graph and model by file name at run time (locateFile): they
+// are copied unhashed from the package into dist/mediapipe/pose/, so nothing is fetched from outside the origin.
+// Emitted after the study's service worker has taken its file list, so the study does not precache 40 MB of model.
+export const MEDIAPIPE_POSE_FILES = ['pose.js', 'pose_solution_packed_assets_loader.js', 'pose_solution_packed_assets.data',
+  'pose_solution_simd_wasm_bin.js', 'pose_solution_simd_wasm_bin.wasm', 'pose_solution_simd_wasm_bin.data',
+  'pose_solution_wasm_bin.js', 'pose_solution_wasm_bin.wasm', 'pose_web.binarypb', 'pose_landmark_lite.tflite',
+  'pose_landmark_full.tflite'];
+function mediapipePoseAssets() {
+  return {
+    name: 'mediapipe-pose-assets',
+    apply: 'build',
+    generateBundle() {
+      for (const name of MEDIAPIPE_POSE_FILES) {
+        this.emitFile({ type: 'asset', fileName: `mediapipe/pose/${name}`, source: readFileSync(here(`node_modules/@mediapipe/pose/${name}`)) });
+      }
+    },
+  };
+}
+
 export default defineConfig({
   root: here('web'),
   base: './',
@@ -58,7 +77,7 @@ export default defineConfig({
       '@shared': here('shared'),
     },
   },
-  plugins: [jsPsychWithoutDataFonts(), studyServiceWorker()],
+  plugins: [jsPsychWithoutDataFonts(), studyServiceWorker(), mediapipePoseAssets()],
   build: {
     outDir: here('dist'),
     emptyOutDir: true,

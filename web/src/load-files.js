@@ -4,7 +4,8 @@ import { decodeAudio, mixToMono } from './audio/decode-audio.js';
 import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
 
-const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus|webm)$/i;
+const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
+const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv)$/i;
 const ASF = /\.asf$/i;
 // dance-with-melody keeps, beside each dance, a config.json saying where in its music the dance starts.
@@ -37,8 +38,9 @@ export function asfFor(amcName, asfFiles) {
 }
 
 export class FileLoader {
-  constructor({ state, core, player, analyseMusic }) {
+  constructor({ state, core, player, analyseMusic, openVideo }) {
     this.state = state;
+    this.openVideo = openVideo;
     this.core = core;
     this.player = player;
     this.analyseMusic = analyseMusic;
@@ -51,8 +53,8 @@ export class FileLoader {
     const musicStartS = alignment ? musicStartFromConfig(await alignment.text()) : null;
     const motion = files.filter((f) => MOTION.test(f.name) && !(f === alignment && musicStartS !== null));
     for (const f of files) {
-      if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name)) {
-        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON; music: WAV, MP3, OGG, FLAC)`);
+      if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name) && !VIDEO.test(f.name)) {
+        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON; music: WAV, MP3, OGG, FLAC; video: WebM, MP4)`);
       }
     }
     if (asfFiles.length && !motion.some((f) => /\.amc$/i.test(f.name))) {
@@ -61,9 +63,11 @@ export class FileLoader {
     for (const f of motion) await this.openMotion(f, asfFiles);
     if (audio.length) await this.openMusic(audio[0], musicStartS);
     if (audio.length > 1) this.state.report('warning', `one music file at a time: using ${audio[0].name}`);
+    for (const f of files.filter((f) => VIDEO.test(f.name))) await this.openVideo?.(f);
   }
 
-  async openMotion(file, asfFiles) {
+  /** `extra` is merged into the take (a video take's video facts). */
+  async openMotion(file, asfFiles, extra = {}) {
     let companion;
     if (/\.amc$/i.test(file.name)) {
       const asf = asfFor(file.name, asfFiles);
@@ -78,7 +82,7 @@ export class FileLoader {
       const bytes = new Uint8Array(await file.arrayBuffer());
       const transfer = [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])];
       const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: file.name, companion }, { transfer });
-      const take = takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') });
+      const take = { ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra };
       // The user's own files replace the built-in demo.
       if (this.state.takes.some((t) => t.source === 'demo')) this.clearDemo();
       this.state.addTake(take);

@@ -29,6 +29,8 @@ import { performerColor } from './view/performer-colors.js';
 import { PoseThumbnails } from './view/pose-thumbnails.js';
 import { StageView } from './view/stage-view.js';
 import { TimelineView } from './view/timeline-view.js';
+import { VideoOpener } from './video/open-video.js';
+import { mountVideoPanel } from './video/video-panel.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -96,12 +98,15 @@ async function analyseMusic(samples, sampleRate, name) {
 
 keepKeyposesCurrent(state, core);
 
-const loader = new FileLoader({ state, core, player, analyseMusic });
+let videoOpener = null;
+const loader = new FileLoader({ state, core, player, analyseMusic, openVideo: (file) => videoOpener.open(file) });
+videoOpener = new VideoOpener({ state, loader, onStills: () => strip.render() });
+mountVideoPanel($('video-panel'), state, videoOpener);
 mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => loader.open(files));
 $('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
-window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core };
+window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener };
 window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
 mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {

@@ -7,7 +7,11 @@ const TITLE = 96;
 
 export async function keyposeSheet({ take, analysis, beats, color, thumbnails }) {
   const keyposes = analysis.keyposes;
-  const rowsCount = Math.max(1, Math.ceil(keyposes.length / COLUMNS));
+  // A video take's cells are twice as wide: its video still beside the skeleton.
+  const stills = take.video?.stills;
+  const cellWidth = stills ? 2 * CELL.width : CELL.width;
+  const columns = stills ? COLUMNS / 2 : COLUMNS;
+  const rowsCount = Math.max(1, Math.ceil(keyposes.length / columns));
   const canvas = document.createElement('canvas');
   canvas.width = MARGIN * 2 + COLUMNS * CELL.width;
   canvas.height = MARGIN * 2 + TITLE + rowsCount * (CELL.height + CELL.caption);
@@ -22,10 +26,21 @@ export async function keyposeSheet({ take, analysis, beats, color, thumbnails })
   g.fillStyle = '#555555';
   const tempo = beats?.tempoBpm ? ` · ${beats.tempoBpm.toFixed(1)} BPM (${beats.source})` : '';
   g.fillText(`${take.durationS.toFixed(1)} s at ${take.fps} fps${tempo} · Keypose Studio`, MARGIN, MARGIN + 62);
+  if (take.video) {
+    g.font = '14px system-ui, sans-serif';
+    g.fillText(`From ${take.video.fileName}: ${take.video.note}`, MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
+  }
 
   keyposes.forEach((k, i) => {
-    const x = MARGIN + (i % COLUMNS) * CELL.width;
-    const y = MARGIN + TITLE + Math.floor(i / COLUMNS) * (CELL.height + CELL.caption);
+    const x0 = MARGIN + (i % columns) * cellWidth;
+    const y = MARGIN + TITLE + Math.floor(i / columns) * (CELL.height + CELL.caption);
+    const still = stills?.get(k.frame);
+    if (still) {
+      const scale = Math.min((CELL.width - 12) / still.width, (CELL.height - 12) / still.height);
+      const [w, h] = [still.width * scale, still.height * scale];
+      g.drawImage(still, x0 + 6 + (CELL.width - 12 - w) / 2, y + 6 + (CELL.height - 12 - h) / 2, w, h);
+    }
+    const x = stills ? x0 + CELL.width : x0;
     const picture = thumbnails.draw(take.positions, Math.min(k.frame, take.frameCount - 1),
       { color, width: CELL.width - 12, height: CELL.height - 12, background: '#f3f4f6' });
     g.drawImage(picture, x + 6, y + 6);
@@ -33,10 +48,10 @@ export async function keyposeSheet({ take, analysis, beats, color, thumbnails })
     g.strokeRect(x + 6, y + 6, CELL.width - 12, CELL.height - 12);
     g.fillStyle = '#111111';
     g.font = '600 17px system-ui, sans-serif';
-    g.fillText(`${i + 1}`, x + 8, y + CELL.height + 18);
+    g.fillText(`${i + 1}`, x0 + 8, y + CELL.height + 18);
     g.font = '15px system-ui, sans-serif';
     g.fillStyle = '#444444';
-    g.fillText(`${(k.frame / analysis.energy.fps).toFixed(2)} s · beat ${k.beat + 1} · ${k.source}`, x + 44, y + CELL.height + 18);
+    g.fillText(`${(k.frame / analysis.energy.fps).toFixed(2)} s · beat ${k.beat + 1} · ${k.source}`, x0 + 44, y + CELL.height + 18);
   });
   return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the sheet could not be drawn'))), 'image/png'));
 }

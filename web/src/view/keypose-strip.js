@@ -50,7 +50,8 @@ export class KeyposeStrip {
       button.type = 'button';
       button.className = 'keypose-thumb';
       button.dataset.time = String(time);
-      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, from the ${k.source} energy`;
+      const seen = take.video ? `, ${Math.round(take.video.confidence[k.frame] * 100)}% of the video's landmarks seen` : '';
+      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, from the ${k.source} energy${seen}`;
       const img = document.createElement('img');
       img.alt = `Keypose ${i + 1} of ${take.name}`;
       img.width = THUMB.width;
@@ -58,6 +59,9 @@ export class KeyposeStrip {
       img.src = this.picture(take, k.frame);
       const caption = document.createElement('span');
       caption.textContent = `${i + 1} · ${time.toFixed(1)}s`;
+      const still = take.video?.stills.get(k.frame);  // a video take's frame beside its pose (web/src/video)
+      if (still) button.append(Object.assign(document.createElement('img'), { className: 'keypose-still', alt: `Video frame of keypose ${i + 1}`, height: THUMB.height, src: still.toDataURL('image/jpeg', 0.85) }));
+      button.classList.toggle('has-still', !!still);
       button.append(img, caption);
       button.addEventListener('click', () => this.onSeek(time));
       row.append(button);

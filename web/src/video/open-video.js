@@ -1,0 +1,176 @@
+// A dance video in, takes out: opens the video, decodes its music, estimates the chosen dancers' poses (or takes
+// them from the cache), hands each dancer's landmarks to the core as a joint take, and keeps stills of the
+// keyposes. The panel (video-panel.js) is its face; analysis is the core's.
+import { StateEvent } from '../app-state.js';
+import { createPoseEstimator, webglRenderer } from './pose-estimator.js';
+import { estimateVideoPoses } from './estimate-video-poses.js';
+import { landmarksToJoints } from './landmarks-to-joints.js';
+import { cacheKey, cachedRun, keepRun } from './pose-cache.js';
+import { hasAudioTrack } from './video-audio.js';
+import { captureStills } from './video-stills.js';
+import { openVideoElement } from './sample-video-frames.js';
+
+export const DEFAULT_RATE = 15;
+
+/** Settings from the page's address (for tests and demos): ?videoRate=5&videoSeconds=4&videoModel=0. */
+export function videoOptionsFromUrl(search = location.search) {
+  const p = new URLSearchParams(search);
+  const number = (name, fallback) => (Number(p.get(name)) > 0 ? Number(p.get(name)) : fallback);
+  return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), modelComplexity: p.get('videoModel') === '0' ? 0 : 1 };
+}
+
+export class VideoOpener {
+  constructor({ state, loader, onStills }) {
+    this.state = state;
+    this.loader = loader;
+    this.onStills = onStills;
+    this.options = videoOptionsFromUrl();
+    this.current = null;   // {file, url, width, height, duration}
+    this.picks = [];       // [{x, y}] in 0..1 of the frame: the dancers the user clicked
+    this.abort = null;
+    this.listeners = new Set();
+    this.measured = null;  // {secondsPerFrame, renderer} of the last run
+    state.on(StateEvent.KEYPOSES, () => this.keepStills());
+  }
+
+  onChange(listener) { this.listeners.add(listener); }
+  changed(progress = null) { for (const l of this.listeners) l(this, progress); }
+  get running() { return !!this.abort; }
+
+  async open(file) {
+    const url = URL.createObjectURL(file);
+    let video;
+    try {
+      video = await openVideoElement(url, file.name);
+    } catch (error) {
+      URL.revokeObjectURL(url);
+      // An audio-only WebM is music.
+      if (/no picture/.test(error.message) && await hasAudioTrack(file)) return this.loader.openMusic(file);
+      this.state.report('error', error.message);
+      return;
+    }
+    this.stop();
+    this.current = { file, url, width: video.videoWidth, height: video.videoHeight, duration: video.duration };
+    video.removeAttribute('src');
+    this.picks = [];
+    this.state.report('info', `${file.name}: video, ${video.videoWidth}×${video.videoHeight}, ${video.duration.toFixed(1)} s. Several people in view? Click the dancer in the video (two for a couple), then Find poses.`);
+    this.changed();
+    if (await hasAudioTrack(file)) {
+      await this.loader.openMusic(file);
+    } else {
+      this.state.report('warning', `${file.name}: the video has no sound track, so there is no music and no beat grid; tap the beats along (B) while it plays to find keyposes.`);
+    }
+    // The same video with the same settings was estimated before: no need to ask.
+    if (await cachedRun(cacheKey(file, this.settings(null)))) await this.findPoses();
+    this.changed();
+  }
+
+  settings(pick) {
+    return { rate: this.options.rate, maxSeconds: this.options.maxSeconds, pick };
+  }
+
+  pick(point) {
+    if (this.running || !this.current) return;
+    this.picks = [...this.picks, point].slice(-2);
+    this.changed();
+  }
+
+  clearPicks() {
+    this.picks = [];
+    this.changed();
+  }
+
+  setRate(rate) {
+    this.options = { ...this.options, rate };
+    this.changed();
+  }
+
+  stop() {
+    this.abort?.abort();
+  }
+
+  /** Estimates (or reads from the cache) each picked dancer's poses, or the one person's, and adds their takes. */
+  async findPoses() {
+    if (!this.current || this.running) return;
+    const { file, url } = this.current;
+    const who = this.picks.length ? this.picks : [null];
+    this.abort = new AbortController();
+    const signal = this.abort.signal;
+    let estimator = null;
+    let video = null;
+    try {
+      for (const [i, pick] of who.entries()) {
+        const key = cacheKey(file, this.settings(pick));
+        let run = await cachedRun(key);
+        if (run) {
+          this.state.report('info', `${file.name}: poses from the browser's cache (estimated before at ${run.rate} fps).`);
+        } else {
+          if (!estimator) {
+            this.changed({ done: 0, total: 1, label: 'Loading the pose estimator…' });
+            estimator = await createPoseEstimator({ modelComplexity: this.options.modelComplexity });
+            video = await openVideoElement(url, file.name);
+          }
+          const label = who.length > 1 ? `Dancer ${i + 1}: estimating poses` : 'Estimating poses';
+          run = await estimateVideoPoses({ video, estimator, ...this.settings(pick), signal,
+            onProgress: (done, total) => this.changed({ done, total, label: `${label}: frame ${done} of ${total}` }) });
+          this.measured = { secondsPerFrame: run.secondsPerFrame, renderer: webglRenderer(), frames: run.times.length };
+          if (!run.stopped) await keepRun(key, run);
+        }
+        await this.addTake(run, who.length > 1 ? i + 1 : null);
+        if (signal.aborted) break;
+      }
+    } catch (error) {
+      this.state.report('error', `${file.name}: poses could not be estimated: ${error.message}`);
+    } finally {
+      estimator?.close();
+      if (video) video.removeAttribute('src');
+      this.abort = null;
+      this.changed();
+    }
+  }
+
+  async addTake(run, dancer) {
+    const { file, url } = this.current;
+    const frames = run.times.length;
+    const base = file.name.replace(/\.[^.]+$/, '');
+    const name = dancer ? `${base} · dancer ${dancer}` : base;
+    const { json, confidence, confidentFrames } = landmarksToJoints(run.landmarks, { fps: run.rate, subject: name });
+    if (run.stopped) this.state.report('warning', `${file.name}: stopped after ${frames} frames; the take is those ${(frames / run.rate).toFixed(1)} s.`);
+    if (confidentFrames === 0) {
+      this.state.report('error', `${file.name}: no person found in ${frames} frames of the video${dancer ? ' where you clicked' : ''}; no take was made.`);
+      return;
+    }
+    const share = confidentFrames / frames;
+    const note = `${confidentFrames} of ${frames} frames (${Math.round(share * 100)}%) have a confident pose; depth is estimated from one camera and travel across the floor is not measured (the pose is centred on the hips).`;
+    const jsonFile = new File([JSON.stringify(json)], `${name}.json`, { type: 'application/json' });
+    await this.loader.openMotion(jsonFile, [], {
+      video: { url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map() },
+    });
+    this.state.report('info', `${name}: ${note}`);
+  }
+
+  /** Captures the stills of the video takes' keyposes that are not captured yet, then lets the strip redraw. */
+  async keepStills() {
+    if (this.capturing) { this.captureAgain = true; return; }
+    this.capturing = true;
+    this.captureAgain = false;
+    try {
+      for (const take of this.state.takes) {
+        const analysis = this.state.keyposes.get(take.id);
+        if (!take.video || !analysis) continue;
+        const { boxes, stills } = take.video;
+        const wanted = analysis.keyposes.map((k) => k.frame).filter((f) => !stills.has(f)).map((f) => ({
+          key: f, time: f / take.fps, box: boxes && Number.isFinite(boxes[f * 4]) ? { x: boxes[f * 4], y: boxes[f * 4 + 1], width: boxes[f * 4 + 2], height: boxes[f * 4 + 3] } : undefined,
+        }));
+        if (!wanted.length) continue;
+        for (const [f, still] of await captureStills(take.video.url, wanted)) stills.set(f, still);
+        this.onStills?.();
+      }
+    } catch (error) {
+      this.state.report('warning', `video stills could not be made: ${error.message}`);
+    } finally {
+      this.capturing = false;
+    }
+    if (this.captureAgain) this.keepStills();
+  }
+}

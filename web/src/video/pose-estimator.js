@@ -1,0 +1,52 @@
+// MediaPipe Pose (BlazePose GHUM, @mediapipe/pose) served from the app's own origin: its script, wasm, graph and
+// model are copied into dist/mediapipe/pose/ by vite.config.js and found through locateFile, so nothing is
+// fetched from elsewhere. Its solution API needs the page's DOM (script tags, a WebGL canvas), so it runs on the
+// page, not in a worker; the caller hands it one frame at a time and yields between frames.
+const ASSETS = './mediapipe/pose/';
+
+let scriptLoaded = null;
+
+function loadScript() {
+  scriptLoaded ??= new Promise((resolve, reject) => {
+    const script = document.createElement('script');
+    script.src = new URL(`${ASSETS}pose.js`, document.baseURI).href;
+    script.onload = () => (window.Pose ? resolve(window.Pose) : reject(new Error('the pose estimator did not load')));
+    script.onerror = () => { scriptLoaded = null; reject(new Error('the pose estimator could not be loaded from this site')); };
+    document.head.append(script);
+  });
+  return scriptLoaded;
+}
+
+/** WebGL is what MediaPipe runs its model on (software WebGL when there is no GPU); null when there is none. */
+export function webglRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
+  if (!gl) return null;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+}
+
+/**
+ * A pose estimator for one run over a video.
+ * @param {{modelComplexity?: 0|1}} options 0 = lite (fastest), 1 = full
+ * @returns {Promise<{estimate(image): Promise<{world: Array|null, image: Array|null}>, close(): void}>}
+ *   world: 33 landmarks {x, y, z, visibility} in metres, hip-centred, Y down; image: the same in 0..1 image units.
+ */
+export async function createPoseEstimator({ modelComplexity = 1 } = {}) {
+  if (!webglRenderer()) throw new Error('this browser has no WebGL, which the pose estimator needs');
+  const Pose = await loadScript();
+  const pose = new Pose({ locateFile: (file) => new URL(`${ASSETS}${file}`, document.baseURI).href });
+  // No smoothing here: frames are sampled sparsely; the core's filters smooth and fill gaps.
+  pose.setOptions({ modelComplexity, smoothLandmarks: false, enableSegmentation: false, selfieMode: false,
+    minDetectionConfidence: 0.5, minTrackingConfidence: 0.5 });
+  let latest = null;
+  pose.onResults((results) => { latest = results; });
+  await pose.initialize();
+  return {
+    async estimate(image) {
+      latest = null;
+      await pose.send({ image });
+      return { world: latest?.poseWorldLandmarks ?? null, image: latest?.poseLandmarks ?? null };
+    },
+    close() { pose.close(); },
+  };
+}

@@ -1,0 +1,45 @@
+// Following one chosen person through a video with several people in it: the estimator sees only a region of
+// the frame around that person, and the region follows the person's landmarks from frame to frame, so a
+// passer-by elsewhere in the picture is never looked at. Boxes are {x, y, width, height} in 0..1 of the frame.
+// Pure: no DOM, tested in node.
+
+const FIRST_BOX_WIDTH = 0.6;  // of the frame's height: a standing person, arms out, fits
+const MARGIN = 1.6;           // the next box is the landmarks' bounding square grown by this factor
+const MIN_SIDE = 0.25;        // of the frame's height: never shrink onto a part of the body
+
+const clamp01 = (v) => Math.min(1, Math.max(0, v));
+
+/** A box from centre and size in frame units, kept inside the frame. */
+function boxAround(cx, cy, width, height) {
+  const w = Math.min(1, width);
+  const h = Math.min(1, height);
+  return { x: clamp01(Math.min(cx - w / 2, 1 - w)), y: clamp01(Math.min(cy - h / 2, 1 - h)), width: w, height: h };
+}
+
+/** The region first searched for the person the user clicked at `point` ({x, y} in 0..1): a full-height band. */
+export function firstBox(point, aspect) {
+  return boxAround(point.x, 0.5, FIRST_BOX_WIDTH / aspect, 1);
+}
+
+/**
+ * The region for the next frame from this frame's image landmarks (0..1 of `box`, as the estimator gives them
+ * for the cropped picture); `box` itself when no landmark was seen (the person is looked for there again).
+ * @param {Array<{x, y, visibility}>|null} landmarks
+ * @param {{x, y, width, height}} box the region the landmarks were found in
+ * @param {number} aspect the frame's width / height
+ */
+export function nextBox(landmarks, box, aspect, minVisibility = 0.5) {
+  const seen = (landmarks ?? []).filter((p) => (p.visibility ?? 1) >= minVisibility);
+  if (seen.length < 4) return box;
+  const xs = seen.map((p) => box.x + p.x * box.width);
+  const ys = seen.map((p) => box.y + p.y * box.height);
+  const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+  // A square in pixels: side in frame-height units.
+  const side = Math.max(MIN_SIDE, MARGIN * Math.max((x1 - x0) * aspect, y1 - y0));
+  return boxAround((x0 + x1) / 2, (y0 + y1) / 2, side / aspect, side);
+}
+
+/** The box as the image landmarks' frame: a landmark's position in the whole frame. */
+export function toFrame(point, box) {
+  return { x: box.x + point.x * box.width, y: box.y + point.y * box.height };
+}

@@ -1,0 +1,86 @@
+// The video beside the 3D stage: plays in step with the app's playback clock (the music drives the clock, the
+// video follows it, as the skeleton does), lets the user click the dancer(s) to follow, choose the sample rate,
+// start and stop pose estimation, and says plainly what one camera cannot know.
+import { StateEvent } from '../app-state.js';
+
+const RATES = [5, 10, 15, 25, 30];
+const DRIFT_S = 0.12;  // a playing video further than this from the clock is put back
+
+function element(tag, props = {}, ...children) {
+  const e = Object.assign(document.createElement(tag), props);
+  e.append(...children);
+  return e;
+}
+
+export function mountVideoPanel(panel, state, opener) {
+  const title = element('span', { className: 'video-title' });
+  const video = element('video', { muted: true, playsInline: true, preload: 'auto', className: 'video-picture' });
+  video.setAttribute('aria-label', 'The dance video');
+  const marks = element('div', { className: 'video-picks' });
+  const frame = element('div', { className: 'video-frame', title: 'Click a dancer to follow (two for a couple)' }, video, marks);
+  const rate = element('select', { id: 'video-rate', title: 'Frames per second at which the video is sampled for poses' },
+    ...RATES.map((r) => element('option', { value: String(r), textContent: `${r} fps` })));
+  const find = element('button', { type: 'button', id: 'video-find', textContent: 'Find poses' });
+  const stop = element('button', { type: 'button', id: 'video-stop', className: 'small', textContent: 'Stop' });
+  const clear = element('button', { type: 'button', id: 'video-clear-picks', className: 'small', textContent: 'Whole frame' });
+  clear.title = 'Forget the clicked dancers: one person, found anywhere in the frame';
+  const progress = element('progress', { id: 'video-progress', max: 1, value: 0 });
+  const status = element('p', { id: 'video-status', className: 'muted' });
+  const note = element('p', { className: 'video-note', textContent: 'Poses from video: depth is estimated from one camera, and travel across the floor is not measured (each pose is centred on the hips).' });
+  panel.replaceChildren(title, frame, element('div', { className: 'video-controls' },
+    element('label', {}, 'Rate ', rate), find, stop, clear), progress, status, note);
+
+  rate.addEventListener('change', () => opener.setRate(Number(rate.value)));
+  find.addEventListener('click', () => opener.findPoses());
+  stop.addEventListener('click', () => opener.stop());
+  clear.addEventListener('click', () => opener.clearPicks());
+  frame.addEventListener('click', (e) => {
+    const r = video.getBoundingClientRect();
+    opener.pick({ x: (e.clientX - r.left) / r.width, y: (e.clientY - r.top) / r.height });
+  });
+
+  // Which video shows: the selected take's, else the one just opened.
+  const shown = () => state.selectedTake?.video?.url ?? opener.current?.url ?? null;
+  const showVideo = () => {
+    const url = shown();
+    panel.hidden = !url;
+    if (url && video.src !== url) { video.src = url; video.currentTime = state.time; }
+  };
+  const render = (o, step) => {
+    showVideo();
+    if (!o.current) return;
+    title.textContent = o.current.file.name;  // a file name is text
+    if (!RATES.includes(o.options.rate)) rate.append(element('option', { value: String(o.options.rate), textContent: `${o.options.rate} fps` }));
+    rate.value = String(o.options.rate);
+    rate.disabled = find.disabled = clear.disabled = o.running;
+    stop.disabled = !o.running;
+    progress.value = step ? step.done / step.total : 0;
+    progress.hidden = !o.running;
+    const picks = o.picks.length ? `${o.picks.length === 1 ? 'one dancer' : 'two dancers'} picked` : 'one person, anywhere in the frame';
+    const take = state.selectedTake?.video ? state.selectedTake : null;
+    status.textContent = step?.label ?? (take ? take.video.note : `Following: ${picks}.`);
+    marks.replaceChildren(...o.picks.map((p, i) => {
+      const mark = element('span', { className: 'video-pick', textContent: String(i + 1) });
+      Object.assign(mark.style, { left: `${p.x * 100}%`, top: `${p.y * 100}%` });  // CSSOM: allowed by the CSP
+      return mark;
+    }));
+  };
+  opener.onChange(render);
+  state.on(StateEvent.SELECTION, () => render(opener));
+  state.on(StateEvent.TAKES, () => render(opener));
+
+  // Following the clock.
+  state.on(StateEvent.PLAYING, () => {
+    video.playbackRate = state.speed;
+    video.currentTime = state.time;
+    if (state.playing) video.play().catch(() => {});
+    else video.pause();
+  });
+  state.on(StateEvent.TIME, () => {
+    if (panel.hidden || !Number.isFinite(video.duration)) return;
+    const t = Math.min(state.time, video.duration);
+    if (!state.playing ? Math.abs(video.currentTime - t) > 1e-3 : Math.abs(video.currentTime - t) > DRIFT_S) video.currentTime = t;
+  });
+  render(opener);
+  return { video };
+}
