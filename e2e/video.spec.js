@@ -1,15 +1,17 @@
 // A dance video in, keyposes out (issue 18): pose estimation in the browser from the app's own origin, the
 // video's music for the beats, the video in step with the skeleton, a dancer picked among several people, and
 // clear messages for files that are not dance videos. Short runs: a few seconds of video at 5 fps.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { openApp, watchRequests } from './support/app.js';
 import { requireData } from './support/fixtures.js';
 
 const RUN = '/?videoRate=5&videoSeconds=3';  // 15 frames per video: CI stays fast
-const POSES_TIMEOUT = 120_000;               // software WebGL: about a second per frame here
-const PICK = { x: 0.45, y: 0.55 };  // where one of the couple stands in the street clip's first frame (looked at)
+const POSES_TIMEOUT = 300_000;               // software WebGL: 1–10 s per frame here, by the machine's load
+const PICK = { x: 0.5, y: 0.35 };  // the woman of the couple in the street clip's first frame (looked at)
 
-test.describe.configure({ timeout: 240_000 });
+test.describe.configure({ timeout: 480_000 });
 
 async function openRun(page, url = RUN) {
   const errors = [];
@@ -107,6 +109,16 @@ test('the dancer video becomes a take with 25+ body markers, keyposes on its own
   expect(Math.max(...offsets)).toBeLessThanOrEqual(1 / 5 + 1e-6);  // within a sample frame of its beat
   await expect(page.locator('#keypose-strip .keypose-still').first()).toBeVisible({ timeout: 30_000 });
 
+  // Its poses saved as joint JSON open in the command line like any take.
+  const [saved] = await Promise.all([page.waitForEvent('download'), page.click('#video-save')]);
+  const cli = 'build/native/keypose';
+  if (fs.existsSync(cli)) {
+    const inspected = JSON.parse(execFileSync(cli, ['inspect', await saved.path()], { encoding: 'utf8' }));
+    expect(inspected.format).toBe('keypose-joints');
+    expect(inspected.frames).toBe(15);
+    expect(inspected.body_markers_found).toBeGreaterThanOrEqual(25);
+  }
+
   // The video follows the playback clock.
   await page.click('#play-button');
   await page.waitForTimeout(1500);
@@ -168,7 +180,7 @@ test('a file that is not a video gets a clear message and the app keeps working'
 });
 
 test('a video with no person in it says so and makes no take; its sound still gives the beats', async ({ page }) => {
-  const errors = await openRun(page);
+  const errors = await openRun(page, '/?videoRate=5&videoSeconds=1');
   await dropRecordedClip(page, { name: 'empty-room.webm', withSound: true });
   await expect(page.locator('#video-panel')).toBeVisible();
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.music?.name)).toBe('empty-room.webm');

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 
 #include "core/io/read_asf_amc.h"
 #include "core/io/read_bvh.h"
@@ -37,6 +38,16 @@ bool starts_with_json_object(ByteView bytes) {
   return false;
 }
 
+// A dance video (WebM/Matroska by its EBML header, MP4/QuickTime by its 'ftyp' box, or by its extension):
+// poses are estimated from video in the app (web/src/video), not here.
+bool looks_like_video(ByteView bytes, const std::string& ext) {
+  const bool ebml = bytes.size >= 4 && bytes.data[0] == 0x1A && bytes.data[1] == 0x45 &&
+                    bytes.data[2] == 0xDF && bytes.data[3] == 0xA3;
+  const bool ftyp = bytes.size >= 8 && std::memcmp(bytes.data + 4, "ftyp", 4) == 0;
+  return ebml || ftyp || ext == "webm" || ext == "mp4" || ext == "mov" || ext == "m4v" || ext == "mkv" ||
+         ext == "avi";
+}
+
 }  // namespace
 
 MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name) {
@@ -58,6 +69,10 @@ MotionFormat detect_motion_format(ByteView bytes, const std::string& file_name) 
 
 Result<Take> read_take(ByteView bytes, const std::string& file_name, ByteView companion) {
   if (bytes.size == 0) return make_error(ErrorCode::kEmptyInput, "the file is empty");
+  if (looks_like_video(bytes, extension_of(file_name)))
+    return make_error(ErrorCode::kUnsupportedFormat,
+                      "a video: poses are estimated from video by the app (open it in Keypose Studio in the "
+                      "browser); the take exported from there (TRC or JSON) opens here like any other");
   Result<Take> take = make_error(ErrorCode::kUnsupportedFormat, "");
   switch (detect_motion_format(bytes, file_name)) {
     case MotionFormat::kC3d:

@@ -2,6 +2,7 @@
 // them from the cache), hands each dancer's landmarks to the core as a joint take, and keeps stills of the
 // keyposes. The panel (video-panel.js) is its face; analysis is the core's.
 import { StateEvent } from '../app-state.js';
+import { downloadText, safeFileName } from '../export/download.js';
 import { createPoseEstimator, webglRenderer } from './pose-estimator.js';
 import { estimateVideoPoses } from './estimate-video-poses.js';
 import { landmarksToJoints } from './landmarks-to-joints.js';
@@ -142,11 +143,18 @@ export class VideoOpener {
     }
     const share = confidentFrames / frames;
     const note = `${confidentFrames} of ${frames} frames (${Math.round(share * 100)}%) have a confident pose; depth is estimated from one camera and travel across the floor is not measured (the pose is centred on the hips).`;
-    const jsonFile = new File([JSON.stringify(json)], `${name}.json`, { type: 'application/json' });
+    const joints = JSON.stringify(json);
+    const jsonFile = new File([joints], `${name}.json`, { type: 'application/json' });
     await this.loader.openMotion(jsonFile, [], {
-      video: { url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map() },
+      video: { url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
     });
     this.state.report('info', `${name}: ${note}`);
+  }
+
+  /** Saves the selected video take's poses as joint JSON: the file the CLI and the app open like any other take. */
+  saveJoints() {
+    const take = this.state.selectedTake;
+    if (take?.video) downloadText(take.video.joints, `${safeFileName(take.name)}-joints.json`, 'application/json');
   }
 
   /** Captures the stills of the video takes' keyposes that are not captured yet, then lets the strip redraw. */

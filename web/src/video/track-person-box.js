@@ -3,7 +3,7 @@
 // passer-by elsewhere in the picture is never looked at. Boxes are {x, y, width, height} in 0..1 of the frame.
 // Pure: no DOM, tested in node.
 
-const FIRST_BOX_WIDTH = 0.6;  // of the frame's height: a standing person, arms out, fits
+const FIRST_BOX_WIDTH = 0.45;  // of the frame's height: a standing person fits, the people beside mostly do not
 const MARGIN = 1.6;           // the next box is the landmarks' bounding square grown by this factor
 const MIN_SIDE = 0.25;        // of the frame's height: never shrink onto a part of the body
 

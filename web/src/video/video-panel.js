@@ -24,16 +24,19 @@ export function mountVideoPanel(panel, state, opener) {
   const stop = element('button', { type: 'button', id: 'video-stop', className: 'small', textContent: 'Stop' });
   const clear = element('button', { type: 'button', id: 'video-clear-picks', className: 'small', textContent: 'Whole frame' });
   clear.title = 'Forget the clicked dancers: one person, found anywhere in the frame';
+  const save = element('button', { type: 'button', id: 'video-save', className: 'small', textContent: 'Save poses (JSON)' });
+  save.title = 'The selected video take\'s joints as JSON, which the keypose command line and the app open like any take';
   const progress = element('progress', { id: 'video-progress', max: 1, value: 0 });
   const status = element('p', { id: 'video-status', className: 'muted' });
   const note = element('p', { className: 'video-note', textContent: 'Poses from video: depth is estimated from one camera, and travel across the floor is not measured (each pose is centred on the hips).' });
   panel.replaceChildren(title, frame, element('div', { className: 'video-controls' },
-    element('label', {}, 'Rate ', rate), find, stop, clear), progress, status, note);
+    element('label', {}, 'Rate ', rate), find, stop, clear, save), progress, status, note);
 
   rate.addEventListener('change', () => opener.setRate(Number(rate.value)));
   find.addEventListener('click', () => opener.findPoses());
   stop.addEventListener('click', () => opener.stop());
   clear.addEventListener('click', () => opener.clearPicks());
+  save.addEventListener('click', () => opener.saveJoints());
   frame.addEventListener('click', (e) => {
     const r = video.getBoundingClientRect();
     opener.pick({ x: (e.clientX - r.left) / r.width, y: (e.clientY - r.top) / r.height });
@@ -58,6 +61,7 @@ export function mountVideoPanel(panel, state, opener) {
     progress.hidden = !o.running;
     const picks = o.picks.length ? `${o.picks.length === 1 ? 'one dancer' : 'two dancers'} picked` : 'one person, anywhere in the frame';
     const take = state.selectedTake?.video ? state.selectedTake : null;
+    save.disabled = !take;
     status.textContent = step?.label ?? (take ? take.video.note : `Following: ${picks}.`);
     marks.replaceChildren(...o.picks.map((p, i) => {
       const mark = element('span', { className: 'video-pick', textContent: String(i + 1) });
