@@ -73,3 +73,12 @@ test('the person box stays inside the frame at its edge', () => {
   const box = firstBox({ x: 0.98, y: 0.5 }, 16 / 9);
   assert.ok(box.x >= 0 && box.x + box.width <= 1 + 1e-9);
 });
+
+test('the person box grows slowly and ignores guessed landmarks outside it, so it cannot jump to a passer-by', () => {
+  const aspect = 16 / 9;
+  const box = { x: 0.4, y: 0.2, width: 0.2, height: 0.36 };  // side 0.36 of the frame's height
+  const spread = [{ x: -3, y: 0, visibility: 1 }, { x: 4, y: 1, visibility: 1 }, { x: 0.5, y: 0.5, visibility: 1 }, { x: 0.5, y: 0.9, visibility: 1 }];
+  const next = nextBox(spread, box, aspect);
+  assert.ok(next.height <= 1.25 * 0.36 + 1e-9, `height ${next.height}`);
+  assert.ok(next.x >= 0.4 - 0.2 && next.x + next.width <= 0.6 + 0.2, `x ${next.x}..${next.x + next.width}`);
+});

@@ -117,7 +117,7 @@ export class VideoOpener {
           this.measured = { secondsPerFrame: run.secondsPerFrame, renderer: webglRenderer(), frames: run.times.length };
           if (!run.stopped) await keepRun(key, run);
         }
-        await this.addTake(run, who.length > 1 ? i + 1 : null);
+        await this.addTake(run, who.length > 1 ? i + 1 : null, key);
         if (signal.aborted) break;
       }
     } catch (error) {
@@ -130,8 +130,10 @@ export class VideoOpener {
     }
   }
 
-  async addTake(run, dancer) {
+  async addTake(run, dancer, key) {
     const { file, url } = this.current;
+    // Estimating the same video and dancer again replaces its take rather than adding a twin.
+    for (const t of this.state.takes.filter((t) => t.video?.key === key)) this.state.removeTake(t.id);
     const frames = run.times.length;
     const base = file.name.replace(/\.[^.]+$/, '');
     const name = dancer ? `${base} · dancer ${dancer}` : base;
@@ -146,7 +148,7 @@ export class VideoOpener {
     const joints = JSON.stringify(json);
     const jsonFile = new File([joints], `${name}.json`, { type: 'application/json' });
     await this.loader.openMotion(jsonFile, [], {
-      video: { url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
+      video: { key, url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
     });
     this.state.report('info', `${name}: ${note}`);
   }

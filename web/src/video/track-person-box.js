@@ -6,6 +6,7 @@
 const FIRST_BOX_WIDTH = 0.45;  // of the frame's height: a standing person fits, the people beside mostly do not
 const MARGIN = 1.6;           // the next box is the landmarks' bounding square grown by this factor
 const MIN_SIDE = 0.25;        // of the frame's height: never shrink onto a part of the body
+const GROWTH = 1.25;          // a region grows slowly: a sudden large box is someone else's limbs, not the dancer
 
 const clamp01 = (v) => Math.min(1, Math.max(0, v));
 
@@ -31,11 +32,13 @@ export function firstBox(point, aspect) {
 export function nextBox(landmarks, box, aspect, minVisibility = 0.5) {
   const seen = (landmarks ?? []).filter((p) => (p.visibility ?? 1) >= minVisibility);
   if (seen.length < 4) return box;
-  const xs = seen.map((p) => box.x + p.x * box.width);
-  const ys = seen.map((p) => box.y + p.y * box.height);
+  // Landmarks outside the region are the estimator's guesses: they may not pull the region onto someone else.
+  const xs = seen.map((p) => box.x + clamp01(p.x) * box.width);
+  const ys = seen.map((p) => box.y + clamp01(p.y) * box.height);
   const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
-  // A square in pixels: side in frame-height units.
-  const side = Math.max(MIN_SIDE, MARGIN * Math.max((x1 - x0) * aspect, y1 - y0));
+  // A square in pixels (side in frame-height units) that grows by at most GROWTH a frame.
+  const previous = Math.max(box.width * aspect, box.height);
+  const side = Math.min(GROWTH * previous, Math.max(MIN_SIDE, MARGIN * Math.max((x1 - x0) * aspect, y1 - y0)));
   return boxAround((x0 + x1) / 2, (y0 + y1) / 2, side / aspect, side);
 }
 
