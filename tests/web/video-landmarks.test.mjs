@@ -55,15 +55,16 @@ test('a frame without a pose (NaN) is all null with confidence 0', () => {
   assert.equal(json.fps, 5);
 });
 
-test('the person box starts as a full-height band around the click and follows the landmarks', () => {
+test('the person box starts as a narrow full-height band around the click and follows the landmarks', () => {
   const aspect = 16 / 9;
   const box = firstBox({ x: 0.7, y: 0.4 }, aspect);
   assert.equal(box.height, 1);
+  assert.ok(box.width < 0.3);
   assert.ok(Math.abs(box.x + box.width / 2 - 0.7) < 1e-9);
   // A person in the box's middle, half the frame tall.
   const person = [{ x: 0.5, y: 0.25, visibility: 1 }, { x: 0.4, y: 0.75, visibility: 1 }, { x: 0.6, y: 0.75, visibility: 1 }, { x: 0.5, y: 0.5, visibility: 1 }];
   const next = nextBox(person, box, aspect);
-  assert.ok(next.height < 1 && next.height > 0.5, `height ${next.height}`);
+  assert.ok(next.height <= 0.8 && next.height > 0.5, `height ${next.height}`);
   assert.ok(Math.abs(next.x + next.width / 2 - 0.7) < 1e-6);
   assert.deepEqual(nextBox(null, box, aspect), box);
   assert.deepEqual(nextBox(person.map((p) => ({ ...p, visibility: 0.1 })), box, aspect), box);

@@ -3,9 +3,10 @@
 // passer-by elsewhere in the picture is never looked at. Boxes are {x, y, width, height} in 0..1 of the frame.
 // Pure: no DOM, tested in node.
 
-const FIRST_BOX_WIDTH = 0.45;  // of the frame's height: a standing person fits, the people beside mostly do not
-const MARGIN = 1.6;           // the next box is the landmarks' bounding square grown by this factor
+const MARGIN = 1.4;           // the next box is the landmarks' bounding square grown by this factor
 const MIN_SIDE = 0.25;        // of the frame's height: never shrink onto a part of the body
+const FIRST_BAND_WIDTH = 0.45;  // of the frame's height: a standing person fits, the people beside mostly do not
+const MAX_SIDE = 0.8;         // of the frame's height: the whole street is never looked at
 const GROWTH = 1.25;          // a region grows slowly: a sudden large box is someone else's limbs, not the dancer
 
 const clamp01 = (v) => Math.min(1, Math.max(0, v));
@@ -17,9 +18,10 @@ function boxAround(cx, cy, width, height) {
   return { x: clamp01(Math.min(cx - w / 2, 1 - w)), y: clamp01(Math.min(cy - h / 2, 1 - h)), width: w, height: h };
 }
 
-/** The region first searched for the person the user clicked at `point` ({x, y} in 0..1): a full-height band. */
+/** The region first searched for the person the user clicked at `point` ({x, y} in 0..1): a full-height band
+ * (the estimator's detector finds a whole person in it better than in a square that cuts the legs). */
 export function firstBox(point, aspect) {
-  return boxAround(point.x, 0.5, FIRST_BOX_WIDTH / aspect, 1);
+  return boxAround(point.x, 0.5, FIRST_BAND_WIDTH / aspect, 1);
 }
 
 /**
@@ -38,7 +40,7 @@ export function nextBox(landmarks, box, aspect, minVisibility = 0.5) {
   const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
   // A square in pixels (side in frame-height units) that grows by at most GROWTH a frame.
   const previous = Math.max(box.width * aspect, box.height);
-  const side = Math.min(GROWTH * previous, Math.max(MIN_SIDE, MARGIN * Math.max((x1 - x0) * aspect, y1 - y0)));
+  const side = Math.min(MAX_SIDE, GROWTH * previous, Math.max(MIN_SIDE, MARGIN * Math.max((x1 - x0) * aspect, y1 - y0)));
   return boxAround((x0 + x1) / 2, (y0 + y1) / 2, side / aspect, side);
 }
 
