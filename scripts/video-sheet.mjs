@@ -1,6 +1,5 @@
 // Makes the README's pictures of the dance-video path (issue 18) and measures it: opens the 25 s dancer clip in the
-// built app (served at PORT), estimates its poses, saves the keypose sheet of video stills and a screenshot in
-// docs/, and prints the seconds per frame, the share of confident frames and the keyposes found.
+// built app (served at PORT), estimates its poses, saves the keypose sheet of video stills in docs/, and prints the seconds per frame, the share of confident frames and the keyposes found.
 //   PORT=8109 npx vite preview --port 8109 &  node scripts/video-sheet.mjs [rate]
 // Takes a while on a machine without a GPU (software WebGL): 125 frames at 5 fps.
 import fs from 'node:fs';
@@ -43,7 +42,4 @@ await page.waitForTimeout(1000);
 const download = page.waitForEvent('download');
 await page.click('#export-sheet');
 fs.copyFileSync(await (await download).path(), path.join(repo, 'docs/video-keypose-sheet.png'));
-await page.evaluate(() => window.keyposeStudio.player.seek(6));
-await page.waitForTimeout(1500);
-await page.screenshot({ path: path.join(repo, 'docs/screenshot-video.png') });
 await browser.close();
