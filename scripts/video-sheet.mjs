@@ -1,5 +1,6 @@
-// Makes the README's pictures of the dance-video path (issue 18) and measures it: opens the 25 s dancer clip in the
-// built app (served at PORT), estimates its poses, saves the keypose sheet of video stills in docs/, and prints the seconds per frame, the share of confident frames and the keyposes found.
+// Makes the README's picture of the dance-video path (issue 18) and measures it: opens the 25 s dancer clip in the
+// built app (served at PORT), estimates its poses, saves the keypose sheet of video stills in docs/, and prints
+// the seconds per frame, the share of confident frames and the keyposes found.
 //   PORT=8109 npx vite preview --port 8109 &  node scripts/video-sheet.mjs [rate]
 // Takes a while on a machine without a GPU (software WebGL): 125 frames at 5 fps.
 import fs from 'node:fs';
