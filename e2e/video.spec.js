@@ -204,3 +204,20 @@ test('a video with no sound track says there is no music, and its dancer still b
   await expect(page.locator('#keypose-strip')).toContainText('no beat grid yet');
   expect(errors).toEqual([]);
 });
+
+test('Stop ends the estimation early and keeps the frames found so far as a shorter take', async ({ page }) => {
+  const file = requireData(test, 'video/mgt_dancer_0-25s.webm');
+  const errors = await openRun(page, '/?videoRate=5&videoSeconds=4');
+  await page.setInputFiles('#file-input', file);
+  await expect(page.locator('#video-find')).toBeEnabled();
+  await page.click('#video-find');
+  await expect(page.locator('#video-status')).toContainText('frame 2 of 20', { timeout: POSES_TIMEOUT });
+  await page.click('#video-stop');
+  await expect.poll(() => videoTakes(page), { timeout: 60_000 }).toHaveLength(1);
+  const [take] = await videoTakes(page);
+  expect(take.frameCount).toBeGreaterThanOrEqual(2);
+  expect(take.frameCount).toBeLessThan(20);
+  await expect(page.locator('#status .message.warning').filter({ hasText: 'stopped after' })).toHaveCount(1);
+  await expect(page.locator('#video-find')).toBeEnabled();
+  expect(errors).toEqual([]);
+});
