@@ -31,6 +31,7 @@ export class VideoOpener {
     this.abort = null;
     this.listeners = new Set();
     this.measured = null;  // {secondsPerFrame, renderer} of the last run
+    this.capturing = false;
     state.on(StateEvent.KEYPOSES, () => this.keepStills());
   }
 
@@ -117,7 +118,7 @@ export class VideoOpener {
           this.measured = { secondsPerFrame: run.secondsPerFrame, renderer: webglRenderer(), frames: run.times.length };
           if (!run.stopped) await keepRun(key, run);
         }
-        await this.addTake(run, who.length > 1 ? i + 1 : null, key);
+        await this.addTake(run, { file, url, key, dancer: who.length > 1 ? i + 1 : null });
         if (signal.aborted) break;
       }
     } catch (error) {
@@ -130,8 +131,8 @@ export class VideoOpener {
     }
   }
 
-  async addTake(run, dancer, key) {
-    const { file, url } = this.current;
+  /** `file`, `url`: the video the run is of (another may have been opened meanwhile). */
+  async addTake(run, { file, url, key, dancer }) {
     // Estimating the same video and dancer again replaces its take rather than adding a twin.
     for (const t of this.state.takes.filter((t) => t.video?.key === key)) this.state.removeTake(t.id);
     const frames = run.times.length;
