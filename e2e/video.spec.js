@@ -24,6 +24,8 @@ async function openRun(page, url = RUN) {
 const videoTakes = (page) => page.evaluate(() => window.keyposeStudio.state.takes.filter((t) => t.video).map((t) => ({
   id: t.id, name: t.name, fps: t.fps, frameCount: t.frameCount, found: t.found.reduce((a, b) => a + b, 0),
   confidentShare: t.video.confidentShare, stills: t.video.stills.size,
+  posedShare: t.video.confidence.filter((c) => c > 0).length / t.frameCount,
+  meanSeen: t.video.confidence.reduce((a, b) => a + b, 0) / t.frameCount,
 })));
 
 const messages = (page) => page.evaluate(() => window.keyposeStudio.state.messages.map((m) => `${m.level}: ${m.text}`));
@@ -154,12 +156,18 @@ test('in the street clip the user picks one of the couple: one take, of that dan
   await page.click('#video-find');
   await expect.poll(() => videoTakes(page), { timeout: POSES_TIMEOUT }).toHaveLength(1);
   const [take] = await videoTakes(page);
-  console.log(`street dancer: ${take.found} of 33 markers, ${(take.confidentShare * 100).toFixed(0)}% confident frames`);
+  console.log(`street dancer: ${take.found} of 33 markers, pose in ${(take.posedShare * 100).toFixed(0)}% of frames, ${(take.meanSeen * 100).toFixed(0)}% of landmarks seen, ${(take.confidentShare * 100).toFixed(0)}% frames with all limbs seen`);
   expect(take.found).toBeGreaterThanOrEqual(25);
-  expect(take.confidentShare).toBeGreaterThanOrEqual(0.4);  // 50 % seen here: legs hidden behind the partner
-  // Followed in a region of the frame, never the whole street.
+  // Her legs are often hidden behind her partner (30–60 % of frames have every limb landmark seen, run to run),
+  // but she is found in most frames and most of her landmarks are seen.
+  expect(take.posedShare).toBeGreaterThanOrEqual(0.8);
+  expect(take.meanSeen).toBeGreaterThan(0.6);
+  // Followed in a region around the couple, never the whole street: the passers-by stand left of it.
   const boxes = await page.evaluate(() => Array.from(window.keyposeStudio.state.takes.find((t) => t.video).video.boxes));
-  for (let i = 0; i < boxes.length; i += 4) expect(boxes[i + 2]).toBeLessThan(0.6);
+  for (let i = 0; i < boxes.length; i += 4) {
+    expect(boxes[i + 2]).toBeLessThan(0.6);
+    expect(boxes[i] + boxes[i + 2] / 2).toBeGreaterThan(0.35);
+  }
   expect(errors).toEqual([]);
 });
 
