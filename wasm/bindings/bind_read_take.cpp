@@ -65,8 +65,41 @@ Result<Take> read_take_bytes(const val& bytes, const std::string& file_name, con
   return read_take(data, file_name, extra);
 }
 
-val read_take_js(const val& bytes, const val& file_name, const val& companion,
-                 const val& /*companion_name*/) {
+// The user's mapping fix, {parts: {"left elbow": "label", ...}, scale}, from the options object (absent: none).
+MappingOverride mapping_from_js(const val& options) {
+  MappingOverride out;
+  if (options.isUndefined() || options.isNull() || options.typeOf().as<std::string>() != "object") return out;
+  const val mapping = options["mapping"];
+  if (mapping.isUndefined() || mapping.isNull()) return out;
+  const val parts = mapping["parts"];
+  if (!parts.isUndefined() && !parts.isNull()) {
+    const val keys = val::global("Object").call<val>("keys", parts);
+    for (int i = 0; i < keys["length"].as<int>(); ++i) {
+      const val label = parts[keys[i]];
+      if (label.isString()) out.parts.emplace_back(keys[i].as<std::string>(), label.as<std::string>());
+    }
+  }
+  if (mapping["scale"].isNumber()) out.scale = mapping["scale"].as<double>();
+  return out;
+}
+
+val mapping_object(const BodyMapping& m) {
+  val out = val::object();
+  out.set("rig", m.rig);
+  out.set("parts", string_array(m.parts));
+  out.set("sources", string_array(m.sources));
+  out.set("confidence", float64_from(m.confidence));
+  out.set("missing", string_array(m.missing));
+  out.set("analysesUnavailable", string_array(m.analyses_unavailable));
+  out.set("heightM", m.height_m);
+  out.set("scale", m.scale);
+  out.set("scaleBasis", m.scale_basis);
+  out.set("turnedUpright", m.turned_upright);
+  return out;
+}
+
+// options: {companionName, mapping} (a string, the companion's name, is accepted too).
+val read_take_js(const val& bytes, const val& file_name, const val& companion, const val& options) {
   if (!is_typed_array(bytes, "Uint8Array"))
     return invalid_argument("readTake(bytes, fileName): bytes must be a Uint8Array");
   if (!file_name.isString()) return invalid_argument("readTake(bytes, fileName): fileName must be a string");
@@ -74,6 +107,7 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion,
     return invalid_argument("readTake(..., companion): companion must be a Uint8Array");
   auto take = read_take_bytes(bytes, file_name.as<std::string>(), companion);
   if (!take) return error_object(take.error());
+  take->mapping_override = mapping_from_js(options);
   if (const double needed = prepare_peak_bytes(*take, byte_length(bytes, companion));
       needed > kHeapBudgetBytes)
     return error_object(too_large("a take of " + std::to_string(take->frame_count()) + " frames × " +
@@ -92,6 +126,7 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion,
   t.set("unit", take->source_unit);
   t.set("upAxis", std::string(1, take->source_up_axis));
   t.set("sourceMarkerCount", take->marker_count());
+  t.set("mapping", mapping_object(body->mapping));
   val out = ok_object();
   out.set("take", t);
   return out;

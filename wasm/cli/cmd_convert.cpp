@@ -17,7 +17,7 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf]   body-model markers as TRC or CSV";
+    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf] [--mapping FILE]   body-model markers as TRC or CSV";
 
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");
@@ -48,6 +48,7 @@ int run_convert(const Args& given) {
   Args args = given;
   const auto asf = take_option(args, "--asf");
   const auto sigma_text = take_option(args, "--sigma");
+  const auto mapping = take_option(args, "--mapping");
   if (args.size() != 2) return usage_error(kUsage);
   const std::string& in = args[0];
   const std::string& out = args[1];
@@ -70,7 +71,7 @@ int run_convert(const Args& given) {
     return print_error(make_error(ErrorCode::kInvalidArgument,
                                   out + ": the output's extension says the format: .trc or .csv"));
 
-  auto take = read_take_file(in, asf);
+  auto take = read_take_file(in, asf, mapping);
   if (!take) return print_error(take.error());
   auto body = prepare_body_motion(*take, prepare);
   if (!body) return print_error(make_error(body.error().code, in + ": " + body.error().message));

@@ -1,5 +1,6 @@
 // keypose inspect FILE [--asf SKELETON]: what a mocap file holds and how much of the body model it covers.
 #include <algorithm>
+#include <cmath>
 
 #include "cli/cli_io.h"
 #include "cli/commands.h"
@@ -9,18 +10,21 @@
 namespace keypose::cli {
 namespace {
 
-constexpr const char* kUsage = "inspect FILE [--asf SKELETON.asf]   what a mocap file holds (JSON)";
+constexpr const char* kUsage = "inspect FILE [--asf SKELETON.asf] [--mapping FILE]   what a mocap file holds (JSON)";
 
 int run_inspect(const Args& given) {
   Args args = given;
   const auto asf = take_option(args, "--asf");
+  const auto mapping = take_option(args, "--mapping");
   if (args.size() != 1) return usage_error(kUsage);
-  auto take = read_take_file(args[0], asf);
+  auto take = read_take_file(args[0], asf, mapping);
   if (!take) return print_error(take.error());
   std::vector<std::string> warnings = take->warnings;
   int found = 0;
+  BodyMapping mapped;
   if (auto body = prepare_body_motion(*take)) {
     found = static_cast<int>(body->found.sum());
+    mapped = body->mapping;
     for (const auto& w : body->warnings)
       if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
   } else {
@@ -35,6 +39,8 @@ int run_inspect(const Args& given) {
                      {"unit", take->source_unit},
                      {"up_axis", std::string(1, take->source_up_axis)},
                      {"body_markers_found", found},
+                     {"rig", mapped.rig},
+                     {"height_m", std::round(mapped.height_m * 100) / 100},
                      {"warnings", warnings}});
 }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "cli/cli_io.h"
+#include "core/body/read_mapping_json.h"
 #include "core/io/read_take.h"
 
 namespace keypose::cli {
@@ -15,7 +16,8 @@ std::string asf_path_for_amc(const std::string& amc_path) {
   return dir + base.substr(0, cut) + ".asf";
 }
 
-Result<Take> read_take_file(const std::string& path, const std::optional<std::string>& asf) {
+Result<Take> read_take_file(const std::string& path, const std::optional<std::string>& asf,
+                            const std::optional<std::string>& mapping) {
   auto bytes = read_file_bytes(path);
   if (!bytes) return bytes.error();
   std::vector<std::uint8_t> companion;
@@ -29,6 +31,13 @@ Result<Take> read_take_file(const std::string& path, const std::optional<std::st
   }
   auto take = read_take(*bytes, path, companion);
   if (!take) return make_error(take.error().code, path + ": " + take.error().message);
+  if (mapping) {
+    auto mapping_bytes = read_file_bytes(*mapping);
+    if (!mapping_bytes) return mapping_bytes.error();
+    auto fix = read_mapping_json(*mapping_bytes);
+    if (!fix) return make_error(fix.error().code, *mapping + ": " + fix.error().message);
+    take->mapping_override = std::move(*fix);
+  }
   return take;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,6 +33,13 @@ struct BeatGrid {
   BeatSource source = BeatSource::kMusic;
 };
 
+// A user's fix of the body mapping (core/body/read_mapping_json.h reads it from a small JSON file).
+struct MappingOverride {
+  // keypoint name (core/body/humanoid_keypoints.h: "left elbow", ...) → the file's label for it
+  std::vector<std::pair<std::string, std::string>> parts;
+  double scale = 0;  // factor on the reader's metres; 0: from the rig's proportions
+};
+
 // One performer's motion as read from a file: markers (or virtual markers at joints).
 struct Take {
   MatrixRX positions;               // #frames by 3·#markers (x, y, z per marker), metres, Z up
@@ -43,9 +51,25 @@ struct Take {
   char source_up_axis = 'z';        // the file's up axis before conversion to Z-up
   std::string subject;              // performer name if the file gives one
   std::vector<std::string> warnings;
+  std::vector<int> parents;  // #markers: a joint's parent joint index (-1 a root); empty when no hierarchy
+  MappingOverride mapping_override;  // the user's fix of how this rig maps onto the body (none by default)
   int frame_count() const { return static_cast<int>(positions.rows()); }
   int marker_count() const { return static_cast<int>(labels.size()); }
   double duration_s() const { return fps > 0 ? frame_count() / fps : 0; }
+};
+
+// How a take was mapped onto the body model: what a person needs to trust (or fix) it.
+struct BodyMapping {
+  std::string rig;                   // "Mixamo", "Plug-in Gait markers", ... ("" when not recognised)
+  std::vector<std::string> parts;    // body parts ("left knee", or the body marker "LKNE" for marker sets)
+  std::vector<std::string> sources;  // the file's label mapped to each part ("" when none)
+  std::vector<double> confidence;    // 0..1 per part: 1 a name match, lower for the hierarchy's guesses
+  std::vector<std::string> missing;  // body markers (or parts) the file lacks, in words a person reads
+  std::vector<std::string> analyses_unavailable;  // e.g. "normalisation (no trunk markers)"
+  double height_m = 0;          // standing height estimated from the rig's proportions (first frames)
+  double scale = 1;             // factor applied to the reader's metres (1: none)
+  std::string scale_basis;      // why the scale was chosen
+  bool turned_upright = false;  // the take was rotated so that the head is above the feet
 };
 
 // A take mapped onto the 33-marker body model: columns in body-model order.
@@ -56,6 +80,7 @@ struct BodyMotion {
   double fps = 0;
   double filled_share = 0;  // share of samples filled by gap interpolation
   std::vector<std::string> warnings;
+  BodyMapping mapping;
 };
 
 }  // namespace keypose

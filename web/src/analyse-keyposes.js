@@ -11,13 +11,14 @@ export function keepKeyposesCurrent(state, core) {
   let timer = null;
   const run = async () => {
     const mine = ++generation;
-    const beats = state.beats;
-    if (!beats || beats.times.length < 2) {
+    const takes = [...state.takes].sort((p, q) => (q.id === state.selectedTakeId) - (p.id === state.selectedTakeId));
+    if (!takes.some((t) => state.beatsFor(t)?.times.length >= 2)) {
       state.clearKeyposes();
       return;
     }
-    const takes = [...state.takes].sort((p, q) => (q.id === state.selectedTakeId) - (p.id === state.selectedTakeId));
     for (const take of takes) {
+      const beats = state.beatsFor(take);  // a take without music has its own grid, from its motion
+      if (!beats || beats.times.length < 2) continue;
       const positions = take.positions.slice();  // the take keeps its copy; this one moves to the worker
       const beatTimes = Float64Array.from(beats.times);
       try {

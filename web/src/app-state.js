@@ -15,6 +15,7 @@ export const StateEvent = Object.freeze({
   KEYPOSE_OPTIONS: 'keyposeOptions',  // the keypose thresholds or weights changed
   COMPARE: 'compare',       // the performer compared with the selected one changed
   CYCLES: 'cycles',         // a dance cycle marked by the user changed
+  TAKE_NAMES: 'takeNames',  // a take was renamed
 });
 
 /** The method's thresholds (section 2.3.3) in the app's option names; the worker takes them as they are. */
@@ -30,7 +31,8 @@ export class AppState {
     this.takes = [];            // [{id, name, fileName, format, fps, frameCount, durationS, positions: Float32Array (#frames·99), found, synthesized, filledShare, warnings, source}]
     this.selectedTakeId = null;
     this.music = null;          // {name, samples: Float32Array, sampleRate, durationS}
-    this.beats = null;          // BeatGrid
+    this.beats = null;          // BeatGrid of the selected take (its music's, or its own from motion)
+    this.musicBeats = null;     // BeatGrid of the music, shared by the takes opened with music
     this.time = 0;              // seconds
     this.playing = false;
     this.speed = 1;
@@ -64,11 +66,31 @@ export class AppState {
     return this.takes.find((t) => t.id === this.selectedTakeId) ?? null;
   }
 
+  /** The grid a take's keyposes use: its own from motion when it was opened without music, else the music's. */
+  beatsFor(take) {
+    return take?.withoutMusic ? take.ownBeats ?? null : this.musicBeats;
+  }
+
   setTakes(takes) {
     this.takes = takes;
     if (!takes.some((t) => t.id === this.selectedTakeId)) this.selectedTakeId = takes[0]?.id ?? null;
     this.emit(StateEvent.TAKES);
     this.emit(StateEvent.SELECTION);
+    this.showSelectedBeats();
+  }
+
+  renameTake(id, name) {
+    const take = this.takes.find((t) => t.id === id);
+    if (!take || !name.trim() || take.name === name.trim()) return;
+    take.name = name.trim();
+    this.emit(StateEvent.TAKE_NAMES);
+  }
+
+  showSelectedBeats() {
+    const beats = this.selectedTake ? this.beatsFor(this.selectedTake) : this.musicBeats;
+    if (beats === this.beats) return;
+    this.beats = beats;
+    this.emit(StateEvent.BEATS);
   }
 
   addTake(take) {
@@ -83,6 +105,7 @@ export class AppState {
     if (this.selectedTakeId === id) return;
     this.selectedTakeId = id;
     this.emit(StateEvent.SELECTION);
+    this.showSelectedBeats();
   }
 
   setMusic(music) {
@@ -90,7 +113,11 @@ export class AppState {
     this.emit(StateEvent.MUSIC);
   }
 
+  /** The selected take's grid (a tracked, corrected or tapped one): its own if it has no music, else the music's. */
   setBeats(beats) {
+    const take = this.selectedTake;
+    if (take?.withoutMusic) take.ownBeats = beats;
+    else this.musicBeats = beats;
     this.beats = beats;
     this.emit(StateEvent.BEATS);
   }

@@ -2,10 +2,32 @@
 // and puts the results into the state. A bad file gives its message and leaves everything else as it was.
 import { decodeAudio, mixToMono } from './audio/decode-audio.js';
 import { CoreMessage } from './core/messages.js';
+import { loadMapping, mappingDocument, rigSignature, saveMapping } from './io/mapping-store.js';
+import { readSkinnedAnimation, SKINNED } from './io/read-skinned-animation.js';
 import { takeFromCore } from './take-from-core.js';
+import { chooseFromList, mappingIsUnsure, openMappingDialog } from './ui/mapping-dialog.js';
 
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus|webm)$/i;
-const MOTION = /\.(c3d|trc|bvh|amc|json|csv)$/i;
+const MOTION = /\.(c3d|trc|bvh|amc|json|csv|fbx|glb|gltf)$/i;
+const FORMAT_NAMES = { c3d: 'C3D', trc: 'TRC', bvh: 'BVH', amc: 'ASF/AMC', 'skeleton-json': 'skeleton JSON', 'keypose-joints': 'joint JSON', 'magnetic-csv': 'magnetic CSV' };
+
+/** Frames per second as people say it: "60 fps", "29.97 fps". */
+export function fpsText(fps) {
+  return `${Number.isInteger(fps) ? fps : Number(fps.toFixed(2))} fps`;
+}
+
+/** One line per opened file: format, rig, markers, height, rate. */
+export function openedSummary(fileName, take, format) {
+  const m = take.mapping ?? {};
+  const found = take.found.reduce((a, b) => a + b, 0);
+  const parts = [format];
+  if (m.rig) parts.push(`${/markers$/.test(m.rig) ? '' : 'rig recognised as '}${m.rig}`);
+  parts.push(`${found}/33 body markers`);
+  if (m.heightM > 0) parts.push(`${m.heightM.toFixed(2)} m tall${m.scale && m.scale !== 1 ? ' (size from its proportions)' : ''}`);
+  if (m.turnedUpright) parts.push('turned upright');
+  parts.push(fpsText(take.fps));
+  return `${fileName}: ${parts.join(', ')}`;
+}
 const ASF = /\.asf$/i;
 // dance-with-melody keeps, beside each dance, a config.json saying where in its music the dance starts.
 const MUSIC_ALIGNMENT = /^config\.json$/i;
@@ -52,18 +74,19 @@ export class FileLoader {
     const motion = files.filter((f) => MOTION.test(f.name) && !(f === alignment && musicStartS !== null));
     for (const f of files) {
       if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name)) {
-        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON; music: WAV, MP3, OGG, FLAC)`);
+        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON, FBX, glTF/GLB; music: WAV, MP3, OGG, FLAC)`);
       }
     }
     if (asfFiles.length && !motion.some((f) => /\.amc$/i.test(f.name))) {
       this.state.report('warning', `${asfFiles.map((f) => f.name).join(', ')}: an ASF holds only the skeleton; open it together with its AMC motion`);
     }
-    for (const f of motion) await this.openMotion(f, asfFiles);
-    if (audio.length) await this.openMusic(audio[0], musicStartS);
+    // Music belongs to the takes opened with it; a take opened without music gets beats from its own motion.
+    for (const f of motion) await this.openMotion(f, asfFiles, { withMusic: audio.length > 0 });
+    if (audio.length) await this.openMusic(audio[0], musicStartS, { alone: motion.length === 0 });
     if (audio.length > 1) this.state.report('warning', `one music file at a time: using ${audio[0].name}`);
   }
 
-  async openMotion(file, asfFiles) {
+  async openMotion(file, asfFiles, { withMusic = false, mapping = undefined, replace = null } = {}) {
     let companion;
     if (/\.amc$/i.test(file.name)) {
       const asf = asfFor(file.name, asfFiles);
@@ -75,20 +98,86 @@ export class FileLoader {
     }
     this.state.setBusy({ label: `Reading ${file.name}…` });
     try {
-      const bytes = new Uint8Array(await file.arrayBuffer());
+      let bytes = new Uint8Array(await file.arrayBuffer());
+      let coreName = file.name;
+      let format = null;
+      if (SKINNED.test(file.name)) {
+        const animation = await readSkinnedAnimation(bytes, file.name, {
+          chooseAnimation: (names, index) => chooseFromList(`${file.name}: which animation?`, names, index),
+        });
+        bytes = new TextEncoder().encode(animation.json);
+        coreName = `${file.name}.json`;
+        format = `${file.name.split('.').pop().toUpperCase()} (animation “${animation.clipName}”)`;
+      }
+      const signature = file.signature;
+      const remembered = mapping ?? (signature ? loadMapping(signature) : null);
       const transfer = [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])];
-      const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: file.name, companion }, { transfer });
+      const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: coreName, companion, mapping: remembered ?? undefined }, { transfer });
       const take = takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') });
+      take.mapping = result.take.mapping;
+      take.file = file;
+      take.withoutMusic = !withMusic;
+      take.signature = rigSignature(take.labels);
+      file.signature = take.signature;
+      // A remembered fix for this rig: read again with it (the signature is known only once read).
+      if (!remembered && mapping === undefined) {
+        const stored = loadMapping(take.signature);
+        if (stored) {
+          this.state.setBusy(null);
+          await this.openMotion(file, asfFiles, { withMusic, mapping: stored, replace });
+          this.state.report('info', `${file.name}: your mapping for this rig was applied (${Object.keys(stored.parts).length} parts)`);
+          return;
+        }
+      }
+      if (take.withoutMusic) await this.beatsFromMotion(take);
       // The user's own files replace the built-in demo.
       if (this.state.takes.some((t) => t.source === 'demo')) this.clearDemo();
-      this.state.addTake(take);
-      for (const w of take.warnings) this.state.report('warning', `${file.name}: ${w}`);
-      this.state.report('info', `${file.name}: ${take.frameCount} frames at ${take.fps} fps, ${take.found.reduce((a, b) => a + b, 0)} of 33 body markers`);
+      if (replace) {
+        take.name = replace.name;
+        this.state.setTakes(this.state.takes.map((t) => (t.id === replace.id ? take : t)));
+        this.state.select(take.id);
+      } else {
+        this.state.addTake(take);
+      }
+      this.state.report('info', openedSummary(file.name, take, format ?? FORMAT_NAMES[take.format] ?? take.format));
+      const m = take.mapping;
+      if (m?.analysesUnavailable?.length) {
+        this.state.report('warning', `${file.name}: a partial marker set; missing ${m.missing.join(', ')}. It still gives leg energy and keyposes; not available: ${m.analysesUnavailable.join('; ')}`);
+      }
+      if (mappingIsUnsure(m) && !replace && !mapping) await this.editMapping(take);
     } catch (error) {
       this.state.report('error', `${file.name}: ${error.message}`);
     } finally {
       this.state.setBusy(null);
     }
+  }
+
+  /** Beats for a take without music, from its own motion (labelled so), with the lane showing its energy. */
+  async beatsFromMotion(take) {
+    try {
+      const positions = take.positions.slice();
+      const result = await this.core.call(CoreMessage.BEATS_FROM_MOTION, { positions, fps: take.fps }, { transfer: [positions.buffer] });
+      take.ownBeats = { ...result.beats, source: 'motion' };
+      take.motionCurve = { values: result.curve.values, rate: result.curve.rate, label: 'motion energy (no music)' };
+    } catch (error) {
+      take.ownBeats = null;
+      this.state.report('warning', `${take.name}: no beats could be found in the motion (${error.message}); tap along (B) to give them`);
+    }
+  }
+
+  /** The mapping dialog for a skeleton take: a fix re-reads the file with it and is remembered for the rig. */
+  editMapping(take) {
+    if (!take.mapping?.parts?.length || !take.file) return Promise.resolve();
+    const exportDocument = (parts) => mappingDocument(take.signature, { ...(loadMapping(take.signature)?.parts ?? {}), ...parts });
+    return openMappingDialog({
+      take,
+      exportDocument,
+      onApply: async (parts) => {
+        const doc = exportDocument(parts);
+        if (!saveMapping(doc)) this.state.report('warning', 'The browser refused to store the mapping; it applies to this take only.');
+        await this.openMotion(take.file, [], { withMusic: !take.withoutMusic, mapping: doc, replace: take });
+      },
+    });
   }
 
   clearDemo() {
@@ -100,7 +189,7 @@ export class FileLoader {
     }
   }
 
-  async openMusic(file, startS = null) {
+  async openMusic(file, startS = null, { alone = true } = {}) {
     this.state.setBusy({ label: `Decoding ${file.name}…` });
     try {
       const decoded = await decodeAudio(await file.arrayBuffer(), file.name);
@@ -109,6 +198,8 @@ export class FileLoader {
       const sampleRate = decoded.sampleRate;
       if (startS) this.state.report('info', `${file.name}: the dance starts ${startS.toFixed(2)} s into the music (config.json); the music is aligned to it.`);
       if (this.state.music?.source === 'demo') this.clearDemo();
+      // Music opened on its own belongs to the takes that had none.
+      if (alone) for (const t of this.state.takes) t.withoutMusic = false;
       this.player.setMusic(buffer);
       this.state.setMusic({ name: file.name, source: 'file', samples: mono, sampleRate, durationS: buffer.duration, startS: startS ?? 0 });
       await this.analyseMusic(mono, sampleRate, file.name);

@@ -1,6 +1,6 @@
 // Composition root: creates the state, the core client, the views and the controls, and wires them together.
 import { keepKeyposesCurrent } from './analyse-keyposes.js';
-import { AppState } from './app-state.js';
+import { AppState, StateEvent } from './app-state.js';
 import { Metronome } from './audio/metronome.js';
 import { PlaybackClock } from './audio/playback-clock.js';
 import { Player } from './audio/player.js';
@@ -45,7 +45,7 @@ const stage = new StageView($('stage'), state);
 const timeline = new TimelineView($('timeline'), state, { onSeek: (t) => player.seek(t), onEditBeats: (grid) => beatKeeper.edited(grid) });
 const thumbnails = new PoseThumbnails();
 const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: (t) => player.seek(t) });
-mountTakeList($('take-list'), state);
+mountTakeList($('take-list'), state, { onEditMapping: (take) => loader.editMapping(take) });
 mountMusicInfo($('music-info'), $('beat-info'), state);
 mountStatusArea($('status'), state);
 mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => core.abort() });
@@ -80,13 +80,23 @@ mountKeyposeControls($('keypose-controls'), state, {
   },
 });
 
+// The timeline's lane: the music's onset strength, or for a take opened without music its own motion energy.
+let musicCurve = null;
+const showCurve = () => {
+  const take = state.selectedTake;
+  timeline.setCurve(take?.withoutMusic ? take.motionCurve ?? null : musicCurve);
+};
+state.on(StateEvent.MUSIC, () => { if (!state.music) musicCurve = null; showCurve(); });
+state.on(StateEvent.SELECTION, showCurve);
+
 async function analyseMusic(samples, sampleRate, name) {
   state.setBusy({ label: `Tracking the beats of ${name}…` });
   try {
     const copy = samples.slice();  // the state keeps its samples; the copy moves to the worker
     const { beats, onset } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
     beatKeeper.tracked(beats);
-    timeline.setCurve({ values: onset.values, rate: onset.rate, label: 'onset strength' });
+    musicCurve = { values: onset.values, rate: onset.rate, label: 'onset strength' };
+    showCurve();
   } catch (error) {
     state.report('error', `${name}: beats could not be tracked: ${error.message}`);
   } finally {

@@ -8,136 +8,26 @@
 #include <Eigen/Geometry>
 
 #include "core/body/body_model.h"
+#include "core/body/map_humanoid_joints.h"
 
 namespace keypose {
 
 namespace {
 
-enum Keypoint {
-  kLHip,
-  kRHip,
-  kLKnee,
-  kRKnee,
-  kLAnkle,
-  kRAnkle,
-  kLShoulder,
-  kRShoulder,
-  kLElbow,
-  kRElbow,
-  kLWrist,
-  kRWrist,
-  kEssentialCount,  // the keypoints above must all be present
-  kLToe = kEssentialCount,
-  kRToe,
-  kLHeel,
-  kRHeel,
-  kLHand,
-  kRHand,
-  kLThumb,
-  kRThumb,
-  kNeck,
-  kHead,
-  kHeadTop,
-  kHeadLeft,
-  kHeadRight,
-  kKeypointCount
-};
-
-const char* const kKeypointNames[kKeypointCount] = {
-    "left hip",    "right hip",     "left knee",      "right knee", "left ankle",
-    "right ankle", "left shoulder", "right shoulder", "left elbow", "right elbow",
-    "left wrist",  "right wrist",   "left toe",       "right toe",  "left heel",
-    "right heel",  "left hand",     "right hand",     "left thumb", "right thumb",
-    "neck",        "head",          "head top",       "head left",  "head right"};
-
-// Candidate joint names per keypoint, most specific first. "{left}" expands to left/right, "{l}" to l/r.
-struct Candidates {
-  Keypoint left;  // the left keypoint; its right twin is left + 1 (sided) or the same (central)
-  bool sided;
-  std::vector<const char*> names;
-};
-
-const std::vector<Candidates>& candidate_table() {
-  static const std::vector<Candidates> kTable = {
-      {kLHip, true, {"{left}upleg", "upperleg_{l}", "{l}femur", "{left}hip", "{left}_hip", "{left}thigh"}},
-      {kLKnee, true, {"{left}leg", "lowerleg_{l}", "{l}tibia", "{left}knee", "{left}_knee", "{left}shin"}},
-      {kLAnkle, true, {"{left}foot", "foot_{l}", "{l}foot", "{left}ankle", "{left}_ankle"}},
-      {kLShoulder,
-       true,
-       {"{left}arm", "upperarm_{l}", "{l}humerus", "{left}shoulder", "{left}_shoulder", "{left}uparm"}},
-      {kLElbow, true, {"{left}forearm", "lowerarm_{l}", "{l}radius", "{left}elbow", "{left}_elbow"}},
-      {kLWrist, true, {"{left}hand", "hand_{l}", "{l}wrist", "{left}wrist", "{left}_wrist"}},
-      {kLToe,
-       true,
-       {"{left}toebase", "toes_{l}", "{l}toes", "{left}toe", "{left}_toe", "{left}ankle_end",
-        "{left}foot_end"}},
-      {kLHeel, true, {"{left}_heel", "{left}heel"}},
-      {kLHand,
-       true,
-       {"{left}handmiddle1", "{left}handindex1", "{l}fingers", "{l}hand", "{left}hand_end", "{left}wrist_end",
-        "{left}_hand", "hand_{l}_end", "{left}hand_end_end"}},
-      {kLThumb, true, {"{left}handthumb1", "{left}handthumb1_end", "{l}thumb_end", "{left}_thumb"}},
-      {kNeck, false, {"neck", "lowerneck", "neck1"}},
-      {kHead, false, {"head"}},
-      {kHeadTop, false, {"headtop_end", "head_end", "head_top", "headend"}},
-      {kHeadLeft, false, {"head_left"}},
-      {kHeadRight, false, {"head_right"}},
-  };
-  return kTable;
-}
-
-std::string expand(const char* pattern, bool right) {
-  std::string out = pattern;
-  auto replace = [&](const std::string& from, const std::string& to) {
-    for (std::size_t p = out.find(from); p != std::string::npos; p = out.find(from, p + to.size()))
-      out.replace(p, from.size(), to);
-  };
-  replace("{left}", right ? "right" : "left");
-  replace("{l}", right ? "r" : "l");
-  return out;
-}
-
-std::string normalised(const std::string& label) {
-  const std::size_t colon = label.find_last_of(':');
-  std::string out = colon == std::string::npos ? label : label.substr(colon + 1);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 struct Resolved {
   std::array<int, kKeypointCount> column{};  // joint index per keypoint, -1 when absent
-  std::array<std::string, kKeypointCount> tried;
   std::string family;
 };
 
-Resolved resolve(const std::vector<std::string>& labels) {
-  std::map<std::string, int> index;
-  for (std::size_t i = 0; i < labels.size(); ++i) index.emplace(normalised(labels[i]), static_cast<int>(i));
+Resolved resolve(const Take& take, std::vector<std::string>* warnings, JointMapping* mapping_out = nullptr) {
+  const MatrixRX rest = take.positions.rows() > 0 ? MatrixRX(take.positions.topRows(1)) : MatrixRX();
+  const JointMapping m =
+      map_humanoid_joints(take.labels, take.parents, rest, take.mapping_override.parts, warnings);
+  if (mapping_out) *mapping_out = m;
   Resolved r;
-  r.column.fill(-1);
-  for (const Candidates& c : candidate_table()) {
-    for (int side = 0; side < (c.sided ? 2 : 1); ++side) {
-      const int k = c.left + side;
-      for (const char* pattern : c.names) {
-        const std::string name = expand(pattern, side == 1);
-        r.tried[k] += (r.tried[k].empty() ? "" : ", ") + name;
-        const auto it = index.find(name);
-        if (it != index.end()) {
-          r.column[k] = it->second;
-          if (k == kLHip) {
-            const std::string p = pattern;
-            r.family = p == "{left}upleg"    ? "BVH (CMU/Mixamo names)"
-                       : p == "upperleg_{l}" ? "Bandai-Namco BVH"
-                       : p == "{l}femur"     ? "CMU ASF"
-                       : p == "{left}hip"    ? "MocapBank BVH"
-                       : p == "{left}_hip"   ? "23-joint dance skeleton"
-                                             : "BVH";
-          }
-          break;
-        }
-      }
-    }
-  }
+  r.column = m.column;
+  r.family = m.rig.empty() ? "humanoid rig" : m.rig;
+  if (m.from_hierarchy > 0) r.family += ", " + std::to_string(m.from_hierarchy) + " parts from the hierarchy";
   return r;
 }
 
@@ -166,7 +56,9 @@ Eigen::Matrix3d frame_from(const Eigen::Vector3d& right_hint, const Eigen::Vecto
 }  // namespace
 
 std::string joint_set_name(const std::vector<std::string>& labels) {
-  const Resolved r = resolve(labels);
+  Take names;
+  names.labels = labels;
+  const Resolved r = resolve(names, nullptr);
   for (int k = 0; k < kEssentialCount; ++k)
     if (r.column[k] < 0) return "";
   return r.family;
@@ -180,7 +72,9 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
     return make_error(ErrorCode::kInvalidArgument,
                       "map joints to body: positions have " + std::to_string(take.positions.cols()) +
                           " columns for " + std::to_string(take.labels.size()) + " labels");
-  const Resolved r = resolve(take.labels);
+  std::vector<std::string> mapping_warnings;
+  JointMapping mapping;
+  const Resolved r = resolve(take, &mapping_warnings, &mapping);
   int essential_found = 0;
   for (int k = 0; k < kEssentialCount; ++k) essential_found += r.column[k] >= 0;
   if (essential_found == 0) {
@@ -192,9 +86,11 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
   }
   for (int k = 0; k < kEssentialCount; ++k)
     if (r.column[k] < 0)
-      return make_error(ErrorCode::kUnsupportedFormat, std::string("joint set partly recognised: no ") +
-                                                           kKeypointNames[k] + " (looked for " + r.tried[k] +
-                                                           ")");
+      return make_error(ErrorCode::kUnsupportedFormat,
+                        std::string("joint set partly recognised (") + r.family + "): no " +
+                            keypoint_name(k) +
+                            " found by name or hierarchy; name it with a mapping (--mapping FILE, or the "
+                            "app's mapping dialog)");
   const bool has_valid =
       take.valid.rows() == frames && take.valid.cols() == static_cast<Eigen::Index>(take.labels.size());
 
@@ -356,6 +252,14 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
   if (invalid_frames > 0)
     out.warnings.push_back(std::to_string(invalid_frames) +
                            " frames have an invalid body joint: their markers are interpolated");
+  for (auto& w : mapping_warnings) out.warnings.push_back(std::move(w));
+  out.mapping.rig = mapping.rig;
+  for (int k = 0; k < kKeypointCount; ++k) {
+    out.mapping.parts.push_back(keypoint_name(k));
+    out.mapping.sources.push_back(mapping.column[k] >= 0 ? take.labels[mapping.column[k]] : "");
+    out.mapping.confidence.push_back(mapping.confidence[k]);
+  }
+  if (!head_from_joints) out.mapping.missing.push_back("head (its markers stand above the neck)");
   return out;
 }
 

@@ -1,24 +1,9 @@
 // Maps a skeleton take (joint positions from BVH, ASF/AMC or skeleton JSON) onto the 33-marker body model:
 // virtual markers placed at the joints or offset from them in the local frame of a body part.
 //
-// Recognised joint sets (names matched case-insensitively after the last ':', so "mixamorig:LeftArm" is
-// "leftarm"):
-//   BVH of the CMU-retargeted / Mixamo / PyMO kind  LeftUpLeg LeftLeg LeftFoot LeftToeBase, LeftArm
-//   LeftForeArm
-//                                                  LeftHand (LeftHandMiddle1|LeftHandIndex1|LeftHand_End),
-//                                                  Neck, Head
-//   CMU ASF/AMC (read_asf_amc joint names)         lfemur ltibia lfoot ltoes, lhumerus lradius lwrist lhand
-//   lfingers
-//                                                  lthumb_end, lowerneck, head, head_end
-//   Bandai-Namco BVH                               UpperLeg_L LowerLeg_L Foot_L Toes_L, UpperArm_L LowerArm_L
-//   Hand_L MocapBank-style BVH                            LeftHip LeftKnee LeftAnkle (LeftAnkle_end),
-//   LeftShoulder LeftElbow
-//                                                  LeftWrist (LeftWrist_end), Neck, Head
-//   the 23-joint dance skeleton (read_skeleton_json) left_hip left_knee left_ankle left_heel left_toe,
-//   left_shoulder
-//                                                  left_elbow left_wrist left_hand, head_left head_right
-// and the same with Right/R/_R/r/right_. Where names clash the more specific wins (LeftArm before
-// LeftShoulder, which is the clavicle in Mixamo and CMU BVH but the shoulder joint in MocapBank).
+// Which joints are the body's keypoints is map_humanoid_joints' business (names tokenised and matched to
+// body-part synonyms, read along the hierarchy, the hierarchy alone where names say nothing, and the user's
+// overrides in take.mapping_override); this file places the markers on them.
 //
 // Placement, per frame (offsets in metres, in the named frame: x to the performer's right, y forwards, z up):
 //   pelvis frame: origin H = mid-hip joints, x from the left to the right hip, z towards the neck
@@ -54,14 +39,15 @@
 
 namespace keypose {
 
-// joints: #frames by 3·#joints, Z up, metres. Result positions: #frames by 3·33 in body-model order.
+// joints: #frames by 3·#joints, Z up, metres (take.parents: the hierarchy, when the file has one). Result
+// positions: #frames by 3·33 in body-model order; mapping: each keypoint's joint and confidence, the rig.
 // Errors: kUnsupportedFormat "no body joints recognised among: ..." (a few of the names), or "joint set
-// partly recognised: no <part> (looked for ...)" when a hip, knee, ankle, shoulder, elbow or wrist is
-// missing; kEmptyInput when there are no frames.
+// partly recognised (rig): no <part> ..." when a hip, knee, ankle, shoulder, elbow or wrist is found neither
+// by name nor by the hierarchy; kEmptyInput when there are no frames.
 Result<BodyMotion> map_joints_to_body(const Take& joints);
 
-// The joint-set family the names belong to ("CMU ASF", "BVH (CMU/Mixamo names)", "Bandai-Namco BVH",
-// "MocapBank BVH", "23-joint dance skeleton"), or "" when not recognised.
+// The rig the names belong to ("CMU ASF", "Mixamo", "Unity Humanoid", ..., "humanoid rig" when the names
+// follow no known convention but give every limb), or "" when the limbs are not all found by name.
 std::string joint_set_name(const std::vector<std::string>& labels);
 
 }  // namespace keypose

@@ -2,28 +2,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
 #include "core/body/body_frame.h"
 #include "core/body/body_model.h"
+#include "core/body/marker_set_aliases.h"
 
 namespace keypose {
 
-namespace {
-
-std::string upper_name(const std::string& label) {
-  const auto colon = label.find_last_of(':');
-  std::string name = colon == std::string::npos ? label : label.substr(colon + 1);
-  const auto first = name.find_first_not_of(" \t");
-  const auto last = name.find_last_not_of(" \t");
-  name = first == std::string::npos ? "" : name.substr(first, last - first + 1);
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::toupper(c); });
-  return name;
-}
-
-}  // namespace
-
 int body_marker_for_label(const std::string& label) {
-  return body_model().index_of(upper_name(label));
+  return body_model().index_of(body_marker_alias(marker_base_name(label)));
 }
 
 int count_body_markers(const std::vector<std::string>& labels) {
@@ -41,24 +29,6 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   for (int m = 0; m < take.marker_count(); ++m)
     if (const int b = body_marker_for_label(take.labels[m]); b >= 0 && source[b] < 0) source[b] = m;
 
-  std::vector<std::string> missing_frame;
-  auto require = [&](const std::vector<int>& markers) {
-    for (int b : markers)  // the groups overlap (the waist is both centre and back): name each marker once
-      if (source[b] < 0 &&
-          std::find(missing_frame.begin(), missing_frame.end(), model.markers[b].name) == missing_frame.end())
-        missing_frame.push_back(model.markers[b].name);
-  };
-  require(model.center_markers);
-  require(model.frame_up_markers);
-  require(model.frame_front_markers);
-  require(model.frame_back_markers);
-  if (!missing_frame.empty()) {
-    std::string names;
-    for (const auto& n : missing_frame) names += (names.empty() ? "" : ", ") + n;
-    return make_error(ErrorCode::kNotEnoughData,
-                      "the body frame needs the waist and trunk markers; missing: " + names);
-  }
-
   MappedMarkers out;
   BodyMotion& motion = out.motion;
   motion.fps = take.fps;
@@ -72,6 +42,78 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     motion.positions.middleCols(3 * b, 3) = take.positions.middleCols(3 * source[b], 3);
     if (take.valid.rows() == frames) out.valid.col(b) = take.valid.col(source[b]);
   }
+  auto col = [&](const char* name) { return model.index_of(name); };
+  auto have = [&](const char* name) { return motion.found(0, col(name)) != 0; };
+
+  // Plug-in Gait's single sacrum marker stands for both back waist markers, 4.5 cm either side of it.
+  int sacrum = -1;
+  for (int m = 0; m < take.marker_count(); ++m)
+    if (marker_base_name(take.labels[m]) == "SACR") sacrum = m;
+  if (sacrum >= 0 && !have("LBWT") && !have("RBWT") && have("LFWT") && have("RFWT")) {
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      const Eigen::Vector3d s = take.positions.block<1, 3>(t, 3 * sacrum).transpose();
+      const Eigen::Vector3d across = (motion.positions.block<1, 3>(t, 3 * col("RFWT")) -
+                                      motion.positions.block<1, 3>(t, 3 * col("LFWT")))
+                                         .transpose()
+                                         .normalized();
+      motion.positions.block<1, 3>(t, 3 * col("LBWT")) = (s - 0.045 * across).transpose();
+      motion.positions.block<1, 3>(t, 3 * col("RBWT")) = (s + 0.045 * across).transpose();
+    }
+    for (const char* n : {"LBWT", "RBWT"}) {
+      motion.found(0, col(n)) = 1;
+      if (take.valid.rows() == frames) out.valid.col(col(n)) = take.valid.col(sacrum);
+    }
+    motion.warnings.push_back("LBWT and RBWT derived from the sacrum marker (SACR), 4.5 cm either side");
+  }
+
+  std::vector<std::string> missing_waist;
+  for (int b : model.center_markers)
+    if (!motion.found(0, b)) missing_waist.push_back(model.markers[b].name);
+  if (!missing_waist.empty()) {
+    std::string names;
+    for (const auto& n : missing_waist) names += (names.empty() ? "" : ", ") + n;
+    return make_error(
+        ErrorCode::kNotEnoughData,
+        "the body frame needs the four waist markers (LFWT/LASI, RFWT/RASI, LBWT/LPSI, RBWT/RPSI, "
+        "or SACR for both back ones); missing: " +
+            names);
+  }
+
+  // No trunk markers (a lower-body gait set): C7 and CLAV stand on the pelvis where the rest pose puts them,
+  // so that the body frame exists; the take keeps its legs' motion but cannot be normalised by the trunk.
+  if (!have("C7") || !have("CLAV")) {
+    const bool trunk_less = !have("C7") && !have("CLAV");
+    const Eigen::Vector3d rest_center = model.rest_center();
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      auto p = [&](const char* n) -> Eigen::Vector3d {
+        return motion.positions.block<1, 3>(t, 3 * col(n)).transpose();
+      };
+      const Eigen::Vector3d centre = 0.25 * (p("LFWT") + p("RFWT") + p("LBWT") + p("RBWT"));
+      const Eigen::Vector3d x = (p("RFWT") - p("LFWT")).normalized();
+      Eigen::Vector3d y = 0.5 * (p("LFWT") + p("RFWT") - p("LBWT") - p("RBWT"));
+      y = (y - y.dot(x) * x).normalized();
+      Eigen::Matrix3d axes;
+      axes << x, y, x.cross(y);
+      for (const char* n : {"C7", "CLAV"}) {
+        if (have(n)) continue;
+        const char* other = n[0] == 'C' && n[1] == '7' ? "CLAV" : "C7";
+        const Eigen::Vector3d& rest = model.markers[col(n)].rest;
+        motion.positions.block<1, 3>(t, 3 * col(n)) =
+            (trunk_less ? centre + axes * (rest - rest_center)
+                        : p(other) + axes * (rest - model.markers[col(other)].rest))
+                .transpose();
+      }
+    }
+    for (const char* n : {"C7", "CLAV"})
+      if (!have(n)) motion.synthesized(0, col(n)) = 1;
+    if (trunk_less)
+      motion.mapping.analyses_unavailable.push_back(
+          "normalisation by the trunk (no C7 or CLAV: the upper body is placed from the pelvis, not "
+          "measured)");
+  }
+  std::vector<bool> placed(kBodyMarkerCount, false);
+  for (int b = 0; b < kBodyMarkerCount; ++b) placed[b] = motion.found(0, b) != 0;
+  placed[col("C7")] = placed[col("CLAV")] = true;
 
   // Synthesise what is missing, parents first (levels increase away from the centre).
   std::vector<int> order(kBodyMarkerCount);
@@ -79,13 +121,13 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return model.markers[a].level < model.markers[b].level; });
   bool any_missing = false;
-  for (int b : order) any_missing |= source[b] < 0;
+  for (int b : order) any_missing |= !placed[b];
   if (any_missing) {
     const BodyFrames frames_of_body = body_frames(motion.positions);
     const Eigen::Vector3d rest_center = model.rest_center();
     std::string names;
     for (int b : order) {
-      if (source[b] >= 0) continue;
+      if (placed[b]) continue;
       const BodyMarker& marker = model.markers[b];
       const Eigen::Vector3d parent_rest =
           marker.parent == kBodyCenter ? rest_center : model.markers[marker.parent].rest;
@@ -105,6 +147,28 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     }
     motion.warnings.push_back("body markers not in the file, placed from the body model: " + names);
   }
+
+  // What was mapped, for the user: the set, each body marker's label, what is missing.
+  std::map<std::string, int> sets;
+  for (int b = 0; b < kBodyMarkerCount; ++b) {
+    const BodyMarker& marker = model.markers[b];
+    motion.mapping.parts.push_back(marker.name);
+    motion.mapping.sources.push_back(source[b] >= 0 ? take.labels[source[b]] : "");
+    motion.mapping.confidence.push_back(motion.found(0, b) ? 1.0 : 0.0);
+    if (!motion.found(0, b)) motion.mapping.missing.push_back(marker.name);
+    if (source[b] >= 0) {
+      std::string set;
+      body_marker_alias(marker_base_name(take.labels[source[b]]), &set);
+      ++sets[set.empty() ? "Vicon" : set];
+    }
+  }
+  std::string rig;
+  int most = 0;
+  for (const auto& [set, n] : sets)
+    if (n > most) most = n, rig = set;
+  motion.mapping.rig = rig + " markers";
+  const bool arms = have("LELB") || have("RELB") || have("LWRA") || have("RWRA");
+  if (!arms) motion.mapping.analyses_unavailable.push_back("arm energy (no arm markers)");
   return out;
 }
 

@@ -16,7 +16,12 @@ int count_body_markers(const std::vector<std::string>& labels);
 // take: #frames by 3·#markers. Returns #frames by 3·33 in body-model order; a body marker the take lacks is
 // synthesised from its parent by the rest-pose offset, turned with the body frame (marked in `synthesized`).
 // Samples invalid in the take stay invalid in `valid` (#frames by 33) for the gap filler.
-// Fails with kNotEnoughData when the waist, trunk or head markers that define the body frame are missing.
+// Marker names of Plug-in Gait, ISB/CAST and OptiTrack sets are read as the body model's
+// (marker_set_aliases.h); SACR stands for both back waist markers when they are absent.
+// A partial set maps what it has: without C7 or CLAV they are placed from the other, or (neither: a
+// lower-body set) from the pelvis by the rest pose, said in mapping.analyses_unavailable; mapping names the
+// set, each body marker's label and the markers missing.
+// Fails with kNotEnoughData when the four waist markers that define the body frame are missing.
 struct MappedMarkers {
   BodyMotion motion;
   ValidityRX valid;  // #frames by 33

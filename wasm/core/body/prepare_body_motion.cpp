@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/body/fit_upright_and_scale.h"
 #include "core/body/map_joints_to_body.h"
 #include "core/body/map_markers_to_body.h"
 #include "core/signal/fill_gaps.h"
@@ -22,6 +23,7 @@ Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take
     if (!joints) return joints.error();
     BodyMotion motion = std::move(*joints);
     if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
+    fit_upright_and_scale(motion, take.source_unit, false, take.mapping_override.scale);
     motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
     for (const auto& w : take.warnings) motion.warnings.push_back(w);
     return motion;
@@ -32,9 +34,12 @@ Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take
   BodyMotion motion = std::move(mapped->motion);
   FilledPositions filled = fill_gaps(std::move(motion.positions), mapped->valid);
   motion.filled_share = filled.filled_share;
+  const bool unit_stated = take.format == "c3d" || take.format == "trc" || take.format == "magnetic-csv";
   if (!filled.never_valid.empty())
     motion.warnings.push_back(std::to_string(filled.never_valid.size()) + " body markers are never visible");
-  motion.positions = gaussian_smooth(std::move(filled.positions), options.smooth_sigma_s * take.fps);
+  motion.positions = std::move(filled.positions);
+  fit_upright_and_scale(motion, take.source_unit, unit_stated, take.mapping_override.scale);
+  motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
   for (const auto& w : take.warnings) motion.warnings.push_back(w);
   return motion;
 }

@@ -1,4 +1,5 @@
-// Take → BodyMotion: map onto the 33-marker body model, fill gaps, smooth (the first arrows of the pipeline).
+// Take → BodyMotion: map onto the 33-marker body model, fill gaps, stand upright at human size
+// (fit_upright_and_scale), smooth (the first arrows of the pipeline).
 #pragma once
 
 #include "core/result.h"

@@ -386,11 +386,13 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
   // Joints: root, every bone at its proximal end, then the tips of the leaf bones.
   std::vector<int> leaves;
   take.labels.push_back("root");
-  for (const Bone& b : asf.bones) take.labels.push_back(b.name);
+  take.parents.push_back(-1);
+  for (const Bone& b : asf.bones) take.labels.push_back(b.name), take.parents.push_back(1 + b.parent);
   for (std::size_t b = 0; b < asf.bones.size(); ++b)
     if (asf.bones[b].children.empty()) {
       leaves.push_back(static_cast<int>(b));
       take.labels.push_back(asf.bones[b].name + "_end");
+      take.parents.push_back(1 + static_cast<int>(b));
     }
   const Eigen::Index joints = static_cast<Eigen::Index>(take.labels.size());
   take.positions.resize(frames, 3 * joints);

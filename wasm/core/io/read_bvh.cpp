@@ -288,7 +288,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
   take.format = "bvh";
   take.fps = 1.0 / frame_time;
   take.source_up_axis = options.up_axis;
-  for (const auto& j : joints) take.labels.push_back(j.name);
+  for (const auto& j : joints) take.labels.push_back(j.name), take.parents.push_back(j.parent);
   take.positions.resize(static_cast<Eigen::Index>(frame_count), static_cast<Eigen::Index>(columns));
   take.valid =
       ValidityRX::Ones(static_cast<Eigen::Index>(frame_count), static_cast<Eigen::Index>(joints.size()));

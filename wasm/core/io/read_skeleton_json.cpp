@@ -158,6 +158,18 @@ Result<Take> read_keypose_layout(const json& doc, double fps_default) {
                        ", expected a string");
     take.labels.push_back(names[j].get<std::string>());
   }
+  // parents (optional): the hierarchy, for the joint mapper
+  if (doc.contains("parents")) {
+    const json& parents = member(doc, "parents");
+    if (!parents.is_array() || parents.size() != take.labels.size())
+      return malformed("parents must be an array of one joint index (or -1) per name");
+    for (std::size_t j = 0; j < parents.size(); ++j) {
+      const int p = parents[j].is_number_integer() ? parents[j].get<int>() : -2;
+      if (p < -1 || p >= static_cast<int>(parents.size()) || p == static_cast<int>(j))
+        return malformed(where("parents", j) + " is not -1 or another joint's index");
+      take.parents.push_back(p);
+    }
+  }
   // frames
   const json& frames = member(doc, "frames");
   if (!frames.is_array()) return malformed("frames must be an array of arrays");

@@ -17,7 +17,8 @@
 //     Frames whose length disagrees with "length" are read as they are (told in warnings).
 // (2) Our own generic layout:
 //       {"format": "keypose-joints", "fps": 120, "unit": "m", "up": "z", "subject": "optional name",
-//        "names": ["hips", "lknee", ...], "frames": [[x,y,z, x,y,z, ...], ...]}
+//        "names": ["hips", "lknee", ...], "frames": [[x,y,z, x,y,z, ...], ...],
+//        "parents": [-1, 0, ...] (optional: each joint's parent index, -1 for a root)}
 //     unit: "m", "cm", "mm" or "in"; up: "z" or "y" (Y up is turned to Z up by +90° about X: (x,y,z) →
 //     (x,−z,y)); each frame holds 3·#names numbers; null for a coordinate marks that joint's sample invalid
 //     (positions 0). fps is required unless fps_default is positive.

@@ -25,10 +25,11 @@ function transferables(value, found = new Set()) {
 
 const stages = {
   [CoreMessage.SYNTHESIZE_DEMO]: (core, { options }) => core.synthesizeDemo(options ?? {}),
-  [CoreMessage.READ_TAKE]: (core, { bytes, fileName, companion }) =>
-    core.readTake(bytes, fileName, companion?.bytes ?? new Uint8Array(0), companion?.fileName ?? ''),
+  [CoreMessage.READ_TAKE]: (core, { bytes, fileName, companion, mapping }) =>
+    core.readTake(bytes, fileName, companion?.bytes ?? new Uint8Array(0), { companionName: companion?.fileName ?? '', mapping: mapping ?? null }),
   [CoreMessage.TRACK_BEATS]: (core, { samples, sampleRate, options }) =>
     core.trackBeats(samples, sampleRate, options ?? {}),
+  [CoreMessage.BEATS_FROM_MOTION]: (core, { positions, fps }) => core.beatsFromMotion(positions, fps),
   [CoreMessage.EXTRACT_KEYPOSES]: (core, { positions, fps, beatTimes, options }) =>
     core.extractKeyposes(positions, fps, beatTimes, options ?? {}),
   [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>

@@ -1,24 +1,50 @@
-// Every message the app has for the user, where they look: errors stay until dismissed.
+// Every message the app has for the user, where they look: errors stay until dismissed; information fades
+// after a while, and only the latest few messages show (the rest behind "N earlier"), so the strip below
+// stays in view however many files were opened.
 import { StateEvent } from '../app-state.js';
 
+const INFO_FADES_MS = 12000;
+const SHOWN = 3;
+
 export function mountStatusArea(element, state) {
+  const timers = new Map();
+  let expanded = false;
+  const row = (m) => {
+    const r = document.createElement('div');
+    r.className = `message ${m.level}`;
+    r.setAttribute('role', m.level === 'error' ? 'alert' : 'status');
+    const text = document.createElement('span');
+    text.textContent = m.text;  // file names and messages are text, never HTML
+    const close = document.createElement('button');
+    close.className = 'dismiss';
+    close.type = 'button';
+    close.title = 'Dismiss';
+    close.setAttribute('aria-label', 'Dismiss message');
+    close.textContent = '×';
+    close.addEventListener('click', () => state.dismiss(m.id));
+    r.append(text, close);
+    return r;
+  };
   const render = () => {
-    element.replaceChildren(...state.messages.map((m) => {
-      const row = document.createElement('div');
-      row.className = `message ${m.level}`;
-      row.setAttribute('role', m.level === 'error' ? 'alert' : 'status');
-      const text = document.createElement('span');
-      text.textContent = m.text;  // file names and messages are text, never HTML
-      const close = document.createElement('button');
-      close.className = 'dismiss';
-      close.type = 'button';
-      close.title = 'Dismiss';
-      close.setAttribute('aria-label', 'Dismiss message');
-      close.textContent = '×';
-      close.addEventListener('click', () => state.dismiss(m.id));
-      row.append(text, close);
-      return row;
-    }));
+    for (const m of state.messages) {
+      if (m.level === 'info' && !timers.has(m.id)) timers.set(m.id, setTimeout(() => state.dismiss(m.id), INFO_FADES_MS));
+    }
+    for (const [id, timer] of timers) if (!state.messages.some((m) => m.id === id)) { clearTimeout(timer); timers.delete(id); }
+    const errors = state.messages.filter((m) => m.level === 'error');
+    const others = state.messages.filter((m) => m.level !== 'error');
+    const hidden = expanded ? [] : others.slice(0, Math.max(0, others.length - SHOWN));
+    const shown = state.messages.filter((m) => !hidden.includes(m));
+    const children = shown.map(row);
+    if (hidden.length || expanded) {
+      const more = document.createElement('button');
+      more.type = 'button';
+      more.className = 'message-more';
+      more.textContent = expanded ? 'Show fewer messages' : `${hidden.length} earlier message${hidden.length === 1 ? '' : 's'}`;
+      more.addEventListener('click', () => { expanded = !expanded; render(); });
+      children.unshift(more);
+    }
+    element.replaceChildren(...children);
+    element.dataset.errors = String(errors.length);
   };
   state.on(StateEvent.MESSAGES, render);
   render();

@@ -1,0 +1,34 @@
+// beatsFromMotion(positions, fps) → {ok, beats, curve: {values, rate}}: the beat grid of a take without music,
+// from its own motion (core/rhythm/beats_from_motion.h), and the global energy it follows (for the timeline's
+// lane in place of a music onset curve).
+#include <emscripten/bind.h>
+
+#include "bindings/js_convert.h"
+#include "core/keypose/compute_energy.h"
+#include "core/rhythm/beats_from_motion.h"
+
+namespace keypose::bindings {
+namespace {
+
+val beats_from_motion_js(const val& positions, const val& fps) {
+  auto motion = body_motion_from_js(positions, fps, "beatsFromMotion(positions, fps)");
+  if (!motion) return error_object(motion.error());
+  auto energy = compute_energy(*motion);
+  if (!energy) return error_object(energy.error());
+  auto beats = beats_from_motion(*energy);
+  if (!beats) return error_object(beats.error());
+  val curve = val::object();
+  curve.set("values", float32_from(energy->global));
+  curve.set("rate", energy->fps);
+  val out = ok_object();
+  out.set("beats", beat_grid_object(*beats));
+  out.set("curve", curve);
+  return out;
+}
+
+}  // namespace
+}  // namespace keypose::bindings
+
+EMSCRIPTEN_BINDINGS(keypose_beats_from_motion) {
+  emscripten::function("beatsFromMotion", &keypose::bindings::beats_from_motion_js);
+}

@@ -1,0 +1,86 @@
+// FBX and glTF/GLB through three.js's own loaders: the skeleton's world joint positions per frame of one
+// animation, as the core's generic joint JSON ({"format": "keypose-joints", names, parents, frames}), so the
+// same humanoid mapper as for BVH recognises the rig. Parsing runs on the page: the loaders build textures
+// and images, which a worker has no DOM for.
+import { AnimationMixer, Vector3 } from 'three';
+import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+
+export const SKINNED = /\.(fbx|glb|gltf)$/i;
+const DEFAULT_FPS = 30;
+
+async function parseScene(bytes, fileName) {
+  if (/\.fbx$/i.test(fileName)) {
+    const group = new FBXLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '');
+    return { root: group, animations: group.animations ?? [] };
+  }
+  const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(bytes.buffer, '', resolve, reject));
+  return { root: gltf.scene, animations: gltf.animations ?? [] };
+}
+
+// The clip's own key rate: the most common step between its keyframe times.
+function clipFps(clip) {
+  const steps = [];
+  for (const track of clip.tracks.slice(0, 8)) for (let i = 1; i < Math.min(track.times.length, 50); i++) steps.push(track.times[i] - track.times[i - 1]);
+  steps.sort((a, b) => a - b);
+  const step = steps[Math.floor(steps.length / 2)];
+  return step > 0 ? Math.min(240, Math.max(10, Math.round(1 / step))) : DEFAULT_FPS;
+}
+
+function bonesOf(root) {
+  const bones = [];
+  root.traverse((o) => { if (o.isBone) bones.push(o); });
+  return bones;
+}
+
+/**
+ * Reads an FBX/GLB/glTF file's animation as joint JSON text for the core.
+ * chooseAnimation(names, defaultIndex) → index (or null to cancel), asked only when there are several.
+ * Returns {json, clipName, clipNames, fps} or throws with a message that says what is missing.
+ */
+export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } = {}) {
+  let scene;
+  try {
+    scene = await parseScene(bytes, fileName);
+  } catch (error) {
+    throw new Error(`not a readable ${fileName.split('.').pop().toUpperCase()} file (${error?.message ?? error})`);
+  }
+  const bones = bonesOf(scene.root);
+  if (bones.length < 8) throw new Error(`no skeleton: ${bones.length} bones found (a humanoid needs its limbs)`);
+  const clips = scene.animations.filter((c) => c.duration > 0);
+  if (!clips.length) throw new Error('the file has a skeleton but no animation');
+  let index = clips.reduce((best, c, i) => (c.duration > clips[best].duration ? i : best), 0);
+  if (clips.length > 1 && chooseAnimation) {
+    const chosen = await chooseAnimation(clips.map((c) => `${c.name || 'animation'} (${c.duration.toFixed(1)} s)`), index);
+    if (chosen === null || chosen === undefined) throw new Error('no animation chosen');
+    index = chosen;
+  }
+  const clip = clips[index];
+  const fps = clipFps(clip);
+  const mixer = new AnimationMixer(scene.root);
+  mixer.clipAction(clip).play();
+  const frameCount = Math.max(2, Math.floor(clip.duration * fps) + 1);
+  const position = new Vector3();
+  const frames = [];
+  for (let f = 0; f < frameCount; f++) {
+    mixer.setTime(Math.min(f / fps, clip.duration));
+    scene.root.updateMatrixWorld(true);
+    const frame = new Array(bones.length * 3);
+    bones.forEach((bone, j) => {
+      bone.getWorldPosition(position);
+      frame[3 * j] = +position.x.toFixed(5);
+      frame[3 * j + 1] = +position.y.toFixed(5);
+      frame[3 * j + 2] = +position.z.toFixed(5);
+    });
+    frames.push(frame);
+  }
+  const index0 = new Map(bones.map((b, i) => [b, i]));
+  const json = JSON.stringify({
+    format: 'keypose-joints', fps, unit: 'm', up: 'y',
+    subject: fileName.replace(/\.[^.]+$/, ''),
+    names: bones.map((b, i) => b.name || `joint ${i}`),
+    parents: bones.map((b) => index0.get(b.parent) ?? -1),
+    frames,
+  });
+  return { json, clipName: clip.name, clipNames: clips.map((c) => c.name), fps };
+}
