@@ -70,7 +70,8 @@ double upright_share(const BodyMotion& m) {
             ra = model.index_of("RANK");
   int up = 0;
   for (Eigen::Index t = 0; t < m.positions.rows(); ++t)
-    up += m.positions(t, 3 * lf + 2) + m.positions(t, 3 * rf + 2) > m.positions(t, 3 * la + 2) + m.positions(t, 3 * ra + 2);
+    up += m.positions(t, 3 * lf + 2) + m.positions(t, 3 * rf + 2) >
+          m.positions(t, 3 * la + 2) + m.positions(t, 3 * ra + 2);
   return m.positions.rows() ? static_cast<double>(up) / m.positions.rows() : 0;
 }
 
@@ -90,7 +91,8 @@ TEST(RigsOpen, EveryRigFileOpensUprightAndOfHumanHeightPin) {
     const BodyMapping& m = o.motion.mapping;
     const int found = static_cast<int>(o.motion.found.sum());
     std::printf("%-45s %-32s %2d/33 found  %.2f m  upright %.0f %%%s\n", name.c_str(), m.rig.c_str(), found,
-                m.height_m, 100 * upright_share(o.motion), m.analyses_unavailable.empty() ? "" : "  (partial set)");
+                m.height_m, 100 * upright_share(o.motion),
+                m.analyses_unavailable.empty() ? "" : "  (partial set)");
     EXPECT_GT(upright_share(o.motion), 0.9) << name;
     EXPECT_GE(m.height_m, 1.0) << name;
     EXPECT_LE(m.height_m, 2.2) << name;
@@ -128,10 +130,11 @@ TEST(RigsOpen, EveryMotionFileOfTheDataOpensOrSaysWhyPin) {
     const double h = o.motion.mapping.height_m;
     const bool fine = upright_share(o.motion) > 0.9 && h >= 1.0 && h <= 2.2;
     not_upright_or_sized += !fine;
-    if (!fine) std::printf("ODD     %-60s %.2f m, upright %.0f %%\n", rel.c_str(), h, 100 * upright_share(o.motion));
+    if (!fine)
+      std::printf("ODD     %-60s %.2f m, upright %.0f %%\n", rel.c_str(), h, 100 * upright_share(o.motion));
   }
-  std::printf("data: %d of %d motion files open as a dancer; %d of them not upright or not 1.0-2.2 m\n", opened,
-              files, not_upright_or_sized);
+  std::printf("data: %d of %d motion files open as a dancer; %d of them not upright or not 1.0-2.2 m\n",
+              opened, files, not_upright_or_sized);
   EXPECT_GT(files, 0);
 }
 
@@ -157,7 +160,8 @@ TEST(RigsOpen, TheMapperAddsAtMostFivePercentToReadingAThreeMinuteTakePin) {
     auto take = read_take(view, "long.bvh");
     const auto t1 = Clock::now();
     ASSERT_TRUE(take.ok()) << take.error().message;
-    const JointMapping m = map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
+    const JointMapping m =
+        map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
     auto joints = map_joints_to_body(*take);
     ASSERT_TRUE(joints.ok());
     const auto t2 = Clock::now();
@@ -166,15 +170,17 @@ TEST(RigsOpen, TheMapperAddsAtMostFivePercentToReadingAThreeMinuteTakePin) {
     // The mapper: recognition (once, and again inside map_joints_to_body) and the upright/size fit; the
     // marker placement per frame is the old cost, timed apart.
     const auto r0 = Clock::now();
-    const JointMapping again = map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
+    const JointMapping again =
+        map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
     const auto r1 = Clock::now();
     EXPECT_EQ(again.column, m.column);
     read_s = std::min(read_s, std::chrono::duration<double>(t1 - t0).count());
     map_s = std::min(map_s, std::chrono::duration<double>((r1 - r0) + (t3 - t2)).count());
     (void)t2;
   }
-  std::printf("3-minute take (%d frames): reading %.1f ms, mapper (recognise + upright/size) %.2f ms = %.2f %%\n",
-              copies * per_copy, 1e3 * read_s, 1e3 * map_s, 100 * map_s / read_s);
+  std::printf(
+      "3-minute take (%d frames): reading %.1f ms, mapper (recognise + upright/size) %.2f ms = %.2f %%\n",
+      copies * per_copy, 1e3 * read_s, 1e3 * map_s, 100 * map_s / read_s);
   EXPECT_LE(map_s, 0.05 * read_s);
 }
 

@@ -19,10 +19,10 @@ using Names = std::map<std::string, std::string>;
 
 // The role each essential keypoint must map to.
 const std::map<int, std::string> kExpectedRoles = {
-    {kLHip, "l_thigh"},       {kRHip, "r_thigh"},       {kLKnee, "l_shin"},     {kRKnee, "r_shin"},
-    {kLAnkle, "l_foot"},      {kRAnkle, "r_foot"},      {kLShoulder, "l_upperarm"}, {kRShoulder, "r_upperarm"},
-    {kLElbow, "l_forearm"},   {kRElbow, "r_forearm"},   {kLWrist, "l_hand"},    {kRWrist, "r_hand"},
-    {kLToe, "l_toe"},         {kRToe, "r_toe"},
+    {kLHip, "l_thigh"},     {kRHip, "r_thigh"},     {kLKnee, "l_shin"},         {kRKnee, "r_shin"},
+    {kLAnkle, "l_foot"},    {kRAnkle, "r_foot"},    {kLShoulder, "l_upperarm"}, {kRShoulder, "r_upperarm"},
+    {kLElbow, "l_forearm"}, {kRElbow, "r_forearm"}, {kLWrist, "l_hand"},        {kRWrist, "r_hand"},
+    {kLToe, "l_toe"},       {kRToe, "r_toe"},
 };
 
 Take read(const Names& names, double scale = 1) {
@@ -59,98 +59,175 @@ Names sided(const std::map<std::string, std::string>& central, const std::map<st
   return n;
 }
 
-const std::map<std::string, std::string> kCentral = {
-    {"pelvis", "Hips"}, {"spine", "Spine"}, {"chest", "Chest"}, {"neck", "Neck"}, {"head", "Head"}, {"head_end", "x"}};
+const std::map<std::string, std::string> kCentral = {{"pelvis", "Hips"}, {"spine", "Spine"},
+                                                     {"chest", "Chest"}, {"neck", "Neck"},
+                                                     {"head", "Head"},   {"head_end", "x"}};
 
 TEST(MapHumanoidJoints, MixamoPrefixedNamesMapEveryLimb) {
   Names central;
   for (const auto& [r, n] : kCentral) central[r] = "mixamorig7:" + n;
   expect_roles(sided(central,
-                     {{"clav", "mixamorig7:{s}Shoulder"}, {"upperarm", "mixamorig7:{s}Arm"},
-                      {"forearm", "mixamorig7:{s}ForeArm"}, {"hand", "mixamorig7:{s}Hand"},
-                      {"thigh", "mixamorig7:{s}UpLeg"}, {"shin", "mixamorig7:{s}Leg"},
-                      {"foot", "mixamorig7:{s}Foot"}, {"toe", "mixamorig7:{s}ToeBase"}},
+                     {{"clav", "mixamorig7:{s}Shoulder"},
+                      {"upperarm", "mixamorig7:{s}Arm"},
+                      {"forearm", "mixamorig7:{s}ForeArm"},
+                      {"hand", "mixamorig7:{s}Hand"},
+                      {"thigh", "mixamorig7:{s}UpLeg"},
+                      {"shin", "mixamorig7:{s}Leg"},
+                      {"foot", "mixamorig7:{s}Foot"},
+                      {"toe", "mixamorig7:{s}ToeBase"}},
                      "Left", "Right"),
                "Mixamo");
 }
 
 TEST(MapHumanoidJoints, DazPoserGluedSideLettersMapEveryLimb) {
-  expect_roles(sided({{"pelvis", "hip"}, {"spine", "abdomen"}, {"chest", "chest"}, {"neck", "neck"}, {"head", "head"}},
-                     {{"clav", "{s}Collar"}, {"upperarm", "{s}Shldr"}, {"forearm", "{s}ForeArm"},
-                      {"hand", "{s}Hand"}, {"thigh", "{s}Thigh"}, {"shin", "{s}Shin"}, {"foot", "{s}Foot"}},
-                     "l", "r"),
-               "DAZ");
+  expect_roles(
+      sided({{"pelvis", "hip"}, {"spine", "abdomen"}, {"chest", "chest"}, {"neck", "neck"}, {"head", "head"}},
+            {{"clav", "{s}Collar"},
+             {"upperarm", "{s}Shldr"},
+             {"forearm", "{s}ForeArm"},
+             {"hand", "{s}Hand"},
+             {"thigh", "{s}Thigh"},
+             {"shin", "{s}Shin"},
+             {"foot", "{s}Foot"}},
+            "l", "r"),
+      "DAZ");
 }
 
 TEST(MapHumanoidJoints, MakeHumanSideSuffixesMapEveryLimb) {
-  expect_roles(sided({{"pelvis", "Hips"}, {"spine", "Spine1"}, {"chest", "Spine3"}, {"neck", "Neck"}, {"head", "Head"}},
-                     {{"clav", "Clavicle{s}"}, {"upperarm", "UpArm{s}"}, {"forearm", "LoArm{s}"},
-                      {"hand", "Hand{s}"}, {"thigh", "UpLeg{s}"}, {"shin", "LoLeg{s}"}, {"foot", "Foot{s}"},
-                      {"toe", "Toe{s}"}},
-                     "_L", "_R"),
-               "MakeHuman");
+  expect_roles(
+      sided(
+          {{"pelvis", "Hips"}, {"spine", "Spine1"}, {"chest", "Spine3"}, {"neck", "Neck"}, {"head", "Head"}},
+          {{"clav", "Clavicle{s}"},
+           {"upperarm", "UpArm{s}"},
+           {"forearm", "LoArm{s}"},
+           {"hand", "Hand{s}"},
+           {"thigh", "UpLeg{s}"},
+           {"shin", "LoLeg{s}"},
+           {"foot", "Foot{s}"},
+           {"toe", "Toe{s}"}},
+          "_L", "_R"),
+      "MakeHuman");
 }
 
 TEST(MapHumanoidJoints, UnityHumanoidShoulderIsTheClavicle) {
   expect_roles(sided(kCentral,
-                     {{"clav", "{s}Shoulder"}, {"upperarm", "{s}UpperArm"}, {"forearm", "{s}LowerArm"},
-                      {"hand", "{s}Hand"}, {"thigh", "{s}UpperLeg"}, {"shin", "{s}LowerLeg"},
-                      {"foot", "{s}Foot"}, {"toe", "{s}Toes"}},
+                     {{"clav", "{s}Shoulder"},
+                      {"upperarm", "{s}UpperArm"},
+                      {"forearm", "{s}LowerArm"},
+                      {"hand", "{s}Hand"},
+                      {"thigh", "{s}UpperLeg"},
+                      {"shin", "{s}LowerLeg"},
+                      {"foot", "{s}Foot"},
+                      {"toe", "{s}Toes"}},
                      "Left", "Right"),
                "Unity");
 }
 
 TEST(MapHumanoidJoints, XsensShoulderUnderACollarIsTheUpperArm) {
-  expect_roles(sided({{"pelvis", "Hips"}, {"spine", "Chest"}, {"chest", "Chest4"}, {"neck", "Neck"}, {"head", "Head"}},
-                     {{"clav", "{s}Collar"}, {"upperarm", "{s}Shoulder"}, {"forearm", "{s}Elbow"},
-                      {"hand", "{s}Wrist"}, {"thigh", "{s}Hip"}, {"shin", "{s}Knee"}, {"foot", "{s}Ankle"},
-                      {"toe", "{s}Toe"}},
-                     "Left", "Right"),
-               "Xsens");
+  expect_roles(
+      sided({{"pelvis", "Hips"}, {"spine", "Chest"}, {"chest", "Chest4"}, {"neck", "Neck"}, {"head", "Head"}},
+            {{"clav", "{s}Collar"},
+             {"upperarm", "{s}Shoulder"},
+             {"forearm", "{s}Elbow"},
+             {"hand", "{s}Wrist"},
+             {"thigh", "{s}Hip"},
+             {"shin", "{s}Knee"},
+             {"foot", "{s}Ankle"},
+             {"toe", "{s}Toe"}},
+            "Left", "Right"),
+      "Xsens");
 }
 
 TEST(MapHumanoidJoints, ZedUpperCaseWithoutHeadMapsEveryLimb) {
-  const Names names = sided({{"pelvis", "PELVIS"}, {"spine", "SPINE1"}, {"chest", "SPINE3"}, {"neck", "NECK"}},
-                            {{"clav", "{s}CLAVICLE"}, {"upperarm", "{s}SHOULDER"}, {"forearm", "{s}ELBOW"},
-                             {"hand", "{s}WRIST"}, {"thigh", "{s}HIP"}, {"shin", "{s}KNEE"},
-                             {"foot", "{s}ANKLE"}, {"toe", "{s}BIGTOE"}},
-                            "LEFT", "RIGHT");
+  const Names names =
+      sided({{"pelvis", "PELVIS"}, {"spine", "SPINE1"}, {"chest", "SPINE3"}, {"neck", "NECK"}},
+            {{"clav", "{s}CLAVICLE"},
+             {"upperarm", "{s}SHOULDER"},
+             {"forearm", "{s}ELBOW"},
+             {"hand", "{s}WRIST"},
+             {"thigh", "{s}HIP"},
+             {"shin", "{s}KNEE"},
+             {"foot", "{s}ANKLE"},
+             {"toe", "{s}BIGTOE"}},
+            "LEFT", "RIGHT");
   expect_roles(names, "ZED");
   EXPECT_EQ(map(read(names)).column[kHead], -1);
 }
 
 TEST(MapHumanoidJoints, UnrealReallusionBipedRigifyAndMayaSuffixesMapEveryLimb) {
-  expect_roles(sided({{"pelvis", "pelvis"}, {"spine", "spine_01"}, {"chest", "spine_03"}, {"neck", "neck_01"}, {"head", "head"}},
-                     {{"clav", "clavicle{s}"}, {"upperarm", "upperarm{s}"}, {"forearm", "lowerarm{s}"},
-                      {"hand", "hand{s}"}, {"thigh", "thigh{s}"}, {"shin", "calf{s}"}, {"foot", "foot{s}"},
+  expect_roles(sided({{"pelvis", "pelvis"},
+                      {"spine", "spine_01"},
+                      {"chest", "spine_03"},
+                      {"neck", "neck_01"},
+                      {"head", "head"}},
+                     {{"clav", "clavicle{s}"},
+                      {"upperarm", "upperarm{s}"},
+                      {"forearm", "lowerarm{s}"},
+                      {"hand", "hand{s}"},
+                      {"thigh", "thigh{s}"},
+                      {"shin", "calf{s}"},
+                      {"foot", "foot{s}"},
                       {"toe", "ball{s}"}},
                      "_l", "_r"),
                "Unreal");
-  expect_roles(sided({{"pelvis", "CC_Base_Hip"}, {"spine", "CC_Base_Waist"}, {"chest", "CC_Base_Spine02"},
-                      {"neck", "CC_Base_NeckTwist01"}, {"head", "CC_Base_Head"}},
-                     {{"clav", "CC_Base_{s}_Clavicle"}, {"upperarm", "CC_Base_{s}_Upperarm"},
-                      {"forearm", "CC_Base_{s}_Forearm"}, {"hand", "CC_Base_{s}_Hand"},
-                      {"thigh", "CC_Base_{s}_Thigh"}, {"shin", "CC_Base_{s}_Calf"}, {"foot", "CC_Base_{s}_Foot"},
+  expect_roles(sided({{"pelvis", "CC_Base_Hip"},
+                      {"spine", "CC_Base_Waist"},
+                      {"chest", "CC_Base_Spine02"},
+                      {"neck", "CC_Base_NeckTwist01"},
+                      {"head", "CC_Base_Head"}},
+                     {{"clav", "CC_Base_{s}_Clavicle"},
+                      {"upperarm", "CC_Base_{s}_Upperarm"},
+                      {"forearm", "CC_Base_{s}_Forearm"},
+                      {"hand", "CC_Base_{s}_Hand"},
+                      {"thigh", "CC_Base_{s}_Thigh"},
+                      {"shin", "CC_Base_{s}_Calf"},
+                      {"foot", "CC_Base_{s}_Foot"},
                       {"toe", "CC_Base_{s}_ToeBase"}},
                      "L", "R"),
                "Reallusion");
-  expect_roles(sided({{"pelvis", "Bip01 Pelvis"}, {"spine", "Bip01 Spine"}, {"chest", "Bip01 Spine2"},
-                      {"neck", "Bip01 Neck"}, {"head", "Bip01 Head"}},
-                     {{"clav", "Bip01 {s} Clavicle"}, {"upperarm", "Bip01 {s} UpperArm"},
-                      {"forearm", "Bip01 {s} Forearm"}, {"hand", "Bip01 {s} Hand"}, {"thigh", "Bip01 {s} Thigh"},
-                      {"shin", "Bip01 {s} Calf"}, {"foot", "Bip01 {s} Foot"}, {"toe", "Bip01 {s} Toe0"}},
+  expect_roles(sided({{"pelvis", "Bip01 Pelvis"},
+                      {"spine", "Bip01 Spine"},
+                      {"chest", "Bip01 Spine2"},
+                      {"neck", "Bip01 Neck"},
+                      {"head", "Bip01 Head"}},
+                     {{"clav", "Bip01 {s} Clavicle"},
+                      {"upperarm", "Bip01 {s} UpperArm"},
+                      {"forearm", "Bip01 {s} Forearm"},
+                      {"hand", "Bip01 {s} Hand"},
+                      {"thigh", "Bip01 {s} Thigh"},
+                      {"shin", "Bip01 {s} Calf"},
+                      {"foot", "Bip01 {s} Foot"},
+                      {"toe", "Bip01 {s} Toe0"}},
                      "L", "R"),
                "Biped");
-  expect_roles(sided({{"pelvis", "DEF-hips"}, {"spine", "DEF-spine"}, {"chest", "DEF-chest"}, {"neck", "DEF-neck"}, {"head", "DEF-head"}},
-                     {{"clav", "DEF-shoulder{s}"}, {"upperarm", "DEF-upper_arm{s}"}, {"forearm", "DEF-forearm{s}"},
-                      {"hand", "DEF-hand{s}"}, {"thigh", "DEF-thigh{s}"}, {"shin", "DEF-shin{s}"},
-                      {"foot", "DEF-foot{s}"}, {"toe", "DEF-toe{s}"}},
+  expect_roles(sided({{"pelvis", "DEF-hips"},
+                      {"spine", "DEF-spine"},
+                      {"chest", "DEF-chest"},
+                      {"neck", "DEF-neck"},
+                      {"head", "DEF-head"}},
+                     {{"clav", "DEF-shoulder{s}"},
+                      {"upperarm", "DEF-upper_arm{s}"},
+                      {"forearm", "DEF-forearm{s}"},
+                      {"hand", "DEF-hand{s}"},
+                      {"thigh", "DEF-thigh{s}"},
+                      {"shin", "DEF-shin{s}"},
+                      {"foot", "DEF-foot{s}"},
+                      {"toe", "DEF-toe{s}"}},
                      ".L", ".R"),
                "Rigify");
-  expect_roles(sided({{"pelvis", "hips_JNT"}, {"spine", "spine_JNT"}, {"chest", "spine2_JNT"}, {"neck", "neck_JNT"}, {"head", "head_JNT"}},
-                     {{"clav", "{s}_shoulder_JNT"}, {"upperarm", "{s}_arm_JNT"}, {"forearm", "{s}_forearm_JNT"},
-                      {"hand", "{s}_hand_JNT"}, {"thigh", "{s}_upleg_JNT"}, {"shin", "{s}_leg_JNT"},
-                      {"foot", "{s}_foot_JNT"}, {"toe", "{s}_toebase_JNT"}},
+  expect_roles(sided({{"pelvis", "hips_JNT"},
+                      {"spine", "spine_JNT"},
+                      {"chest", "spine2_JNT"},
+                      {"neck", "neck_JNT"},
+                      {"head", "head_JNT"}},
+                     {{"clav", "{s}_shoulder_JNT"},
+                      {"upperarm", "{s}_arm_JNT"},
+                      {"forearm", "{s}_forearm_JNT"},
+                      {"hand", "{s}_hand_JNT"},
+                      {"thigh", "{s}_upleg_JNT"},
+                      {"shin", "{s}_leg_JNT"},
+                      {"foot", "{s}_foot_JNT"},
+                      {"toe", "{s}_toebase_JNT"}},
                      "l", "r"),
                "Maya _JNT");
 }
@@ -172,8 +249,13 @@ TEST(MapHumanoidJoints, ScrambledNamesAreMappedByTheHierarchyWithSidesFromTheToe
 
 TEST(MapHumanoidJoints, OneJointRenamedBeyondRecognitionIsFoundByTheHierarchy) {
   Names names = sided(kCentral,
-                      {{"clav", "{s}Shoulder"}, {"upperarm", "{s}Arm"}, {"forearm", "{s}ForeArm"},
-                       {"hand", "{s}Hand"}, {"thigh", "{s}UpLeg"}, {"shin", "{s}Leg"}, {"foot", "{s}Foot"},
+                      {{"clav", "{s}Shoulder"},
+                       {"upperarm", "{s}Arm"},
+                       {"forearm", "{s}ForeArm"},
+                       {"hand", "{s}Hand"},
+                       {"thigh", "{s}UpLeg"},
+                       {"shin", "{s}Leg"},
+                       {"foot", "{s}Foot"},
                        {"toe", "{s}ToeBase"}},
                       "Left", "Right");
   names["l_forearm"] = "qx_17";
@@ -187,15 +269,20 @@ TEST(MapHumanoidJoints, OneJointRenamedBeyondRecognitionIsFoundByTheHierarchy) {
 }
 
 TEST(MapHumanoidJoints, AUserOverrideWinsAndAnUnknownLabelIsWarnedAbout) {
-  const Names names = sided(kCentral, {{"clav", "{s}Shoulder"}, {"upperarm", "{s}Arm"}, {"forearm", "{s}ForeArm"},
-                                       {"hand", "{s}Hand"}, {"thigh", "{s}UpLeg"}, {"shin", "{s}Leg"},
-                                       {"foot", "{s}Foot"}},
+  const Names names = sided(kCentral,
+                            {{"clav", "{s}Shoulder"},
+                             {"upperarm", "{s}Arm"},
+                             {"forearm", "{s}ForeArm"},
+                             {"hand", "{s}Hand"},
+                             {"thigh", "{s}UpLeg"},
+                             {"shin", "{s}Leg"},
+                             {"foot", "{s}Foot"}},
                             "Left", "Right");
   const Take take = read(names);
   std::vector<std::string> warnings;
-  const JointMapping m = map_humanoid_joints(take.labels, take.parents, MatrixRX(take.positions.topRows(1)),
-                                             {{"left wrist", "LeftForeArm"}, {"left knee", "NoSuchJoint"}},
-                                             &warnings);
+  const JointMapping m =
+      map_humanoid_joints(take.labels, take.parents, MatrixRX(take.positions.topRows(1)),
+                          {{"left wrist", "LeftForeArm"}, {"left knee", "NoSuchJoint"}}, &warnings);
   EXPECT_EQ(take.labels[m.column[kLWrist]], "LeftForeArm");
   EXPECT_EQ(take.labels[m.column[kLKnee]], "LeftLeg");
   ASSERT_EQ(warnings.size(), 1u);
@@ -203,9 +290,10 @@ TEST(MapHumanoidJoints, AUserOverrideWinsAndAnUnknownLabelIsWarnedAbout) {
 }
 
 TEST(MapHumanoidJoints, NamesWithoutAHierarchyStillMapByTheirWords) {
-  const std::vector<std::string> labels = {"left_hip", "right_hip", "left_knee", "right_knee", "left_ankle",
-                                           "right_ankle", "left_shoulder", "right_shoulder", "left_elbow",
-                                           "right_elbow", "left_wrist", "right_wrist", "left_hand", "right_hand"};
+  const std::vector<std::string> labels = {"left_hip",   "right_hip",   "left_knee",     "right_knee",
+                                           "left_ankle", "right_ankle", "left_shoulder", "right_shoulder",
+                                           "left_elbow", "right_elbow", "left_wrist",    "right_wrist",
+                                           "left_hand",  "right_hand"};
   const JointMapping m = map_humanoid_joints(labels, {}, MatrixRX());
   for (int k = 0; k < kEssentialCount; ++k) EXPECT_EQ(m.column[k], k) << keypoint_name(k);
   EXPECT_EQ(m.column[kLHand], 12);
@@ -213,8 +301,13 @@ TEST(MapHumanoidJoints, NamesWithoutAHierarchyStillMapByTheirWords) {
 
 TEST(PrepareBodyMotion, AZUpRigReadAsYUpIsTurnedUpright) {
   // The rig's Y-up offsets written as Z-up: swap so that the head lies along the file's Z.
-  Names names = sided(kCentral, {{"upperarm", "{s}Arm"}, {"forearm", "{s}ForeArm"}, {"hand", "{s}Hand"},
-                                 {"thigh", "{s}UpLeg"}, {"shin", "{s}Leg"}, {"foot", "{s}Foot"}},
+  Names names = sided(kCentral,
+                      {{"upperarm", "{s}Arm"},
+                       {"forearm", "{s}ForeArm"},
+                       {"hand", "{s}Hand"},
+                       {"thigh", "{s}UpLeg"},
+                       {"shin", "{s}Leg"},
+                       {"foot", "{s}Foot"}},
                       "Left", "Right");
   Take take = read(names);
   // Lay the body down: the Z-up positions turned −90° about X (the head along −Y).
@@ -226,14 +319,20 @@ TEST(PrepareBodyMotion, AZUpRigReadAsYUpIsTurnedUpright) {
   ASSERT_TRUE(body.ok()) << body.error().message;
   EXPECT_TRUE(body->mapping.turned_upright);
   const int head = body_model().index_of("LFHD"), ankle = body_model().index_of("LANK");
-  EXPECT_GT(body->positions(0, 3 * head + 2), body->positions(0, 3 * ankle + 2) + 1.0) << "head above the feet";
+  EXPECT_GT(body->positions(0, 3 * head + 2), body->positions(0, 3 * ankle + 2) + 1.0)
+      << "head above the feet";
   EXPECT_GT(body->mapping.height_m, 1.0);
   EXPECT_LT(body->mapping.height_m, 2.2);
 }
 
 TEST(PrepareBodyMotion, ARigWhoseUnitIsMisguessedIsScaledToHumanHeightByItsProportions) {
-  Names names = sided(kCentral, {{"upperarm", "{s}Arm"}, {"forearm", "{s}ForeArm"}, {"hand", "{s}Hand"},
-                                 {"thigh", "{s}UpLeg"}, {"shin", "{s}Leg"}, {"foot", "{s}Foot"}},
+  Names names = sided(kCentral,
+                      {{"upperarm", "{s}Arm"},
+                       {"forearm", "{s}ForeArm"},
+                       {"hand", "{s}Hand"},
+                       {"thigh", "{s}UpLeg"},
+                       {"shin", "{s}Leg"},
+                       {"foot", "{s}Foot"}},
                       "Left", "Right");
   Take take = read(names);
   take.positions *= 2.6;  // a reader's wrong unit: a 4.5 m dancer

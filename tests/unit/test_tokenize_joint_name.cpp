@@ -15,15 +15,24 @@ struct Case {
 
 TEST(TokenizeJointName, PrefixesSuffixesAndSideWordsInAnyPositionAreTakenOff) {
   const Case cases[] = {
-      {"mixamorig7:LeftUpLeg", 'L', "upleg", false}, {"mixamorig:RightForeArm", 'R', "forearm", false},
-      {"CC_Base_L_Thigh", 'L', "thigh", false},      {"UpLeg_L", 'L', "upleg", false},
-      {"l_upleg_JNT", 'L', "upleg", false},          {"DEF-thigh.L", 'L', "thigh", false},
-      {"Bip01 R Calf", 'R', "calf", false},          {"LEFTHIP", 'L', "hip", false},
-      {"RIGHTHANDINDEX1", 'R', "handindex1", false}, {"lThigh", 'L', "thigh", false},
-      {"thigh_l", 'L', "thigh", false},              {"HipLeft", 'L', "hip", false},
-      {"HeadTop_End", 0, "headtop", true},           {"LeftToe_End", 'L', "toe", true},
-      {"Spine2", 0, "spine2", false},                {"LeftUpperLeg", 'L', "upperleg", false},
-      {"Matt:Hips", 0, "hips", false},               {"lfemur", 0, "lfemur", false},
+      {"mixamorig7:LeftUpLeg", 'L', "upleg", false},
+      {"mixamorig:RightForeArm", 'R', "forearm", false},
+      {"CC_Base_L_Thigh", 'L', "thigh", false},
+      {"UpLeg_L", 'L', "upleg", false},
+      {"l_upleg_JNT", 'L', "upleg", false},
+      {"DEF-thigh.L", 'L', "thigh", false},
+      {"Bip01 R Calf", 'R', "calf", false},
+      {"LEFTHIP", 'L', "hip", false},
+      {"RIGHTHANDINDEX1", 'R', "handindex1", false},
+      {"lThigh", 'L', "thigh", false},
+      {"thigh_l", 'L', "thigh", false},
+      {"HipLeft", 'L', "hip", false},
+      {"HeadTop_End", 0, "headtop", true},
+      {"LeftToe_End", 'L', "toe", true},
+      {"Spine2", 0, "spine2", false},
+      {"LeftUpperLeg", 'L', "upperleg", false},
+      {"Matt:Hips", 0, "hips", false},
+      {"lfemur", 0, "lfemur", false},
   };
   for (const Case& c : cases) {
     const JointNameTokens t = tokenize_joint_name(c.name);

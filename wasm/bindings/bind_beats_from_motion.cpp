@@ -1,6 +1,6 @@
-// beatsFromMotion(positions, fps) → {ok, beats, curve: {values, rate}}: the beat grid of a take without music,
-// from its own motion (core/rhythm/beats_from_motion.h), and the global energy it follows (for the timeline's
-// lane in place of a music onset curve).
+// beatsFromMotion(positions, fps) → {ok, beats, curve: {values, rate}}: the beat grid of a take without
+// music, from its own motion (core/rhythm/beats_from_motion.h), and the global energy it follows (for the
+// timeline's lane in place of a music onset curve).
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"

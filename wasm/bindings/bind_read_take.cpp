@@ -65,7 +65,8 @@ Result<Take> read_take_bytes(const val& bytes, const std::string& file_name, con
   return read_take(data, file_name, extra);
 }
 
-// The user's mapping fix, {parts: {"left elbow": "label", ...}, scale}, from the options object (absent: none).
+// The user's mapping fix, {parts: {"left elbow": "label", ...}, scale}, from the options object (absent:
+// none).
 MappingOverride mapping_from_js(const val& options) {
   MappingOverride out;
   if (options.isUndefined() || options.isNull() || options.typeOf().as<std::string>() != "object") return out;

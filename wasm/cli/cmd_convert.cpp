@@ -17,7 +17,8 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf] [--mapping FILE]   body-model markers as TRC or CSV";
+    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf] [--mapping FILE]   body-model markers as "
+    "TRC or CSV";
 
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");

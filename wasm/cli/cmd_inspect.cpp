@@ -10,7 +10,8 @@
 namespace keypose::cli {
 namespace {
 
-constexpr const char* kUsage = "inspect FILE [--asf SKELETON.asf] [--mapping FILE]   what a mocap file holds (JSON)";
+constexpr const char* kUsage =
+    "inspect FILE [--asf SKELETON.asf] [--mapping FILE]   what a mocap file holds (JSON)";
 
 int run_inspect(const Args& given) {
   Args args = given;

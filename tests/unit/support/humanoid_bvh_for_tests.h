@@ -18,19 +18,32 @@ struct HumanoidRole {
 
 inline const std::vector<HumanoidRole>& humanoid_roles() {
   static const std::vector<HumanoidRole> kRoles = {
-      {"pelvis", "", 0, 95, 0},           {"spine", "pelvis", 0, 105, 0},
-      {"chest", "spine", 0, 125, 0},      {"neck", "chest", 0, 145, 0},
-      {"head", "neck", 0, 157, 0},        {"head_end", "head", 0, 175, 0},
-      {"l_clav", "chest", 3, 140, 0},     {"l_upperarm", "l_clav", 18, 140, 0},
-      {"l_forearm", "l_upperarm", 18, 112, 0}, {"l_hand", "l_forearm", 18, 86, 0},
-      {"l_hand_end", "l_hand", 18, 76, 0}, {"r_clav", "chest", -3, 140, 0},
-      {"r_upperarm", "r_clav", -18, 140, 0}, {"r_forearm", "r_upperarm", -18, 112, 0},
-      {"r_hand", "r_forearm", -18, 86, 0}, {"r_hand_end", "r_hand", -18, 76, 0},
-      {"l_thigh", "pelvis", 9, 92, 0},    {"l_shin", "l_thigh", 9, 50, 0},
-      {"l_foot", "l_shin", 9, 8, 0},      {"l_toe", "l_foot", 9, 2, 14},
-      {"l_toe_end", "l_toe", 9, 2, 20},   {"r_thigh", "pelvis", -9, 92, 0},
-      {"r_shin", "r_thigh", -9, 50, 0},   {"r_foot", "r_shin", -9, 8, 0},
-      {"r_toe", "r_foot", -9, 2, 14},     {"r_toe_end", "r_toe", -9, 2, 20},
+      {"pelvis", "", 0, 95, 0},
+      {"spine", "pelvis", 0, 105, 0},
+      {"chest", "spine", 0, 125, 0},
+      {"neck", "chest", 0, 145, 0},
+      {"head", "neck", 0, 157, 0},
+      {"head_end", "head", 0, 175, 0},
+      {"l_clav", "chest", 3, 140, 0},
+      {"l_upperarm", "l_clav", 18, 140, 0},
+      {"l_forearm", "l_upperarm", 18, 112, 0},
+      {"l_hand", "l_forearm", 18, 86, 0},
+      {"l_hand_end", "l_hand", 18, 76, 0},
+      {"r_clav", "chest", -3, 140, 0},
+      {"r_upperarm", "r_clav", -18, 140, 0},
+      {"r_forearm", "r_upperarm", -18, 112, 0},
+      {"r_hand", "r_forearm", -18, 86, 0},
+      {"r_hand_end", "r_hand", -18, 76, 0},
+      {"l_thigh", "pelvis", 9, 92, 0},
+      {"l_shin", "l_thigh", 9, 50, 0},
+      {"l_foot", "l_shin", 9, 8, 0},
+      {"l_toe", "l_foot", 9, 2, 14},
+      {"l_toe_end", "l_toe", 9, 2, 20},
+      {"r_thigh", "pelvis", -9, 92, 0},
+      {"r_shin", "r_thigh", -9, 50, 0},
+      {"r_foot", "r_shin", -9, 8, 0},
+      {"r_toe", "r_foot", -9, 2, 14},
+      {"r_toe_end", "r_toe", -9, 2, 20},
   };
   return kRoles;
 }
@@ -51,10 +64,12 @@ inline std::string humanoid_bvh(const std::map<std::string, std::string>& names,
     const std::string pad(static_cast<std::size_t>(2 * depth), ' ');
     const std::string parent = present_parent(r);
     const bool root = parent.empty();
-    const bool end = std::string(r.role).size() > 4 && std::string(r.role).substr(std::string(r.role).size() - 4) == "_end";
+    const bool end = std::string(r.role).size() > 4 &&
+                     std::string(r.role).substr(std::string(r.role).size() - 4) == "_end";
     double px = 0, py = 0, pz = 0;
     if (!root) px = by_role[parent]->x, py = by_role[parent]->y, pz = by_role[parent]->z;
-    std::string out = pad + (end ? "End Site" : (root ? "ROOT " : "JOINT ") + names.at(r.role)) + "\n" + pad + "{\n";
+    std::string out =
+        pad + (end ? "End Site" : (root ? "ROOT " : "JOINT ") + names.at(r.role)) + "\n" + pad + "{\n";
     out += pad + "  OFFSET " + std::to_string((r.x - px) * scale) + " " + std::to_string((r.y - py) * scale) +
            " " + std::to_string((r.z - pz) * scale) + "\n";
     if (!end) {

@@ -29,6 +29,7 @@ double median(std::vector<double> v) {
 double unit_metres(const std::string& unit) {
   if (unit == "cm") return 0.01;
   if (unit == "mm") return 0.001;
+  if (unit == "dm") return 0.1;
   if (unit == "in") return 0.0254;
   if (unit == "in/0.45") return 0.0254 / 0.45;
   return 1;
@@ -73,7 +74,7 @@ void fit_upright_and_scale(BodyMotion& motion, const std::string& source_unit, b
     snapped[axis] = up[axis] > 0 ? 1 : -1;
     if (snapped != Vec::UnitZ()) {
       Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(snapped, Vec::UnitZ()).toRotationMatrix();
-      if (snapped == -Vec::UnitZ()) turn = Eigen::AngleAxisd(M_PI, Vec::UnitX()).toRotationMatrix();
+      if (snapped == -Vec::UnitZ()) turn = Eigen::AngleAxisd(EIGEN_PI, Vec::UnitX()).toRotationMatrix();
       for (Eigen::Index t = 0; t < frames; ++t)
         for (int m = 0; m < kBodyMarkerCount; ++m)
           motion.positions.block<1, 3>(t, 3 * m) =
@@ -123,7 +124,7 @@ void fit_upright_and_scale(BodyMotion& motion, const std::string& source_unit, b
       const double from = unit_metres(source_unit);
       double best_miss = 1e300;
       std::string best_unit;
-      for (const char* unit : {"m", "cm", "mm", "in", "in/0.45"}) {
+      for (const char* unit : {"m", "dm", "cm", "mm", "in", "in/0.45"}) {
         const double f = unit_metres(unit) / from;
         const double miss = std::abs(std::log(height * f / kTypicalHeight));
         if (miss < best_miss) best_miss = miss, scale = f, best_unit = unit;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 
+#include <Eigen/Geometry>
+
 namespace keypose {
 
 namespace {

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <map>
 
+#include <Eigen/Geometry>
+
 #include "core/body/body_frame.h"
 #include "core/body/body_model.h"
 #include "core/body/marker_set_aliases.h"
@@ -65,6 +67,32 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     }
     motion.warnings.push_back("LBWT and RBWT derived from the sacrum marker (SACR), 4.5 cm either side");
   }
+
+  // Markers other sets place elsewhere, derived where the anatomy allows: CLAV midway between Plug-in Gait's
+  // clavicle markers (LCLA/RCLA); the thigh marker midway down the thigh from the greater trochanter (ISB
+  // L_FTC) to the knee.
+  auto label_index = [&](const char* base) {
+    for (int m = 0; m < take.marker_count(); ++m)
+      if (marker_base_name(take.labels[m]) == base) return m;
+    return -1;
+  };
+  auto derive = [&](const char* name, int a, int b_label, int b_marker, const char* told) {
+    if (col(name) < 0 || have(name) || a < 0 || (b_label < 0 && b_marker < 0)) return;
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      const Eigen::Vector3d pa = take.positions.block<1, 3>(t, 3 * a).transpose();
+      const Eigen::Vector3d pb =
+          b_label >= 0 ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose())
+                       : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * b_marker).transpose());
+      motion.positions.block<1, 3>(t, 3 * col(name)) = (0.5 * (pa + pb)).transpose();
+      if (take.valid.rows() == frames)
+        out.valid(t, col(name)) =
+            take.valid(t, a) && (b_label >= 0 ? take.valid(t, b_label) : out.valid(t, b_marker));
+    }
+    motion.found(0, col(name)) = 1;
+    motion.warnings.push_back(std::string(name) + " derived: " + told);
+  };
+  derive("CLAV", label_index("LCLA"), label_index("RCLA"), -1, "midway between LCLA and RCLA");
+  derive("LTHI", label_index("L_FTC"), -1, have("LKNE") ? col("LKNE") : -1, "midway from L_FTC to the knee");
 
   std::vector<std::string> missing_waist;
   for (int b : model.center_markers)
@@ -168,7 +196,12 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     if (n > most) most = n, rig = set;
   motion.mapping.rig = rig + " markers";
   const bool arms = have("LELB") || have("RELB") || have("LWRA") || have("RWRA");
-  if (!arms) motion.mapping.analyses_unavailable.push_back("arm energy (no arm markers)");
+  if (!arms)
+    motion.mapping.analyses_unavailable.push_back("arm energy (no arm markers: the arms follow the trunk)");
+  const bool head = have("LFHD") || have("RFHD") || have("LBHD") || have("RBHD");
+  if (!head)
+    motion.mapping.analyses_unavailable.push_back(
+        "head motion (no head markers: the head follows the trunk)");
   return out;
 }
 

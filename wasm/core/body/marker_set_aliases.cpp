@@ -33,6 +33,7 @@ const std::map<std::string, Alias>& aliases() {
     sided("L_HLE", "R_HLE", "LELB", "RELB", isb);
     sided("L_RSP", "R_RSP", "LWRA", "RWRA", isb);
     sided("L_USP", "R_USP", "LWRB", "RWRB", isb);
+    sided("L_UHE", "R_UHE", "LWRB", "RWRB", isb);  // the ulnar head, beside the styloid
     sided("L_HM2", "R_HM2", "LFIN", "RFIN", isb);
     sided("L_FLE", "R_FLE", "LKNE", "RKNE", isb);
     sided("L_FAL", "R_FAL", "LANK", "RANK", isb);
@@ -53,7 +54,7 @@ const std::map<std::string, Alias>& aliases() {
     sided("LWRISTIN", "RWRISTIN", "LWRA", "RWRA", opti);
     sided("LWRISTOUT", "RWRISTOUT", "LWRB", "RWRB", opti);
     sided("LHANDOUT", "RHANDOUT", "LFIN", "RFIN", opti);
-    sided("LTHIGH", "RTHIGH", "LTHI", "RTHI", opti);
+    a["LTHIGH"] = {"LTHI", opti};  // the body model has one thigh marker, on the left
     sided("LKNEEOUT", "RKNEEOUT", "LKNE", "RKNE", opti);
     sided("LANKLEOUT", "RANKLEOUT", "LANK", "RANK", opti);
     sided("LHEEL", "RHEEL", "LHEE", "RHEE", opti);

@@ -15,7 +15,9 @@ Result<MappingOverride> read_mapping_json(ByteView bytes) {
   if (doc.contains("parts")) {
     const json& parts = doc["parts"];
     if (!parts.is_object()) return make_error(ErrorCode::kMalformedFile, "mapping: parts must be an object");
-    for (const auto& [part, label] : parts.items()) {
+    for (auto it = parts.begin(); it != parts.end(); ++it) {
+      const std::string& part = it.key();
+      const json& label = it.value();
       if (!label.is_string())
         return make_error(ErrorCode::kMalformedFile, "mapping: parts[\"" + part + "\"] must be a joint name");
       if (keypoint_from_name(part) < 0)
