@@ -1,5 +1,6 @@
 #include "core/body/map_joints_to_body.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -19,8 +20,30 @@ struct Resolved {
   std::string family;
 };
 
+// The pose the hierarchy is read in: the first frame whose joints spread at least half as far as in the most
+// spread of up to 64 frames sampled over the take (a pose-estimation take may begin with every joint at 0).
+MatrixRX rest_pose(const Take& take) {
+  const Eigen::Index frames = take.positions.rows(), joints = take.positions.cols() / 3;
+  if (frames == 0 || joints == 0) return MatrixRX();
+  auto spread = [&](Eigen::Index t) {
+    const auto row = take.positions.row(t);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+    for (Eigen::Index j = 0; j < joints; ++j) {
+      const Eigen::Vector3d p(row(3 * j), row(3 * j + 1), row(3 * j + 2));
+      if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+    return (hi - lo).allFinite() ? (hi - lo).norm() : 0.0;
+  };
+  const Eigen::Index step = std::max<Eigen::Index>(1, frames / 64);
+  double most = 0;
+  for (Eigen::Index t = 0; t < frames; t += step) most = std::max(most, spread(t));
+  for (Eigen::Index t = 0; t < frames; ++t)
+    if (spread(t) >= 0.5 * most) return MatrixRX(take.positions.row(t));
+  return MatrixRX(take.positions.topRows(1));
+}
+
 Resolved resolve(const Take& take, std::vector<std::string>* warnings, JointMapping* mapping_out = nullptr) {
-  const MatrixRX rest = take.positions.rows() > 0 ? MatrixRX(take.positions.topRows(1)) : MatrixRX();
+  const MatrixRX rest = rest_pose(take);
   const JointMapping m =
       map_humanoid_joints(take.labels, take.parents, rest, take.mapping_override.parts, warnings);
   if (mapping_out) *mapping_out = m;

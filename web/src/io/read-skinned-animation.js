@@ -43,7 +43,7 @@ export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } 
   try {
     scene = await parseScene(bytes, fileName);
   } catch (error) {
-    throw new Error(`not a readable ${fileName.split('.').pop().toUpperCase()} file (${error?.message ?? error})`);
+    throw new Error(`not a readable ${fileName.split('.').pop().toUpperCase()} file (${error?.message ?? error})`, { cause: error });
   }
   const bones = bonesOf(scene.root);
   if (bones.length < 8) throw new Error(`no skeleton: ${bones.length} bones found (a humanoid needs its limbs)`);
