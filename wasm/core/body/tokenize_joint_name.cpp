@@ -33,7 +33,7 @@ std::vector<std::string> split_words(const std::string& s) {
       continue;
     }
     if (!word.empty()) {
-      const char p = word.back();
+      const char p = s[i - 1];  // the original character (the word holds it lower-cased)
       const bool camel = is_lower(p) && is_upper(c);
       // "XMLFile" → "XML", "File": an upper-case run ends before the capital of the next word.
       const bool run_end =
