@@ -7,9 +7,10 @@
 // trunk (waist centre–C7) that the file holds (found markers), divided by the same sum in the body model's
 // rest pose; the standing height is s × 1.75 m (the rest pose's forehead markers at 1.66 m plus 9 cm to the
 // crown). When it lies outside 1.0–2.2 m and the unit was guessed (skeleton formats; C3D and TRC state
-// theirs), the take is rescaled by the ratio of two of the readers' units or decimetres (MakeHuman's: m, dm, cm, mm, in, in/0.45) that
-// brings it nearest 1.7 m, else (no unit fits) straight to 1.7 m. scale_override > 0 applies that factor
-// instead. Told in motion.mapping (height_m, scale, scale_basis, turned_upright) and in warnings.
+// theirs), the take is rescaled by the ratio of two of the readers' units or decimetres (MakeHuman's: m, dm,
+// cm, mm, in, in/0.45) that brings it nearest 1.7 m, else (no unit fits) straight to 1.7 m. scale_override >
+// 0 applies that factor instead. Told in motion.mapping (height_m, scale, scale_basis, turned_upright) and in
+// warnings.
 #pragma once
 
 #include <string>

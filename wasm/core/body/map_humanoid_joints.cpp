@@ -115,7 +115,6 @@ void set(JointMapping& m, int k, int column, double confidence) {
 
 void map_leg(const Recogniser& r, char side, int o, JointMapping& m) {
   const int knee = r.first_named({BodyPart::kShin}, side);
-  if (knee < 0) return;
   set(m, kLKnee + o, knee, 1);
   if (!r.tree()) {
     set(m, kLHip + o, r.first_named({BodyPart::kThigh}, side), 1);
@@ -124,6 +123,7 @@ void map_leg(const Recogniser& r, char side, int o, JointMapping& m) {
     set(m, kLHeel + o, r.first_named({BodyPart::kHeel}, side), 1);
     return;
   }
+  if (knee < 0) return;
   const int hip = r.parent_joint(knee);
   set(m, kLHip + o, hip, hip >= 0 && r.part(hip) == BodyPart::kThigh ? 1 : 0.8);
   int ankle = r.first_named({BodyPart::kAnkle, BodyPart::kFoot}, side, knee);
@@ -138,7 +138,6 @@ void map_leg(const Recogniser& r, char side, int o, JointMapping& m) {
 
 void map_arm(const Recogniser& r, char side, int o, JointMapping& m) {
   const int elbow = r.first_named({BodyPart::kForearm}, side);
-  if (elbow < 0) return;
   set(m, kLElbow + o, elbow, 1);
   if (!r.tree()) {
     set(m, kLShoulder + o, r.first_named({BodyPart::kUpperArm, BodyPart::kShoulder}, side), 1);
@@ -150,6 +149,7 @@ void map_arm(const Recogniser& r, char side, int o, JointMapping& m) {
     set(m, kLThumb + o, r.first_named({BodyPart::kThumb}, side), 1);
     return;
   }
+  if (elbow < 0) return;
   const int shoulder = r.parent_joint(elbow);
   const bool named_arm =
       shoulder >= 0 && (r.part(shoulder) == BodyPart::kUpperArm || r.part(shoulder) == BodyPart::kShoulder);

@@ -4,8 +4,8 @@
 //                    rest (LFHD…, C7, T10, CLAV, STRN, LSHO, LELB, LWRA, LWRB, LFIN, LTHI, LKNE, LANK, LHEE,
 //                    LTOE) as in the body model
 //   ISB / CAST       L_IAS/L_IPS → LFWT/LBWT, CV7 → C7, TV10 → T10, SJN → CLAV, SXS → STRN, L_SAE → LSHO,
-//                    L_HLE → LELB, L_RSP/L_USP (or L_UHE) → LWRA/LWRB, L_HM2 → LFIN, L_FLE → LKNE, L_FAL → LANK,
-//                    L_FCC → LHEE, L_FM2 → LTOE, L_FM5 → LMT5, L_HF?/GLAB... (head) → LFHD/RFHD
+//                    L_HLE → LELB, L_RSP/L_USP (or L_UHE) → LWRA/LWRB, L_HM2 → LFIN, L_FLE → LKNE, L_FAL →
+//                    LANK, L_FCC → LHEE, L_FM2 → LTOE, L_FM5 → LMT5, L_HF?/GLAB... (head) → LFHD/RFHD
 //   OptiTrack        WaistLFront/WaistRFront/WaistLBack/WaistRBack, BackTop → C7, Chest → CLAV, LShoulderTop
 //   →
 //                    LSHO, LElbowOut → LELB, LWristIn/LWristOut → LWRA/LWRB, LHandOut → LFIN, LThigh → LTHI,

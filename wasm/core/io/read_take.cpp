@@ -87,9 +87,10 @@ Result<Take> read_take(ByteView bytes, const std::string& file_name, ByteView co
                         "an ASF file holds only a skeleton: open it with its AMC motion");
     case MotionFormat::kUnknown:
       if (const std::string ext = extension_of(file_name); ext == "fbx" || ext == "glb" || ext == "gltf")
-        return make_error(ErrorCode::kUnsupportedFormat,
-                          "FBX and glTF/GLB files are read by the Keypose Studio app (in the browser, through "
-                          "three.js); the command line reads C3D, TRC, BVH, ASF+AMC, JSON and CSV");
+        return make_error(
+            ErrorCode::kUnsupportedFormat,
+            "FBX and glTF/GLB files are read by the Keypose Studio app (in the browser, through "
+            "three.js); the command line reads C3D, TRC, BVH, ASF+AMC, JSON and CSV");
       return make_error(ErrorCode::kUnsupportedFormat,
                         "not a motion format Keypose Studio reads (C3D, TRC, BVH, ASF+AMC, skeleton JSON, "
                         "magnetic-capture CSV)");
