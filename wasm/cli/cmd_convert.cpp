@@ -19,7 +19,8 @@ namespace keypose::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf]   body-model markers as TRC or CSV";
+    "convert IN OUT.trc|OUT.csv [--sigma S] [--asf SKELETON.asf] [--mapping FILE]   body-model markers as "
+    "TRC or CSV";
 
 std::string lower_extension(const std::string& path) {
   const auto slash = path.find_last_of("/\\");
@@ -46,11 +47,12 @@ Take body_take(const BodyMotion& motion, const std::string& subject) {
 
 int run_convert(const Args& args) {
   PrepareOptions prepare;
-  std::optional<std::string> asf;
+  std::optional<std::string> asf, mapping;
   std::vector<std::string> files;
   Options options("convert", kUsage);
   options.number("--sigma", prepare.smooth_sigma_s, "Gaussian low-pass sigma in seconds (0: none)", {0})
       .text("--asf", asf, "the ASF skeleton of an AMC take (else found beside it)")
+      .text("--mapping", mapping, "a body-part mapping JSON exported by the app (fixes a rig's mapping)")
       .positionals(files, 2, 2);
   if (auto exit = options.parse(args)) return *exit;
   const std::string& in = files[0];
@@ -59,7 +61,7 @@ int run_convert(const Args& args) {
   if (ext != "trc" && ext != "csv")
     return options.fail(out + ": the output's extension says the format: .trc or .csv");
 
-  auto take = read_take_file(in, asf);
+  auto take = read_take_file(in, asf, mapping);
   if (!take) return print_error(take.error());
   auto body = prepare_body_motion(*take, prepare);
   if (!body) return print_error(make_error(body.error().code, in + ": " + body.error().message));

@@ -91,7 +91,33 @@ export interface ReadTakeResult {
     unit: string;
     upAxis: string;
     sourceMarkerCount: number;
+    mapping: BodyMapping;
   };
+}
+
+/** How a take's joints or markers were put on the body model (body/map_humanoid_joints, marker_set_aliases). */
+export interface BodyMapping {
+  rig: string;                 // the convention recognised ("Mixamo", "Plug-in Gait", …)
+  parts: string[];             // body-model parts, one per entry of sources/confidence
+  sources: string[];           // the joint or marker each part was taken from ('' when none)
+  confidence: Float64Array;    // 0..1 per part
+  missing: string[];
+  analysesUnavailable: string[];
+  heightM: number;
+  scale: number;
+  scaleBasis: string;
+  turnedUpright: boolean;
+}
+
+/** The user's fix of a mapping: a body part → a joint or marker label, and a scale (metres per file unit). */
+export interface MappingOverride {
+  parts?: Record<string, string>;
+  scale?: number;
+}
+
+export interface BeatsFromMotionResult {
+  beats: BeatGrid;
+  curve: { values: Float32Array; rate: number };  // the global energy the beats were found on
 }
 
 export interface TrackBeatsResult {
@@ -259,7 +285,9 @@ export interface CoreModule {
   errorCodes(): string[];
   coreDefaults(): CoreDefaults;
   synthesizeDemo(options: SynthesizeDemoOptions): Outcome<SynthesizeDemoResult>;
-  readTake(bytes: Uint8Array, fileName: string, companion: Uint8Array | undefined): Outcome<ReadTakeResult>;
+  readTake(bytes: Uint8Array, fileName: string, companion: Uint8Array | undefined,
+           options: { companionName?: string; mapping?: MappingOverride | null }): Outcome<ReadTakeResult>;
+  beatsFromMotion(positions: Float32Array, fps: number): Outcome<BeatsFromMotionResult>;
   trackBeats(samples: Float32Array, sampleRate: number, options: TempoOptions): Outcome<TrackBeatsResult>;
   extractKeyposes(positions: Float32Array, fps: number, beatTimes: Float64Array,
                   options: KeyposeOptions): Outcome<ExtractKeyposesResult>;
@@ -278,9 +306,11 @@ export interface CoreCalls {
   synthesizeDemo: { args: { options?: SynthesizeDemoOptions }; result: SynthesizeDemoResult };
   readTake: {
     // companion: the ASF skeleton an AMC file needs (its name is for the page's messages)
-    args: { bytes: Uint8Array; fileName: string; companion?: { fileName: string; bytes: Uint8Array } };
+    args: { bytes: Uint8Array; fileName: string; companion?: { fileName: string; bytes: Uint8Array };
+            mapping?: MappingOverride | null };
     result: ReadTakeResult;
   };
+  beatsFromMotion: { args: { positions: Float32Array; fps: number }; result: BeatsFromMotionResult };
   trackBeats: { args: { samples: Float32Array; sampleRate: number; options?: TempoOptions }; result: TrackBeatsResult };
   extractKeyposes: {
     args: { positions: Float32Array; fps: number; beatTimes: Float64Array; options?: KeyposeOptions };

@@ -4,6 +4,7 @@ export const CoreMessage = Object.freeze(/** @type {const} @satisfies {Record<st
   SYNTHESIZE_DEMO: 'synthesizeDemo',
   READ_TAKE: 'readTake',
   TRACK_BEATS: 'trackBeats',
+  BEATS_FROM_MOTION: 'beatsFromMotion',
   EXTRACT_KEYPOSES: 'extractKeyposes',
   SWEEP_THRESHOLDS: 'sweepThresholds',
   STYLE_RECOGNIZE: 'recognizeStyle',

@@ -58,9 +58,10 @@ export class VideoOpener {
     this.state.report('info', `${file.name}: video, ${video.videoWidth}×${video.videoHeight}, ${video.duration.toFixed(1)} s. Several people in view? Click the dancer in the video (two for a couple), then Find poses.`);
     this.changed();
     if (await hasAudioTrack(file)) {
+      this.current.withAudio = true;
       await this.loader.openMusic(file);
     } else {
-      this.state.report('warning', `${file.name}: the video has no sound track, so there is no music and no beat grid; tap the beats along (B) while it plays to find keyposes.`);
+      this.state.report('warning', `${file.name}: the video has no sound track, so there is no music: the beats will come from the dancer's motion (tap along with B to correct them).`);
     }
     // The same video with the same settings was estimated before: no need to ask.
     if (await cachedRun(cacheKey(file, this.settings(null)))) await this.findPoses();
@@ -149,6 +150,7 @@ export class VideoOpener {
     const joints = JSON.stringify(json);
     const jsonFile = new File([joints], `${name}.json`, { type: 'application/json' });
     await this.loader.openMotion(jsonFile, [], {
+      withMusic: Boolean(this.current?.withAudio),
       video: { key, url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
     });
     this.state.report('info', `${name}: ${note}`);
