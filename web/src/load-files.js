@@ -122,7 +122,8 @@ export class FileLoader {
       const remembered = mapping ?? (signature ? loadMapping(signature) : null);
       const transfer = [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])];
       const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: coreName, companion, mapping: remembered ?? undefined }, { transfer });
-      const take = { ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra };
+      // The app's take: the core's facts plus what the page keeps beside them (mapping, file, music, video).
+      const take = /** @type {any} */ ({ ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra });
       take.mapping = result.take.mapping;
       take.file = file;
       take.withoutMusic = !withMusic;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <utility>
 #include <cstring>
+#include <utility>
 
 #include "core/io/read_asf_amc.h"
 #include "core/io/read_bvh.h"

@@ -37,6 +37,9 @@ function bonesOf(root) {
  * Reads an FBX/GLB/glTF file's animation as joint JSON text for the core.
  * chooseAnimation(names, defaultIndex) → index (or null to cancel), asked only when there are several.
  * Returns {json, clipName, clipNames, fps} or throws with a message that says what is missing.
+ * @param {Uint8Array} bytes
+ * @param {string} fileName
+ * @param {{chooseAnimation?: (names: string[], defaultIndex: number) => Promise<number | null>}} [options]
  */
 export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } = {}) {
   let scene;

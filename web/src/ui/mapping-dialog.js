@@ -66,7 +66,7 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
     b.addEventListener('click', onClick);
     return b;
   };
-  const done = new Promise((resolve) => dialog.addEventListener('close', () => { dialog.remove(); resolve(); }));
+  const done = /** @type {Promise<void>} */ (new Promise((resolve) => dialog.addEventListener('close', () => { dialog.remove(); resolve(); })));
   dialog.append(
     el('h2', { textContent: `Body mapping: ${take.fileName || take.name}` }),
     el('p', { textContent: `${mapping.rig || 'Rig not recognised by name'}. Parts marked in colour were placed by the skeleton's shape, not by a name: check them, fix any from the lists, then Apply. The fix is remembered for this rig.` }),
