@@ -1,5 +1,6 @@
-// Makes the README's picture of the dance-video path (issue 18) and measures it: opens the 25 s dancer clip in the
-// built app (served at PORT), estimates its poses, saves the keypose sheet of video stills in docs/, and prints
+// Measures the dance-video path (issue 18): opens the 25 s dancer clip in the built app (served at PORT),
+// estimates its poses, saves the keypose sheet of video stills to build/ (never committed: its stills are frames
+// of a clip in ../shared/data), and prints
 // the seconds per frame, the share of confident frames and the keyposes found.
 //   PORT=8109 npx vite preview --port 8109 &  node scripts/video-sheet.mjs [rate]
 // Takes a while on a machine without a GPU (software WebGL): 125 frames at 5 fps.
@@ -42,5 +43,6 @@ console.log(JSON.stringify({ rate, wallSeconds: wall, ...facts }, null, 1));
 await page.waitForTimeout(1000);
 const download = page.waitForEvent('download');
 await page.click('#export-sheet');
-fs.copyFileSync(await (await download).path(), path.join(repo, 'docs/video-keypose-sheet.png'));
+fs.mkdirSync(path.join(repo, 'build'), { recursive: true });
+fs.copyFileSync(await (await download).path(), path.join(repo, 'build/video-keypose-sheet.png'));
 await browser.close();
