@@ -3,7 +3,7 @@
 // motion as a curve through them, with the current frame marked. Rotatable (OrbitControls).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { fitToContainer, renderOnDemand } from '../view/render-on-demand.js';
+import { createViewRenderer, fitToContainer, renderOnDemand } from '../view/render-on-demand.js';
 
 const CURVE_COLOR = '#ff5a5a';
 const AXIS_COLORS = ['#ff6b6b', '#5fd38d', '#4fb3ff'];
@@ -18,9 +18,7 @@ export class EigenSpaceView {
     this.container = container;
     /** @type {(() => void) | null} made on the first render request */
     this.renderSoon = null;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.renderer.domElement.className = 'lowdim-canvas';
+    this.renderer = createViewRenderer('lowdim-canvas');
     container.append(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color('#101317');

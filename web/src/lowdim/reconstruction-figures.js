@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import { bodyModel, centerMarkers } from '../body-model.js';
 import { poseCenter, SkeletonFigure } from '../view/skeleton-figure.js';
 import { boneLengthDeviations } from './limb-lengths.js';
-import { renderOnDemand } from '../view/render-on-demand.js';
+import { createViewRenderer, renderOnDemand } from '../view/render-on-demand.js';
 
 const COLUMN_SPACING_M = 1.05;
 const ROW_SPACING_M = 2.15;
@@ -24,9 +24,7 @@ export class ReconstructionFigures {
     this.container = container;
     /** @type {(() => void) | null} made on the first render request */
     this.renderSoon = null;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.renderer.domElement.className = 'lowdim-canvas';
+    this.renderer = createViewRenderer('lowdim-canvas');
     this.labels = document.createElement('div');
     this.labels.className = 'lowdim-figure-labels';
     container.append(this.renderer.domElement, this.labels);

@@ -1,5 +1,6 @@
 // Drawing a three.js view only when something changed: many requests in one frame become one render, and a
 // resize fits the renderer and the camera to the container.
+import * as THREE from 'three';
 
 /** Returns request(): calls `draw` once in the next animation frame, however often it is requested before. */
 export function renderOnDemand(draw) {
@@ -22,4 +23,12 @@ export function fitToContainer(renderer, camera, container) {
   camera.aspect = w / h;
   camera.updateProjectionMatrix();
   return true;
+}
+
+/** The renderer of a view's canvas: antialiased, at most 2 pixels per CSS pixel, its picture kept for PNG export. */
+export function createViewRenderer(className) {
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+  renderer.domElement.className = className;
+  return renderer;
 }
