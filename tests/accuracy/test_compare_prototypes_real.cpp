@@ -547,8 +547,8 @@ TEST(ComparePrototypesReal, CmuSalsaCouple) {
   for (const PrototypeComparison& m : c.method) EXPECT_GT(m.rho_keypose[2], m.rho_uniform[2]);
   // With the travel in the poses, a tie in approach 1 at K' = 3 (within 5 %) ...
   EXPECT_LT(std::abs(keypose_gain(c.method[0], 3)), 0.05) << keypose_gain(c.method[0], 3);
-  // ... and a tie in posture alone too (within 5 %; measured +0.9 % for the keypose prototype at K' = 3, since
-  // the mapper sizes the CMU skeletons from their proportions; it was +13 % on the file's own unit).
+  // ... and a tie in posture alone too (within 5 %; measured +0.9 % for the keypose prototype at K' = 3,
+  // since the mapper sizes the CMU skeletons from their proportions; it was +13 % on the file's own unit).
   EXPECT_LT(std::abs(keypose_gain(c.posture[0], 3)), 0.05) << keypose_gain(c.posture[0], 3);
 }
 
