@@ -126,7 +126,7 @@ test('a 30-minute 120 fps 41-marker C3D loads with its keyposes, within a measur
 
   const reader = await freshCore();
   const startHeap = reader.HEAP8.buffer.byteLength;
-  const read = reader.readTake(file, 'long.c3d', undefined);
+  const read = reader.readTake(file, 'long.c3d', undefined, {});
   const readHeap = reader.HEAP8.buffer.byteLength;
   if (!read.ok) {
     // A refusal is allowed, but only as too_large, before the heap ran out, saying how big the take is.
@@ -164,7 +164,7 @@ test('a motion file too big to read within the heap budget is refused as too_lar
   const before = core.HEAP8.buffer.byteLength;
   const huge = new Uint8Array(600 * MB);  // zeros: the refusal must come from the size alone
   huge.set([2, 0x50]);
-  const r = core.readTake(huge, 'huge.c3d', undefined);
+  const r = core.readTake(huge, 'huge.c3d', undefined, {});
   assert.equal(r.ok, false);
   assert.equal(r.error.code, 'too_large', r.error.message);
   assert.match(r.error.message, /a file of 600 MB/);

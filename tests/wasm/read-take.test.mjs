@@ -8,7 +8,7 @@ test('readTake maps a real Vicon C3D onto the 33-marker body', async (t) => {
   const bytes = dataFile(t, 'choreonet/c3d/1.c3d');
   if (!bytes) return;
   const core = await loadCore();
-  const r = core.readTake(bytes, '1.c3d', noCompanion);
+  const r = core.readTake(bytes, '1.c3d', noCompanion, {});
   assert.equal(r.ok, true, JSON.stringify(r.error));
   const take = r.take;
   assert.equal(take.format, 'c3d');
@@ -33,12 +33,12 @@ test('readTake reads an AMC with its ASF given as companion', async (t) => {
   const asf = dataFile(t, 'cmu-amc/05.asf');
   if (!amc || !asf) return;
   const core = await loadCore();
-  const r = core.readTake(amc, '05_02.amc', asf);
+  const r = core.readTake(amc, '05_02.amc', asf, {});
   assert.equal(r.ok, true, JSON.stringify(r.error));
   assert.equal(r.take.format, 'amc');
   assert.equal(r.take.fps, 120);
   assert.equal(r.take.frameCount, 1123);
-  const alone = core.readTake(amc, '05_02.amc', noCompanion);
+  const alone = core.readTake(amc, '05_02.amc', noCompanion, {});
   assert.equal(alone.ok, false);
   assert.equal(alone.error.code, 'invalid_argument');
   assert.match(alone.error.message, /ASF/);
@@ -46,19 +46,19 @@ test('readTake reads an AMC with its ASF given as companion', async (t) => {
 
 test('readTake errors arrive as {ok:false, error:{code, message}}', async () => {
   const core = await loadCore();
-  const garbage = core.readTake(new TextEncoder().encode('not a mocap file'), 'x.c3d', noCompanion);
+  const garbage = core.readTake(new TextEncoder().encode('not a mocap file'), 'x.c3d', noCompanion, {});
   assert.equal(garbage.ok, false);
   assert.equal(garbage.error.code, 'unsupported_format');
   assert.match(garbage.error.message, /C3D/);
-  const unknown = core.readTake(new TextEncoder().encode('hello'), 'notes.txt', noCompanion);
+  const unknown = core.readTake(new TextEncoder().encode('hello'), 'notes.txt', noCompanion, {});
   assert.equal(unknown.error.code, 'unsupported_format');
-  const empty = core.readTake(new Uint8Array(0), 'empty.trc', noCompanion);
+  const empty = core.readTake(new Uint8Array(0), 'empty.trc', noCompanion, {});
   assert.equal(empty.error.code, 'empty_input');
-  const wrongType = core.readTake('bytes?', 'x.c3d', noCompanion);
+  const wrongType = core.readTake('bytes?', 'x.c3d', noCompanion, {});
   assert.equal(wrongType.error.code, 'invalid_argument');
-  const noName = core.readTake(new Uint8Array(4), 42, noCompanion);
+  const noName = core.readTake(new Uint8Array(4), 42, noCompanion, {});
   assert.equal(noName.error.code, 'invalid_argument');
-  const truncated = core.readTake(new TextEncoder().encode('HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n'), 'cut.bvh', noCompanion);
+  const truncated = core.readTake(new TextEncoder().encode('HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n'), 'cut.bvh', noCompanion, {});
   assert.equal(truncated.ok, false);
   assert.equal(truncated.error.code, 'malformed_file');
   assert.match(truncated.error.message, /BVH/);

@@ -49,7 +49,7 @@ async function setUp() {
       const bytes = new Uint8Array(await (await fetch(take)).arrayBuffer());
       const audio = await decodeMono(await (await fetch(music)).arrayBuffer());
       status.textContent = 'timing the take';
-      const read = timed(runs, () => ok(core.readTake(bytes, 'take.c3d', undefined), 'readTake'));
+      const read = timed(runs, () => ok(core.readTake(bytes, 'take.c3d', undefined, {}), 'readTake'));
       const t = read.result.take;
       const beats = timed(runs, () => ok(core.trackBeats(audio.samples, audio.sampleRate, {}), 'trackBeats'));
       const keyposes = timed(runs, () => ok(core.extractKeyposes(t.positions, t.fps, beats.result.beats.times, {}), 'extractKeyposes'));
