@@ -8,6 +8,7 @@ import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
 import { openStudyTake } from './study-take-loader.js';
+import { stimulusCycle } from './study-stimuli.js';
 
 const el = (tag, props = {}, children = []) => {
   const e = document.createElement(tag);
@@ -60,7 +61,8 @@ async function stimulusProblem(core, study, takes) {
   const chosen = (study.stimuli.performers ?? takes.map((_, i) => i)).map((i) => takes[i]);
   if (!chosen.every((t) => t.positions)) return null;  // takes of a loaded folder: checked when they were made
   const lowDim = await core.call(CoreMessage.LOW_DIM, {
-    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames) })),
+    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames),
+      cycle: stimulusCycle(t.positions, t.keyposeFrames) })),
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
