@@ -7,7 +7,7 @@ import { expect, test } from '@playwright/test';
 import { openApp, watchRequests } from './support/app.js';
 import { requireData } from './support/fixtures.js';
 
-const RUN = '/?videoRate=5&videoSeconds=3';  // 15 frames per video: CI stays fast
+const RUN = '/?videoRate=3&videoSeconds=6';  // 18 frames per video: CI stays fast, and past the dancer's opening stillness (a held pose a take starts in is no keypose)
 const POSES_TIMEOUT = 300_000;               // software WebGL: 1–10 s per frame here, by the machine's load
 const PICK = { x: 0.5, y: 0.35 };  // the woman of the couple in the street clip's first frame (looked at)
 
@@ -94,8 +94,8 @@ test('the dancer video becomes a take with 25+ body markers, keyposes on its own
   await expect.poll(() => videoTakes(page), { timeout: POSES_TIMEOUT }).toHaveLength(1);
   const [take] = await videoTakes(page);
   console.log(`dancer take: ${take.frameCount} frames at ${take.fps} fps, ${take.found} of 33 markers, ${(take.confidentShare * 100).toFixed(0)}% confident frames`);
-  expect(take.fps).toBe(5);
-  expect(take.frameCount).toBe(15);
+  expect(take.fps).toBe(3);
+  expect(take.frameCount).toBe(18);
   expect(take.found).toBeGreaterThanOrEqual(25);
   expect(take.confidentShare).toBeGreaterThan(0.8);
 
@@ -108,7 +108,7 @@ test('the dancer video becomes a take with 25+ body markers, keyposes on its own
   }, take.id);
   await expect.poll(beatOffsets, { timeout: 30_000 }).not.toBeNull();
   const offsets = await beatOffsets();
-  expect(Math.max(...offsets)).toBeLessThanOrEqual(1 / 5 + 1e-6);  // within a sample frame of its beat
+  expect(Math.max(...offsets)).toBeLessThanOrEqual(1 / 3 + 1e-6);  // within a sample frame of its beat
   await expect(page.locator('#keypose-strip .keypose-still').first()).toBeVisible({ timeout: 30_000 });
 
   // Its poses saved as joint JSON open in the command line like any take.
@@ -117,7 +117,7 @@ test('the dancer video becomes a take with 25+ body markers, keyposes on its own
   if (fs.existsSync(cli)) {
     const inspected = JSON.parse(execFileSync(cli, ['inspect', await saved.path()], { encoding: 'utf8' }));
     expect(inspected.format).toBe('keypose-joints');
-    expect(inspected.frames).toBe(15);
+    expect(inspected.frames).toBe(18);
     expect(inspected.body_markers_found).toBeGreaterThanOrEqual(25);
   }
 
