@@ -76,16 +76,6 @@ std::vector<double> times_of(const std::vector<Keypose>& k) {
   return t;
 }
 
-AccuracyScores add(AccuracyScores a, const AccuracyScores& b) {
-  a.reference_count += b.reference_count;
-  a.extracted_count += b.extracted_count;
-  a.matched += b.matched;
-  a.precision = a.extracted_count ? double(a.matched) / a.extracted_count : 0;
-  a.recall = a.reference_count ? double(a.matched) / a.reference_count : 0;
-  a.f_measure = a.precision + a.recall > 0 ? 2 * a.precision * a.recall / (a.precision + a.recall) : 0;
-  return a;
-}
-
 TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaseline) {
   KEYPOSE_REQUIRE_FILE(csv, "choreonet/movement_interval.csv");
   const auto figures = read_figures(csv);
@@ -121,12 +111,13 @@ TEST(KeyposesOnChoreoNet, EnergyFindsFigureBoundariesAtLeastAsWellAsSpeedBaselin
     for (size_t r = 0; r < rows->size(); ++r) {
       sweep_total[r].prime_threshold = (*rows)[r].prime_threshold;
       sweep_total[r].height_threshold = (*rows)[r].height_threshold;
-      sweep_total[r].global_only = add(sweep_total[r].global_only, (*rows)[r].global_only);
-      sweep_total[r].combined = add(sweep_total[r].combined, (*rows)[r].combined);
+      sweep_total[r].global_only = pool_accuracy(sweep_total[r].global_only, (*rows)[r].global_only);
+      sweep_total[r].combined = pool_accuracy(sweep_total[r].combined, (*rows)[r].combined);
     }
-    every_beat = add(every_beat, keypose_accuracy(truth.boundaries_s, truth.beats.times_s, kTolerance));
-    energy_total = add(energy_total, e);
-    speed_total = add(speed_total, s);
+    every_beat =
+        pool_accuracy(every_beat, keypose_accuracy(truth.boundaries_s, truth.beats.times_s, kTolerance));
+    energy_total = pool_accuracy(energy_total, e);
+    speed_total = pool_accuracy(speed_total, s);
     ++takes;
   }
   std::printf("energy: precision %.3f recall %.3f f %.3f   speed: precision %.3f recall %.3f f %.3f\n",
@@ -225,8 +216,8 @@ TEST(KeyposesOnChoreoNet, OptimalKeyposesAgainstEnergyAndUniform) {
     uniform_sum += e->uniform_mm;
     beats_uniform += k->keypose_mm < e->uniform_mm;
     beats_energy += k->keypose_mm < e->keypose_mm;
-    energy_total = add(energy_total, eb);
-    optimal_total = add(optimal_total, kb);
+    energy_total = pool_accuracy(energy_total, eb);
+    optimal_total = pool_accuracy(optimal_total, kb);
     ++takes;
   }
   ASSERT_GT(takes, 10);

@@ -55,16 +55,6 @@ std::vector<double> danced_times(const std::vector<Keypose>& k, const std::vecto
   return t;
 }
 
-AccuracyScores add(AccuracyScores a, const AccuracyScores& b) {
-  a.reference_count += b.reference_count;
-  a.extracted_count += b.extracted_count;
-  a.matched += b.matched;
-  a.precision = a.extracted_count ? double(a.matched) / a.extracted_count : 0;
-  a.recall = a.reference_count ? double(a.matched) / a.reference_count : 0;
-  a.f_measure = a.precision + a.recall > 0 ? 2 * a.precision * a.recall / (a.precision + a.recall) : 0;
-  return a;
-}
-
 std::vector<double> times_of(const std::vector<Keypose>& k) {
   std::vector<double> t;
   for (const auto& p : k) t.push_back(p.time_s);
@@ -102,8 +92,8 @@ TEST(KeyposesOnDemo, EnergyFindsExactlyEveryPerformersKeyposes) {
     EXPECT_EQ(e.reference_count, 33) << "performer " << p + 1;
     EXPECT_EQ(e.extracted_count, e.reference_count) << "performer " << p + 1;
     EXPECT_EQ(e.matched, e.reference_count) << "performer " << p + 1;
-    energy_total = add(energy_total, e);
-    speed_total = add(speed_total, s);
+    energy_total = pool_accuracy(energy_total, e);
+    speed_total = pool_accuracy(speed_total, s);
   }
   std::printf("energy: precision %.3f recall %.3f   speed: precision %.3f recall %.3f\n",
               energy_total.precision, energy_total.recall, speed_total.precision, speed_total.recall);
@@ -184,7 +174,7 @@ TEST(KeyposesOnDemo, OptimalKeyposesRebuildBetterButMissMostHoldsPin) {
         p + 1, a.matched, a.extracted_count, opt->keypose_mm, e->keypose_mm, e->uniform_mm);
     EXPECT_LT(opt->keypose_mm, e->keypose_mm);
     EXPECT_LT(opt->keypose_mm, e->uniform_mm);
-    total = add(total, a);
+    total = pool_accuracy(total, a);
   }
   std::printf("optimal on the demo: precision %.3f recall %.3f\n", total.precision, total.recall);
   EXPECT_NEAR(total.precision, 0.23, 0.05);  // pin: measured 0.231 (61 of 264 holds)
@@ -207,7 +197,7 @@ ChoiceScore score_choice(const std::vector<BodyMotion>& motions, const SynthDanc
     auto k = extract_keyposes(motions[p], dance.beats, o);
     EXPECT_TRUE(k.ok());
     const std::vector<double> times = danced_times(k->keyposes, truth);
-    out.total = add(out.total, keypose_accuracy(truth, times, kTolerance));
+    out.total = pool_accuracy(out.total, keypose_accuracy(truth, times, kTolerance));
     for (double t : times) {
       double nearest = 1e9;
       for (double r : truth) nearest = std::min(nearest, std::abs(r - t));

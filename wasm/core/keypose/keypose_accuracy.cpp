@@ -5,6 +5,18 @@
 
 namespace keypose {
 
+namespace {
+
+// Precision, recall and F from the counts (0 where a count is 0).
+AccuracyScores with_ratios(AccuracyScores s) {
+  if (s.extracted_count > 0) s.precision = static_cast<double>(s.matched) / s.extracted_count;
+  if (s.reference_count > 0) s.recall = static_cast<double>(s.matched) / s.reference_count;
+  if (s.precision + s.recall > 0) s.f_measure = 2 * s.precision * s.recall / (s.precision + s.recall);
+  return s;
+}
+
+}  // namespace
+
 AccuracyScores keypose_accuracy(const std::vector<double>& reference_s,
                                 const std::vector<double>& extracted_s, double tolerance_s) {
   std::vector<double> r = reference_s, e = extracted_s;
@@ -25,10 +37,15 @@ AccuracyScores keypose_accuracy(const std::vector<double>& reference_s,
       ++i;
     }
   }
-  if (s.extracted_count > 0) s.precision = static_cast<double>(s.matched) / s.extracted_count;
-  if (s.reference_count > 0) s.recall = static_cast<double>(s.matched) / s.reference_count;
-  if (s.precision + s.recall > 0) s.f_measure = 2 * s.precision * s.recall / (s.precision + s.recall);
-  return s;
+  return with_ratios(s);
+}
+
+AccuracyScores pool_accuracy(const AccuracyScores& a, const AccuracyScores& b) {
+  AccuracyScores s;
+  s.reference_count = a.reference_count + b.reference_count;
+  s.extracted_count = a.extracted_count + b.extracted_count;
+  s.matched = a.matched + b.matched;
+  return with_ratios(s);
 }
 
 namespace {

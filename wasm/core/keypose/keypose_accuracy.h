@@ -25,6 +25,10 @@ struct AccuracyScores {
 AccuracyScores keypose_accuracy(const std::vector<double>& reference_s,
                                 const std::vector<double>& extracted_s, double tolerance_s);
 
+// Two takes' scores as one: the counts summed, precision, recall and F from the summed counts (pooled, not
+// averaged, as the method's Table 2.3 counts over all performers).
+AccuracyScores pool_accuracy(const AccuracyScores& a, const AccuracyScores& b);
+
 struct SweepOptions {
   // Every pair (prime, height) of the two lists is a row. The defaults reproduce figures 2.27–2.30: the prime
   // threshold varied at Diff_Ht^G = 4.8, and the height threshold varied at Th_Pr^G = 2.5
