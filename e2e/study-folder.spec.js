@@ -3,38 +3,15 @@
 // 127.0.0.1 only, no CSP header: the folder's study.html carries its own). Participants run it with keys and
 // with touch; the rows that reach the server name the take, its file and the conditions shown.
 import { expect, test } from '@playwright/test';
-import { unzipSync } from 'fflate';
 import fs from 'node:fs';
 import path from 'node:path';
 import { requireData } from './support/fixtures.js';
 import { studyShot } from './support/study-shots.js';
 import { startStudyServer } from './support/study-server.js';
+import { unpackDownload, watchStudyPage } from './support/study-pages.js';
 
 const PORT = 8152;
 const TAKE = 'dance-with-melody/DANCE_W_14';
-
-function watch(page, origin) {
-  const problems = [];
-  page.on('request', (r) => {
-    const url = new URL(r.url());
-    if (['http:', 'https:'].includes(url.protocol) && url.origin !== origin) problems.push(`request to ${r.url()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('console', (m) => {
-    if (/Content Security Policy|Refused to/.test(m.text())) problems.push(`CSP: ${m.text()}`);
-  });
-  return problems;
-}
-
-/** Unpacks a downloaded zip into `dir`; returns its file names. */
-async function unpack(download, dir) {
-  const files = unzipSync(new Uint8Array(fs.readFileSync(await download.path())));
-  for (const [name, bytes] of Object.entries(files)) {
-    fs.mkdirSync(path.dirname(path.join(dir, name)), { recursive: true });
-    fs.writeFileSync(path.join(dir, name), bytes);
-  }
-  return Object.keys(files);
-}
 
 test('a study folder made from a real waltz with its music is served by a static host, run with keys and with touch, and every row names the take and the conditions shown', async ({ page, browser }, testInfo) => {
   test.setTimeout(240_000);
@@ -73,7 +50,7 @@ test('a study folder made from a real waltz with its music is served by a static
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download study folder (.zip)' }).click()]);
   expect(download.suggestedFilename()).toBe('waltz-folder-study-folder.zip');
   const folder = testInfo.outputPath('waltz-folder');
-  const names = await unpack(download, folder);
+  const names = await unpackDownload(download, folder);
   expect(names).toEqual(expect.arrayContaining(['study.html', 'study.json', 'index.html', 'study-sw.js', 'takes/1-DANCE_W_14/skeletons.json', 'takes/1-DANCE_W_14/audio.mp3']));
   expect(names.some((n) => /^assets\/keypose_core-.*\.wasm$/.test(n))).toBe(true);
   const study = JSON.parse(fs.readFileSync(path.join(folder, 'study.json'), 'utf8'));
@@ -87,7 +64,7 @@ test('a study folder made from a real waltz with its music is served by a static
   const server = await startStudyServer({ root: folder, port: PORT });
   try {
     // With keys.
-    const problems = watch(page, server.origin);
+    const problems = watchStudyPage(page, server.origin);
     await page.goto(`${server.origin}/study.html?PROLIFIC_PID=pid-keys&STUDY_ID=st-w&SESSION_ID=se-keys`);
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 120_000 });
     const measured = await page.evaluate(() => ({ prepareMs: window.keyposeStudy.prepareMs, stimulusBytes: window.keyposeStudy.stimuli.bytes }));
@@ -113,7 +90,7 @@ test('a study folder made from a real waltz with its music is served by a static
     // With touch, on a phone-sized screen.
     const phone = await browser.newContext({ hasTouch: true, isMobile: true, viewport: { width: 420, height: 860 } });
     const tapper = await phone.newPage();
-    const tapProblems = watch(tapper, server.origin);
+    const tapProblems = watchStudyPage(tapper, server.origin);
     await tapper.goto(`${server.origin}/study.html?PROLIFIC_PID=pid-touch&STUDY_ID=st-w&SESSION_ID=se-touch`);
     await expect(tapper.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 120_000 });
     await tapper.locator('#start-button').tap();

@@ -4,32 +4,10 @@
 // the study session data in a fresh browser, ending with the redirect. DataPipe: the exported folder's policy
 // allows its one origin, and the plugin's requests to it are routed to a local stand-in: nothing leaves.
 import { expect, test } from '@playwright/test';
-import { unzipSync } from 'fflate';
 import fs from 'node:fs';
 import path from 'node:path';
 import { startStudyServer } from './support/study-server.js';
-
-function watch(page, origin, allowed = []) {
-  const problems = [];
-  page.on('request', (r) => {
-    const url = new URL(r.url());
-    if (['http:', 'https:'].includes(url.protocol) && url.origin !== origin && !allowed.includes(url.origin)) problems.push(`request to ${r.url()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('console', (m) => {
-    if (/Content Security Policy|Refused to/.test(m.text())) problems.push(`CSP: ${m.text()}`);
-  });
-  return problems;
-}
-
-async function unpack(download, dir) {
-  const files = unzipSync(new Uint8Array(fs.readFileSync(await download.path())));
-  for (const [name, bytes] of Object.entries(files)) {
-    fs.mkdirSync(path.dirname(path.join(dir, name)), { recursive: true });
-    fs.writeFileSync(path.join(dir, name), bytes);
-  }
-  return Object.keys(files);
-}
+import { unpackDownload, watchStudyPage } from './support/study-pages.js';
 
 /** Designs a demo study in the owner view and downloads it with the given button. */
 async function designAndDownload(page, { id, target, fill = {}, button }) {
@@ -60,7 +38,7 @@ test('the JATOS archive imports as JATOS lays it out, and on (a stand-in for) JA
   const download = await designAndDownload(page, { id: 'jatos-study', target: 'jatos', fill: { completionUrl: `http://127.0.0.1:${PORT}/complete?cc=JAT` }, button: 'Download for JATOS (.jzip)' });
   expect(download.suggestedFilename()).toBe('jatos-study.jzip');
   const dir = testInfo.outputPath('jzip');
-  const names = await unpack(download, dir);
+  const names = await unpackDownload(download, dir);
   // JATOS's import: the study description <dirName>.jas at the top, the study assets in <dirName>/.
   expect(names.filter((n) => !n.includes('/'))).toEqual(['jatos-study.jas']);
   expect(names.filter((n) => n.includes('/')).every((n) => n.startsWith('jatos-study/'))).toBe(true);
@@ -77,7 +55,7 @@ test('the JATOS archive imports as JATOS lays it out, and on (a stand-in for) JA
   const server = await startStudyServer({ root: path.join(dir, 'jatos-study'), port: PORT, mount: '/publix/7/' });
   try {
     const url = `${server.origin}/publix/7/study.html?PROLIFIC_PID=pid-jatos&STUDY_ID=st-j&SESSION_ID=se-j`;
-    const problems = watch(page, server.origin);
+    const problems = watchStudyPage(page, server.origin);
     server.setMode(500);
     await page.goto(url);
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
@@ -95,7 +73,7 @@ test('the JATOS archive imports as JATOS lays it out, and on (a stand-in for) JA
     // Another browser (nothing in its IndexedDB): JATOS's study session data resumes where the participant was.
     const fresh = await browser.newContext();
     const other = await fresh.newPage();
-    const otherProblems = watch(other, server.origin);
+    const otherProblems = watchStudyPage(other, server.origin);
     await other.goto(url);
     await expect(other.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
     await expect(other.locator('.ab-trial')).toBeVisible();
@@ -121,7 +99,7 @@ test('DataPipe: the exported page may reach only DataPipe\'s origin, and its plu
   const PORT = 8154;
   const download = await designAndDownload(page, { id: 'pipe-study', target: 'datapipe', fill: { experimentId: 'kpTest1234ab' }, button: 'Download study folder (.zip)' });
   const dir = testInfo.outputPath('pipe-folder');
-  await unpack(download, dir);
+  await unpackDownload(download, dir);
   const html = fs.readFileSync(path.join(dir, 'study.html'), 'utf8');
   expect(/connect-src ([^;]+);/.exec(html)[1]).toBe("'self' https://pipe.jspsych.org");
   const server = await startStudyServer({ root: dir, port: PORT });
@@ -140,7 +118,7 @@ test('DataPipe: the exported page may reach only DataPipe\'s origin, and its plu
         return route.abort('timedout');
       }
     });
-    const problems = watch(page, server.origin, ['https://pipe.jspsych.org']);
+    const problems = watchStudyPage(page, server.origin, ['https://pipe.jspsych.org']);
     server.setMode(500);
     await page.goto(`${server.origin}/study.html`);
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
