@@ -13,6 +13,8 @@ import { download, safeFileName } from './export/download.js';
 import { keyposeSheet } from './export/keypose-sheet.js';
 import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
+import { translateElements } from './i18n/i18n.js';
+import { mountLanguageSwitch } from './i18n/language-switch.js';
 import { mountLowDimView } from './lowdim/lowdim-view.js';
 import { mountStyleView } from './style/style-view.js';
 import { persistKeyposeOptions } from './settings-store.js';
@@ -33,6 +35,9 @@ import { VideoOpener } from './video/open-video.js';
 import { mountVideoPanel } from './video/video-panel.js';
 
 const $ = (id) => document.getElementById(id);
+
+translateElements(document);
+mountLanguageSwitch($('language-select'));
 
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
