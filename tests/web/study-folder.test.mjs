@@ -70,3 +70,17 @@ test('a file study needs its takes, and a target needs what it sends to', () => 
   assert.deepEqual(messages({ collection: { target: 'post' } }), ['collection.endpoint must be an http(s) address for target "post", got ""']);
   assert.deepEqual(messages({ collection: { target: 'datapipe' } }), ['collection.experimentId is missing: target "datapipe" needs the experiment id DataPipe gave you']);
 });
+
+test('a precomputed folder holds stimuli.bin beside study.json, which names it and still names every take file', async () => {
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'waltz-study', stimuli: fileStimuli(takes, undefined, true) });
+  assert.ok(r.ok, JSON.stringify(r.errors));
+  const stimuli = bytes('KPSTIM01 pretend');
+  const files = await studyFolderFiles({ config: r.config, takes, readFile, appFiles, stimuli });
+  assert.equal(files.get('stimuli.bin'), stimuli);
+  const json = JSON.parse(text(files.get('study.json')));
+  assert.equal(json.stimuli.precomputed, 'stimuli.bin');
+  assert.deepEqual(json.stimuli.takes.map((t) => t.file), ['takes/1-Waltz_W_1/skeletons.json', 'takes/2-Salsa_lead/60_01.amc']);
+  assert.ok(files.has('takes/1-Waltz_W_1/skeletons.json'));
+  await assert.rejects(studyFolderFiles({ config: r.config, takes, readFile, appFiles }), /study\.json names stimuli\.bin, but no precomputed stimuli were given/);
+  await assert.rejects(studyFolderFiles({ config: study(undefined), takes, readFile, appFiles, stimuli }), /study\.json does not name them/);
+});

@@ -42,8 +42,9 @@ export function parseStudyConfig(value, known = {}) {
 }
 
 function stimulusErrors(config) {
-  const { source, takes } = config.stimuli;
+  const { source, takes, precomputed } = config.stimuli;
   if (source === 'demo') {
+    if (precomputed) return [{ path: 'stimuli.precomputed', message: 'stimuli.precomputed is for source "file"; the demo makes its stimuli in the browser' }];
     return takes ? [{ path: 'stimuli.takes', message: 'stimuli.takes is for source "file"; the demo makes its own takes' }] : [];
   }
   return takes ? [] : [{ path: 'stimuli.takes', message: 'stimuli.takes is missing: source "file" needs the take files of the study folder' }];

@@ -4,6 +4,7 @@
 // is saved as a JSON file, carried in a link, or downloaded as a study folder (.zip) or JATOS archive (.jzip).
 import { CoreMessage } from '../core/messages.js';
 import { download, downloadText } from '../export/download.js';
+import { writeStimuli } from './precomputed-stimuli.js';
 import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash, parseStudyConfig, parseStudyJson } from './study-config.js';
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
@@ -52,19 +53,30 @@ async function builtAppFiles() {
   return files;
 }
 
+// Participants load the stimuli precomputed unless the researcher unticks it: measured on DANCE_W_14, the
+// participant's page is ready sooner and loads a sixth of the bytes (docs/study.md, section 1).
+const PRECOMPUTE_BY_DEFAULT = true;
+
 /**
- * Why the study's takes cannot give its reconstructions, or null: the core's lowDim on the chosen takes, as each
- * participant's browser will run it (it clips dimensions to what the eigen prototypes have).
+ * The core's lowDim on the chosen takes, as each participant's browser would run it (it clips dimensions to what
+ * the eigen prototypes have): {problem} when they cannot give the study's reconstructions, else {stimuli} for
+ * stimuli.bin; null for takes of a loaded folder (checked when they were made; their positions are not here).
  */
-async function stimulusProblem(core, study, takes) {
-  const chosen = (study.stimuli.performers ?? takes.map((_, i) => i)).map((i) => takes[i]);
-  if (!chosen.every((t) => t.positions)) return null;  // takes of a loaded folder: checked when they were made
+async function stimuliOfTakes(core, study, takes) {
+  const list = study.stimuli.performers ?? takes.map((_, i) => i);
+  const chosen = list.map((i) => takes[i]);
+  if (!chosen.every((t) => t.positions)) return null;
   const lowDim = await core.call(CoreMessage.LOW_DIM, {
     takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames) })),
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
-  return wrong === undefined ? null : `dimensions asks for ${wrong}, but the eigen prototypes of these takes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims} (or add takes)`;
+  if (wrong !== undefined) return { problem: `dimensions asks for ${wrong}, but the eigen prototypes of these takes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims} (or add takes)` };
+  const stimuli = {
+    dimensions: study.dimensions, approach: study.approach,
+    takes: lowDim.takes.map((t, i) => ({ index: list[i], name: chosen[i].name, fps: t.fps, original: t.original, keypose: t.keypose, uniform: t.uniform })),
+  };
+  return { stimuli };
 }
 
 /**
@@ -77,6 +89,9 @@ export function renderStudyDesigner(container, options) {
   const rerender = (next) => renderStudyDesigner(container, { ...options, config: next });
   let current = structuredClone(config);
   const usesFiles = takes.length > 0;
+  // Takes of a loaded folder come as files only: their stimuli can be precomputed after opening them again.
+  const canPrecompute = usesFiles && takes.every((t) => t.positions);
+  const precomputeChecked = canPrecompute && (current.stimuli.source === 'file' ? Boolean(current.stimuli.precomputed) : PRECOMPUTE_BY_DEFAULT);
   const performers = usesFiles ? takes.map((t, index) => ({ index, name: t.name })) : demoPerformers;
   const collection = collectionOf(current);
   const inputs = {
@@ -92,6 +107,7 @@ export function renderStudyDesigner(container, options) {
     attentionCheck: el('input', { type: 'checkbox', checked: current.attentionCheck, name: 'attentionCheck' }),
     askWhatLookedAt: el('input', { type: 'checkbox', checked: current.askWhatLookedAt, name: 'askWhatLookedAt' }),
     watchBeforeAnswer: el('input', { type: 'checkbox', checked: current.watchBeforeAnswer, name: 'watchBeforeAnswer' }),
+    precompute: el('input', { type: 'checkbox', checked: precomputeChecked, disabled: !canPrecompute, name: 'precompute' }),
     consentText: el('textarea', { value: current.consentText ?? '', name: 'consentText', rows: 4, placeholder: 'Empty: the built-in consent text' }),
     instructionsText: el('textarea', { value: current.instructionsText ?? '', name: 'instructionsText', rows: 4, placeholder: 'Empty: the built-in instructions' }),
     completionUrl: el('input', { type: 'url', value: current.completionUrl, name: 'completionUrl', placeholder: 'https://app.prolific.com/submissions/complete?cc=…' }),
@@ -124,7 +140,7 @@ export function renderStudyDesigner(container, options) {
     const value = {
       ...current,
       id: inputs.id.value.trim(), title: inputs.title.value,
-      stimuli: usesFiles ? fileStimuli(takes, subset) : { ...current.stimuli, performers: subset },
+      stimuli: usesFiles ? fileStimuli(takes, subset, inputs.precompute.checked) : { ...current.stimuli, performers: subset },
       dimensions: numberList(inputs.dimensions.value), approach: Number(inputs.approach.value),
       sequences: optionalInt(inputs.sequences), repetitions: optionalInt(inputs.repetitions), playsPerTrial: optionalInt(inputs.playsPerTrial),
       seed: optionalInt(inputs.seed), practice: inputs.practice.checked, attentionCheck: inputs.attentionCheck.checked,
@@ -215,7 +231,8 @@ export function renderStudyDesigner(container, options) {
       if (!take) return;
       const before = validate() ? current : config;
       takes.push(take);
-      rerender({ ...before, stimuli: { source: 'file', takes: [] } });
+      const precompute = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
+      rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precompute)) });
     } catch (error) {
       notes.textContent = `${files[0].name}: ${error.message}`;
     }
@@ -234,14 +251,15 @@ export function renderStudyDesigner(container, options) {
     const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
     notes.textContent = 'Checking the stimuli…';
     try {
-      const problem = takes.length ? await stimulusProblem(core, study, takes) : null;
-      if (problem) {
-        notes.textContent = `The study folder was not made: ${problem}.`;
+      const made = takes.length ? await stimuliOfTakes(core, study, takes) : null;
+      if (made?.problem) {
+        notes.textContent = `The study folder was not made: ${made.problem}.`;
         return;
       }
       notes.textContent = 'Putting the study folder together…';
-      const source = takes;
-      const files = await studyFolderFiles({ config: study, takes: source, readFile, appFiles: await builtAppFiles() });
+      if (study.stimuli.precomputed && !made?.stimuli) throw new Error('the stimuli can be precomputed only from takes opened here');
+      const stimuli = study.stimuli.precomputed ? writeStimuli(made.stimuli) : undefined;
+      const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
       const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
       download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
       notes.textContent = `${jatos ? 'JATOS study archive' : 'Study folder'}: ${files.size} files, ${(bytes.length / 1e6).toFixed(1)} MB.`;
@@ -277,6 +295,9 @@ export function renderStudyDesigner(container, options) {
       el('p', { className: 'designer-hint', text: usesFiles ? 'Your takes (the study folder ships these files; the names are recorded as stimulus_take):' : 'The built-in demo dancers. Open your own takes (C3D, TRC, BVH, ASF+AMC, skeleton JSON; with the music and, for dance-with-melody, its config.json) to use them instead.' }),
       takeList,
       button('Open a take…', () => takeInput.click()), takeInput,
+      ...(usesFiles ? [check(inputs.precompute, 'Precompute the stimuli into the folder'), el('span', { className: 'designer-hint', text: canPrecompute
+        ? 'The core makes the reconstructions now (stimuli.bin); participants load them instead of the take files and are ready sooner'
+        : 'Open these takes again to precompute their stimuli; as they are, participants\' browsers prepare them from the take files' })] : []),
     ]),
     el('div', { className: 'designer-grid' }, [
       field('Study id', inputs.id, 'Recorded as study_id with every trial'),

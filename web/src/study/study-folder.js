@@ -1,6 +1,6 @@
 // A study as a folder any static host can serve: study.json, the take files (with their music) under takes/,
-// and the built study page, whose study.html carries the study's own Content-Security-Policy (study-csp.js)
-// and names its study.json. Zipped with fflate (zipSync: one call, no streams needed for a few MB). The same
+// optionally the stimuli precomputed from them (stimuli.bin), and the built study page, whose study.html
+// carries the study's own Content-Security-Policy (study-csp.js) and names its study.json. Zipped with fflate (zipSync: one call, no streams needed for a few MB). The same
 // folder under a directory of its own plus a .jas description is a JATOS study archive (.jzip).
 import { zipSync } from 'fflate';
 import { safeFileName } from '../export/download.js';
@@ -18,11 +18,17 @@ export function takePaths(takes) {
   });
 }
 
-/** The study's stimuli block for the takes of a folder (the designer's takes, in performer order). */
-export function fileStimuli(takes, performers) {
+export const PRECOMPUTED_FILE = 'stimuli.bin';
+
+/**
+ * The study's stimuli block for the takes of a folder (the designer's takes, in performer order).
+ * @param {boolean} [precomputed] whether the folder carries the stimuli precomputed (PRECOMPUTED_FILE)
+ */
+export function fileStimuli(takes, performers, precomputed = false) {
   const paths = takePaths(takes);
   return {
     source: 'file',
+    ...(precomputed ? { precomputed: PRECOMPUTED_FILE } : {}),
     takes: takes.map((t, i) => {
       const entry = { file: paths[i].file, name: t.name, keyposeFrames: [...t.keyposeFrames] };
       if (paths[i].companion) entry.companion = paths[i].companion;
@@ -55,9 +61,10 @@ const INDEX_HTML = `<!doctype html>
  * @param {{files: {motion: {name}, music?, companion?}}[]} p.takes with p.readFile giving each file's bytes
  * @param {(file) => Promise<Uint8Array>} p.readFile
  * @param {Map<string, Uint8Array>} p.appFiles the built study page (study.html and what it loads)
+ * @param {Uint8Array} [p.stimuli] the precomputed stimuli (precomputed-stimuli.js), when config.stimuli.precomputed names them
  * @returns {Promise<Map<string, Uint8Array>>} path in the folder → bytes
  */
-export async function studyFolderFiles({ config, takes, readFile, appFiles }) {
+export async function studyFolderFiles({ config, takes, readFile, appFiles, stimuli }) {
   const files = new Map();
   for (const [path, bytes] of appFiles) files.set(path, bytes);
   const page = appFiles.get('study.html');
@@ -65,6 +72,12 @@ export async function studyFolderFiles({ config, takes, readFile, appFiles }) {
   files.set('study.html', encoder.encode(studyPageHtml(new TextDecoder().decode(page), config)));
   files.set('index.html', encoder.encode(INDEX_HTML));
   files.set('study.json', encoder.encode(`${JSON.stringify(compactStudyConfig(config), null, 2)}\n`));
+  const precomputed = config.stimuli.precomputed;
+  if (Boolean(precomputed) !== Boolean(stimuli)) {
+    throw new Error(precomputed ? `study.json names ${precomputed}, but no precomputed stimuli were given` : 'precomputed stimuli were given, but study.json does not name them (stimuli.precomputed)');
+  }
+  if (precomputed) files.set(precomputed, stimuli);
+  // The take files stay in the folder either way: the rows name them, and the designer re-opens them.
   const paths = takePaths(takes);
   for (const [i, take] of takes.entries()) {
     for (const role of ['motion', 'music', 'companion']) {

@@ -1,7 +1,10 @@
 // The study's stimuli, made by the analysis core in its worker: the takes (the demo's performers, or the take
 // files of a study folder, read by the core's readTake like the studio reads them), each one's keyposes, and
-// for every performer × dimensions the original cycle with its keypose-based and uniform-based reconstructions.
+// for every performer × dimensions the original cycle with its keypose-based and uniform-based reconstructions;
+// or, for a folder whose designer precomputed them with the same core, those arrays read from its stimuli.bin.
 import { CoreMessage } from '../core/messages.js';
+import { precomputedStimulusSet } from './precomputed-stimuli.js';
+import { stimulusSet } from './stimulus-set.js';
 
 /** Reads the bytes of a file of the study folder (same origin as the page: the page's CSP allows no other). */
 async function fetchBytes(url) {
@@ -58,7 +61,8 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
 /**
  * @param {import('../core/core-client.js').CoreClient} core
  * @param {{stimuli: {source?: string, demoOptions?: import('../core/boundary').SynthesizeDemoOptions,
- *   performers?: number[], takes?: {name: string, file: string, companion?: string, keyposeFrames?: number[]}[]},
+ *   performers?: number[], takes?: {name: string, file: string, companion?: string, keyposeFrames?: number[]}[],
+ *   precomputed?: string},
  *   dimensions: number[], approach: number}} config a parsed study
  * @param {(label: string) => void} [onProgress]
  * @param {{baseUrl?: string}} [where] the address of study.json (take files are relative to it)
@@ -67,6 +71,15 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
  */
 export async function makeStudyStimuli(core, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
   onProgress('Preparing the dancers…');
+  if (config.stimuli.source === 'file' && config.stimuli.precomputed) {
+    return precomputedStimulusSet(await fetchBytes(new URL(config.stimuli.precomputed, baseUrl)), config);
+  }
+  const { performers, list, lowDim } = await prepareInThisBrowser(core, config, onProgress, baseUrl);
+  return stimulusSet({ performers, dimensions: config.dimensions, byTake: new Map(list.map((index, i) => [index, lowDim.takes[i]])) });
+}
+
+/** The takes read and keyposed here, then the core's lowDim on them. */
+async function prepareInThisBrowser(core, config, onProgress, baseUrl) {
   const chosen = config.stimuli.performers;
   const { performers, list, takes } = config.stimuli.source === 'file'
     ? await fileTakes(core, config, chosen, onProgress, baseUrl)
@@ -80,19 +93,5 @@ export async function makeStudyStimuli(core, config, onProgress = () => {}, { ba
       throw new Error(`dimensions asks for ${d}, but the eigen prototypes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims}`);
     }
   });
-
-  const byTake = new Map(list.map((index, i) => [index, lowDim.takes[i]]));
-  // What a participant's browser holds of the stimuli (for the prepared-here-or-precomputed measurement).
-  const bytes = lowDim.takes.reduce((sum, t) => sum + t.original.byteLength + [...t.keypose, ...t.uniform].reduce((s, a) => s + a.byteLength, 0), 0);
-  return {
-    performers,
-    performerCount: performers.length,
-    bytes,
-    sequence(take, dimensions) {
-      const t = byTake.get(take);
-      const d = config.dimensions.indexOf(dimensions);
-      if (!t || d < 0) throw new Error(`no stimulus for performer ${take} at ${dimensions} dimensions`);
-      return { original: t.original, keypose: t.keypose[d], uniform: t.uniform[d], frozen: t.original.slice(0, 99), fps: t.fps };
-    },
-  };
+  return { performers, list, lowDim };
 }
