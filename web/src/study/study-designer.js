@@ -53,8 +53,8 @@ async function builtAppFiles() {
   return files;
 }
 
-// Participants load the stimuli precomputed unless the researcher unticks it: measured on DANCE_W_14, the
-// participant's page is ready sooner and loads a sixth of the bytes (docs/study.md, section 1).
+// Participants load the stimuli precomputed unless the researcher unticks it: on DANCE_W_14 that is about a sixth
+// of the take's bytes and no 3 to 4.6 s rebuild before the welcome screen (docs/study.md, section 1).
 const PRECOMPUTE_BY_DEFAULT = true;
 
 /**
