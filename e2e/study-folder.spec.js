@@ -51,7 +51,7 @@ test('a study folder made from a real waltz with its music is served by a static
   expect(download.suggestedFilename()).toBe('waltz-folder-study-folder.zip');
   const folder = testInfo.outputPath('waltz-folder');
   const names = await unpackDownload(download, folder);
-  expect(names).toEqual(expect.arrayContaining(['study.html', 'study.json', 'index.html', 'study-sw.js', 'takes/1-DANCE_W_14/skeletons.json', 'takes/1-DANCE_W_14/audio.mp3']));
+  expect(names).toEqual(expect.arrayContaining(['study.html', 'study.json', 'stimuli.bin', 'index.html', 'study-sw.js', 'takes/1-DANCE_W_14/skeletons.json', 'takes/1-DANCE_W_14/audio.mp3']));
   expect(names.some((n) => /^assets\/keypose_core-.*\.wasm$/.test(n))).toBe(true);
   const study = JSON.parse(fs.readFileSync(path.join(folder, 'study.json'), 'utf8'));
   expect(study.stimuli).toMatchObject({ source: 'file', takes: [{ file: 'takes/1-DANCE_W_14/skeletons.json', name: 'DANCE_W_14', music: 'takes/1-DANCE_W_14/audio.mp3', musicStartS: 0 }] });
@@ -69,7 +69,7 @@ test('a study folder made from a real waltz with its music is served by a static
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 120_000 });
     const measured = await page.evaluate(() => ({ prepareMs: window.keyposeStudy.prepareMs, stimulusBytes: window.keyposeStudy.stimuli.bytes }));
     const takeBytes = fs.statSync(path.join(folder, 'takes/1-DANCE_W_14/skeletons.json')).size;
-    console.log(`study folder stimuli (pin): prepared in the participant's browser in ${Math.round(measured.prepareMs)} ms from a ${takeBytes}-byte take; precomputed they would be ${measured.stimulusBytes} bytes`);
+    console.log(`study folder stimuli (pin): ready in the participant's browser in ${Math.round(measured.prepareMs)} ms from the folder's precomputed stimuli.bin (${measured.stimulusBytes} bytes of arrays; the take is ${takeBytes} bytes)`);
     await page.locator('#start-button').click();
     await page.getByRole('button', { name: 'I agree — continue' }).click();
     await expect(page.locator('.study-page')).toContainText('keys F (left) and J (right)');
