@@ -51,6 +51,7 @@ test('the JATOS archive imports as JATOS lays it out, and on (a stand-in for) JA
   const html = fs.readFileSync(path.join(dir, 'jatos-study/study.html'), 'utf8');
   expect(/connect-src ([^;]+);/.exec(html)[1]).toBe("'self'");
   expect(/script-src ([^;]+);/.exec(html)[1]).toBe("'self' 'wasm-unsafe-eval'");
+  expect(html).toContain('<script src="jatos.js"></script>');  // in the head: jatos.js starts on the load event
 
   const server = await startStudyServer({ root: path.join(dir, 'jatos-study'), port: PORT, mount: '/publix/7/' });
   try {

@@ -5,7 +5,7 @@
 (() => {
   const call = async (method, path, body) => {
     const response = await fetch(`/jatos-standin/${path}`, { method, body: body === undefined ? undefined : body, headers: { 'Content-Type': 'text/plain' } });
-    if (!response.ok) throw new Error(`JATOS answered ${response.status}`);
+    if (!response.ok) throw `JATOS answered ${response.status}`;  // jatos.js rejects with a string
     return response;
   };
   const query = Object.fromEntries(new URLSearchParams(location.search));
@@ -13,11 +13,9 @@
     studyId: 7, componentId: 1, batchId: 1, workerId: query.jatosWorkerId ?? '41', studyResultId: query.srid ?? '1001',
     urlQueryParameters: query,
     studySessionData: {},
+    // As jatos.js: it starts on the window's load event (a page that adds it later never sees it start).
     onLoad(callback) {
-      call('GET', 'session').then((r) => r.json()).then((data) => {
-        jatos.studySessionData = data;
-        callback();
-      });
+      started.then(callback);
     },
     setStudySessionData(data) {
       jatos.studySessionData = data;
@@ -33,5 +31,11 @@
       return call('POST', 'end', JSON.stringify({ successful, message, url })).then(() => location.assign(url));
     },
   };
+  const started = new Promise((resolve) => window.addEventListener('load', () => {
+    call('GET', 'session').then((r) => r.json()).then((data) => {
+      jatos.studySessionData = data;
+      resolve();
+    });
+  }));
   window.jatos = jatos;
 })();

@@ -89,7 +89,7 @@ export async function startStudyServer({ root, port, headers = {}, mount = '/' }
         const { experimentID, filename, data } = JSON.parse(await readBody(request));
         if (state.mode !== 'ok') return collect(response, []);
         state.requests.ok += 1;
-        if (state.pipeFiles.has(filename)) return response.writeHead(400, { 'Content-Type': 'application/json' }).end(JSON.stringify({ error: 'FILE_ALREADY_EXISTS' }));
+        if (state.pipeFiles.has(filename)) return response.writeHead(400, { 'Content-Type': 'application/json' }).end(JSON.stringify({ error: 'OSF_FILE_EXISTS', message: 'The OSF file already exists. File names must be unique.' }));
         state.pipeFiles.set(filename, { experimentID, data });
         keep([JSON.parse(data)]);
         return response.writeHead(201, { 'Content-Type': 'application/json' }).end(JSON.stringify({ message: 'Success' }));

@@ -3,7 +3,7 @@ import { test } from 'node:test';
 import { unzipSync } from 'fflate';
 import './support/aliases.mjs';
 
-const { studyFolderFiles, zipFolder, jatosArchive, fileStimuli } = await import('../../web/src/study/study-folder.js');
+const { studyFolderFiles, zipFolder, jatosArchive, jatosDirName, fileStimuli } = await import('../../web/src/study/study-folder.js');
 const { parseStudyConfig } = await import('../../web/src/study/study-config.js');
 
 const text = (bytes) => new TextDecoder().decode(bytes);
@@ -59,6 +59,18 @@ test('the JATOS archive is the folder under its dirName plus a .jas (version 3) 
   assert.equal(jas.data.dirName, 'waltz-study');
   assert.deepEqual(jas.data.componentList.map((c) => [c.htmlFilePath, c.reloadable, c.active]), [['study.html', true, true]]);
   assert.equal(jas.data.batchList.length, 1);
+  // JATOS's wire name of the MTurk worker type is "MT" (its display name MTurk would be stored and never match).
+  assert.ok(jas.data.batchList[0].allowedWorkerTypes.includes('MT') && !jas.data.batchList[0].allowedWorkerTypes.includes('MTurk'));
+  // jatos.js is in the page's head (it starts on the window's load event), before the study's module script.
+  const page = text(unzipped['waltz-study/study.html']);
+  assert.ok(page.indexOf('<script src="jatos.js"></script>') > 0 && page.indexOf('<script src="jatos.js"></script>') < page.indexOf('type="module"'));
+  assert.ok(!text(files.get('study.html')).includes('jatos.js'), 'the plain folder\'s page does not load jatos.js');
+});
+
+test('the JATOS assets directory is never a name JATOS reserves', () => {
+  assert.equal(jatosDirName('waltz-study'), 'waltz-study');
+  for (const reserved of ['jatos', 'publix', 'Assets', 'study_assets_root']) assert.equal(jatosDirName(reserved), `study-${reserved}`);
+  assert.equal(jatosDirName('..'), 'study');
 });
 
 test('a file study needs its takes, and a target needs what it sends to', () => {

@@ -38,6 +38,10 @@ export function jatosTarget(jatos) {
 // The plugin is loaded only for a DataPipe study (it brings jsPsych's page code along).
 const pipeSave = async (...args) => (await import('@jspsych-contrib/plugin-pipe')).default.saveData(...args);
 
+// DataPipe's reply when the file (this row) is on the OSF already: the row was stored by an earlier try.
+// Its API renamed OSF_FILE_EXISTS to FILE_EXISTS; a 202 (queued for upload) has error null and counts as stored.
+const DATAPIPE_ALREADY_STORED = new Set(['OSF_FILE_EXISTS', 'FILE_EXISTS']);
+
 export function dataPipeTarget(experimentId, saveData = pipeSave) {
   return {
     kind: 'datapipe',
@@ -45,7 +49,7 @@ export function dataPipeTarget(experimentId, saveData = pipeSave) {
       for (const row of rows) {
         const result = await saveData(experimentId, `${row.row_id.replace(/[^\w.-]+/g, '_')}.json`, JSON.stringify(row));
         if (result instanceof Error) throw new Error(`DataPipe could not be reached (${result.message})`);
-        if (result?.error && !/exist/i.test(String(result.error))) throw new Error(`DataPipe refused the answer: ${result.error}`);
+        if (result?.error && !DATAPIPE_ALREADY_STORED.has(String(result.error))) throw new Error(`DataPipe refused the answer: ${result.error}${result.message ? ` (${result.message})` : ''}`);
       }
     },
   };

@@ -2,8 +2,23 @@
 // nothing more), loaded only for a study whose answers go to JATOS. It gives the participant's ids (the
 // study link's URL parameters, e.g. Prolific's), the study session data used to resume, and the end of the run.
 
-/** Loads ./jatos.js (relative to the page, where JATOS serves it) and waits for jatos.onLoad. */
+/**
+ * jatos.js fetches its helper scripts with jQuery's getScript, which for a same-origin URL runs the fetched text as
+ * an inline script: the page's CSP (no 'unsafe-inline') forbids that. Marked cross-domain, jQuery loads them with
+ * <script src>, which 'self' (the JATOS server) allows. Must run before the window's load event, when jatos.js starts.
+ */
+export function letJatosLoadItsHelpers(jatos = globalThis.window?.jatos) {
+  jatos?.jQuery?.ajaxPrefilter?.('script', (options) => {
+    options.crossDomain = true;
+  });
+}
+
+/**
+ * Waits for jatos.onLoad. jatos.js is in the page's head in a JATOS archive (jatosPageHtml); a page without it
+ * loads ./jatos.js (relative to the page, where JATOS serves it).
+ */
 export function loadJatos(timeoutMs = 15000) {
+  if (window.jatos) return startedJatos(window.jatos, timeoutMs);
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
     script.src = 'jatos.js';
@@ -17,6 +32,16 @@ export function loadJatos(timeoutMs = 15000) {
       resolve(window.jatos);
     });
     document.head.append(script);
+  });
+}
+
+function startedJatos(jatos, timeoutMs) {
+  return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error('jatos.js did not start: is the study running on its JATOS server?')), timeoutMs);
+    jatos.onLoad(() => {
+      clearTimeout(timer);
+      resolve(jatos);
+    });
   });
 }
 

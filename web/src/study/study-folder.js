@@ -106,16 +106,34 @@ export function jatosStudyDescription(config, { dirName, uuid = crypto.randomUUI
       componentList: [{ uuid: componentUuid, title: 'Motion study', htmlFilePath: 'study.html', reloadable: true, active: true, comments: '', jsonData: null }],
       batchList: [{
         uuid: batchUuid, title: 'Default', active: true, maxActiveMembers: null, maxTotalMembers: null, maxTotalWorkers: null,
-        allowedWorkerTypes: ['Jatos', 'PersonalSingle', 'PersonalMultiple', 'GeneralSingle', 'GeneralMultiple', 'MTurk'], comments: null, jsonData: null,
+        allowedWorkerTypes: ['Jatos', 'PersonalSingle', 'PersonalMultiple', 'GeneralSingle', 'GeneralMultiple', 'MT'], comments: null, jsonData: null,
       }],
     },
   };
 }
 
-/** The .jzip: <dirName>/ holding the study folder, and <dirName>.jas describing it. */
+// Directory names JATOS refuses for a study's assets (StudyProperties' validation).
+const JATOS_RESERVED_DIRS = new Set(['jatos', 'publix', 'public', 'assets', 'study_assets_root', 'study_assets']);
+
+/** The study's assets directory on JATOS: its id made safe, never one of the names JATOS reserves. */
+export function jatosDirName(id) {
+  const safe = safeFileName(id).replace(/^\.+/, '') || 'study';
+  return JATOS_RESERVED_DIRS.has(safe.toLowerCase()) ? `study-${safe}` : safe;
+}
+
+/**
+ * The study page as JATOS runs it: jatos.js in the head, as JATOS requires (it starts on the window's load event,
+ * so a script added later would never start).
+ */
+export function jatosPageHtml(html) {
+  return html.replace(/<head>/i, (head) => `${head}\n  <script src="jatos.js"></script>`);
+}
+
+/** The .jzip: <dirName>/ holding the study folder (its page loading jatos.js), and <dirName>.jas describing it. */
 export function jatosArchive(files, config, ids = {}) {
-  const dirName = safeFileName(config.id);
-  const all = new Map([...files].map(([path, bytes]) => [`${dirName}/${path}`, bytes]));
+  const dirName = jatosDirName(config.id);
+  const pages = new Map([...files].map(([path, bytes]) => [path, path === 'study.html' ? encoder.encode(jatosPageHtml(new TextDecoder().decode(bytes))) : bytes]));
+  const all = new Map([...pages].map(([path, bytes]) => [`${dirName}/${path}`, bytes]));
   all.set(`${dirName}.jas`, encoder.encode(JSON.stringify(jatosStudyDescription(config, { dirName, ...ids }), null, 2)));
   return zipFolder(all);
 }

@@ -10,7 +10,7 @@ import { CoreClient } from '../core/core-client.js';
 import { makeCollectionTarget } from './collection-target.js';
 import { createDeliveryQueue } from './delivery-queue.js';
 import { showFinishPage } from './finish-page.js';
-import { endOnJatos, jatosIdentity, jatosParams, keepSessionInJatos, loadJatos, sessionFromJatos } from './jatos-bridge.js';
+import { endOnJatos, jatosIdentity, jatosParams, keepSessionInJatos, letJatosLoadItsHelpers, loadJatos, sessionFromJatos } from './jatos-bridge.js';
 import { requestFullscreen, startIdleTimer } from './kiosk-mode.js';
 import { renderOwnerView } from './owner-view.js';
 import { askForPin } from './pin-gate.js';
@@ -24,6 +24,8 @@ import { makeStudyStimuli } from './study-stimuli.js';
 import { buildStudyTimeline } from './study-timeline.js';
 import { completionTarget } from './submit-results.js';
 import { trialRow } from './trial-row.js';
+
+letJatosLoadItsHelpers();  // now, before the window's load event starts jatos.js (a JATOS archive's page loads it in its head)
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
