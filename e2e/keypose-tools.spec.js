@@ -4,18 +4,16 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
 import { openApp } from './support/app.js';
-import { requireData, screenshotDir } from './support/fixtures.js';
+import { danceWithMelodyFiles, screenshotDir } from './support/fixtures.js';
 
 const keyposeCount = (page) => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1);
 
 test('a real take with its music gets keyposes; a slider changes them; the sheet and table export', async ({ page }) => {
   test.setTimeout(180_000);
-  const skeletons = requireData(test, 'dance-with-melody/DANCE_C_2/skeletons.json');
-  const audio = requireData(test, 'dance-with-melody/DANCE_C_2/audio.mp3');
-  const config = requireData(test, 'dance-with-melody/DANCE_C_2/config.json');
+  const files = danceWithMelodyFiles(test, 'DANCE_C_2');
   await openApp(page);
   // The dataset's folder as it is: the skeletons, the music and where in the music the dance starts.
-  await page.locator('#file-input').setInputFiles([skeletons, audio, config]);
+  await page.locator('#file-input').setInputFiles(files);
   await expect(page.locator('#status')).toContainText('the dance starts 6.24 s into the music');
   await expect(page.locator('#music-info')).toContainText('from 6.24 s');
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.music?.name ?? ''), { timeout: 60_000 }).toBe('audio.mp3');

@@ -5,7 +5,7 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
 import { openApp, watchRequests } from './support/app.js';
-import { requireData, screenshotDir } from './support/fixtures.js';
+import { danceWithMelodyFiles, screenshotDir } from './support/fixtures.js';
 
 // Pixels of a WebGL canvas (drawing buffer preserved) that differ from its background colour.
 const drawnPixels = (page, selector) => page.evaluate((s) => {
@@ -163,11 +163,9 @@ test('a cycle marked at the playhead replaces the one found, and Auto brings the
 
 test('a take whose keyposes do not repeat gets no made-up cycle: the view asks for one to be marked', async ({ page }) => {
   test.setTimeout(180_000);
-  const skeletons = requireData(test, 'dance-with-melody/DANCE_C_2/skeletons.json');
-  const audio = requireData(test, 'dance-with-melody/DANCE_C_2/audio.mp3');
-  const config = requireData(test, 'dance-with-melody/DANCE_C_2/config.json');
+  const files = danceWithMelodyFiles(test, 'DANCE_C_2');
   await openApp(page);
-  await page.locator('#file-input').setInputFiles([skeletons, audio, config]);
+  await page.locator('#file-input').setInputFiles(files);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
   await page.getByRole('button', { name: 'Eigen motion' }).click();
   const view = page.locator('#lowdim-view');

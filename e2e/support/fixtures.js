@@ -38,3 +38,8 @@ export function requireData(test, relative) {
 }
 
 export const screenshotDir = path.join(repo, 'e2e/screenshots');
+
+/** A dance-with-melody take's folder as the dataset has it: its skeletons, its music and its config.json. */
+export function danceWithMelodyFiles(test, take) {
+  return ['skeletons.json', 'audio.mp3', 'config.json'].map((file) => requireData(test, `dance-with-melody/${take}/${file}`));
+}
