@@ -15,10 +15,12 @@ import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
 import { translateElements } from './i18n/i18n.js';
 import { mountLanguageSwitch } from './i18n/language-switch.js';
+import { mountLearn } from './learn/learn-mode.js';
 import { mountLowDimView } from './lowdim/lowdim-view.js';
 import { mountStyleView } from './style/style-view.js';
 import { persistKeyposeOptions } from './settings-store.js';
 import { mountBeatControls } from './ui/beat-controls.js';
+import { mountCameraControls } from './ui/camera-controls.js';
 import { mountFileOpen } from './ui/file-open.js';
 import { mountKeyposeControls } from './ui/keypose-controls.js';
 import { mountBusyIndicator, mountStatusArea } from './ui/status-area.js';
@@ -49,6 +51,7 @@ const beatKeeper = new BeatEditKeeper(state);
 const metronome = new Metronome(state, clock);
 
 const stage = new StageView($('stage'), state);
+mountCameraControls($('stage').parentElement, stage);
 const timeline = new TimelineView($('timeline'), state, { onSeek: (t) => player.seek(t), onEditBeats: (grid) => beatKeeper.edited(grid) });
 const thumbnails = new PoseThumbnails();
 const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: (t) => player.seek(t) });
@@ -124,11 +127,13 @@ $('demo-button').addEventListener('click', () => loadDemo({ state, core, player,
 window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener };
 window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
-mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
+const tabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
   studio: { elements: [$('stage').parentElement] },
   lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
   style: { elements: [$('style-view')], setVisible: (visible) => window.keyposeStudio.style?.setVisible(visible) },
 });
+
+window.keyposeStudio.learn = mountLearn($('learn-button'), { state, player, lowdim, style: window.keyposeStudio.style, showView: tabs.show });
 
 loadDemo({ state, core, player, analyseMusic }).then(() => {
   document.body.dataset.ready = 'true';

@@ -3,11 +3,15 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { StateEvent } from '../app-state.js';
+import { MARKER_COUNT } from '../body-model.js';
 import { performerColor } from './performer-colors.js';
 import { poseCenter, SkeletonFigure } from './skeleton-figure.js';
 import { fitToContainer, renderOnDemand } from './render-on-demand.js';
+import { boundsOverTakes, fitDistance, smoothingShare } from './camera-framing.js';
 
 const LANE_SPACING_M = 1.6;
+const FOLLOW_TAU_S = 0.25;   // the following camera closes 63 % of the gap to the dancer in this time: no jitter
+const FOLLOW_SNAP_M = 1e-4;  // closer than this, the camera stops gliding (and stops asking for frames)
 
 export class StageView {
   constructor(container, state) {
@@ -36,6 +40,8 @@ export class StageView {
     this.scene.add(sun);
 
     this.figures = [];  // {take, figure: SkeletonFigure, shift: Vector3}
+    this.following = false;    // the camera follows the selected take's root (set by setFollow)
+    this.lastFollowMs = null;  // when the following camera last moved
 
     state.on(StateEvent.TAKES, () => this.rebuild());
     state.on(StateEvent.SELECTION, () => this.highlight());
@@ -97,9 +103,65 @@ export class StageView {
   requestRender() {
     this.renderSoon ??= renderOnDemand(() => {
       this.updateFigures();
+      this.followStep(performance.now());
       this.renderer.render(this.scene, this.camera);
     });
     this.renderSoon();
+  }
+
+  /** Follow the selected dancer (on) or leave the camera where it is (off, the default). */
+  setFollow(on) {
+    this.following = on;
+    this.lastFollowMs = null;
+    this.requestRender();
+  }
+
+  /** One glide of the camera towards the selected take's root (waist centre), held at the camera's height. */
+  followStep(nowMs) {
+    const f = this.figures.find((x) => x.take.id === this.state.selectedTakeId) ?? this.figures[0];
+    if (!this.following || !f) return;
+    const root = poseCenter(f.take.positions, this.frameOf(f.take)).add(f.shift);
+    const gap = new THREE.Vector3(root.x - this.controls.target.x, root.y - this.controls.target.y, 0);
+    const dt = this.lastFollowMs === null ? 0 : Math.min(0.1, (nowMs - this.lastFollowMs) / 1000);
+    this.lastFollowMs = nowMs;
+    const step = gap.length() < FOLLOW_SNAP_M ? gap : gap.clone().multiplyScalar(smoothingShare(dt, FOLLOW_TAU_S));
+    // Target and camera move together, so the user's orbit angle and distance are kept.
+    this.controls.target.add(step);
+    this.camera.position.add(step);
+    this.controls.update();
+    if (gap.length() >= FOLLOW_SNAP_M) this.requestRender();
+  }
+
+  /** Frame every performer's markers over the whole take, seen from the current direction; stops following. */
+  fitEveryone() {
+    if (this.figures.length === 0) return;
+    this.following = false;
+    const box = boundsOverTakes(this.figures);
+    const direction = this.camera.position.clone().sub(this.controls.target).normalize();
+    const center = box.getCenter(new THREE.Vector3());
+    this.controls.target.copy(center);
+    this.camera.position.copy(center).addScaledVector(direction, fitDistance(box, direction, this.camera));
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /** Where a world point is on the canvas now, in CSS pixels from its top left (for tests and overlays). */
+  toScreen(point) {
+    const ndc = point.clone().project(this.camera);
+    return { x: ((ndc.x + 1) / 2) * this.container.clientWidth, y: ((1 - ndc.y) / 2) * this.container.clientHeight };
+  }
+
+  /** Every take's markers on the canvas now (CSS pixels), as drawn: [{takeId, points: [{x, y}]}]. */
+  markersOnScreen() {
+    return this.figures.map((f) => {
+      const base = this.frameOf(f.take) * MARKER_COUNT * 3;
+      const p = f.take.positions;
+      const points = [];
+      for (let m = 0; m < MARKER_COUNT; m++) {
+        points.push(this.toScreen(new THREE.Vector3(p[base + 3 * m], p[base + 3 * m + 1], p[base + 3 * m + 2]).add(f.shift)));
+      }
+      return { takeId: f.take.id, points };
+    });
   }
 
   /** The on-screen position of a take's waist centre now (for tests and overlays). */
