@@ -47,7 +47,7 @@ export function mountLearn(button, { state, player, lowdim, style, showView }) {
   const panel = new TourPanel({
     onBack: () => go(index - 1),
     onNext: () => (index === LEARN_STEPS.length - 1 ? close() : go(index + 1)),
-    onClose: close,
+    onClose: () => close(),
   });
 
   const render = () => {

@@ -81,7 +81,10 @@ const strip = {
 const eigen = {
   id: 'eigen',
   enter: ({ showView }) => showView('lowdim'),
-  targets: ({ dom }) => [dom.dimsSlider.closest('label'), dom.lowdimView.querySelector('.lowdim-errors')],
+  // Without a cycle the slider has nothing to show: point at the buttons that mark one instead.
+  targets: ({ dom }) => (dom.lowdimView.dataset.state === 'error'
+    ? [dom.lowdimView.querySelector('.lowdim-cycle-start'), dom.lowdimView.querySelector('.lowdim-cycle-end')]
+    : [dom.dimsSlider.closest('label'), dom.lowdimView.querySelector('.lowdim-errors')]),
   content({ lowdim, dom }) {
     const facts = eigenFacts(lowdim, dom.lowdimView, dom.dimsSlider);
     const slider = dom.dimsSlider;
@@ -102,7 +105,7 @@ const eigen = {
       body: t('learn:eigen.body'),
       live,
       symbols: 'PCA · ρ(K′)',
-      actions: [
+      actions: facts.view === 'error' ? [] : [
         { label: t('learn:eigen.fewer'), run: drive(-1), disabled: Number(slider.value) <= Number(slider.min) },
         { label: t('learn:eigen.more'), run: drive(1), disabled: Number(slider.value) >= Number(slider.max) },
       ],

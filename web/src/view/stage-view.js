@@ -116,12 +116,12 @@ export class StageView {
     this.requestRender();
   }
 
-  /** One glide of the camera towards the selected take's root (waist centre), held at the camera's height. */
+  /** One glide of the camera's target towards the selected take's root (waist centre). */
   followStep(nowMs) {
     const f = this.figures.find((x) => x.take.id === this.state.selectedTakeId) ?? this.figures[0];
     if (!this.following || !f) return;
     const root = poseCenter(f.take.positions, this.frameOf(f.take)).add(f.shift);
-    const gap = new THREE.Vector3(root.x - this.controls.target.x, root.y - this.controls.target.y, 0);
+    const gap = root.sub(this.controls.target);
     const dt = this.lastFollowMs === null ? 0 : Math.min(0.1, (nowMs - this.lastFollowMs) / 1000);
     this.lastFollowMs = nowMs;
     const step = gap.length() < FOLLOW_SNAP_M ? gap : gap.clone().multiplyScalar(smoothingShare(dt, FOLLOW_TAU_S));
