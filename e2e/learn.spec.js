@@ -256,6 +256,13 @@ async function markersOutside(page, count) {
 test('fit everyone frames every performer\'s markers over the whole take', async ({ page }) => {
   test.setTimeout(240_000);
   await openApp(page);
+  // Zoomed in with the wheel, as a user would, several performers leave the view; fit everyone brings all back.
+  const box = await page.locator('#stage').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 8; i++) await page.mouse.wheel(0, -300);
+  await frames(page, 3);
+  const zoomed = await markersOutside(page, 3);
+  expect(zoomed.outside).toBeGreaterThan(0);
   await page.locator('#camera-fit').click();
   const demo = await markersOutside(page, 12);
   expect(demo.seen).toBe(8 * 33 * 12);
@@ -266,6 +273,7 @@ test('fit everyone frames every performer\'s markers over the whole take', async
   const before = await markersOutside(page, 12);
   await page.locator('#camera-fit').click();
   const fitted = await markersOutside(page, 12);
-  console.log(`travelling waltz: ${before.outside} of ${before.seen} markers off screen in the default view, ${fitted.outside} after fit everyone`);
+  console.log(`demo zoomed in: ${zoomed.outside} of ${zoomed.seen} markers off screen; after fit everyone ${demo.outside}. ` +
+    `Travelling waltz: ${before.outside} of ${before.seen} off screen in the default view, ${fitted.outside} after fit everyone`);
   expect(fitted.outside).toBe(0);
 });
