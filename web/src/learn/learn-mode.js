@@ -12,7 +12,7 @@ import { TourPanel } from './tour-panel.js';
 const LIVE_EVENTS = [StateEvent.TIME, StateEvent.BEATS, StateEvent.KEYPOSES, StateEvent.TAKES, StateEvent.SELECTION, StateEvent.PLAYING];
 
 /** Plays with the metronome on for the beats step; switches it off again after if it was off before. */
-function metronomeForTour(player, checkbox) {
+function metronomeForTour(state, player, checkbox) {
   let switchedOn = false;
   return {
     start() {
@@ -23,7 +23,7 @@ function metronomeForTour(player, checkbox) {
       player.play();
     },
     stop() {
-      if (player.state.playing) player.pause();
+      if (state.playing) player.pause();
       if (switchedOn && checkbox.checked) checkbox.click();
       switchedOn = false;
     },
@@ -40,7 +40,7 @@ export function mountLearn(button, { state, player, lowdim, style, showView }) {
     timeline: $('#timeline'), metronome: $('#metronome-toggle'), strip: $('#keypose-strip'), takeList: $('#take-list'),
     lowdimView: $('#lowdim-view'), dimsSlider: $('#lowdim-view input[name="lowdim-dims"]'), styleView: $('#style-view'),
   };
-  const studio = { state, player, lowdim, style, showView, dom, metronomeTour: metronomeForTour(player, dom.metronome) };
+  const studio = { state, player, lowdim, style, showView, dom, metronomeTour: metronomeForTour(state, player, dom.metronome) };
   const highlight = new Highlight();
   let index = -1;
   let viewBefore = 'studio';

@@ -6,6 +6,12 @@ import { t } from '../i18n/i18n.js';
 
 const MARGIN = 12;
 
+// Written only when it changed: the live line updates with the playhead, and a screen reader should hear a
+// new number, not the same sentence sixty times a second.
+function setText(element, text) {
+  if (element.textContent !== text) element.textContent = text;
+}
+
 function el(tag, className) {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -63,12 +69,12 @@ export class TourPanel {
     this.element.hidden = false;
     this.element.setAttribute('aria-label', t('learn:panelLabel'));
     this.element.dataset.step = String(index);
-    this.counter.textContent = t('learn:stepOf', { n: index + 1, total });
-    this.title.textContent = title;
-    this.body.textContent = body;
-    this.live.textContent = live ?? '';
+    setText(this.counter, t('learn:stepOf', { n: index + 1, total }));
+    setText(this.title, title);
+    setText(this.body, body);
+    setText(this.live, live ?? '');
     this.live.hidden = !live;
-    this.symbols.textContent = symbols ? t('learn:symbols', { symbols }) : '';
+    setText(this.symbols, symbols ? t('learn:symbols', { symbols }) : '');
     this.symbols.hidden = !symbols;
     // Rebuilt only when they change, so a focused action keeps its focus while the live numbers update.
     const signature = JSON.stringify(actions.map(({ label, disabled }) => [label, !!disabled]));
@@ -84,10 +90,10 @@ export class TourPanel {
         return b;
       }));
     }
-    this.back.textContent = t('learn:back');
+    setText(this.back, t('learn:back'));
     this.back.disabled = index === 0;
-    this.next.textContent = index === total - 1 ? t('learn:finish') : t('learn:next');
-    this.close.textContent = t('learn:close');
+    setText(this.next, index === total - 1 ? t('learn:finish') : t('learn:next'));
+    setText(this.close, t('learn:close'));
     this.close.title = t('learn:closeTitle');
     if (!wasOpen) this.next.focus();
   }
