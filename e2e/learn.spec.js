@@ -277,3 +277,23 @@ test('fit everyone frames every performer\'s markers over the whole take', async
     `Travelling waltz: ${before.outside} of ${before.seen} off screen in the default view, ${fitted.outside} after fit everyone`);
   expect(fitted.outside).toBe(0);
 });
+
+test.describe('on a touch screen', () => {
+  test.use({ hasTouch: true, viewport: { width: 1024, height: 768 } });
+
+  test('the Learn path is walked with taps: Next, a keypose in the strip, Back and Close', async ({ page }) => {
+    await openApp(page);
+    await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size), { timeout: 30_000 }).toBe(8);
+    await page.locator('#learn-button').tap();
+    await panel(page).locator('.learn-next').tap();
+    await panel(page).locator('.learn-next').tap();
+    expect(await step(page)).toBe('strip');
+    const n = await stateNumbers(page);
+    await page.locator('#keypose-strip .keypose-thumb').nth(1).tap();
+    await expect(panel(page).locator('.learn-live')).toHaveText(`You are at keypose 2 of ${n.keyposes} (${n.times[1].toFixed(2)} s).`);
+    await panel(page).locator('.learn-back').tap();
+    expect(await step(page)).toBe('energy');
+    await panel(page).locator('.learn-close').tap();
+    await expect(panel(page)).toBeHidden();
+  });
+});
