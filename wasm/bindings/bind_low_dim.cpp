@@ -1,6 +1,8 @@
 // lowDim(args) → the low-dimensional motion experiment of dissertation 3.4-3.5 for the app: one cycle of each
 // take normalised, eigen prototypes from the cycles' keyposes and from as many uniformly spaced poses, every
 // cycle rebuilt with each asked number of dimensions, the eigen space and the end-effector errors.
+// The study calls it (it needs every chosen take rebuilt); the Eigen motion view asks lowDimModel for only
+// what it shows (bind_low_dim_model.cpp).
 //
 // args = {takes: [{positions: Float32Array #frames·99, fps, keyposeFrames: Int32Array ascending,
 //                  cycle?: {start, end}, name?}], dims: Int32Array, approach: 1|2}
@@ -10,243 +12,38 @@
 //            markerError: {keypose, uniform}, eigenCurve, eigenCurveUniform}],
 //   eigenKeyposes: {points, take, order}, eigenUniformPoses: {points, take, order}, eigenAxes: [3 names],
 //   prototype: {approach, mean, components (#components·dim, row-major), eigenvalues, componentCount, dim}}
-#include <algorithm>
-#include <cmath>
-#include <string>
-#include <vector>
-
 #include <emscripten/bind.h>
 
-#include "bindings/js_convert.h"
-#include "core/body/body_model.h"
-#include "core/lowdim/compare_prototypes.h"
-#include "core/lowdim/eigen_space_points.h"
-#include "core/lowdim/reconstruct_motion.h"
-#include "core/lowdim/sample_poses.h"
+#include "bindings/low_dim_convert.h"
+#include "core/lowdim/prepare_comparison.h"
 
 namespace keypose::bindings {
 namespace {
 
-constexpr int kColumns = 3 * kBodyMarkerCount;
-
-bool is_array(const val& v) {
-  return val::global("Array").call<bool>("isArray", v);
-}
-
-bool is_integer(const val& v) {
-  return v.isNumber() && std::isfinite(v.as<double>()) && std::floor(v.as<double>()) == v.as<double>();
-}
-
-// An Int32Array or an array of integers; false otherwise.
-bool read_ints(const val& v, std::vector<int>& out) {
-  if (is_typed_array(v, "Int32Array")) {
-    out = emscripten::convertJSArrayToNumberVector<int>(v);
-    return true;
-  }
-  if (!is_array(v)) return false;
-  const int n = v["length"].as<int>();
-  out.clear();
-  for (int i = 0; i < n; ++i) {
-    if (!is_integer(v[i])) return false;
-    out.push_back(v[i].as<int>());
-  }
-  return true;
-}
-
-// One take of args.takes, or an error message naming it.
-std::string read_take(const val& t, int index, LowDimTake& out) {
-  const std::string where = "lowDim: takes[" + std::to_string(index) + "]";
-  if (t.isUndefined() || t.isNull() || t.typeOf().as<std::string>() != "object")
-    return where + " is not an object";
-  out.name = "takes[" + std::to_string(index) + "]";
-  OptionReader read(t, where);
-  read.text("name", out.name);
-  if (!read.ok()) return read.error().message;
-  const std::string named = where + " ('" + out.name + "')";
-  auto motion = body_motion_from_js(t["positions"], t["fps"], named);
-  if (!motion) return motion.error().message;
-  out.positions = std::move(motion->positions);
-  if (!out.positions.allFinite()) return named + ".positions contains non-finite values";
-  if (!read_ints(t["keyposeFrames"], out.keypose_frames))
-    return named + ".keyposeFrames must be an Int32Array of frames";
-  for (size_t i = 0; i < out.keypose_frames.size(); ++i) {
-    const int f = out.keypose_frames[i];
-    if (f < 0 || f >= out.positions.rows())
-      return named + ".keyposeFrames[" + std::to_string(i) + "] = " + std::to_string(f) + " is outside the " +
-             std::to_string(out.positions.rows()) + " frames";
-    if (i > 0 && f <= out.keypose_frames[i - 1])
-      return named + ".keyposeFrames must be strictly ascending (entry " + std::to_string(i) + ")";
-  }
-  const val cycle = t["cycle"];
-  if (!cycle.isUndefined() && !cycle.isNull()) {
-    if (cycle.typeOf().as<std::string>() != "object" || !is_integer(cycle["start"]) ||
-        !is_integer(cycle["end"]))
-      return named + ".cycle must be {start, end} in whole frames";
-    out.cycle = CycleRange{cycle["start"].as<int>(), cycle["end"].as<int>()};
-  }
-  return "";
-}
-
-val ints_to_js(const std::vector<int>& v) {
-  const std::vector<std::int32_t> i32(v.begin(), v.end());
-  return copy_to_js(i32);
-}
-
-// Points of several takes' sampled poses in eigen space: {points: #poses·3, take, order}.
-struct SpacePoints {
-  std::vector<double> points;
-  std::vector<int> take, order;
-  val to_js() const {
-    val out = val::object();
-    out.set("points", float32_from(points));
-    out.set("take", ints_to_js(take));
-    out.set("order", ints_to_js(order));
-    return out;
-  }
-};
-
-Result<bool> add_space_points(const EigenPrototype& prototype, const TakeComparison& take, int take_index,
-                              const std::vector<int>& frames, SpacePoints& out) {
-  auto points = eigen_space_points(prototype, gather_poses(take.normalized, frames, take.cycle.start_frame));
-  if (!points) return points.error();
-  for (Eigen::Index r = 0; r < points->rows(); ++r) {
-    for (int c = 0; c < 3; ++c) out.points.push_back((*points)(r, c));
-    out.take.push_back(take_index);
-    out.order.push_back(static_cast<int>(r));
-  }
-  return true;
-}
-
-val prototype_object(const EigenPrototype& p) {
-  val out = val::object();
-  out.set("approach", static_cast<int>(p.approach));
-  out.set("mean", float32_from(p.mean.data(), static_cast<std::size_t>(p.mean.size())));
-  // Column-major 3N by C is, in memory, C rows of 3N: the row-major #components·dim the contract asks.
-  out.set("components", float32_from(p.components.data(), static_cast<std::size_t>(p.components.size())));
-  out.set("componentCount", static_cast<int>(p.components.cols()));
-  out.set("dim", static_cast<int>(p.components.rows()));
-  out.set("eigenvalues", float64_from(std::vector<double>(p.eigenvalues.data(),
-                                                          p.eigenvalues.data() + p.eigenvalues.size())));
-  return out;
-}
-
-// ρ for K' = 1..count.
-val variance_object(const PrototypeComparison& c, int count) {
-  const std::vector<double> k = explained_variance(c.keypose_prototype);
-  const std::vector<double> u = explained_variance(c.uniform_prototype);
-  val out = val::object();
-  out.set("keypose", float64_from(std::vector<double>(k.begin(), k.begin() + count)));
-  out.set("uniform", float64_from(std::vector<double>(u.begin(), u.begin() + count)));
-  return out;
-}
-
-Result<val> take_object(const PrototypeComparison& c, const TakeComparison& t, double fps,
-                        const std::vector<int>& dims) {
-  val cycle = val::object();
-  cycle.set("start", t.cycle.start_frame);
-  cycle.set("end", t.cycle.end_frame);
-  cycle.set("period", t.cycle_period);
-  cycle.set("score", t.cycle_score);
-  val keypose = val::array(), uniform = val::array();
-  std::vector<double> ee_k, ee_u, marker_k, marker_u;
-  for (int d : dims) {
-    auto k = reconstruct_motion(c.keypose_prototype, t.normalized, d);
-    if (!k) return k.error();
-    auto u = reconstruct_motion(c.uniform_prototype, t.normalized, d);
-    if (!u) return u.error();
-    keypose.call<void>("push", float32_from(k->rebuilt));
-    uniform.call<void>("push", float32_from(u->rebuilt));
-    const DimsErrors& e = t.by_dims[d - 1];
-    ee_k.push_back(e.keypose.end_effector_accumulated_mm);
-    ee_u.push_back(e.uniform.end_effector_accumulated_mm);
-    marker_k.push_back(e.keypose.marker_mean_mm);
-    marker_u.push_back(e.uniform.marker_mean_mm);
-  }
-  auto curve = eigen_space_points(c.keypose_prototype, t.normalized);
-  if (!curve) return curve.error();
-  auto uniform_curve = eigen_space_points(c.uniform_prototype, t.normalized);
-  if (!uniform_curve) return uniform_curve.error();
-  val ee = val::object();
-  ee.set("keypose", float64_from(ee_k));
-  ee.set("uniform", float64_from(ee_u));
-  val marker = val::object();
-  marker.set("keypose", float64_from(marker_k));
-  marker.set("uniform", float64_from(marker_u));
-  val out = val::object();
-  out.set("name", t.name);
-  out.set("cycle", cycle);
-  out.set("fps", fps);
-  out.set("keyposeFrames", ints_to_js(t.keypose_frames));
-  out.set("uniformFrames", ints_to_js(t.uniform_frames));
-  out.set("original", float32_from(t.normalized));
-  out.set("keypose", keypose);
-  out.set("uniform", uniform);
-  out.set("endEffectorError", ee);
-  out.set("markerError", marker);
-  out.set("eigenCurve", float32_from(*curve));
-  out.set("eigenCurveUniform", float32_from(*uniform_curve));  // the same in the uniform prototype's space
-  return out;
-}
-
 val low_dim_js(const val& args) {
-  if (args.isUndefined() || args.isNull() || args.typeOf().as<std::string>() != "object")
-    return invalid_argument("lowDim(args): args must be an object {takes, dims, approach}");
-  const val takes_js = args["takes"];
-  if (!is_array(takes_js)) return invalid_argument("lowDim: args.takes must be an array of takes");
-  const int take_count = takes_js["length"].as<int>();
-  if (take_count == 0) return error_object(make_error(ErrorCode::kEmptyInput, "lowDim: args.takes is empty"));
-  std::vector<int> dims;
-  if (!read_ints(args["dims"], dims) || dims.empty())
-    return invalid_argument("lowDim: args.dims must be a non-empty Int32Array of dimension counts");
-  for (int d : dims)
-    if (d < 1)
-      return invalid_argument("lowDim: args.dims holds " + std::to_string(d) + ", each must be >= 1");
-  int approach = 1;
-  OptionReader read(args, "lowDim");
-  read.integer("approach", approach, Range::between(1, 2));
-  if (!read.ok()) return error_object(read.error());
-
-  std::vector<LowDimTake> takes(take_count);
-  std::vector<double> fps(take_count);
-  for (int i = 0; i < take_count; ++i) {
-    const std::string problem = read_take(takes_js[i], i, takes[i]);
-    if (!problem.empty()) return invalid_argument(problem);
-    fps[i] = takes_js[i]["fps"].as<double>();
-  }
-  LowDimOptions options;
-  options.approach = approach == 2 ? PrototypeApproach::kPerAxis : PrototypeApproach::kJoint;
-  options.max_dims = *std::max_element(dims.begin(), dims.end());
-  auto result = compare_prototypes(takes, options);
+  LowDimRequest request;
+  bool empty = false;
+  const std::string problem = read_low_dim_request(args, "lowDim", request, empty);
+  if (empty) return error_object(make_error(ErrorCode::kEmptyInput, problem));
+  if (!problem.empty()) return invalid_argument(problem);
+  auto result = prepare_comparison(request.takes, request.options);
   if (!result) return error_object(result.error());
   const PrototypeComparison& c = *result;
-  for (int& d : dims) d = std::min(d, c.max_dims);  // fewer poses than asked dimensions: the most there are
+  const std::vector<int> dims = clipped_dims(c, request.dims);
 
   val takes_out = val::array();
-  SpacePoints eigen_keyposes, eigen_uniform;
-  for (int i = 0; i < take_count; ++i) {
-    const TakeComparison& t = c.takes[i];
-    auto object = take_object(c, t, fps[i], dims);
-    if (!object) return error_object(object.error());
-    takes_out.call<void>("push", *object);
-    auto k = add_space_points(c.keypose_prototype, t, i, t.keypose_frames, eigen_keyposes);
-    if (!k) return error_object(k.error());
-    auto u = add_space_points(c.uniform_prototype, t, i, t.uniform_frames, eigen_uniform);
-    if (!u) return error_object(u.error());
+  for (size_t i = 0; i < c.takes.size(); ++i) {
+    auto rebuild = rebuild_cycle(c, static_cast<int>(i), dims);
+    if (!rebuild) return error_object(rebuild.error());
+    val take = take_summary(c.takes[i], request.fps[i]);
+    auto set = set_cycle(c, c.takes[i], *rebuild, take);
+    if (!set) return error_object(set.error());
+    takes_out.call<void>("push", take);
   }
-  const int variance_count = std::min(c.keypose_prototype.max_dims(), c.uniform_prototype.max_dims());
-  const auto axes = eigen_space_axis_names(options.approach);
-  val axis_names = val::array();
-  for (const auto& a : axes) axis_names.call<void>("push", a);
-
   val out = ok_object();
-  out.set("dims", ints_to_js(dims));
-  out.set("maxDims", c.max_dims);
-  out.set("variance", variance_object(c, variance_count));
+  auto parts = set_model_parts(c, dims, out);
+  if (!parts) return error_object(parts.error());
   out.set("takes", takes_out);
-  out.set("eigenKeyposes", eigen_keyposes.to_js());
-  out.set("eigenUniformPoses", eigen_uniform.to_js());
-  out.set("eigenAxes", axis_names);
-  out.set("prototype", prototype_object(c.keypose_prototype));
   return out;
 }
 

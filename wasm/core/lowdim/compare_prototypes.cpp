@@ -1,134 +1,27 @@
 #include "core/lowdim/compare_prototypes.h"
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-
-#include "core/body/body_model.h"
-#include "core/lowdim/reconstruct_motion.h"
-#include "core/lowdim/sample_poses.h"
+#include "core/lowdim/prepare_comparison.h"
+#include "core/lowdim/rebuild_cycle.h"
 
 namespace keypose {
-namespace {
-
-Error take_error(const LowDimTake& take, const Error& e) {
-  return make_error(e.code, "take '" + take.name + "': " + e.message);
-}
-
-MatrixRX stack(const std::vector<MatrixRX>& parts) {
-  Eigen::Index rows = 0;
-  for (const auto& p : parts) rows += p.rows();
-  MatrixRX out(rows, parts.empty() ? 0 : parts.front().cols());
-  Eigen::Index at = 0;
-  for (const auto& p : parts) {
-    out.middleRows(at, p.rows()) = p;
-    at += p.rows();
-  }
-  return out;
-}
-
-Result<TakeComparison> prepare_take(const LowDimTake& take, const LowDimOptions& options) {
-  TakeComparison out;
-  out.name = take.name;
-  if (take.positions.cols() != 3 * kBodyMarkerCount)
-    return make_error(ErrorCode::kInvalidArgument,
-                      "positions are " + std::to_string(take.positions.cols()) + " wide, expected 3·33");
-  if (take.cycle) {
-    out.cycle = *take.cycle;
-    if (out.cycle.start_frame < 0 || out.cycle.end_frame > take.positions.rows() ||
-        out.cycle.frame_count() < 2)
-      return make_error(ErrorCode::kInvalidArgument, "cycle " + std::to_string(out.cycle.start_frame) + ".." +
-                                                         std::to_string(out.cycle.end_frame) +
-                                                         " is not within the take's " +
-                                                         std::to_string(take.positions.rows()) + " frames");
-  } else {
-    auto cycles = find_cycle(take.positions, take.keypose_frames, options.cycle);
-    if (!cycles) return cycles.error();
-    if (options.cycle_index < 0 || options.cycle_index >= static_cast<int>(cycles->cycles.size()))
-      return make_error(ErrorCode::kNotEnoughData, "cycle " + std::to_string(options.cycle_index) +
-                                                       " asked, " + std::to_string(cycles->cycles.size()) +
-                                                       " complete cycles found");
-    out.cycle = cycles->cycles[options.cycle_index];
-    out.cycle_period = cycles->period;
-    out.cycle_score = cycles->score;
-  }
-  out.keypose_frames = keypose_frames_in_cycle(take.keypose_frames, out.cycle);
-  if (out.keypose_frames.empty())
-    return make_error(ErrorCode::kNotEnoughData, "no keypose in the cycle " +
-                                                     std::to_string(out.cycle.start_frame) + ".." +
-                                                     std::to_string(out.cycle.end_frame));
-  out.uniform_frames =
-      uniform_frames_in_cycle(out.cycle, static_cast<int>(out.keypose_frames.size()), options.uniform_phase);
-  auto normalized = normalize_motion(
-      take.positions.middleRows(out.cycle.start_frame, out.cycle.frame_count()), options.normalize);
-  if (!normalized) return normalized.error();
-  out.normalized = std::move(normalized).value();
-  return out;
-}
-
-}  // namespace
 
 Result<PrototypeComparison> compare_prototypes(const std::vector<LowDimTake>& takes,
                                                const LowDimOptions& options) {
-  if (takes.empty()) return make_error(ErrorCode::kEmptyInput, "compare_prototypes: no takes");
-  if (options.max_dims < 1)
-    return make_error(ErrorCode::kInvalidArgument, "compare_prototypes: max_dims must be at least 1");
-  if (!(options.uniform_phase >= 0 && options.uniform_phase < 1))
-    return make_error(ErrorCode::kInvalidArgument, "compare_prototypes: uniform_phase must be in [0, 1)");
-
-  PrototypeComparison out;
-  out.approach = options.approach;
-  std::vector<MatrixRX> keypose_poses, uniform_poses;
-  for (const LowDimTake& take : takes) {
-    auto prepared = prepare_take(take, options);
-    if (!prepared) return take_error(take, prepared.error());
-    const int first = prepared->cycle.start_frame;
-    keypose_poses.push_back(gather_poses(prepared->normalized, prepared->keypose_frames, first));
-    uniform_poses.push_back(gather_poses(prepared->normalized, prepared->uniform_frames, first));
-    out.takes.push_back(std::move(prepared).value());
-  }
-  auto keypose_prototype = build_eigen_prototype(stack(keypose_poses), options.approach);
-  if (!keypose_prototype) return keypose_prototype.error();
-  auto uniform_prototype = build_eigen_prototype(stack(uniform_poses), options.approach);
-  if (!uniform_prototype) return uniform_prototype.error();
-  out.keypose_prototype = std::move(keypose_prototype).value();
-  out.uniform_prototype = std::move(uniform_prototype).value();
-  out.max_dims =
-      std::min({options.max_dims, out.keypose_prototype.max_dims(), out.uniform_prototype.max_dims()});
-
-  const std::vector<double> rho_k = explained_variance(out.keypose_prototype);
-  const std::vector<double> rho_u = explained_variance(out.uniform_prototype);
-  out.rho_keypose.assign(rho_k.begin(), rho_k.begin() + out.max_dims);
-  out.rho_uniform.assign(rho_u.begin(), rho_u.begin() + out.max_dims);
+  auto prepared = prepare_comparison(takes, options);
+  if (!prepared) return prepared.error();
+  PrototypeComparison out = std::move(prepared).value();
   out.keypose_total_mm.assign(out.max_dims, 0.0);
   out.uniform_total_mm.assign(out.max_dims, 0.0);
-
+  std::vector<int> every_dims(out.max_dims);
+  for (int d = 1; d <= out.max_dims; ++d) every_dims[d - 1] = d;
   for (size_t i = 0; i < out.takes.size(); ++i) {
-    TakeComparison& take = out.takes[i];
-    auto k = project_motion(out.keypose_prototype, take.normalized, out.max_dims);
-    auto u = project_motion(out.uniform_prototype, take.normalized, out.max_dims);
-    if (!k) return take_error(takes[i], k.error());
-    if (!u) return take_error(takes[i], u.error());
-    // One buffer per prototype, grown a dimension at a time (K' = 1..max_dims).
-    MatrixRX k_rebuilt = MatrixRX::Zero(take.normalized.rows(), take.normalized.cols()).rowwise() +
-                         out.keypose_prototype.mean.transpose();
-    MatrixRX u_rebuilt = MatrixRX::Zero(take.normalized.rows(), take.normalized.cols()).rowwise() +
-                         out.uniform_prototype.mean.transpose();
-    for (int dims = 1; dims <= out.max_dims; ++dims) {
-      add_dimension(out.keypose_prototype, *k, out.max_dims, dims, k_rebuilt);
-      add_dimension(out.uniform_prototype, *u, out.max_dims, dims, u_rebuilt);
-      auto ek = reconstruction_error(take.normalized, k_rebuilt);
-      auto eu = reconstruction_error(take.normalized, u_rebuilt);
-      if (!ek) return take_error(takes[i], ek.error());
-      if (!eu) return take_error(takes[i], eu.error());
-      DimsErrors errors;
-      errors.keypose = *ek;
-      errors.uniform = *eu;
-      errors.keypose_link_deviation = mean_link_length_deviation(k_rebuilt);
-      errors.uniform_link_deviation = mean_link_length_deviation(u_rebuilt);
-      out.keypose_total_mm[dims - 1] += errors.keypose.end_effector_accumulated_mm;
-      out.uniform_total_mm[dims - 1] += errors.uniform.end_effector_accumulated_mm;
-      take.by_dims.push_back(errors);
+    auto rebuilt = rebuild_cycle(out, static_cast<int>(i), every_dims, false);
+    if (!rebuilt)
+      return make_error(rebuilt.error().code, "take '" + takes[i].name + "': " + rebuilt.error().message);
+    out.takes[i].by_dims = std::move(rebuilt->errors);
+    for (int d = 1; d <= out.max_dims; ++d) {
+      out.keypose_total_mm[d - 1] += out.takes[i].by_dims[d - 1].keypose.end_effector_accumulated_mm;
+      out.uniform_total_mm[d - 1] += out.takes[i].by_dims[d - 1].uniform.end_effector_accumulated_mm;
     }
   }
   return out;

@@ -65,7 +65,9 @@ struct PrototypeComparison {
   std::vector<double> uniform_total_mm;
 };
 
-// Errors name the take. kNotEnoughData when a take's cycle cannot be found or holds no keypose.
+// prepare_comparison, then rebuild_cycle on every take with K' = 1..max_dims for the errors (no rebuilt
+// frames are kept). Errors name the take. kNotEnoughData when a take's cycle cannot be found or holds no
+// keypose.
 Result<PrototypeComparison> compare_prototypes(const std::vector<LowDimTake>& takes,
                                                const LowDimOptions& options = {});
 

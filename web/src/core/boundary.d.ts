@@ -173,24 +173,31 @@ export interface SpacePoints {
   order: Int32Array;
 }
 
-export interface LowDimResult {
+/** One take's cycle as lowDim and lowDimModel summarise it. */
+export interface LowDimTakeSummary {
+  name: string;
+  cycle: { start: number; end: number; period: number; score: number };
+  fps: number;
+  keyposeFrames: Int32Array;
+  uniformFrames: Int32Array;
+}
+
+/** One take's cycle and its rebuilds, one per dims entry. */
+export interface LowDimCycle {
+  original: Float32Array;
+  keypose: Float32Array[];  // one per dims entry
+  uniform: Float32Array[];
+  endEffectorError: { keypose: Float64Array; uniform: Float64Array };
+  markerError: { keypose: Float64Array; uniform: Float64Array };
+  eigenCurve: Float32Array;
+  eigenCurveUniform: Float32Array;
+}
+
+/** What lowDim and lowDimModel both return besides the takes. */
+export interface LowDimModelParts {
   dims: Int32Array;  // as used: each clipped to maxDims
   maxDims: number;
   variance: { keypose: Float64Array; uniform: Float64Array };
-  takes: {
-    name: string;
-    cycle: { start: number; end: number; period: number; score: number };
-    fps: number;
-    keyposeFrames: Int32Array;
-    uniformFrames: Int32Array;
-    original: Float32Array;
-    keypose: Float32Array[];  // one per dims entry
-    uniform: Float32Array[];
-    endEffectorError: { keypose: Float64Array; uniform: Float64Array };
-    markerError: { keypose: Float64Array; uniform: Float64Array };
-    eigenCurve: Float32Array;
-    eigenCurveUniform: Float32Array;
-  }[];
   eigenKeyposes: SpacePoints;
   eigenUniformPoses: SpacePoints;
   eigenAxes: string[];
@@ -202,6 +209,35 @@ export interface LowDimResult {
     dim: number;
     eigenvalues: Float64Array;
   };
+}
+
+/** lowDim: every take rebuilt (the study). */
+export interface LowDimResult extends LowDimModelParts {
+  takes: (LowDimTakeSummary & LowDimCycle)[];
+}
+
+/** lowDimModel (bind_low_dim_model.cpp): args as lowDim's plus the take to rebuild. */
+export interface LowDimModelArgs extends LowDimArgs {
+  show?: number;  // index into takes (default 0)
+}
+
+/** A kept model's rebuild of one take (lowDimRebuild, and lowDimModel's shown). */
+export interface LowDimRebuildResult extends LowDimCycle {
+  take: number;
+  dims: Int32Array;  // as used
+}
+
+/** lowDimModel: the model kept in the module under handle, only the shown take rebuilt. */
+export interface LowDimModelResult extends LowDimModelParts {
+  handle: number;
+  takes: LowDimTakeSummary[];
+  shown: LowDimRebuildResult;
+}
+
+export interface LowDimRebuildArgs {
+  handle: number;
+  take: number;
+  dims?: Int32Array;  // default: the model's
 }
 
 /** The contract at the top of wasm/bindings/bind_recognize_style.cpp. */
@@ -294,6 +330,9 @@ export interface CoreModule {
   sweepThresholds(positions: Float32Array, fps: number, beatTimes: Float64Array, referenceTimes: Float64Array,
                   options: SweepOptions): Outcome<SweepThresholdsResult>;
   lowDim(args: LowDimArgs): Outcome<LowDimResult>;
+  lowDimModel(args: LowDimModelArgs): Outcome<LowDimModelResult>;
+  lowDimRebuild(args: LowDimRebuildArgs): Outcome<LowDimRebuildResult>;
+  lowDimRelease(handle: number): Outcome<Record<string, never>>;
   recognizeStyle(args: RecognizeStyleArgs): Outcome<RecognizeStyleResult>;
   writeTrc(positions: Float32Array, fps: number): Outcome<WriteTrcResult>;
   scoreBeats(referenceTimes: Float64Array, estimatedTimes: Float64Array): Outcome<BeatScoresResult>;
@@ -324,6 +363,9 @@ export interface CoreCalls {
   recognizeStyle: { args: RecognizeStyleArgs; result: RecognizeStyleResult };
   writeTrc: { args: { positions: Float32Array; fps: number }; result: WriteTrcResult };
   lowDim: { args: LowDimArgs; result: LowDimResult };
+  lowDimModel: { args: LowDimModelArgs; result: LowDimModelResult };
+  lowDimRebuild: { args: LowDimRebuildArgs; result: LowDimRebuildResult };
+  lowDimRelease: { args: { handle: number }; result: Record<string, never> };
 }
 
 export type CoreMessageType = keyof CoreCalls;

@@ -44,6 +44,9 @@ const stages = {
   [CoreMessage.STYLE_RECOGNIZE]: (core, args) => core.recognizeStyle(args),
   [CoreMessage.WRITE_TRC]: (core, { positions, fps }) => core.writeTrc(positions, fps),
   [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
+  [CoreMessage.LOW_DIM_MODEL]: (core, args) => core.lowDimModel(args),
+  [CoreMessage.LOW_DIM_REBUILD]: (core, args) => core.lowDimRebuild(args),
+  [CoreMessage.LOW_DIM_RELEASE]: (core, { handle }) => core.lowDimRelease(handle),
 };
 
 /** @param {MessageEvent<import('./boundary').CoreRequest>} event */

@@ -10,4 +10,7 @@ export const CoreMessage = Object.freeze(/** @type {const} @satisfies {Record<st
   STYLE_RECOGNIZE: 'recognizeStyle',
   WRITE_TRC: 'writeTrc',
   LOW_DIM: 'lowDim',
+  LOW_DIM_MODEL: 'lowDimModel',
+  LOW_DIM_REBUILD: 'lowDimRebuild',
+  LOW_DIM_RELEASE: 'lowDimRelease',
 }));

@@ -1,7 +1,9 @@
 // The "Eigen motion" view (dissertation chapter 3 in the app): the selected performer's cycle and its
 // rebuilds with 1..6 dimensions from the keypose-based and the uniform-based eigen prototype, the eigen space,
-// the variance plot and the end-effector errors. Computed in the worker when shown and when the takes or
-// their keyposes change; played in sync with state.time (looping the cycle).
+// the variance plot and the end-effector errors. The model is computed in the worker when shown and when the
+// takes or their keyposes change, and kept there (a handle): only the selected performer's cycle is rebuilt
+// and sent, and choosing another performer asks the kept model for its rebuild. Played in sync with
+// state.time (looping the cycle).
 import './lowdim-view.css';
 import { StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
@@ -125,9 +127,11 @@ export function mountLowDimView(container, { state, core }) {
   let dirty = true;
   let generation = 0;
   let settleTimer = null;
-  let result = null;      // the last lowDim result
+  let result = null;      // the last lowDimModel result (its model is kept in the worker under result.handle)
   let resultIds = [];     // state take id of result.takes[i]
   let shownIndex = -1;    // index into result.takes of the performer on screen
+  let shown = null;       // that performer's rebuilt cycle (lowDimRebuild's result)
+  let rebuildAsked = -1;  // the take index of the rebuild on its way
 
   const focusIndex = () => Number(dom.dims.value) - 1;
   const setStatus = (text) => { dom.status.textContent = text; };
@@ -142,7 +146,7 @@ export function mountLowDimView(container, { state, core }) {
   };
 
   const cycleFrame = () => {
-    const t = result?.takes[shownIndex];
+    const t = shown && result?.takes[shownIndex];
     if (!t) return 0;
     const length = t.cycle.end - t.cycle.start;
     const frame = Math.floor(state.time * t.fps + 1e-6) - t.cycle.start;
@@ -160,8 +164,7 @@ export function mountLowDimView(container, { state, core }) {
     const i = focusIndex();
     dom.dimsValue.textContent = `${REBUILT_DIMS[i]}D`;
     figures.setFocus(i);
-    const t = result?.takes[shownIndex];
-    if (t) renderErrorTable(dom.errors, Array.from(result.dims), t.endEffectorError, i);
+    if (shown) renderErrorTable(dom.errors, Array.from(result.dims), shown.endEffectorError, i);
     if (result) {
       drawVarianceChart(dom.variance, result.variance, result.dims[i]);
       dom.variance.setAttribute('aria-label', describeVariance(result.variance));
@@ -175,15 +178,39 @@ export function mountLowDimView(container, { state, core }) {
     return s;
   };
 
+  // The selected performer's rebuild from the kept model, unless it is the one on screen or on its way.
+  const rebuildSelected = async () => {
+    const index = Math.max(0, resultIds.indexOf(state.selectedTakeId));
+    if (index === shown?.take || index === rebuildAsked) return;
+    const mine = generation;
+    rebuildAsked = index;
+    try {
+      const r = await core.call(CoreMessage.LOW_DIM_REBUILD, { handle: result.handle, take: index });
+      if (mine !== generation || rebuildAsked !== index) return;
+      rebuildAsked = -1;
+      shown = r;
+      showPerformer();
+    } catch (error) {
+      if (mine !== generation) return;
+      rebuildAsked = -1;
+      setStatus(`could not be rebuilt: ${error.message}`);
+      state.report('error', `Eigen motion: ${error.message}`);
+    }
+  };
+
   const showPerformer = () => {
     if (!result) return;
     const index = Math.max(0, resultIds.indexOf(state.selectedTakeId));
-    shownIndex = index;
-    const t = result.takes[index];
-    figures.setData({ original: t.original, keypose: t.keypose, uniform: t.uniform, dims: Array.from(result.dims) });
+    if (shown?.take !== index) {
+      rebuildSelected();
+      if (!shown) return;
+    }
+    shownIndex = shown.take;
+    const t = result.takes[shownIndex];
+    figures.setData({ original: shown.original, keypose: shown.keypose, uniform: shown.uniform, dims: Array.from(result.dims) });
     const uniformSpace = dom.space.value === 'uniform';
     eigen.setData(uniformSpace ? result.eigenUniformPoses : result.eigenKeyposes,
-      uniformSpace ? t.eigenCurveUniform : t.eigenCurve, index);
+      uniformSpace ? shown.eigenCurveUniform : shown.eigenCurve, shownIndex);
     const axes = Array.from(result.eigenAxes);
     dom.eigenLegend.replaceChildren(
       ...axes.map((name, a) => {
@@ -193,13 +220,21 @@ export function mountLowDimView(container, { state, core }) {
       }),
       el('span', '', ` · points: ${uniformSpace ? 'uniform poses' : 'keyposes'} of every cycle, hue = place in the cycle · `),
       curveLabel(),
-      el('span', '', `: ${state.takes.find((x) => x.id === resultIds[index])?.name ?? ''}`));
+      el('span', '', `: ${state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? ''}`));
     const cycleSeconds = (t.cycle.end - t.cycle.start) / t.fps;
-    const marked = markedCycle(state.cycles.get(resultIds[index])) ? 'marked' : 'found';
+    const marked = markedCycle(state.cycles.get(resultIds[shownIndex])) ? 'marked' : 'found';
     setStatus(`cycle (${marked}) frames ${t.cycle.start}–${t.cycle.end} (${cycleSeconds.toFixed(2)} s, ${t.keyposeFrames.length} keyposes) · ` +
       `prototype of ${result.takes.length} performers`);
     showFocus();
     showTime();
+  };
+
+  // The worker keeps one model: the one before is forgotten.
+  const forgetModel = () => {
+    if (result) core.call(CoreMessage.LOW_DIM_RELEASE, { handle: result.handle }).catch(() => {});
+    result = null;
+    shown = null;
+    rebuildAsked = -1;
   };
 
   const compute = async () => {
@@ -209,7 +244,7 @@ export function mountLowDimView(container, { state, core }) {
     const mine = ++generation;
     const { args, transfer, takeIds } = buildLowDimRequest(state, Number(dom.approach.value));
     if (args.takes.length === 0) {
-      result = null;
+      forgetModel();
       shownIndex = -1;
       figures.clear();
       eigen.clear();
@@ -222,9 +257,15 @@ export function mountLowDimView(container, { state, core }) {
     setStatus(`computing the eigen prototypes of ${args.takes.length} performers…`);
     container.dataset.state = 'computing';
     try {
-      const r = await core.call(CoreMessage.LOW_DIM, args, { transfer });
-      if (mine !== generation) return;
+      const show = Math.max(0, takeIds.indexOf(state.selectedTakeId));
+      const r = await core.call(CoreMessage.LOW_DIM_MODEL, { ...args, show }, { transfer });
+      if (mine !== generation) {
+        core.call(CoreMessage.LOW_DIM_RELEASE, { handle: r.handle }).catch(() => {});
+        return;
+      }
+      forgetModel();
       result = r;
+      shown = r.shown;
       resultIds = takeIds;
       container.dataset.state = 'ready';
       showPerformer();
@@ -282,12 +323,12 @@ export function mountLowDimView(container, { state, core }) {
   new ResizeObserver(() => { if (visible && result) showFocus(); }).observe(dom.variance);
 
   dom.exportTrcButton.addEventListener('click', async () => {
-    const t = result?.takes[shownIndex];
+    const t = shown && result?.takes[shownIndex];
     if (!t) return;
     const i = focusIndex();
     const name = state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? 'take';
     try {
-      await exportTrc(core, t.keypose[i], t.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
+      await exportTrc(core, shown.keypose[i], t.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
     } catch (error) {
       state.report('error', `TRC export: ${error.message}`);
     }
@@ -307,13 +348,13 @@ export function mountLowDimView(container, { state, core }) {
     },
     /** What is on screen, for tests: the result's numbers for the shown performer. */
     snapshot() {
-      const t = result?.takes[shownIndex];
+      const t = shown && result?.takes[shownIndex];
       return t ? {
         dims: Array.from(result.dims), approach: result.prototype.approach, performer: resultIds[shownIndex],
         takes: result.takes.length, cycle: { ...t.cycle }, frame: cycleFrame(),
         variance: { keypose: Array.from(result.variance.keypose), uniform: Array.from(result.variance.uniform) },
-        endEffectorError: { keypose: Array.from(t.endEffectorError.keypose), uniform: Array.from(t.endEffectorError.uniform) },
-        figureRows: { keypose: t.keypose.length, uniform: t.uniform.length }, eigenKeyposes: result.eigenKeyposes.order.length,
+        endEffectorError: { keypose: Array.from(shown.endEffectorError.keypose), uniform: Array.from(shown.endEffectorError.uniform) },
+        figureRows: { keypose: shown.keypose.length, uniform: shown.uniform.length }, eigenKeyposes: result.eigenKeyposes.order.length,
         stretchedLimbs: dom.stretched.checked
           ? { keypose: [...figures.stretchedCounts.keypose], uniform: [...figures.stretchedCounts.uniform] } : null,
       } : null;
