@@ -3,7 +3,9 @@
 #   native: the core's stages on real data (Google Benchmark executables of $NATIVE_DIR, default build/native)
 #   browser: our wasm trackBeats vs essentia.js's beat trackers in Debian's Chromium, scored with mir_eval's
 #            definitions (tests/bench/bench-beats-browser.mjs; wasm from $KEYPOSE_WASM_DIR, default build/wasm), and
-#            the whole pipeline on a 3-minute real take with its music (tests/bench/bench-pipeline-browser.mjs)
+#            the whole pipeline on a 3-minute real take with its music and the Eigen motion view's model of the
+#            demo (tests/bench/bench-pipeline-browser.mjs)
+#   (with browser) memory: the wasm heap's peak reading a 30-minute take, against its decoded size (tests/bench/bench-memory.mjs)
 # Usage: scripts/bench.sh [native|browser|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,4 +25,5 @@ fi
 if [ "$what" = browser ] || [ "$what" = all ]; then
   node tests/bench/bench-beats-browser.mjs
   node tests/bench/bench-pipeline-browser.mjs
+  node tests/bench/bench-memory.mjs
 fi

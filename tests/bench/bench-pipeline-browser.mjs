@@ -1,7 +1,8 @@
 // The whole pipeline in Debian's Chromium, on real data made long: 3 minutes of a 120 fps, 44-marker HDM05 C3D
 // (played back and forth) with a real song repeated under it — read, beats, energy, candidates and keyposes, as
-// the app runs them — plus the low-dimensional model of the demo's 8 performers and a style recognition. The peer
-// measured in the same run: essentia.js's fastest beat tracker (BeatTrackerDegara) on the same music.
+// the app runs them — plus the Eigen motion view's model of the demo's 8 performers and a style recognition. The
+// peers measured in the same run: essentia.js's fastest beat tracker (BeatTrackerDegara) on the same music, and
+// the full lowDim call (every performer rebuilt) for the Eigen motion view.
 //
 //   node tests/bench/bench-pipeline-browser.mjs        (KEYPOSE_WASM_DIR, KEYPOSE_DATA, KEYPOSE_BENCH_PORT)
 //
@@ -40,12 +41,15 @@ function markdown(r, browserVersion) {
     `| energy, candidates, keyposes (extractKeyposes) | ${fixed(m.extractKeyposes)} | |`,
     `| **the whole pipeline** | **${fixed(m.pipeline)}** | < 300 |`,
     `| peer: essentia.js BeatTrackerDegara on the same music | ${fixed(m.essentiaDegara)} | |`,
-    `| low-dimensional model, 8 demo performers, 3 dims | ${fixed(m.lowDim3)} | < 50 |`,
-    `| the same with the 1–6 dims of the app's view | ${fixed(m.lowDim6)} | |`,
+    `| Eigen motion view, 8 demo performers (lowDimModel: prototypes, the shown performer rebuilt with 1–6 dims) | ${fixed(m.lowDimModel)} | < 50 |`,
+    `| another performer from the kept model (lowDimRebuild) | ${fixed(m.lowDimRebuild)} | |`,
+    `| peer: lowDim, every performer rebuilt with 1–6 dims (the view's call before) | ${fixed(m.lowDimFull)} | |`,
     `| one style recognition (both modes, mean over the demo's segments) | ${fixed(r.style.recognitionMs, 2)} | < 5 |`,
     '',
     `The whole pipeline takes ${fixed(100 * m.pipeline / m.essentiaDegara, 0)} % of the time essentia.js needs ` +
       'for the beats alone.',
+    `The Eigen motion view takes ${fixed(m.lowDimModel)} ms (target < 50: ${m.lowDimModel < 50 ? 'met' : 'missed'}), ` +
+      `${fixed(m.lowDimFull / m.lowDimModel, 1)}× faster than the full lowDim call of the same run.`,
     '',
   ].join('\n');
 }

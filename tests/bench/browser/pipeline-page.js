@@ -68,8 +68,19 @@ async function setUp() {
         const k = ok(core.extractKeyposes(p.positions, p.fps, demo.beats.times, {}), 'extractKeyposes');
         return { positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(k.keyposes.map((x) => x.frame)), person: `Performer ${i + 1}` };
       });
-      const lowDim3 = timed(runs, () => ok(core.lowDim({ takes, dims: Int32Array.of(3), approach: 1 }), 'lowDim'));
-      const lowDim6 = timed(runs, () => ok(core.lowDim({ takes, dims: Int32Array.of(1, 2, 3, 4, 5, 6), approach: 1 }), 'lowDim'));
+      // The Eigen motion view as the app runs it: the model kept in the core and the shown performer's cycle
+      // rebuilt with 1-6 dims; another performer from the kept model; the peer is the full lowDim call (every
+      // performer rebuilt, as the view made it before and as the study still does).
+      const dims = Int32Array.of(1, 2, 3, 4, 5, 6);
+      const handles = [];
+      const viewModel = timed(runs, () => {
+        const r = ok(core.lowDimModel({ takes, dims, approach: 1, show: 0 }), 'lowDimModel');
+        handles.push(r.handle);
+        return r;
+      });
+      const rebuild = timed(runs, () => ok(core.lowDimRebuild({ handle: viewModel.result.handle, take: 3 }), 'lowDimRebuild'));
+      handles.forEach((h) => core.lowDimRelease(h));
+      const lowDimFull = timed(runs, () => ok(core.lowDim({ takes, dims, approach: 1 }), 'lowDim'));
       const style = timed(1, () => ok(core.recognizeStyle({ takes }), 'recognizeStyle'));
       status.textContent = 'done';
       return {
@@ -79,7 +90,8 @@ async function setUp() {
         ms: {
           readTake: read.medianMs, trackBeats: beats.medianMs, extractKeyposes: keyposes.medianMs,
           pipeline: read.medianMs + beats.medianMs + keyposes.medianMs, essentiaDegara: degara.medianMs,
-          lowDim3: lowDim3.medianMs, lowDim6: lowDim6.medianMs, styleCall: style.medianMs,
+          lowDimModel: viewModel.medianMs, lowDimRebuild: rebuild.medianMs, lowDimFull: lowDimFull.medianMs,
+          styleCall: style.medianMs,
         },
         style: { recognitionMs: style.result.recognitionMs ?? null, segments: style.result.segments?.length ?? null },
       };
