@@ -12,6 +12,8 @@
 #include "core/io/read_c3d.h"
 #include "core/keypose/extract_keyposes.h"
 #include "core/lowdim/compare_prototypes.h"
+#include "core/lowdim/prepare_comparison.h"
+#include "core/lowdim/rebuild_cycle.h"
 #include "core/rhythm/track_beats.h"
 #include "core/synth/synthesize_dance.h"
 #include "support/test_data.h"
@@ -291,29 +293,57 @@ void BM_ReadC3dPerMinutes(benchmark::State& state) {
 BENCHMARK(BM_ReadC3dPerMinutes)->Arg(1)->Arg(5)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadC3dPerMinutes)->Arg(30)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// The low-dimensional model of the demo's 8 performers (Arg: frame rate): compare_prototypes builds the
-// keypose and the uniform eigen prototypes and rebuilds every cycle with K' = 1..6 components of each.
-void BM_ComparePrototypesOf8Performers(benchmark::State& state) {
+// The demo's 8 performers as LowDimTakes at `fps` (empty and an error set on `state` when it fails).
+std::vector<LowDimTake> demo_low_dim_takes(benchmark::State& state, double fps) {
   SynthOptions options;
   options.music = false;
-  options.fps = static_cast<double>(state.range(0));
+  options.fps = fps;
   auto dance = synthesize_dance(options);
   if (!dance) {
     state.SkipWithError(("synthesize_dance: " + dance.error().message).c_str());
-    return;
+    return {};
   }
   std::vector<LowDimTake> takes;
   for (std::size_t p = 0; p < dance->performers.size(); ++p) {
     auto motion = prepare_body_motion(dance->performers[p]);
     if (!motion) {
       state.SkipWithError(("prepare_body_motion: " + motion.error().message).c_str());
-      return;
+      return {};
     }
     takes.push_back({dance->performers[p].subject,
                      std::move(motion->positions),
                      dance->truth.performers[p].keypose_frames,
                      {}});
   }
+  return takes;
+}
+
+// What the Eigen motion view asks of the core for the demo's 8 performers (Arg: frame rate): the prototypes
+// (prepare_comparison) and the shown performer's cycle rebuilt with K' = 1..6 (rebuild_cycle).
+void BM_EigenMotionViewOf8Performers(benchmark::State& state) {
+  const std::vector<LowDimTake> takes = demo_low_dim_takes(state, static_cast<double>(state.range(0)));
+  if (takes.empty()) return;
+  for (auto _ : state) {
+    auto comparison = prepare_comparison(takes);
+    if (!comparison) {
+      state.SkipWithError(("prepare_comparison: " + comparison.error().message).c_str());
+      return;
+    }
+    auto shown = rebuild_cycle(*comparison, 0, {1, 2, 3, 4, 5, 6});
+    if (!shown) {
+      state.SkipWithError(("rebuild_cycle: " + shown.error().message).c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(shown);
+  }
+}
+BENCHMARK(BM_EigenMotionViewOf8Performers)->Arg(60)->Arg(120)->Unit(benchmark::kMillisecond);
+
+// The low-dimensional model of the demo's 8 performers (Arg: frame rate): compare_prototypes builds the
+// keypose and the uniform eigen prototypes and rebuilds every cycle with K' = 1..6 components of each.
+void BM_ComparePrototypesOf8Performers(benchmark::State& state) {
+  const std::vector<LowDimTake> takes = demo_low_dim_takes(state, static_cast<double>(state.range(0)));
+  if (takes.empty()) return;
   for (auto _ : state) {
     auto comparison = compare_prototypes(takes);
     if (!comparison) {
