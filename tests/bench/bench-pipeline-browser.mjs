@@ -29,6 +29,7 @@ const fixed = (v, d = 1) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 
 function markdown(r, browserVersion) {
   const m = r.ms;
+  const e = r.eigen;
   return [
     `Pipeline in Chromium ${browserVersion} (wasm core on the page's main thread, median of 3 runs): ` +
       `${fixed(r.take.durationS / 60, 1)} min of ${r.take.fps} fps motion, ${r.take.markers} markers ` +
@@ -41,17 +42,47 @@ function markdown(r, browserVersion) {
     `| energy, candidates, keyposes (extractKeyposes) | ${fixed(m.extractKeyposes)} | |`,
     `| **the whole pipeline** | **${fixed(m.pipeline)}** | < 300 |`,
     `| peer: essentia.js BeatTrackerDegara on the same music | ${fixed(m.essentiaDegara)} | |`,
-    `| Eigen motion view, 8 demo performers (lowDimModel: prototypes, the shown performer rebuilt with 1–6 dims) | ${fixed(m.lowDimModel)} | < 50 |`,
-    `| another performer from the kept model (lowDimRebuild) | ${fixed(m.lowDimRebuild)} | |`,
-    `| peer: lowDim, every performer rebuilt with 1–6 dims (the view's call before) | ${fixed(m.lowDimFull)} | |`,
     `| one style recognition (both modes, mean over the demo's segments) | ${fixed(r.style.recognitionMs, 2)} | < 5 |`,
+    '',
+    `The Eigen motion view of the demo's 8 performers (median of ${EIGEN_RUNS} calls; CPU: the page's main thread):`,
+    '',
+    '| call | ms | CPU ms | target |',
+    '|---|---|---|---|',
+    `| lowDimModel: the prototypes, the shown performer rebuilt with 1–6 dims | ${fixed(e.model.wallMs)} | ${fixed(e.model.cpuMs)} | < 50 |`,
+    `| lowDimRebuild: another performer from the kept model | ${fixed(e.rebuild.wallMs)} | ${fixed(e.rebuild.cpuMs)} | |`,
+    `| peer: lowDim, every performer rebuilt with 1–6 dims (the view's call before) | ${fixed(e.full.wallMs)} | ${fixed(e.full.cpuMs)} | |`,
     '',
     `The whole pipeline takes ${fixed(100 * m.pipeline / m.essentiaDegara, 0)} % of the time essentia.js needs ` +
       'for the beats alone.',
-    `The Eigen motion view takes ${fixed(m.lowDimModel)} ms (target < 50: ${m.lowDimModel < 50 ? 'met' : 'missed'}), ` +
-      `${fixed(m.lowDimFull / m.lowDimModel, 1)}× faster than the full lowDim call of the same run.`,
+    `The Eigen motion view takes ${fixed(e.model.wallMs)} ms (${fixed(e.model.cpuMs)} ms of CPU; target < 50: ` +
+      `${Math.max(e.model.wallMs, e.model.cpuMs) < 50 ? 'met' : e.model.cpuMs < 50 ? 'met in CPU time' : 'missed'}), ` +
+      `${fixed(e.full.cpuMs / e.model.cpuMs, 1)}× less CPU than the full lowDim call of the same run.`,
     '',
   ].join('\n');
+}
+
+// Each Eigen motion call, EIGEN_RUNS times: the page's wall clock and the CPU time of its main thread
+// (Chromium's ThreadTime metric), medians. On a shared machine the CPU time is the figure that does not count
+// the time other processes took.
+const EIGEN_RUNS = 5;
+async function timeEigenCalls(page) {
+  const session = await page.context().newCDPSession(page);
+  await session.send('Performance.enable');
+  const threadTime = async () => (await session.send('Performance.getMetrics')).metrics
+    .find((m) => m.name === 'ThreadTime').value;
+  const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  const out = {};
+  for (const name of ['model', 'rebuild', 'full']) {
+    const wall = [];
+    const cpu = [];
+    for (let i = 0; i < EIGEN_RUNS; i++) {
+      const before = await threadTime();
+      wall.push(await page.evaluate((n) => window.pipeline.eigenCall(n), name));
+      cpu.push(1000 * (await threadTime() - before));
+    }
+    out[name] = { wallMs: median(wall), cpuMs: median(cpu) };
+  }
+  return out;
 }
 
 async function main() {
@@ -78,6 +109,7 @@ async function main() {
     const failed = await page.evaluate(() => window.benchError);
     if (failed) throw new Error(`pipeline page: ${failed}`);
     result = await page.evaluate(() => window.pipeline.run({ take: '/input/take.c3d', music: '/input/music.wav' }));
+    result.eigen = await timeEigenCalls(page);
     result.browser = browser.version();
   } finally {
     await browser.close();

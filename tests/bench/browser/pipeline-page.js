@@ -40,10 +40,31 @@ async function decodeMono(bytes) {
   return { samples: mono, sampleRate: buffer.sampleRate };
 }
 
+// The Eigen motion view as the app runs it, one call at a time (the driver times each, wall clock and the main
+// thread's CPU): 'model' the model kept in the core with the shown performer's cycle rebuilt with 1-6 dims,
+// 'rebuild' another performer from the kept model, 'full' the peer, the full lowDim call (every performer
+// rebuilt, as the view made it before and as the study still does). The demo takes come from run().
+let eigenTakes = null;
+let eigenHandle = 0;
+const EIGEN_DIMS = Int32Array.of(1, 2, 3, 4, 5, 6);
+function eigenCall(core, name) {
+  const start = performance.now();
+  if (name === 'model') {
+    if (eigenHandle) core.lowDimRelease(eigenHandle);
+    eigenHandle = ok(core.lowDimModel({ takes: eigenTakes, dims: EIGEN_DIMS, approach: 1, show: 0 }), 'lowDimModel').handle;
+  } else if (name === 'rebuild') {
+    ok(core.lowDimRebuild({ handle: eigenHandle, take: 3 }), 'lowDimRebuild');
+  } else {
+    ok(core.lowDim({ takes: eigenTakes, dims: EIGEN_DIMS, approach: 1 }), 'lowDim');
+  }
+  return performance.now() - start;
+}
+
 async function setUp() {
   const core = await createCore();
   const essentia = new Essentia(await window.EssentiaWASM());
   window.pipeline = {
+    eigenCall: (name) => eigenCall(core, name),
     async run({ take, music, runs = 3 }) {
       status.textContent = 'fetching';
       const bytes = new Uint8Array(await (await fetch(take)).arrayBuffer());
@@ -68,19 +89,7 @@ async function setUp() {
         const k = ok(core.extractKeyposes(p.positions, p.fps, demo.beats.times, {}), 'extractKeyposes');
         return { positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(k.keyposes.map((x) => x.frame)), person: `Performer ${i + 1}` };
       });
-      // The Eigen motion view as the app runs it: the model kept in the core and the shown performer's cycle
-      // rebuilt with 1-6 dims; another performer from the kept model; the peer is the full lowDim call (every
-      // performer rebuilt, as the view made it before and as the study still does).
-      const dims = Int32Array.of(1, 2, 3, 4, 5, 6);
-      const handles = [];
-      const viewModel = timed(runs, () => {
-        const r = ok(core.lowDimModel({ takes, dims, approach: 1, show: 0 }), 'lowDimModel');
-        handles.push(r.handle);
-        return r;
-      });
-      const rebuild = timed(runs, () => ok(core.lowDimRebuild({ handle: viewModel.result.handle, take: 3 }), 'lowDimRebuild'));
-      handles.forEach((h) => core.lowDimRelease(h));
-      const lowDimFull = timed(runs, () => ok(core.lowDim({ takes, dims, approach: 1 }), 'lowDim'));
+      eigenTakes = takes;
       const style = timed(1, () => ok(core.recognizeStyle({ takes }), 'recognizeStyle'));
       status.textContent = 'done';
       return {
@@ -90,7 +99,6 @@ async function setUp() {
         ms: {
           readTake: read.medianMs, trackBeats: beats.medianMs, extractKeyposes: keyposes.medianMs,
           pipeline: read.medianMs + beats.medianMs + keyposes.medianMs, essentiaDegara: degara.medianMs,
-          lowDimModel: viewModel.medianMs, lowDimRebuild: rebuild.medianMs, lowDimFull: lowDimFull.medianMs,
           styleCall: style.medianMs,
         },
         style: { recognitionMs: style.result.recognitionMs ?? null, segments: style.result.segments?.length ?? null },
