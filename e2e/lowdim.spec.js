@@ -83,10 +83,15 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
   await page.evaluate((t) => window.keyposeStudio.player.seek(t), later / 60);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().frame)).toBe(5);
 
-  // Another performer, then the stretched-limb colouring on.
+  // Another performer, rebuilt from the model kept in the worker (not recomputed), then the stretched-limb
+  // colouring on.
   await view.locator('select[name="lowdim-performer"]').selectOption({ index: 4 });
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().performer))
     .toBe(await page.evaluate(() => window.keyposeStudio.state.takes[4].id));
+  const other = await page.evaluate(() => window.keyposeStudio.lowdim.snapshot());
+  expect(other.model).toBe(snap.model);
+  expect(other.figureRows).toEqual({ keypose: 6, uniform: 6 });
+  expect(other.endEffectorError.keypose).not.toEqual(snap.endEffectorError.keypose);
   await view.locator('input[name="lowdim-stretched"]').check();
   // One dimension cannot keep the limb lengths: some of its limbs are marked.
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().stretchedLimbs.keypose[0])).toBeGreaterThan(0);

@@ -193,7 +193,7 @@ export function mountLowDimView(container, { state, core }) {
     } catch (error) {
       if (mine !== generation) return;
       rebuildAsked = -1;
-      setStatus(`could not be rebuilt: ${error.message}`);
+      setStatus(`could not be computed: ${error.message}`);
       state.report('error', `Eigen motion: ${error.message}`);
     }
   };
@@ -350,7 +350,7 @@ export function mountLowDimView(container, { state, core }) {
     snapshot() {
       const t = shown && result?.takes[shownIndex];
       return t ? {
-        dims: Array.from(result.dims), approach: result.prototype.approach, performer: resultIds[shownIndex],
+        dims: Array.from(result.dims), approach: result.prototype.approach, performer: resultIds[shownIndex], model: result.handle,
         takes: result.takes.length, cycle: { ...t.cycle }, frame: cycleFrame(),
         variance: { keypose: Array.from(result.variance.keypose), uniform: Array.from(result.variance.uniform) },
         endEffectorError: { keypose: Array.from(shown.endEffectorError.keypose), uniform: Array.from(shown.endEffectorError.uniform) },
