@@ -127,6 +127,15 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(screenshotDir, 'lowdim.png') });
 
+  // The worker restarts and loses the kept model: another performer is computed afresh, not refused.
+  const before = await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model);
+  await page.evaluate(() => window.keyposeStudio.core.restart('the analysis worker stopped: test crash'));
+  await view.locator('select[name="lowdim-performer"]').selectOption({ index: 6 });
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().performer), { timeout: 60_000 })
+    .toBe(await page.evaluate(() => window.keyposeStudio.state.takes[6].id));
+  await expect(view).toHaveAttribute('data-state', 'ready');
+  expect(await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model)).not.toBe(before);
+
   // A performer with too few keyposes for a cycle: the message names it, where the user is looking.
   const name = await page.evaluate(() => {
     const { state } = window.keyposeStudio;

@@ -190,11 +190,12 @@ export function mountLowDimView(container, { state, core }) {
       rebuildAsked = -1;
       shown = r;
       showPerformer();
-    } catch (error) {
+    } catch {
+      // The kept model is gone (a restarted worker has none): compute it again, showing this performer.
       if (mine !== generation) return;
       rebuildAsked = -1;
-      setStatus(`could not be computed: ${error.message}`);
-      state.report('error', `Eigen motion: ${error.message}`);
+      dirty = true;
+      compute();
     }
   };
 
