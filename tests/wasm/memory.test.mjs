@@ -6,9 +6,9 @@ import { test } from 'node:test';
 import { FPS, FRAMES, MB, MINUTES, freshCore, mb, thirtyMinuteC3d } from './thirty-minute-take.mjs';
 
 // The heap's high-water mark over the decoded input, measured on this machine plus about 10 % (the heap grows
-// in steps of up to 96 MB). readTake holds the take, the mapped body motion and two more copies of it at once
-// (prepare_body_motion's fill and smooth); extractKeyposes holds the Float32 input, its doubles and the energy
-// stages' arrays. The target is 3x.
+// in steps of up to 96 MB). readTake's peak is the file's bytes (freed, but the body does not fit in their
+// place), the take in doubles and the mapped body motion in doubles (filled and smoothed in place);
+// extractKeyposes holds the Float32 input, its doubles and the energy stages' arrays. The target is 3x.
 const READ_RATIO_BOUND = 5.6;  // measured 5.08 (515 MB); the 3× target needs takes stored as float (README)
 const KEYPOSE_RATIO_BOUND = 2.2;  // measured 1.99 (202 MB)
 
