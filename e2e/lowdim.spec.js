@@ -83,10 +83,15 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
   await page.evaluate((t) => window.keyposeStudio.player.seek(t), later / 60);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().frame)).toBe(5);
 
-  // Another performer, then the stretched-limb colouring on.
+  // Another performer, rebuilt from the model kept in the worker (not recomputed), then the stretched-limb
+  // colouring on.
   await view.locator('select[name="lowdim-performer"]').selectOption({ index: 4 });
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().performer))
     .toBe(await page.evaluate(() => window.keyposeStudio.state.takes[4].id));
+  const other = await page.evaluate(() => window.keyposeStudio.lowdim.snapshot());
+  expect(other.model).toBe(snap.model);
+  expect(other.figureRows).toEqual({ keypose: 6, uniform: 6 });
+  expect(other.endEffectorError.keypose).not.toEqual(snap.endEffectorError.keypose);
   await view.locator('input[name="lowdim-stretched"]').check();
   // One dimension cannot keep the limb lengths: some of its limbs are marked.
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().stretchedLimbs.keypose[0])).toBeGreaterThan(0);
@@ -121,6 +126,15 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
 
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   await page.screenshot({ path: path.join(screenshotDir, 'lowdim.png') });
+
+  // The worker restarts and loses the kept model: another performer is computed afresh, not refused.
+  const before = await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model);
+  await page.evaluate(() => window.keyposeStudio.core.restart('the analysis worker stopped: test crash'));
+  await view.locator('select[name="lowdim-performer"]').selectOption({ index: 6 });
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().performer), { timeout: 60_000 })
+    .toBe(await page.evaluate(() => window.keyposeStudio.state.takes[6].id));
+  await expect(view).toHaveAttribute('data-state', 'ready');
+  expect(await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model)).not.toBe(before);
 
   // A performer with too few keyposes for a cycle: the message names it, where the user is looking.
   const name = await page.evaluate(() => {

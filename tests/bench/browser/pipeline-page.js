@@ -40,10 +40,31 @@ async function decodeMono(bytes) {
   return { samples: mono, sampleRate: buffer.sampleRate };
 }
 
+// The Eigen motion view as the app runs it, one call at a time (the driver times each, wall clock and the main
+// thread's CPU): 'model' the model kept in the core with the shown performer's cycle rebuilt with 1-6 dims,
+// 'rebuild' another performer from the kept model, 'full' the peer, the full lowDim call (every performer
+// rebuilt, as the view made it before and as the study still does). The demo takes come from run().
+let eigenTakes = null;
+let eigenHandle = 0;
+const EIGEN_DIMS = Int32Array.of(1, 2, 3, 4, 5, 6);
+function eigenCall(core, name) {
+  const start = performance.now();
+  if (name === 'model') {
+    if (eigenHandle) core.lowDimRelease(eigenHandle);
+    eigenHandle = ok(core.lowDimModel({ takes: eigenTakes, dims: EIGEN_DIMS, approach: 1, show: 0 }), 'lowDimModel').handle;
+  } else if (name === 'rebuild') {
+    ok(core.lowDimRebuild({ handle: eigenHandle, take: 3 }), 'lowDimRebuild');
+  } else {
+    ok(core.lowDim({ takes: eigenTakes, dims: EIGEN_DIMS, approach: 1 }), 'lowDim');
+  }
+  return performance.now() - start;
+}
+
 async function setUp() {
   const core = await createCore();
   const essentia = new Essentia(await window.EssentiaWASM());
   window.pipeline = {
+    eigenCall: (name) => eigenCall(core, name),
     async run({ take, music, runs = 3 }) {
       status.textContent = 'fetching';
       const bytes = new Uint8Array(await (await fetch(take)).arrayBuffer());
@@ -68,8 +89,7 @@ async function setUp() {
         const k = ok(core.extractKeyposes(p.positions, p.fps, demo.beats.times, {}), 'extractKeyposes');
         return { positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(k.keyposes.map((x) => x.frame)), person: `Performer ${i + 1}` };
       });
-      const lowDim3 = timed(runs, () => ok(core.lowDim({ takes, dims: Int32Array.of(3), approach: 1 }), 'lowDim'));
-      const lowDim6 = timed(runs, () => ok(core.lowDim({ takes, dims: Int32Array.of(1, 2, 3, 4, 5, 6), approach: 1 }), 'lowDim'));
+      eigenTakes = takes;
       const style = timed(1, () => ok(core.recognizeStyle({ takes }), 'recognizeStyle'));
       status.textContent = 'done';
       return {
@@ -79,7 +99,7 @@ async function setUp() {
         ms: {
           readTake: read.medianMs, trackBeats: beats.medianMs, extractKeyposes: keyposes.medianMs,
           pipeline: read.medianMs + beats.medianMs + keyposes.medianMs, essentiaDegara: degara.medianMs,
-          lowDim3: lowDim3.medianMs, lowDim6: lowDim6.medianMs, styleCall: style.medianMs,
+          styleCall: style.medianMs,
         },
         style: { recognitionMs: style.result.recognitionMs ?? null, segments: style.result.segments?.length ?? null },
       };
