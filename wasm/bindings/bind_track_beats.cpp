@@ -1,11 +1,13 @@
 // trackBeats(samples, sampleRate, options: {minBpm, maxBpm, priorBpm, priorOctaves}) → {ok, beats, onset:
-// {values, rate}}
+// {values, rate}, meter: {beatsPerBar, downbeatPhase, confidence, candidates}} (the meter from the beats'
+// accents, core/rhythm/estimate_meter.h)
 #include <cmath>
 
 #include <emscripten/bind.h>
 
 #include "bindings/js_convert.h"
 #include "bindings/option_declarations.h"
+#include "core/rhythm/estimate_meter.h"
 #include "core/rhythm/track_beats.h"
 
 namespace keypose::bindings {
@@ -25,12 +27,15 @@ val track_beats_js(const val& samples, const val& sample_rate, const val& option
   if (!onset) return error_object(onset.error());
   auto beats = track_beats(*onset, o);  // the same path as native (it checks the off-beat bass band too)
   if (!beats) return error_object(beats.error());
+  auto meter = estimate_meter(*onset, beats->times_s);
+  if (!meter) return error_object(meter.error());
   val curve = val::object();
   curve.set("values", float32_from(onset->values));
   curve.set("rate", onset->frame_rate);
   val out = ok_object();
   out.set("beats", beat_grid_object(*beats));
   out.set("onset", curve);
+  out.set("meter", meter_object(*meter));
   return out;
 }
 

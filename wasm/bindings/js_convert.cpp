@@ -235,6 +235,23 @@ val beat_grid_object(const BeatGrid& beats) {
   return out;
 }
 
+val meter_object(const Meter& meter) {
+  val candidates = val::array();
+  for (const MeterCandidate& c : meter.candidates) {
+    val entry = val::object();
+    entry.set("beatsPerBar", c.beats_per_bar);
+    entry.set("downbeatPhase", c.downbeat_phase);
+    entry.set("contrast", c.contrast);
+    candidates.call<void>("push", entry);
+  }
+  val out = val::object();
+  out.set("beatsPerBar", meter.beats_per_bar);
+  out.set("downbeatPhase", meter.downbeat_phase);
+  out.set("confidence", meter.confidence);
+  out.set("candidates", candidates);
+  return out;
+}
+
 val body_motion_object(const BodyMotion& motion) {
   val out = val::object();
   out.set("positions", float32_from(motion.positions));

@@ -15,6 +15,7 @@
 #include <emscripten/val.h>
 
 #include "core/result.h"
+#include "core/rhythm/estimate_meter.h"
 #include "core/types.h"
 
 namespace keypose::bindings {
@@ -173,6 +174,8 @@ Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
                                        const std::string& function_name);
 
 val beat_grid_object(const BeatGrid& beats);
+// {beatsPerBar, downbeatPhase, confidence, candidates: [{beatsPerBar, downbeatPhase, contrast}]}
+val meter_object(const Meter& meter);
 val body_motion_object(
     const BodyMotion& motion);  // positions Float32Array #frames·99, found, synthesized, ...
 

@@ -1,6 +1,9 @@
 // keypose beats AUDIO [--min-bpm X] [--max-bpm Y] [--prior-bpm Z] [--tracker auto|dp|varying|pulse]
-// [--reference FILE] keypose beats --from-motion MOCAP [same options]: the grid of a take without music, from
-// its motion. Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source": "music"|"motion"}; with
+// [--reference FILE] [--meter auto|2|3|4] keypose beats --from-motion MOCAP [same options]: the grid of a
+// take without music, from its motion. Prints {"tempo_bpm", "beats": [s...], "confidence": [...], "source":
+// "music"|"motion", "meter": {"beats_per_bar", "downbeat_phase", "confidence"}, "bars": [...], "counts":
+// [...]} (each beat's bar and count; --meter fixes the bar length, its downbeat still found from the music);
+// with
 // --reference (a beat annotation file) also "scores" (mir_eval F-measure, CMLt, AMLt; beats before 5 s
 // ignored).
 #include <chrono>
@@ -17,6 +20,9 @@
 #include "core/keypose/compute_energy.h"
 #include "core/rhythm/beat_scores.h"
 #include "core/rhythm/beats_from_motion.h"
+#include "core/rhythm/count_beats.h"
+#include "core/rhythm/estimate_meter.h"
+#include "core/rhythm/meter_from_motion.h"
 #include "core/rhythm/read_beat_annotations.h"
 #include "core/rhythm/track_beats.h"
 
@@ -28,11 +34,11 @@ constexpr const char* kUsage =
     "[--harmonic-weight H] "
     "[--tightness T] [--refine-share R] [--latency S] [--log-gain G] [--max-hz F] [--analysis-rate HZ] "
     "[--window N] [--hop N] [--tracker auto|dp|varying|pulse] "
-    "[--reference BEATS_FILE]";
+    "[--reference BEATS_FILE] [--meter auto|2|3|4]";
 
 int run_beats(const Args& args) {
   BeatTrackOptions options;
-  std::string tracker = "auto";
+  std::string tracker = "auto", meter_choice = "auto";
   std::optional<std::string> reference_path, mocap_path;
   std::vector<std::string> audio;
   Options parser("beats", kUsage);
@@ -53,6 +59,8 @@ int run_beats(const Args& args) {
               "auto: dp when the tempo is steady, else varying; dp: steady tempo; varying: tempo that moves; "
               "pulse: the dissertation's pulse train")
       .text("--reference", reference_path, "a beat annotation file to score against")
+      .choice("--meter", meter_choice, {"auto", "2", "3", "4"},
+              "beats per bar: auto (from the accents of the beats) or 2, 3, 4")
       .text("--from-motion", mocap_path, "a motion file: its beats from the motion, no audio")
       .positionals(audio, 0, 1);
   if (auto exit = parser.parse(args)) return *exit;
@@ -64,6 +72,9 @@ int run_beats(const Args& args) {
   if (tracker == "varying") options.tracker = BeatTracker::kVaryingTempo;
 
   Result<BeatGrid> grid = make_error(ErrorCode::kEmptyInput, "no input");
+  Result<Meter> meter = Meter{};
+  MeterOptions meter_options = mocap_path ? motion_meter_options() : MeterOptions{};
+  if (meter_choice != "auto") meter_options.fixed_beats_per_bar = std::stoi(meter_choice);
   double duration_s = 0;
   const auto start = std::chrono::steady_clock::now();
   if (mocap_path) {
@@ -75,19 +86,32 @@ int run_beats(const Args& args) {
     if (!energy) return print_error(energy.error());
     duration_s = take->duration_s();
     grid = beats_from_motion(*energy, options);
+    if (grid) meter = meter_from_motion(*energy, grid->times_s, meter_options);
   } else {
     auto music = read_audio(audio[0]);
     if (!music) return print_error(music.error());
     duration_s = music->duration_s();
-    grid = track_beats(*music, options);
+    auto onset = onset_strength(*music, options.onset);
+    if (!onset) return print_error(onset.error());
+    grid = track_beats(*onset, options);
+    if (grid) meter = estimate_meter(*onset, grid->times_s, meter_options);
   }
   const double elapsed_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!grid) return print_error(grid.error());
+  if (!meter) return print_error(meter.error());
+  auto counts =
+      count_beats(static_cast<int>(grid->times_s.size()), meter->beats_per_bar, meter->downbeat_phase);
+  if (!counts) return print_error(counts.error());
 
   nlohmann::json doc = {{"tempo_bpm", grid->tempo_bpm},   {"beats", grid->times_s},
                         {"confidence", grid->confidence}, {"source", beat_source_name(grid->source)},
                         {"duration_s", duration_s},       {"analysis_ms", elapsed_ms}};
+  doc["meter"] = {{"beats_per_bar", meter->beats_per_bar},
+                  {"downbeat_phase", meter->downbeat_phase},
+                  {"confidence", meter->confidence}};
+  doc["bars"] = counts->bars;
+  doc["counts"] = counts->counts;
   if (reference_path) {
     auto bytes = read_file_bytes(*reference_path);
     if (!bytes) return print_error(bytes.error());

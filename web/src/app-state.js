@@ -17,6 +17,7 @@ export const StateEvent = Object.freeze({
   COMPARE: 'compare',       // the performer compared with the selected one changed
   CYCLES: 'cycles',         // a dance cycle marked by the user changed
   TAKE_NAMES: 'takeNames',  // a take was renamed
+  COUNTS: 'counts',         // the meter or the bar/count of the beats changed
 });
 
 /**
@@ -42,6 +43,8 @@ export class AppState {
     this.music = null;          // {name, samples: Float32Array, sampleRate, durationS}
     this.beats = null;          // BeatGrid of the selected take (its music's, or its own from motion)
     this.musicBeats = null;     // BeatGrid of the music, shared by the takes opened with music
+    this.musicMeter = null;     // the meter the core found in the music (boundary.d.ts Meter)
+    this.counts = null;         // {beats, meter: {beatsPerBar, downbeatPhase, …}, bars, counts: Int32Array}: state.beats as counted
     this.time = 0;              // seconds
     this.playing = false;
     this.speed = 1;
@@ -79,6 +82,17 @@ export class AppState {
   /** The grid a take's keyposes use: its own from motion when it was opened without music, else the music's. */
   beatsFor(take) {
     return take?.withoutMusic ? take.ownBeats ?? null : this.musicBeats;
+  }
+
+  /** The meter the core found for a take's grid: its motion's when it has no music, else the music's. */
+  meterFor(take) {
+    return take?.withoutMusic ? take.ownMeter ?? null : this.musicMeter;
+  }
+
+  /** The bar and count of every beat of `counts.beats` (web/src/beats/beat-counter.js). */
+  setCounts(counts) {
+    this.counts = counts;
+    this.emit(StateEvent.COUNTS);
   }
 
   setTakes(takes) {

@@ -195,7 +195,9 @@ Result<AudioSignal> synthesize_music(const BeatGrid& beats, const MusicOptions& 
   phrase[phrase.size() - 2] = 5;
   phrase[phrase.size() - 1] = -1;
 
-  // Bass roots per bar: A, D, E, A (semitones from A4), root on strong beats, fifth on weak ones.
+  // Bass roots per bar: A, D, E, A (semitones from A4), the root on each bar's first beat and the fifth on
+  // its other strong beats; none on the weak ones, so that the bar can be heard (and counted) as real music's
+  // is.
   const int bass_roots[] = {-36, -31, -29, -36};
 
   const int n = static_cast<int>(times.size());
@@ -210,7 +212,7 @@ Result<AudioSignal> synthesize_music(const BeatGrid& beats, const MusicOptions& 
     mix.hat(t, 0.22, noise);
     if (next < duration) mix.hat(t + ibi / 2, 0.14, noise);
     const int root = bass_roots[bar % 4];
-    mix.tone(t, note_hz(in_bar % 2 == 0 ? root : root + 7), 0.32, 0);
+    if (in_bar % 2 == 0) mix.tone(t, note_hz(in_bar == 0 ? root : root + 7), 0.32, 0);
     if (b >= options.melody_start_beat) {
       const int pb = (b - options.melody_start_beat) % options.phrase_beats;
       for (int half = 0; half < 2; ++half) {

@@ -1,7 +1,7 @@
 // Beat grid → a rhythmic piece of music synthesised at run time: kick on every beat, snare on the backbeats,
-// hi-hats on the eighths, a bass line on the beats and a plucked pentatonic melody (decaying tones) that
-// repeats every phrase. Every drum, bass and on-beat melody onset starts exactly at a beat time
-// (sample-rounded).
+// hi-hats on the eighths, a bass line on the strong beats (the root on each bar's first) and a plucked
+// pentatonic melody (decaying tones) that repeats every phrase. Every drum, bass and on-beat melody onset
+// starts exactly at a beat time (sample-rounded).
 #pragma once
 
 #include <cstdint>

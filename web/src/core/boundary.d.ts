@@ -115,14 +115,31 @@ export interface MappingOverride {
   scale?: number;
 }
 
+/** The meter found from the beats' accents (core/rhythm/estimate_meter.h). */
+export interface Meter {
+  beatsPerBar: number;
+  downbeatPhase: number;  // index of the first downbeat in the grid, 0 .. beatsPerBar − 1
+  confidence: number;     // 0..1
+  /** The best downbeat phase of each bar length that could be judged, clearest first. */
+  candidates: { beatsPerBar: number; downbeatPhase: number; contrast: number }[];
+}
+
 export interface BeatsFromMotionResult {
   beats: BeatGrid;
   curve: { values: Float32Array; rate: number };  // the global energy the beats were found on
+  meter: Meter;  // from how still the dancer is on each beat
 }
 
 export interface TrackBeatsResult {
   beats: BeatGrid;
   onset: { values: Float32Array; rate: number };
+  meter: Meter;
+}
+
+/** Each beat's bar (0 for a pickup before the first downbeat) and count (1 .. beatsPerBar). */
+export interface CountBeatsResult {
+  bars: Int32Array;
+  counts: Int32Array;
 }
 
 export interface Keypose {
@@ -289,6 +306,7 @@ export interface CoreModule {
            options: { companionName?: string; mapping?: MappingOverride | null }): Outcome<ReadTakeResult>;
   beatsFromMotion(positions: Float32Array, fps: number): Outcome<BeatsFromMotionResult>;
   trackBeats(samples: Float32Array, sampleRate: number, options: TempoOptions): Outcome<TrackBeatsResult>;
+  countBeats(beatCount: number, options: { beatsPerBar?: number; downbeatPhase?: number }): Outcome<CountBeatsResult>;
   extractKeyposes(positions: Float32Array, fps: number, beatTimes: Float64Array,
                   options: KeyposeOptions): Outcome<ExtractKeyposesResult>;
   sweepThresholds(positions: Float32Array, fps: number, beatTimes: Float64Array, referenceTimes: Float64Array,
@@ -312,6 +330,7 @@ export interface CoreCalls {
   };
   beatsFromMotion: { args: { positions: Float32Array; fps: number }; result: BeatsFromMotionResult };
   trackBeats: { args: { samples: Float32Array; sampleRate: number; options?: TempoOptions }; result: TrackBeatsResult };
+  countBeats: { args: { beatCount: number; beatsPerBar: number; downbeatPhase: number }; result: CountBeatsResult };
   extractKeyposes: {
     args: { positions: Float32Array; fps: number; beatTimes: Float64Array; options?: KeyposeOptions };
     result: ExtractKeyposesResult;

@@ -37,6 +37,8 @@ const stages = {
   [CoreMessage.TRACK_BEATS]: (core, { samples, sampleRate, options }) =>
     core.trackBeats(samples, sampleRate, options ?? {}),
   [CoreMessage.BEATS_FROM_MOTION]: (core, { positions, fps }) => core.beatsFromMotion(positions, fps),
+  [CoreMessage.COUNT_BEATS]: (core, { beatCount, beatsPerBar, downbeatPhase }) =>
+    core.countBeats(beatCount, { beatsPerBar, downbeatPhase }),
   [CoreMessage.EXTRACT_KEYPOSES]: (core, { positions, fps, beatTimes, options }) =>
     core.extractKeyposes(positions, fps, beatTimes, options ?? {}),
   [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>

@@ -5,6 +5,7 @@ export const CoreMessage = Object.freeze(/** @type {const} @satisfies {Record<st
   READ_TAKE: 'readTake',
   TRACK_BEATS: 'trackBeats',
   BEATS_FROM_MOTION: 'beatsFromMotion',
+  COUNT_BEATS: 'countBeats',
   EXTRACT_KEYPOSES: 'extractKeyposes',
   SWEEP_THRESHOLDS: 'sweepThresholds',
   STYLE_RECOGNIZE: 'recognizeStyle',

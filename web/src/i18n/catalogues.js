@@ -3,12 +3,14 @@
 // A node test holds every language to English's keys and placeholders.
 import enCommon from './locales/en/common.json' with { type: 'json' };
 import jaCommon from './locales/ja/common.json' with { type: 'json' };
+import enCounts from './locales/en/counts.json' with { type: 'json' };
+import jaCounts from './locales/ja/counts.json' with { type: 'json' };
 
 export const LANGUAGES = ['en', 'ja'];
 
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {
-  en: { common: enCommon },
-  ja: { common: jaCommon },
+  en: { common: enCommon, counts: enCounts },
+  ja: { common: jaCommon, counts: jaCounts },
 };
