@@ -168,6 +168,7 @@ export class FileLoader {
       const positions = take.positions.slice();
       const result = await this.core.call(CoreMessage.BEATS_FROM_MOTION, { positions, fps: take.fps }, { transfer: [positions.buffer] });
       take.ownBeats = { ...result.beats, source: 'motion' };
+      take.ownMeter = result.meter;
       take.motionCurve = { values: result.curve.values, rate: result.curve.rate, label: 'motion energy (no music)' };
     } catch (error) {
       take.ownBeats = null;

@@ -4,6 +4,7 @@ import { AppState, StateEvent } from './app-state.js';
 import { Metronome } from './audio/metronome.js';
 import { PlaybackClock } from './audio/playback-clock.js';
 import { Player } from './audio/player.js';
+import { BeatCounter } from './beats/beat-counter.js';
 import { BeatEditKeeper } from './beats/keep-beat-edits.js';
 import { TapAlong } from './beats/tap-along.js';
 import { CoreClient } from './core/core-client.js';
@@ -21,6 +22,7 @@ import { persistKeyposeOptions } from './settings-store.js';
 import { mountBeatControls } from './ui/beat-controls.js';
 import { mountFileOpen } from './ui/file-open.js';
 import { mountKeyposeControls } from './ui/keypose-controls.js';
+import { mountMeterControls } from './ui/meter-controls.js';
 import { mountBusyIndicator, mountStatusArea } from './ui/status-area.js';
 import { mountMusicInfo, mountTakeList } from './ui/take-list.js';
 import { mountSweepPanel } from './ui/sweep-panel.js';
@@ -46,6 +48,7 @@ const clock = new PlaybackClock();
 const player = new Player(state, clock);
 persistKeyposeOptions(state);
 const beatKeeper = new BeatEditKeeper(state);
+const beatCounter = new BeatCounter(state, core);
 const metronome = new Metronome(state, clock);
 
 const stage = new StageView($('stage'), state);
@@ -58,13 +61,20 @@ mountStatusArea($('status'), state);
 mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => core.abort() });
 mountTransport({ playButton: $('play-button'), timeDisplay: $('time-display'), speedSelect: $('speed-select') }, state, player);
 mountBeatControls($('beat-controls'), state, { metronome, tapAlong: new TapAlong(state, beatKeeper), keeper: beatKeeper });
+mountMeterControls($('meter-controls'), state, { counter: beatCounter });
 mountSweepPanel($('sweep-panel'), state, core);
 
-// Exports of the selected performer's keyposes.
+// Exports of the selected performer's keyposes (counted as the timeline counts them), and the sheet of the
+// performer compared with, side by side.
 const selectedExport = () => {
   const take = state.selectedTake;
   const analysis = state.selectedKeyposes;
-  return take && analysis ? { take, analysis, beats: state.beats, base: safeFileName(take.name) } : null;
+  return take && analysis ? { take, analysis, beats: state.beats, counts: state.counts, base: safeFileName(take.name) } : null;
+};
+const comparedForSheet = () => {
+  const take = state.takes.find((t) => t.id === state.compareTakeId && t.id !== state.selectedTakeId);
+  const analysis = take && state.keyposes.get(take.id);
+  return analysis ? { take, analysis, beats: state.beatsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
 };
 mountKeyposeControls($('keypose-controls'), state, {
   onExportSheet: async () => {
@@ -72,18 +82,21 @@ mountKeyposeControls($('keypose-controls'), state, {
     if (!e) return;
     try {
       const color = performerColor(state.takes.indexOf(e.take));
-      download(await keyposeSheet({ ...e, color, thumbnails }), `${e.base}-keyposes.png`);
+      const compare = comparedForSheet();
+      const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare });
+      window.keyposeStudio.lastSheet = layout;  // for the tests: how many performers wide it was drawn
+      download(blob, compare ? `${e.base}-and-${safeFileName(compare.take.name)}-keyposes.png` : `${e.base}-keyposes.png`);
     } catch (error) {
       state.report('error', `The keypose sheet could not be made: ${error.message}`);
     }
   },
   onExportCsv: () => {
     const e = selectedExport();
-    if (e) download(new Blob([keyposesCsv(e.take, e.analysis, e.beats)], { type: 'text/csv' }), `${e.base}-keyposes.csv`);
+    if (e) download(new Blob([keyposesCsv(e.take, e.analysis, e.beats, e.counts)], { type: 'text/csv' }), `${e.base}-keyposes.csv`);
   },
   onExportJson: () => {
     const e = selectedExport();
-    if (e) download(new Blob([keyposesJson(e.take, e.analysis, e.beats, state.keyposeOptions)], { type: 'application/json' }), `${e.base}-keyposes.json`);
+    if (e) download(new Blob([keyposesJson(e.take, e.analysis, e.beats, state.keyposeOptions, e.counts)], { type: 'application/json' }), `${e.base}-keyposes.json`);
   },
 });
 
@@ -100,7 +113,8 @@ async function analyseMusic(samples, sampleRate, name) {
   state.setBusy({ label: `Tracking the beats of ${name}…` });
   try {
     const copy = samples.slice();  // the state keeps its samples; the copy moves to the worker
-    const { beats, onset } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
+    const { beats, onset, meter } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
+    state.musicMeter = meter;  // before the grid, so that its counts use it
     beatKeeper.tracked(beats);
     musicCurve = { values: onset.values, rate: onset.rate, label: 'onset strength' };
     showCurve();
@@ -121,7 +135,7 @@ mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => l
 $('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
-window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener };
+window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener, counter: beatCounter };
 window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
 mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {

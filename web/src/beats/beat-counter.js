@@ -3,6 +3,7 @@
 // {beats, meter, bars, counts}. The user's meter choice is kept per piece of music (or per take without music).
 import { StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
+import { t } from '../i18n/i18n.js';
 import { musicKey } from './beat-edits-store.js';
 import { effectiveMeter } from './meter-choice.js';
 import { AUTO_METER, loadMeterChoice, saveMeterChoice } from './meter-choice-store.js';
@@ -41,7 +42,7 @@ export class BeatCounter {
     if (!key) return this.update();
     this.choices.set(key, next);
     if (!saveMeterChoice(key, next)) {
-      this.state.report('warning', 'The browser refused to store the meter; it applies until the page is closed.');
+      this.state.report('warning', t('counts:meterNotStored'));
     }
     return this.update();
   }
@@ -62,7 +63,7 @@ export class BeatCounter {
       if (state.beats !== beats) return;  // the grid changed meanwhile; its own update follows
       state.setCounts({ beats, meter, choice, bars, counts });
     } catch (error) {
-      state.report('error', `The beats could not be counted: ${error.message}`);
+      state.report('error', t('counts:countFailed', { message: error.message }));
     }
   }
 }

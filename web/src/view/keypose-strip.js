@@ -2,6 +2,8 @@
 // second performer's beside them when comparing), each a button that jumps there; the keypose now showing is
 // highlighted. Reads the state; seeking goes through onSeek.
 import { StateEvent } from '../app-state.js';
+import { countOf, countLabel } from '../beats/count-label.js';
+import { onLanguageChanged } from '../i18n/i18n.js';
 import { performerColor } from './performer-colors.js';
 
 const THUMB = { width: 72, height: 96 };
@@ -13,7 +15,8 @@ export class KeyposeStrip {
     this.thumbnails = thumbnails;
     this.onSeek = onSeek;
     this.pictures = new Map();  // `${takeId}:${frame}` → data URL
-    for (const e of [StateEvent.KEYPOSES, StateEvent.SELECTION, StateEvent.COMPARE]) state.on(e, () => this.render());
+    for (const e of [StateEvent.KEYPOSES, StateEvent.SELECTION, StateEvent.COMPARE, StateEvent.COUNTS]) state.on(e, () => this.render());
+    onLanguageChanged(() => this.render());
     state.on(StateEvent.TAKES, () => { this.pictures.clear(); this.render(); });
     state.on(StateEvent.TIME, () => this.highlight());
   }
@@ -73,10 +76,16 @@ export class KeyposeStrip {
       img.src = this.picture(take, k.frame);
       const caption = document.createElement('span');
       caption.textContent = `${i + 1} · ${time.toFixed(1)}s`;
+      // The dancers' count of the keypose's beat ("bar 5 · 1"), the same as on the sheet and in the CSV.
+      const beats = this.state.beatsFor(take);
+      const counted = countOf(this.state.counts, beats, k.beat);
+      const count = Object.assign(document.createElement('span'), { className: 'keypose-count', textContent: countLabel(this.state.counts, beats, k.beat) });
+      button.dataset.beat = String(k.beat);
+      if (counted) Object.assign(button.dataset, { bar: String(counted.bar), count: String(counted.count) });
       const still = take.video?.stills.get(k.frame);  // a video take's frame beside its pose (web/src/video)
       if (still) button.append(Object.assign(document.createElement('img'), { className: 'keypose-still', alt: `Video frame of keypose ${i + 1}`, height: THUMB.height, src: still.toDataURL('image/jpeg', 0.85) }));
       button.classList.toggle('has-still', !!still);
-      button.append(img, caption);
+      button.append(img, caption, count);
       button.addEventListener('click', () => this.onSeek(time));
       row.append(button);
     });

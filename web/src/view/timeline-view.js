@@ -1,5 +1,6 @@
 // The timeline under the 3D view. Top lane: the music's onset curve and the beats (red), which can be corrected
-// here (drag a beat, double-click to add one, right-click or alt-click one to remove it). Bottom lane: the
+// here (drag a beat, double-click to add one, right-click or alt-click one to remove it), with the dancers'
+// counts (bar numbers at the downbeats, each beat's count when zoomed in). Bottom lane: the
 // selected take's global and local energy with the prime thresholds (dashed), candidates (grey ticks: global
 // above, local below) and keyposes (green). Click or drag elsewhere to scrub; the wheel zooms around the pointer.
 // Reads the state; seeking and beat corrections go out through onSeek and onEditBeats.
@@ -8,7 +9,7 @@ import { addBeat, moveBeat, nearestBeat, removeBeat } from '../beats/beat-grid-e
 
 const COLORS = {
   bg: '#101317', grid: '#232932', curve: '#9fb0c4', global: '#c9a0ff', local: '#58c4c9', candidate: '#9aa3ad',
-  keypose: '#5fd38d', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5',
+  keypose: '#5fd38d', beat: '#ff5a5a', head: '#4fb3ff', text: '#8d96a5', bar: '#ffd166', count: '#ffb3b3',
 };
 const GRAB_PX = 6;
 
@@ -21,8 +22,9 @@ export class TimelineView {
     this.curve = null;     // {values: Float32Array, rate: Hz, label}
     this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
     this.dragBeat = null;  // {index, grid} while a beat is dragged
+    this.drawnCounts = [];  // [{index, time, bar, count, text}]: the bar and count labels last drawn (for tests)
     for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES,
-      StateEvent.SELECTION, StateEvent.KEYPOSE_OPTIONS]) {
+      StateEvent.SELECTION, StateEvent.KEYPOSE_OPTIONS, StateEvent.COUNTS]) {
       state.on(e, () => this.draw());
     }
     state.on(StateEvent.TAKES, () => { this.view = [0, 0]; });
@@ -190,10 +192,45 @@ export class TimelineView {
       for (const t of beats.times) if (t >= a && t <= b) g.fillRect(x(t) - dpr / 2, 0, dpr * (this.preview ? 2 : 1), lane);
       g.globalAlpha = 1;
     }
+    this.drawCounts(g, beats, x, range, lane, dpr);
     this.drawLegend(g, w, lane, dpr);
 
     g.fillStyle = COLORS.head;
     g.fillRect(x(this.state.time) - dpr, 0, 2 * dpr, h);
+  }
+
+  /**
+   * The dancers' counts on the beat lane: each downbeat's bar number (every 2nd, 4th… bar when zoomed out, so
+   * that they stay apart), and every beat's count when the beats are far enough apart to read them.
+   */
+  drawCounts(g, beats, x, [a, b], lane, dpr) {
+    this.drawnCounts = [];
+    const counts = this.state.counts;
+    if (!beats || this.preview || !counts || counts.beats !== beats || beats.times.length < 2) return;
+    const beatPx = (x(beats.times.at(-1)) - x(beats.times[0])) / (beats.times.length - 1);
+    const barPx = beatPx * counts.meter.beatsPerBar;
+    let every = 1;
+    while (barPx * every < 28 * dpr) every *= 2;
+    const showCounts = beatPx >= 16 * dpr;
+    g.font = `600 ${10 * dpr}px system-ui, sans-serif`;
+    for (let i = 0; i < beats.times.length; i++) {
+      const t = beats.times[i];
+      if (t < a || t > b) continue;
+      const bar = counts.bars[i];
+      const count = counts.counts[i];
+      let text = '';
+      if (count === 1 && bar % every === 0) {
+        text = String(bar);
+        g.fillStyle = COLORS.bar;
+        g.fillRect(x(t) - dpr, 0, 2 * dpr, lane * 0.25);
+        g.fillText(text, x(t) + 3 * dpr, 24 * dpr);  // below the legend's first row
+      } else if (showCounts) {
+        text = String(count);
+        g.fillStyle = COLORS.count;
+        g.fillText(text, x(t) + 3 * dpr, lane - 4 * dpr);
+      }
+      if (text) this.drawnCounts.push({ index: i, time: t, bar, count, text });
+    }
   }
 
   drawEnergy(g, { energy, candidates, keyposes }, x, range, lane, dpr) {
