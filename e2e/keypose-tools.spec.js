@@ -52,9 +52,9 @@ test('a real take with its music gets keyposes; a slider changes them; the sheet
 
   const [csv] = await Promise.all([page.waitForEvent('download'), page.locator('#export-csv').click()]);
   const lines = fs.readFileSync(await csv.path(), 'utf8').trim().split('\n');
-  expect(lines[0]).toBe('performer,index,frame,time_s,beat,beat_time_s,source,energy_global,energy_local');
+  expect(lines[0]).toBe('performer,index,frame,time_s,beat,bar,count,beat_time_s,source,energy_global,energy_local');
   expect(lines.length - 1).toBe(await keyposeCount(page));
-  expect(lines[1]).toMatch(/^skeletons,1,\d+,[\d.]+,\d+,[\d.]+,(global|local),/);
+  expect(lines[1]).toMatch(/^skeletons,1,\d+,[\d.]+,\d+,\d+,[1-4],[\d.]+,(global|local),/);
   await page.screenshot({ path: path.join(screenshotDir, 'keypose-tools.png') });
 });
 
