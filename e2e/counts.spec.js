@@ -3,8 +3,10 @@
 // the music); the comparison sheet stands two performers side by side; the counts' controls speak Japanese.
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
+import path from 'node:path';
 import { openApp } from './support/app.js';
 import { englishLeft } from './support/english-left.js';
+import { screenshotDir } from './support/fixtures.js';
 
 /** The state's grid and its counts, as plain arrays. */
 const counted = (page) => page.evaluate(() => {
@@ -68,6 +70,7 @@ test('the demo\'s timeline and strip show bars and counts that match the beat gr
     expect([label.bar, label.count]).toEqual([grid.bars[label.index], grid.counts[label.index]]);
     expect(label.text).toBe(String(label.count === 1 ? label.bar : label.count));
   }
+  await page.locator('#timeline').screenshot({ path: path.join(screenshotDir, 'timeline-counts.png') });
   const indexes = zoomed.map((l) => l.index);
   expect(indexes).toEqual(Array.from({ length: indexes.length }, (_, k) => indexes[0] + k));  // no beat skipped
 });
@@ -121,6 +124,7 @@ test('compared with a second performer, the sheet shows the two side by side, al
   await page.locator('#compare-select').selectOption(String(second));
   const [pair] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sheet').click()]);
   const png = fs.readFileSync(await pair.path());
+  fs.copyFileSync(await pair.path(), path.join(screenshotDir, 'keypose-sheet-compare.png'));
   const size = pngSize(png);
   const layout = await page.evaluate(() => window.keyposeStudio.lastSheet);
   expect(layout).toMatchObject({ performers: 2, columns: 2, width: size.width, height: size.height });

@@ -56,6 +56,10 @@ if(TARGET keypose)
            COMMAND sh -c "\"$<TARGET_FILE:keypose>\" beats music.wav --min-bpm 9O; echo exit=$?")
   set_tests_properties(Cli.BadNumberExitsTwoInBeats PROPERTIES PASS_REGULAR_EXPRESSION
                        "\"keypose beats: --min-bpm: '9O' is not a number\".*exit=2")
+  add_test(NAME Cli.MeterOutsideTwoToFourExitsTwoInBeats
+           COMMAND sh -c "\"$<TARGET_FILE:keypose>\" beats music.wav --meter 5; echo exit=$?")
+  set_tests_properties(Cli.MeterOutsideTwoToFourExitsTwoInBeats PROPERTIES PASS_REGULAR_EXPRESSION
+                       "--meter: '5' is not one of auto, 2, 3, 4\".*exit=2")
   add_test(NAME Cli.UnknownOptionExitsTwo
            COMMAND sh -c "\"$<TARGET_FILE:keypose>\" lowdim --dims 2 --synht; echo exit=$?")
   set_tests_properties(Cli.UnknownOptionExitsTwo PROPERTIES PASS_REGULAR_EXPRESSION
