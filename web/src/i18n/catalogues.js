@@ -3,6 +3,8 @@
 // A node test holds every language to English's keys and placeholders.
 import enCommon from './locales/en/common.json' with { type: 'json' };
 import jaCommon from './locales/ja/common.json' with { type: 'json' };
+import enCounts from './locales/en/counts.json' with { type: 'json' };
+import jaCounts from './locales/ja/counts.json' with { type: 'json' };
 import enLearn from './locales/en/learn.json' with { type: 'json' };
 import jaLearn from './locales/ja/learn.json' with { type: 'json' };
 
@@ -11,6 +13,6 @@ export const LANGUAGES = ['en', 'ja'];
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {
-  en: { common: enCommon, learn: enLearn },
-  ja: { common: jaCommon, learn: jaLearn },
+  en: { common: enCommon, counts: enCounts, learn: enLearn },
+  ja: { common: jaCommon, counts: jaCounts, learn: jaLearn },
 };
