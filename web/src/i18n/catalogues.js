@@ -3,12 +3,16 @@
 // A node test holds every language to English's keys and placeholders.
 import enCommon from './locales/en/common.json' with { type: 'json' };
 import jaCommon from './locales/ja/common.json' with { type: 'json' };
+import enKiosk from './locales/en/kiosk.json' with { type: 'json' };
+import jaKiosk from './locales/ja/kiosk.json' with { type: 'json' };
+import enStudy from './locales/en/study.json' with { type: 'json' };
+import jaStudy from './locales/ja/study.json' with { type: 'json' };
 
 export const LANGUAGES = ['en', 'ja'];
 
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {
-  en: { common: enCommon },
-  ja: { common: jaCommon },
+  en: { common: enCommon, study: enStudy, kiosk: enKiosk },
+  ja: { common: jaCommon, study: jaStudy, kiosk: jaKiosk },
 };

@@ -60,6 +60,15 @@ export async function setLanguage(code) {
   for (const listener of listeners) listener(code);
 }
 
+/** Forget the stored choice (for a kiosk's next visitor): after a reload the browser's language applies again. */
+export function forgetLanguageChoice() {
+  try {
+    globalThis.localStorage?.removeItem(STORAGE_KEY);
+  } catch {
+    // nothing was stored where storage is blocked
+  }
+}
+
 /** Call `listener(code)` after every language switch (views redraw their own text); returns an unsubscribe. */
 export function onLanguageChanged(listener) {
   listeners.add(listener);

@@ -2,6 +2,7 @@
 // that resolves only when the place has acknowledged the rows: a POST endpoint (JSON Lines, 2xx), JATOS
 // (jatos.appendResultData of jatos.js, which the JATOS server serves) and DataPipe (the OSF, through the
 // @jspsych-contrib/plugin-pipe's own request). "browser" has no target: nothing leaves the browser.
+import { t } from '../i18n/i18n.js';
 import { toJsonLines } from './data-writers.js';
 
 /** POST the rows as JSON Lines; any 2xx acknowledges them (the server keeps one row per row_id). */
@@ -12,7 +13,7 @@ export function postTarget(endpoint, fetchImpl = (...a) => fetch(...a)) {
       const response = await fetchImpl(endpoint, {
         method: 'POST', headers: { 'Content-Type': 'application/x-ndjson' }, body: toJsonLines(rows), credentials: 'omit', signal,
       });
-      if (!response.ok) throw new Error(`the study's server answered ${response.status} ${response.statusText}`.trim());
+      if (!response.ok) throw new Error(t('study:delivery.serverAnswered', { status: `${response.status} ${response.statusText}`.trim() }));
     },
   };
 }
@@ -44,8 +45,8 @@ export function dataPipeTarget(experimentId, saveData = pipeSave) {
     async send(rows) {
       for (const row of rows) {
         const result = await saveData(experimentId, `${row.row_id.replace(/[^\w.-]+/g, '_')}.json`, JSON.stringify(row));
-        if (result instanceof Error) throw new Error(`DataPipe could not be reached (${result.message})`);
-        if (result?.error && !/exist/i.test(String(result.error))) throw new Error(`DataPipe refused the answer: ${result.error}`);
+        if (result instanceof Error) throw new Error(t('study:delivery.dataPipeUnreachable', { reason: result.message }));
+        if (result?.error && !/exist/i.test(String(result.error))) throw new Error(t('study:delivery.dataPipeRefused', { reason: result.error }));
       }
     },
   };

@@ -1,6 +1,8 @@
 // The owner's plot of the choice share per condition: one bar per approach × dimensions, the share of test
 // trials that chose the keypose-based motion, the 50 % chance line, and each bar's n. SVG built with DOM
 // calls (attributes, no inline style: the page's CSP has no 'unsafe-inline').
+import { t } from '../i18n/i18n.js';
+
 const SVG = 'http://www.w3.org/2000/svg';
 
 const svg = (tag, attributes = {}, text) => {
@@ -18,7 +20,7 @@ export function conditionPlot(conditions, { width = 560, barHeight = 28 } = {}) 
   const height = top + conditions.length * (barHeight + 10) + 24;
   const plotWidth = width - left - right;
   const x = (percent) => left + (plotWidth * percent) / 100;
-  const root = svg('svg', { viewBox: `0 0 ${width} ${height}`, width, height, class: 'condition-plot', role: 'img', 'aria-label': 'Share choosing keypose-based, per condition' });
+  const root = svg('svg', { viewBox: `0 0 ${width} ${height}`, width, height, class: 'condition-plot', role: 'img', 'aria-label': t('study:results.plotLabel') });
   for (const tick of [0, 25, 50, 75, 100]) {
     root.append(svg('line', { x1: x(tick), x2: x(tick), y1: top - 6, y2: height - 20, class: tick === 50 ? 'plot-chance' : 'plot-grid' }));
     root.append(svg('text', { x: x(tick), y: height - 6, 'text-anchor': 'middle', class: 'plot-tick' }, `${tick} %`));
@@ -27,10 +29,10 @@ export function conditionPlot(conditions, { width = 560, barHeight = 28 } = {}) 
     const y = top + i * (barHeight + 10);
     const bar = svg('rect', { x: left, y, width: Math.max(0, x(c.percent ?? 0) - left), height: barHeight, class: 'plot-bar' });
     bar.dataset.condition = c.id;
-    bar.append(svg('title', {}, `${c.label}: ${c.keypose} of ${c.n}`));
+    bar.append(svg('title', {}, t('study:results.barTitle', { label: c.label, keypose: c.keypose, n: c.n })));
     root.append(svg('text', { x: left - 8, y: y + barHeight / 2 + 4, 'text-anchor': 'end', class: 'plot-label' }, c.label), bar,
-      svg('text', { x: x(c.percent ?? 0) + 6, y: y + barHeight / 2 + 4, class: 'plot-value' }, c.percent === null ? '–' : `${Math.round(c.percent)} % (n ${c.n})`));
+      svg('text', { x: x(c.percent ?? 0) + 6, y: y + barHeight / 2 + 4, class: 'plot-value' }, c.percent === null ? '–' : t('study:results.barValue', { percent: Math.round(c.percent), n: c.n })));
   });
-  root.append(svg('text', { x: x(50), y: 12, 'text-anchor': 'middle', class: 'plot-tick' }, 'chance'));
+  root.append(svg('text', { x: x(50), y: 12, 'text-anchor': 'middle', class: 'plot-tick' }, t('study:results.chance')));
   return root;
 }

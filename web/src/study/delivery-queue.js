@@ -2,6 +2,7 @@
 // one: every answer is in IndexedDB first (response-store.js), then a batch of the unacknowledged rows goes out;
 // only a 2xx (or the target's own "done") marks them delivered. A failure or a request that does not end in
 // time is retried with growing waits. Rows carry their row_id, so a batch sent twice is kept once.
+import { t } from '../i18n/i18n.js';
 
 export const DEFAULT_BACKOFF_MS = Object.freeze([1000, 2000, 4000, 8000, 15000]);
 
@@ -37,7 +38,7 @@ export function createDeliveryQueue({ store, studyId, target, onChange = () => {
     let timeout;
     const expired = new Promise((_, reject) => {
       timeout = clock.setTimeout(() => {
-        reject(new Error(`the server did not answer within ${Math.round(requestTimeoutMs / 1000)} s`));
+        reject(new Error(t('study:delivery.timeout', { seconds: Math.round(requestTimeoutMs / 1000) })));
         controller.abort();  // after the reject, so the race reports the timeout, not the abort it causes
       }, requestTimeoutMs);
     });

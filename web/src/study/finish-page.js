@@ -3,8 +3,10 @@
 // next automatic try, "Try again now" and "Download my answers"; with no target, that the answers are kept
 // only in this browser.
 import { download } from '../export/download.js';
+import { language, t } from '../i18n/i18n.js';
 import { toCsv } from './data-writers.js';
 import { deliveredRow } from './delivery-queue.js';
+import { showStudyText, studyTextIn } from './study-text.js';
 import { TRIAL_COLUMNS } from './trial-row.js';
 
 const $ = (id) => document.getElementById(id);
@@ -16,19 +18,25 @@ export const DeliveryState = Object.freeze({ SENDING: 'sending', RETRYING: 'retr
  * @param {object} p.store the response store
  * @param {object} p.session the finished session
  * @param {boolean} p.hasTarget whether the study has a collection target
+ * @param {string|object} [p.finishedText] the study's own words for the end, shown once the answers are kept
  * @param {(text: string) => void} p.onSaved called once, when every row is acknowledged (redirect, JATOS end)
  * @param {() => void} [p.retryNow]
  * @returns {{update: (status) => Promise<void>}} to be called with every status of the delivery queue
  */
-export function showFinishPage({ store, session, hasTarget, onSaved, retryNow }) {
+export function showFinishPage({ store, session, hasTarget, onSaved, retryNow, finishedText }) {
   const title = $('finished-title');
   const text = $('finished-text');
   const actions = $('finished-actions');
+  const extra = $('finished-extra');
   let done = false;
   const set = (state, heading, message) => {
     document.body.dataset.delivery = state;
     title.textContent = heading;
     text.textContent = message;
+    // The study's own end text, once the answers are kept (not while they are on their way).
+    const kept = state === DeliveryState.SAVED || state === DeliveryState.BROWSER_ONLY;
+    extra.hidden = !kept || !studyTextIn(finishedText, language());
+    if (!extra.hidden) showStudyText(extra, finishedText, language(), '');
   };
   const button = (label, onClick) => {
     const b = document.createElement('button');
@@ -45,13 +53,13 @@ export function showFinishPage({ store, session, hasTarget, onSaved, retryNow })
   actions.replaceChildren();
 
   if (!hasTarget) {
-    set(DeliveryState.BROWSER_ONLY, 'Thank you!', 'Your answers are stored only in this browser, on this device: they have not been sent anywhere. The study team collects them from this device.');
-    actions.append(button('Download my answers', downloadAnswers));
+    set(DeliveryState.BROWSER_ONLY, t('study:finished.thanks'), t('study:finished.browserOnly'));
+    actions.append(button(t('study:finished.download'), downloadAnswers));
     onSaved(null);
     return { update: async () => {} };
   }
-  set(DeliveryState.SENDING, 'Almost done', 'Sending your answers to the study team… Please keep this page open.');
-  const failing = [button('Try again now', () => retryNow?.()), button('Download my answers', downloadAnswers)];
+  set(DeliveryState.SENDING, t('study:finished.almostDone'), t('study:finished.sending'));
+  const failing = [button(t('study:finished.tryAgain'), () => retryNow?.()), button(t('study:finished.download'), downloadAnswers)];
 
   return {
     async update(status) {
@@ -61,17 +69,17 @@ export function showFinishPage({ store, session, hasTarget, onSaved, retryNow })
       if (left === 0) {
         done = true;
         actions.replaceChildren();
-        set(DeliveryState.SAVED, 'Thank you!', 'Your answers are saved.');
+        set(DeliveryState.SAVED, t('study:finished.thanks'), t('study:finished.saved'));
         onSaved('saved');
         return;
       }
       if (status.lastError) {
         const wait = status.retryAt ? Math.max(1, Math.round((status.retryAt - Date.now()) / 1000)) : 0;
-        set(DeliveryState.RETRYING, 'Your answers are not saved yet',
-          `${left} of your answers have not reached the study team yet (${status.lastError}). They are kept in this browser and sent again automatically${wait ? ` in ${wait} s` : ''}. Please keep this page open; if it does not work, download your answers and send the file to the study team.`);
+        set(DeliveryState.RETRYING, t('study:finished.notSavedTitle'),
+          t(wait ? 'study:finished.notSavedRetryIn' : 'study:finished.notSaved', { n: left, reason: status.lastError, seconds: wait }));
         if (actions.children.length !== failing.length) actions.replaceChildren(...failing);
       } else {
-        set(DeliveryState.SENDING, 'Almost done', `Sending your answers to the study team (${left} left)… Please keep this page open.`);
+        set(DeliveryState.SENDING, t('study:finished.almostDone'), t('study:finished.sendingLeft', { n: left }));
       }
     },
   };

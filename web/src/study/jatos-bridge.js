@@ -1,16 +1,17 @@
 // The study on a JATOS server: jatos.js is served by JATOS itself (the page's own origin, so the CSP needs
 // nothing more), loaded only for a study whose answers go to JATOS. It gives the participant's ids (the
 // study link's URL parameters, e.g. Prolific's), the study session data used to resume, and the end of the run.
+import { t } from '../i18n/i18n.js';
 
 /** Loads ./jatos.js (relative to the page, where JATOS serves it) and waits for jatos.onLoad. */
 export function loadJatos(timeoutMs = 15000) {
   return new Promise((resolve, reject) => {
     const script = document.createElement('script');
     script.src = 'jatos.js';
-    const timer = setTimeout(() => reject(new Error('jatos.js did not start: is the study running on its JATOS server?')), timeoutMs);
+    const timer = setTimeout(() => reject(new Error(t('study:errors.jatosNotStarted'))), timeoutMs);
     script.onerror = () => {
       clearTimeout(timer);
-      reject(new Error('jatos.js could not be loaded: this study collects its answers on JATOS; open it through its JATOS study link'));
+      reject(new Error(t('study:errors.jatosMissing')));
     };
     script.onload = () => window.jatos.onLoad(() => {
       clearTimeout(timer);

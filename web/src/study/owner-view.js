@@ -2,6 +2,8 @@
 // Lines, delete). Participants never see it; in kiosk mode it sits behind the owner PIN.
 import { toCsv, toJsonLines } from './data-writers.js';
 import { downloadText } from '../export/download.js';
+import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
+import { mountLanguageSwitch } from '../i18n/language-switch.js';
 import { CONDITION_COLUMNS, conditionRows, renderResults } from './results-view.js';
 import { folderTakes, renderStudyDesigner } from './study-designer.js';
 import { summarizeResults } from './summarize-results.js';
@@ -13,6 +15,9 @@ const el = (tag, text, className) => {
   if (className) e.className = className;
   return e;
 };
+
+// The owner view on screen listens to language switches; a new one replaces the old one's listener.
+let stopRetelling = null;
 
 const exportName = (id, ext) => `${id}-trials-${new Date().toISOString().slice(0, 19).replaceAll(':', '-')}.${ext}`;
 
@@ -33,17 +38,19 @@ const firstPerRowId = (rows) => {
 export async function renderOwnerView(container, { config, performers, store, core, source, baseUrl, onUse, onClose }) {
   container.replaceChildren();
   const head = el('div', undefined, 'owner-head');
-  head.append(el('h2', `Study owner · ${config.id}`));
+  head.append(el('h2', t('study:owner.heading', { id: config.id })));
   const names = performers.filter((p) => !config.stimuli.performers || config.stimuli.performers.includes(p.index)).map((p) => p.name);
-  head.append(el('p', `${config.stimuli.source === 'file' ? 'Takes' : 'Demo performers'}: ${names.join(', ')} · ${config.dimensions.join(', ')} dims · approach ${config.approach} · from ${source}`, 'muted owner-study'));
-  const close = el('button', 'Back to the study');
+  const summary = el('p', undefined, 'muted owner-study');
+  const close = el('button', t('study:owner.back'));
   close.type = 'button';
   close.addEventListener('click', onClose);
-  head.append(close);
+  const language = mountLanguageSwitch(el('select', undefined, 'language-select'));
+  head.append(summary, el('div', undefined, 'owner-head-actions'));
+  head.lastChild.append(language, close);
   const tabs = el('nav', undefined, 'owner-tabs');
   const panels = {};
-  for (const [name, label] of [['results', 'Results'], ['data', 'Data'], ['design', 'Design']]) {
-    const tab = el('button', label, 'owner-tab');
+  for (const [name, label] of [['results', 'study:owner.results'], ['data', 'study:owner.data'], ['design', 'study:owner.design']]) {
+    const tab = localize(el('button', undefined, 'owner-tab'), { text: label });
     tab.type = 'button';
     tab.dataset.tab = name;
     tab.addEventListener('click', () => select(name));
@@ -56,11 +63,24 @@ export async function renderOwnerView(container, { config, performers, store, co
   };
   container.append(head, tabs, ...Object.values(panels));
 
+  // Redrawn on a language switch (the texts with values); the designer redraws itself.
+  const retell = () => {
+    head.firstChild.textContent = t('study:owner.heading', { id: config.id });
+    summary.textContent = t(config.stimuli.source === 'file' ? 'study:owner.summaryTakes' : 'study:owner.summaryDemo',
+      { names: names.join(', '), dims: config.dimensions.join(', '), approach: config.approach, source: t(`study:owner.from.${source}`) });
+    close.textContent = t('study:owner.back');
+  };
+  retell();
+  stopRetelling?.();
+  stopRetelling = onLanguageChanged(() => {
+    retell();
+    refresh();
+  });
   const refresh = async () => {
     const rows = await store.trials(config.id);
     const sessions = await store.sessions(config.id);
     renderResults(panels.results, firstPerRowId(rows));
-    const byCondition = el('button', 'Export results per condition (CSV)');
+    const byCondition = el('button', t('study:owner.exportConditions'));
     byCondition.type = 'button';
     byCondition.addEventListener('click', () => downloadText(toCsv(conditionRows(summarizeResults(firstPerRowId(rows))), CONDITION_COLUMNS), exportName(`${config.id}-conditions`, 'csv'), 'text/csv'));
     panels.results.append(el('div', undefined, 'owner-actions'));
@@ -70,21 +90,21 @@ export async function renderOwnerView(container, { config, performers, store, co
   const renderData = (panel, rows, sessions) => {
     panel.replaceChildren();
     const finished = sessions.filter((s) => s.status === 'finished').length;
-    panel.append(el('p', `${rows.length} stored trials from ${sessions.length} sessions (${finished} finished) in this browser.`));
+    panel.append(el('p', t('study:owner.stored', { rows: rows.length, sessions: sessions.length, finished })));
     const actions = el('div', undefined, 'owner-actions');
-    const csv = el('button', 'Export CSV', 'study-primary');
+    const csv = el('button', t('study:owner.exportCsv'), 'study-primary');
     csv.type = 'button';
     csv.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials(config.id)), TRIAL_COLUMNS), exportName(config.id, 'csv'), 'text/csv'));
-    const jsonl = el('button', 'Export JSON Lines');
+    const jsonl = el('button', t('study:owner.exportJsonl'));
     jsonl.type = 'button';
     jsonl.addEventListener('click', async () => downloadText(toJsonLines(exported(await store.trials(config.id))), exportName(config.id, 'jsonl'), 'application/x-ndjson'));
-    const all = el('button', 'Export every study (CSV)');
+    const all = el('button', t('study:owner.exportAll'));
     all.type = 'button';
     all.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials()), TRIAL_COLUMNS), exportName('all-studies', 'csv'), 'text/csv'));
-    const remove = el('button', 'Delete this study’s data…', 'danger');
+    const remove = el('button', t('study:owner.delete'), 'danger');
     remove.type = 'button';
     remove.addEventListener('click', async () => {
-      if (!confirm(`Delete all ${rows.length} stored trials of “${config.id}” from this browser? Export them first.`)) return;
+      if (!confirm(t('study:owner.confirmDelete', { rows: rows.length, id: config.id }))) return;
       await store.deleteStudy(config.id);
       await refresh();
     });

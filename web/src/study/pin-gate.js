@@ -1,5 +1,7 @@
 // The owner PIN asked for in kiosk mode before the owner view opens: a keypad with large keys for a touch
 // screen (and the keyboard's digits). Keeps visitors out of export and settings; it is not a secret store.
+import { t } from '../i18n/i18n.js';
+
 
 /** Resolves true when the entered digits equal `pin`, false when cancelled. */
 export function askForPin(container, pin) {
@@ -7,9 +9,9 @@ export function askForPin(container, pin) {
     const box = document.createElement('div');
     box.className = 'pin-gate';
     box.setAttribute('role', 'dialog');
-    box.setAttribute('aria-label', 'Owner PIN');
+    box.setAttribute('aria-label', t('study:pin.title'));
     const title = document.createElement('h2');
-    title.textContent = 'Owner PIN';
+    title.textContent = t('study:pin.title');
     const display = document.createElement('output');
     display.className = 'pin-display';
     const message = document.createElement('p');
@@ -32,7 +34,7 @@ export function askForPin(container, pin) {
       if (entered.length >= pin.length) {
         if (entered === pin) return close(true);
         entered = '';
-        message.textContent = 'Wrong PIN';
+        message.textContent = t('study:pin.wrong');
       }
       show();
     };
@@ -41,7 +43,8 @@ export function askForPin(container, pin) {
       b.type = 'button';
       b.className = 'pin-key';
       b.dataset.key = key;
-      b.textContent = key === 'cancel' ? 'Cancel' : key === 'back' ? '⌫' : key;
+      b.textContent = key === 'cancel' ? t('study:pin.cancel') : key === 'back' ? '⌫' : key;
+      if (key === 'back') b.setAttribute('aria-label', t('study:pin.back'));
       b.addEventListener('click', () => press(key));
       pad.append(b);
     }

@@ -2,7 +2,9 @@
 // participant picks the side that moves most like the original, by click/touch on a large button or by key
 // (f / ← for left, j / → for right). The three loop together, `plays` times, and can be replayed at will.
 // Usable in any jsPsych 8 timeline: the motions are plain Float32Arrays of body positions (#frames·99).
+// Its own words (replay, status, the buttons) come from the study catalogue, in the page's language.
 import { ParameterType } from 'jspsych';
+import { t } from '../i18n/i18n.js';
 import { MotionStage } from './motion-stage.js';
 
 const info = {
@@ -89,7 +91,7 @@ export class AbMotionPlugin {
       element('span', 'ab-label', trial.right_label));
     stageBox.append(labels);
     const controls = element('div', 'ab-controls');
-    const replay = element('button', 'ab-replay', 'Replay');
+    const replay = element('button', 'ab-replay', t('study:trial.replay'));
     replay.type = 'button';
     const status = element('span', 'ab-status');
     status.setAttribute('aria-live', 'polite');
@@ -102,8 +104,8 @@ export class AbMotionPlugin {
       b.append(element('span', 'ab-choice-label', label), element('span', 'ab-choice-keys', keyHint));
       return b;
     };
-    const leftButton = button('left', `${trial.left_label} matches best`, trial.key_hints ? 'key F or ←' : 'tap here');
-    const rightButton = button('right', `${trial.right_label} matches best`, trial.key_hints ? 'key J or →' : 'tap here');
+    const leftButton = button('left', t('study:trial.matchesBest', { side: trial.left_label }), trial.key_hints ? t('study:trial.keyLeft') : t('study:trial.tapHere'));
+    const rightButton = button('right', t('study:trial.matchesBest', { side: trial.right_label }), trial.key_hints ? t('study:trial.keyRight') : t('study:trial.tapHere'));
     choices.append(leftButton, rightButton);
     root.append(stageBox, controls, choices);
     displayElement.append(root);
@@ -130,7 +132,7 @@ export class AbMotionPlugin {
       const open = canRespond();
       leftButton.disabled = !open;
       rightButton.disabled = !open;
-      status.textContent = running ? `Playing ${Math.min(playsInRun + 1, trial.plays)} of ${trial.plays}` : 'Stopped — replay as often as you like';
+      status.textContent = running ? t('study:trial.playing', { n: Math.min(playsInRun + 1, trial.plays), total: trial.plays }) : t('study:trial.stopped');
       root.dataset.playsWatched = String(playsWatched);
     };
     const tick = (now) => {

@@ -9,13 +9,17 @@ const info = {
   parameters: {
     /** The question (plain text). */
     question: { type: ParameterType.STRING, default: undefined },
-    /** The options (plain text), any number of which can be ticked. */
+    /** The options (plain text), any number of which can be ticked; recorded as they are given here. */
     options: { type: ParameterType.STRING, array: true, default: [] },
+    /** What each option is shown as (e.g. in the participant's language); empty: the options themselves. */
+    option_labels: { type: ParameterType.STRING, array: true, default: [] },
     /** Label of a free-text field below the options; empty for none. */
     other_label: { type: ParameterType.STRING, default: 'Something else:' },
     button_label: { type: ParameterType.STRING, default: 'Continue' },
     /** Whether at least one option (or text) is needed to continue. */
     required: { type: ParameterType.BOOL, default: false },
+    /** Shown when `required` and nothing was ticked or written. */
+    required_hint: { type: ParameterType.STRING, default: 'Please tick at least one, or write what you looked at.' },
   },
   data: {
     rt: { type: ParameterType.INT },
@@ -48,7 +52,7 @@ export class ChoiceQuestionPlugin {
       box.type = 'checkbox';
       box.value = option;
       box.id = `choice-option-${i}`;
-      label.append(box, document.createTextNode(option));
+      label.append(box, document.createTextNode(trial.option_labels[i] ?? option));
       fieldset.append(label);
       return box;
     });
@@ -79,7 +83,7 @@ export class ChoiceQuestionPlugin {
       const ticked = boxes.filter((b) => b.checked).map((b) => b.value);
       const text = other?.value.trim() ?? '';
       if (trial.required && !ticked.length && !text) {
-        hint.textContent = 'Please tick at least one, or write what you looked at.';
+        hint.textContent = trial.required_hint;
         return;
       }
       displayElement.replaceChildren();

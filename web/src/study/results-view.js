@@ -1,5 +1,6 @@
 // The owner's view of a study's results: per sequence and in total, how often the keypose-based motion was
 // chosen, the exact two-sided binomial test against chance, response times, and who was excluded.
+import { t } from '../i18n/i18n.js';
 import { conditionPlot } from './condition-plot.js';
 import { summarizeResults } from './summarize-results.js';
 
@@ -16,12 +17,12 @@ export function formatPValue(p) {
   return `p = ${p < 0.001 ? p.toFixed(4) : p.toFixed(3)}`;
 }
 
-const seconds = (ms) => (ms === null ? '–' : `${(ms / 1000).toFixed(1)} s`);
+const seconds = (ms) => (ms === null ? '–' : t('study:results.seconds', { s: (ms / 1000).toFixed(1) }));
 
 function resultsTable(first, groups, total, key) {
   const table = el('table', undefined, 'results-table');
   const head = el('tr');
-  for (const h of [first, 'Chose keypose-based', '%', 'Binomial test (vs 50 %)', 'Median RT', 'Mean RT']) head.append(el('th', h));
+  for (const h of [first, t('study:results.choseKeypose'), '%', t('study:results.binomial'), t('study:results.medianRt'), t('study:results.meanRt')]) head.append(el('th', h));
   table.append(el('thead'));
   table.tHead.append(head);
   const body = el('tbody');
@@ -51,17 +52,17 @@ export const CONDITION_COLUMNS = Object.freeze(['condition', 'approach', 'dimens
 export function renderResults(container, rows) {
   const summary = summarizeResults(rows);
   container.replaceChildren();
-  container.append(el('p', `${summary.participants} participant${summary.participants === 1 ? '' : 's'} counted · ${rows.length} stored rows`, 'muted'));
-  container.append(el('h3', 'Per condition (pooled over performers)'));
+  container.append(el('p', t('study:results.counted', { participants: summary.participants, rows: rows.length }), 'muted'));
+  container.append(el('h3', t('study:results.perCondition')));
   container.append(conditionPlot(summary.conditions));
-  container.append(resultsTable('Condition', summary.conditions, summary.total, 'condition'));
-  container.append(el('h3', 'Per sequence'));
-  container.append(resultsTable('Sequence', summary.sequences, summary.total, 'sequence'));
-  container.append(el('h3', 'Excluded (failed the attention check)'));
-  if (!summary.excluded.length) container.append(el('p', 'None.', 'muted'));
+  container.append(resultsTable(t('study:results.condition'), summary.conditions, summary.total, 'condition'));
+  container.append(el('h3', t('study:results.perSequence')));
+  container.append(resultsTable(t('study:results.sequence'), summary.sequences, summary.total, 'sequence'));
+  container.append(el('h3', t('study:results.excluded')));
+  if (!summary.excluded.length) container.append(el('p', t('study:results.none'), 'muted'));
   else {
     const list = el('ul', undefined, 'excluded-list');
-    for (const x of summary.excluded) list.append(el('li', `${x.participant_id} (session ${x.session_id}): ${x.reason}`));
+    for (const x of summary.excluded) list.append(el('li', t('study:results.excludedWho', { participant: x.participant_id, session: x.session_id, reason: x.reason })));
     container.append(list);
   }
   return summary;

@@ -1,6 +1,6 @@
 // Checks a value against the subset of JSON Schema that shared/study-schema.json uses (type, const, enum,
 // minimum/maximum, pattern, maxLength, items/minItems/maxItems/uniqueItems, properties/required/additionalProperties,
-// default) and fills in the defaults. Every error names the field and says what is wrong and what was found.
+// default, $ref to its own $defs, anyOf of branches of different types) and fills in the defaults. Every error names the field and says what is wrong and what was found.
 
 const describe = (value) => {
   if (value === undefined) return 'nothing';
@@ -31,7 +31,9 @@ function range(schema) {
 /**
  * @returns {{value: any, errors: {path: string, message: string}[]}} value: a copy with defaults filled in
  */
-export function validateAgainstSchema(value, schema, path = '') {
+export function validateAgainstSchema(value, schema, path = '', root = schema) {
+  if (schema.$ref) return validateAgainstSchema(value, resolveRef(schema.$ref, root), path, root);
+  if (schema.anyOf) return validateAnyOf(value, schema.anyOf, path, root);
   const errors = [];
   const fail = (message) => errors.push({ path: path || '(the study)', message });
   const label = path || 'the study';
@@ -72,7 +74,7 @@ export function validateAgainstSchema(value, schema, path = '') {
     }
     if (schema.items) {
       value = value.map((item, i) => {
-        const r = validateAgainstSchema(item, schema.items, `${path}[${i}]`);
+        const r = validateAgainstSchema(item, schema.items, `${path}[${i}]`, root);
         errors.push(...r.errors);
         return r.value;
       });
@@ -92,18 +94,37 @@ export function validateAgainstSchema(value, schema, path = '') {
         }
         continue;
       }
-      const r = validateAgainstSchema(item, sub, join(path, key));
+      const r = validateAgainstSchema(item, sub, join(path, key), root);
       errors.push(...r.errors);
       out[key] = r.value;
     }
     for (const [key, sub] of Object.entries(schema.properties ?? {})) {
       if (out[key] === undefined && sub.default !== undefined) {
-        out[key] = validateAgainstSchema(structuredClone(sub.default), sub, join(path, key)).value;
+        out[key] = validateAgainstSchema(structuredClone(sub.default), sub, join(path, key), root).value;
       }
     }
     value = out;
   }
   return { value, errors };
+}
+
+function resolveRef(ref, root) {
+  const match = /^#\/\$defs\/([\w-]+)$/.exec(ref);
+  const target = match && root.$defs?.[match[1]];
+  if (!target) throw new Error(`the schema refers to ${ref}, which it does not define`);
+  return target;
+}
+
+// The branches differ in type (a text, or an object of texts per language): the value is checked against the
+// branch of its type, so the message is that branch's; a value of no branch's type is told what it may be.
+function validateAnyOf(value, branches, path, root) {
+  const branch = branches.find((b) => typeOk[b.type](value));
+  if (branch) return validateAgainstSchema(value, branch, path, root);
+  const label = path || 'the study';
+  const kinds = branches.map((b) => (b.type === 'object' && b.properties
+    ? `an object with one text per language (${Object.keys(b.properties).map((k) => `"${k}"`).join(', ')})`
+    : typeName[b.type]));
+  return { value, errors: [{ path: path || '(the study)', message: `${label} must be ${kinds.join(' or ')}, got ${describe(value)}` }] };
 }
 
 function join(path, key) {

@@ -2,14 +2,20 @@
 // schema cannot express, and the study carried in a link (the URL hash, base64url of its JSON).
 import schema from '@shared/study-schema.json';
 import { validateAgainstSchema } from './schema-validator.js';
+import { studyTextIn } from './study-text.js';
 
 export const studySchema = schema;
 
-/** The study used when none is given: every demo performer, 3 dimensions, approach 1. */
+/** The study's texts, each a string or one per language (study-text.js); the designer edits each language. */
+export const STUDY_TEXT_FIELDS = Object.freeze(['title', 'consentText', 'instructionsText', 'finishedText', 'kiosk.consentText']);
+
+/** The value at a field path like "kiosk.consentText". */
+export const fieldAt = (config, path) => path.split('.').reduce((value, key) => value?.[key], config);
+
+/** The study used when none is given: every demo performer, 3 dimensions, approach 1, the built-in texts. */
 export const defaultStudyConfig = Object.freeze({
   schemaVersion: 1,
   id: 'keypose-demo-study',
-  title: 'Which motion matches the original?',
 });
 
 /**
@@ -37,7 +43,7 @@ export function parseStudyConfig(value, known = {}) {
       errors.push({ path: field, message: `${field} must be an http(s) address, got ${JSON.stringify(config[field])}` });
     }
   }
-  errors.push(...stimulusErrors(config), ...collectionErrors(config));
+  errors.push(...stimulusErrors(config), ...collectionErrors(config), ...textErrors(config));
   return errors.length ? { ok: false, errors } : { ok: true, config };
 }
 
@@ -48,6 +54,12 @@ function stimulusErrors(config) {
     return takes ? [{ path: 'stimuli.takes', message: 'stimuli.takes is for source "file"; the demo makes its own takes' }] : [];
   }
   return takes ? [] : [{ path: 'stimuli.takes', message: 'stimuli.takes is missing: source "file" needs the take files of the study folder' }];
+}
+
+// An object of texts per language must give at least one text (an empty one would silently show nothing).
+function textErrors(config) {
+  return STUDY_TEXT_FIELDS.filter((field) => typeof fieldAt(config, field) === 'object' && !studyTextIn(fieldAt(config, field), 'en'))
+    .map((field) => ({ path: field, message: `${field} gives no text in any language: give "en" or "ja" (or one text for every language), or leave it out` }));
 }
 
 function collectionErrors(config) {

@@ -2,6 +2,8 @@
 // style, no eval; 'wasm-unsafe-eval' is what compiling WebAssembly needs) plus, for a study whose answers go
 // to another origin, that one origin in connect-src and nothing else. vite.config.js serves the base policy;
 // an exported study folder carries its study's policy in a <meta http-equiv> of its study.html.
+import { t } from '../i18n/i18n.js';
+
 
 const BASE = Object.freeze({
   'default-src': ["'self'"],
@@ -43,7 +45,7 @@ export function targetOrigin(collection) {
 export function targetBlockedBy(collection, pageOrigin, policyOrigins = []) {
   const origin = targetOrigin(collection);
   if (!origin || origin === pageOrigin || policyOrigins.includes(origin)) return null;
-  return `this page's Content-Security-Policy (connect-src 'self') does not allow ${origin}`;
+  return t('study:designer.blockedByPolicy', { origin });
 }
 
 /** The exported study.html: the study's policy as the first thing in <head>, before any script can run. */

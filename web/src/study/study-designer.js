@@ -4,8 +4,10 @@
 // is saved as a JSON file, carried in a link, or downloaded as a study folder (.zip) or JATOS archive (.jzip).
 import { CoreMessage } from '../core/messages.js';
 import { download, downloadText } from '../export/download.js';
+import { LANGUAGE_NAMES } from '../i18n/catalogues.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
 import { writeStimuli } from './precomputed-stimuli.js';
-import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash, parseStudyConfig, parseStudyJson } from './study-config.js';
+import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash, fieldAt, parseStudyConfig, parseStudyJson } from './study-config.js';
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
 import { openStudyTake } from './study-take-loader.js';
@@ -28,6 +30,23 @@ const field = (label, input, hint) => el('label', { className: 'designer-field' 
 const check = (input, label) => el('label', { className: 'designer-check' }, [input, document.createTextNode(label)]);
 
 const numberList = (text) => text.split(/[\s,]+/).filter(Boolean).map(Number);
+
+// What Prolific fills in for each participant, written the way Prolific asks for it.
+const PROLIFIC_PARAMETERS = '?PROLIFIC_PID={{%PROLIFIC_PID%}}&STUDY_ID={{%STUDY_ID%}}&SESSION_ID={{%SESSION_ID%}}';
+
+// A study text as the designer edits it: one box per language. Only English given: a plain string (what older
+// studies have, shown in every language); otherwise one text per language.
+const EDITED_LANGUAGES = ['en', 'ja'];
+const textsOf = (value) => (typeof value === 'string' ? { en: value } : value ?? {});
+function textFromBoxes(boxes) {
+  const given = Object.fromEntries(EDITED_LANGUAGES.map((code) => [code, boxes[code].value.trim()]).filter(([, text]) => text));
+  const codes = Object.keys(given);
+  if (!codes.length) return undefined;
+  return codes.length === 1 && codes[0] === 'en' ? given.en : given;
+}
+
+// The designer on screen redraws itself on a language switch; a new one replaces the old one's listener.
+let stopRedrawing = null;
 const isLoopback = (url) => ['127.0.0.1', 'localhost', '[::1]'].includes(new URL(url).hostname);
 
 /** The takes of a study loaded from a folder, as designer takes whose files are fetched from that folder. */
@@ -41,14 +60,14 @@ export function folderTakes(config, baseUrl) {
 async function readFile(file) {
   if (file instanceof Blob) return new Uint8Array(await file.arrayBuffer());
   const response = await fetch(file.url, { credentials: 'same-origin' });
-  if (!response.ok) throw new Error(`${file.url} could not be loaded (${response.status})`);
+  if (!response.ok) throw new Error(t('study:designer.notLoaded', { file: file.url, status: response.status }));
   return new Uint8Array(await response.arrayBuffer());
 }
 
 /** The built study page's files, as listed by the build (vite.config.js writes study-app-files.json). */
 async function builtAppFiles() {
   const list = await fetch('study-app-files.json', { cache: 'no-cache' });
-  if (!list.ok) throw new Error('the study folder holds the built study page: run `npm run build` and open the built study.html');
+  if (!list.ok) throw new Error(t('study:designer.notBuilt'));
   const files = new Map();
   for (const path of await list.json()) files.set(path, await readFile({ url: new URL(path, location.href).href }));
   return files;
@@ -73,10 +92,10 @@ async function stimuliOfTakes(core, study, takes) {
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
-  if (wrong !== undefined) return { problem: `dimensions asks for ${wrong}, but the eigen prototypes of these takes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims} (or add takes)` };
+  if (wrong !== undefined) return { problem: t('study:designer.tooManyDims', { wrong, max: lowDim.maxDims }) };
   const stimuli = {
     dimensions: study.dimensions, approach: study.approach,
-    takes: lowDim.takes.map((t, i) => ({ index: list[i], name: chosen[i].name, fps: t.fps, original: t.original, keypose: t.keypose, uniform: t.uniform })),
+    takes: lowDim.takes.map((made, i) => ({ index: list[i], name: chosen[i].name, fps: made.fps, original: made.original, keypose: made.keypose, uniform: made.uniform })),
   };
   return { stimuli };
 }
@@ -98,10 +117,9 @@ export function renderStudyDesigner(container, options) {
   const collection = collectionOf(current);
   const inputs = {
     id: el('input', { type: 'text', value: current.id, name: 'id', spellcheck: false }),
-    title: el('input', { type: 'text', value: current.title, name: 'title' }),
     dimensions: el('input', { type: 'text', value: current.dimensions.join(', '), name: 'dimensions' }),
-    approach: el('select', { name: 'approach' }, [el('option', { value: '1', text: '1 — one prototype over whole poses' }), el('option', { value: '2', text: '2 — one prototype per axis' })]),
-    sequences: el('input', { type: 'number', min: 1, value: current.sequences ?? '', name: 'sequences', placeholder: 'all' }),
+    approach: el('select', { name: 'approach' }, [el('option', { value: '1', text: t('study:designer.approach1') }), el('option', { value: '2', text: t('study:designer.approach2') })]),
+    sequences: el('input', { type: 'number', min: 1, value: current.sequences ?? '', name: 'sequences', placeholder: t('study:designer.all') }),
     repetitions: el('input', { type: 'number', min: 1, max: 10, value: current.repetitions, name: 'repetitions' }),
     playsPerTrial: el('input', { type: 'number', min: 1, max: 10, value: current.playsPerTrial, name: 'playsPerTrial' }),
     seed: el('input', { type: 'number', min: 0, value: current.seed, name: 'seed' }),
@@ -110,18 +128,32 @@ export function renderStudyDesigner(container, options) {
     askWhatLookedAt: el('input', { type: 'checkbox', checked: current.askWhatLookedAt, name: 'askWhatLookedAt' }),
     watchBeforeAnswer: el('input', { type: 'checkbox', checked: current.watchBeforeAnswer, name: 'watchBeforeAnswer' }),
     precompute: el('input', { type: 'checkbox', checked: precomputeChecked, disabled: !canPrecompute, name: 'precompute' }),
-    consentText: el('textarea', { value: current.consentText ?? '', name: 'consentText', rows: 4, placeholder: 'Empty: the built-in consent text' }),
-    instructionsText: el('textarea', { value: current.instructionsText ?? '', name: 'instructionsText', rows: 4, placeholder: 'Empty: the built-in instructions' }),
     completionUrl: el('input', { type: 'url', value: current.completionUrl, name: 'completionUrl', placeholder: 'https://app.prolific.com/submissions/complete?cc=…' }),
     target: el('select', { name: 'target' }, [
-      el('option', { value: 'browser', text: 'Only this browser (lab, kiosk)' }), el('option', { value: 'post', text: 'POST endpoint (your server)' }),
-      el('option', { value: 'jatos', text: 'JATOS' }), el('option', { value: 'datapipe', text: 'DataPipe (OSF)' })]),
+      el('option', { value: 'browser', text: t('study:designer.targetBrowser') }), el('option', { value: 'post', text: t('study:designer.targetPost') }),
+      el('option', { value: 'jatos', text: 'JATOS' }), el('option', { value: 'datapipe', text: t('study:designer.targetDataPipe') })]),
     endpoint: el('input', { type: 'url', value: collection.endpoint, name: 'endpoint', placeholder: 'https://your.server/collect' }),
-    experimentId: el('input', { type: 'text', value: collection.experimentId, name: 'experimentId', placeholder: 'DataPipe experiment id', spellcheck: false }),
+    experimentId: el('input', { type: 'text', value: collection.experimentId, name: 'experimentId', placeholder: t('study:designer.experimentIdPlaceholder'), spellcheck: false }),
     kioskEnabled: el('input', { type: 'checkbox', checked: current.kiosk.enabled, name: 'kioskEnabled' }),
     idleSeconds: el('input', { type: 'number', min: 10, value: current.kiosk.idleSeconds, name: 'idleSeconds' }),
     pin: el('input', { type: 'text', inputMode: 'numeric', value: current.kiosk.pin, name: 'pin' }),
   };
+  // Each study text, one box per language; the English box keeps the field's name (older e2e and habits).
+  const textBoxes = {};
+  for (const [path, name, long, builtIn] of [['title', 'title', false, 'builtInTitle'], ['consentText', 'consentText', true, 'builtInText'],
+    ['instructionsText', 'instructionsText', true, 'builtInText'], ['finishedText', 'finishedText', true, 'noText'],
+    ['kiosk.consentText', 'kioskConsentText', true, 'builtInVisitorConsent']]) {
+    const given = textsOf(fieldAt(current, path));
+    textBoxes[path] = Object.fromEntries(EDITED_LANGUAGES.map((code) => [code, el(long ? 'textarea' : 'input', {
+      ...(long ? { rows: 4 } : { type: 'text' }), value: given[code] ?? '', name: code === 'en' ? name : `${name}-${code}`, lang: code,
+      placeholder: t(code === 'en' ? `study:designer.${builtIn}` : 'study:designer.englishShown'),
+    })]));
+  }
+  const textField = (path, label, hint) => el('fieldset', { className: 'designer-field designer-texts' }, [
+    el('legend', { text: label }),
+    ...EDITED_LANGUAGES.map((code) => el('label', { className: 'designer-text' }, [el('span', { className: 'designer-hint', text: LANGUAGE_NAMES[code] }), textBoxes[path][code]])),
+    ...(hint ? [el('span', { className: 'designer-hint', text: hint })] : []),
+  ]);
   inputs.approach.value = String(current.approach);
   inputs.target.value = collection.target;
   const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
@@ -141,24 +173,27 @@ export function renderStudyDesigner(container, options) {
     const target = inputs.target.value;
     const value = {
       ...current,
-      id: inputs.id.value.trim(), title: inputs.title.value,
+      id: inputs.id.value.trim(), title: textFromBoxes(textBoxes.title),
       stimuli: usesFiles ? fileStimuli(takes, subset, inputs.precompute.checked) : { ...current.stimuli, performers: subset },
       dimensions: numberList(inputs.dimensions.value), approach: Number(inputs.approach.value),
       sequences: optionalInt(inputs.sequences), repetitions: optionalInt(inputs.repetitions), playsPerTrial: optionalInt(inputs.playsPerTrial),
       seed: optionalInt(inputs.seed), practice: inputs.practice.checked, attentionCheck: inputs.attentionCheck.checked,
       askWhatLookedAt: inputs.askWhatLookedAt.checked, watchBeforeAnswer: inputs.watchBeforeAnswer.checked,
-      consentText: inputs.consentText.value.trim() || undefined, instructionsText: inputs.instructionsText.value.trim() || undefined,
+      consentText: textFromBoxes(textBoxes.consentText), instructionsText: textFromBoxes(textBoxes.instructionsText),
+      finishedText: textFromBoxes(textBoxes.finishedText),
       completionUrl: inputs.completionUrl.value.trim(), postEndpoint: '',
       collection: { target, endpoint: target === 'post' ? inputs.endpoint.value.trim() : '', experimentId: target === 'datapipe' ? inputs.experimentId.value.trim() : '' },
-      kiosk: { enabled: inputs.kioskEnabled.checked, idleSeconds: optionalInt(inputs.idleSeconds), pin: inputs.pin.value.trim() },
+      kiosk: { enabled: inputs.kioskEnabled.checked, idleSeconds: optionalInt(inputs.idleSeconds), pin: inputs.pin.value.trim(),
+        consentText: textFromBoxes(textBoxes['kiosk.consentText']) },
     };
     if (!value.stimuli.performers) delete value.stimuli.performers;
+    if (!value.kiosk.consentText) delete value.kiosk.consentText;
     for (const k of Object.keys(value)) if (value[k] === undefined) delete value[k];
     return value;
   };
   // Why this page cannot run the study itself (from a link or "use on this device"), or null.
   const notRunnableHere = (study) => {
-    if (study.stimuli.source === 'file') return 'a study of your own takes runs from its study folder: download it and put it on a web server';
+    if (study.stimuli.source === 'file') return t('study:designer.runsFromFolder');
     return targetBlockedBy(collectionOf(study), location.origin);
   };
   // Why the exported folder could not deliver, or null: its policy allows the target's origin, but an
@@ -166,7 +201,7 @@ export function renderStudyDesigner(container, options) {
   const notExportable = (study) => {
     const c = collectionOf(study);
     if (c.target === 'post' && new URL(c.endpoint).protocol === 'http:' && !isLoopback(c.endpoint)) {
-      return `the POST endpoint must be https (a page served over https may not send to ${new URL(c.endpoint).origin})`;
+      return t('study:designer.postMustBeHttps', { origin: new URL(c.endpoint).origin });
     }
     return null;
   };
@@ -196,11 +231,11 @@ export function renderStudyDesigner(container, options) {
     }
     const told = [];
     if (current.completionUrl && c.target === 'browser') {
-      told.push('Warning: a completion URL is set but the answers go nowhere: they stay in each participant\'s browser. Choose where they go (POST, JATOS or DataPipe).');
+      told.push(t('study:designer.warnGoNowhere'));
     }
-    if (here) told.push(`Link and "use on this device" are off: ${here}.`);
-    if (exportProblem) told.push(`The study folder is off: ${exportProblem}.`);
-    if (targetOrigin(c)) told.push(`The exported study.html allows sending to ${targetOrigin(c)} only (its Content-Security-Policy).`);
+    if (here) told.push(t('study:designer.linkOff', { reason: here }));
+    if (exportProblem) told.push(t('study:designer.folderOff', { reason: exportProblem }));
+    if (targetOrigin(c)) told.push(t('study:designer.policyAllows', { origin: targetOrigin(c) }));
     warnings.textContent = told.join(' ');
     const url = new URL(location.href);
     url.search = current.kiosk.enabled ? '?kiosk=1' : '';
@@ -226,7 +261,7 @@ export function renderStudyDesigner(container, options) {
   takeInput.addEventListener('change', async () => {
     const files = [...takeInput.files];
     if (!files.length) return;
-    notes.textContent = `Reading ${files.map((f) => f.name).join(', ')}…`;
+    notes.textContent = t('study:designer.reading', { files: files.map((f) => f.name).join(', ') });
     try {
       const { take, messages } = await openStudyTake(core, files);
       notes.textContent = messages.map((m) => m.text).join('\n');
@@ -244,94 +279,102 @@ export function renderStudyDesigner(container, options) {
     b.addEventListener('click', onClick);
     return b;
   };
-  const save = button('Save study file', () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
-  const open = button('Load study file…', () => fileInput.click());
-  const copy = button('Copy link', () => validate() && navigator.clipboard?.writeText(link.value).catch(() => link.select()));
-  const use = button('Use this study on this device', () => validate() && onUse(current), 'study-primary');
+  const save = button(t('study:designer.save'), () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
+  const open = button(t('study:designer.load'), () => fileInput.click());
+  const copy = button(t('study:designer.copyLink'), () => validate() && navigator.clipboard?.writeText(link.value).catch(() => link.select()));
+  const use = button(t('study:designer.use'), () => validate() && onUse(current), 'study-primary');
   const exportFolder = async (jatos) => {
     if (!validate()) return;
     const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
-    notes.textContent = 'Checking the stimuli…';
+    notes.textContent = t('study:designer.checking');
     try {
       const made = takes.length ? await stimuliOfTakes(core, study, takes) : null;
       if (made?.problem) {
-        notes.textContent = `The study folder was not made: ${made.problem}.`;
+        notes.textContent = t('study:designer.notMade', { reason: made.problem });
         return;
       }
-      notes.textContent = 'Putting the study folder together…';
-      if (study.stimuli.precomputed && !made?.stimuli) throw new Error('the stimuli can be precomputed only from takes opened here');
+      notes.textContent = t('study:designer.assembling');
+      if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
       const stimuli = study.stimuli.precomputed ? writeStimuli(made.stimuli) : undefined;
       const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
       const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
       download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
-      notes.textContent = `${jatos ? 'JATOS study archive' : 'Study folder'}: ${files.size} files, ${(bytes.length / 1e6).toFixed(1)} MB.`;
+      notes.textContent = t(jatos ? 'study:designer.madeJatos' : 'study:designer.madeFolder', { files: files.size, mb: (bytes.length / 1e6).toFixed(1) });
     } catch (error) {
-      notes.textContent = `The study folder could not be made: ${error.message}`;
+      notes.textContent = t('study:designer.couldNotMake', { reason: error.message });
     }
   };
-  const zip = button('Download study folder (.zip)', () => exportFolder(false), 'study-primary');
-  const jzip = button('Download for JATOS (.jzip)', () => exportFolder(true));
+  const zip = button(t('study:designer.downloadFolder'), () => exportFolder(false), 'study-primary');
+  const jzip = button(t('study:designer.downloadJatos'), () => exportFolder(true));
   const runButtons = [copy, use];
   const saveButtons = [save];
   const folderButtons = [zip, jzip];
 
-  const takeList = el('ol', { className: 'designer-takes' }, takes.map((t, i) => {
-    const name = el('input', { type: 'text', value: t.name, name: `take-name-${i}`, spellcheck: false });
+  const takeList = el('ol', { className: 'designer-takes' }, takes.map((take, i) => {
+    const name = el('input', { type: 'text', value: take.name, name: `take-name-${i}`, spellcheck: false });
     name.addEventListener('change', () => {
-      t.name = name.value.trim() || t.name;
+      take.name = name.value.trim() || take.name;
       rerender(current);
     });
-    const remove = button('Remove', () => {
+    const remove = button(t('study:designer.remove'), () => {
       takes.splice(i, 1);
       rerender({ ...current, stimuli: takes.length ? current.stimuli : { source: 'demo', demoOptions: {} } });
     });
-    const info = `${t.files.motion.name}${t.files.music ? ` + ${t.files.music.name}` : ''} · ${t.frameCount ?? '?'} frames at ${t.fps ?? '?'} fps · ${t.keyposeFrames.length} keyposes`;
-    return el('li', { className: 'designer-take' }, [name, el('span', { className: 'designer-hint', text: info }), remove]);
+    const files = el('span', { className: 'designer-hint', text: `${take.files.motion.name}${take.files.music ? ` + ${take.files.music.name}` : ''}`, translate: false });
+    const info = t('study:designer.takeInfo', { frames: take.frameCount ?? '?', fps: take.fps ?? '?', keyposes: take.keyposeFrames.length });
+    return el('li', { className: 'designer-take' }, [name, files, el('span', { className: 'designer-hint', text: info }), remove]);
   }));
 
   const root = el('form', { className: 'designer' });
   root.addEventListener('submit', (event) => event.preventDefault());
   root.append(
     el('fieldset', { className: 'designer-field designer-stimuli' }, [
-      el('legend', { text: 'Stimuli' }),
-      el('p', { className: 'designer-hint', text: usesFiles ? 'Your takes (the study folder ships these files; the names are recorded as stimulus_take):' : 'The built-in demo dancers. Open your own takes (C3D, TRC, BVH, ASF+AMC, skeleton JSON; with the music and, for dance-with-melody, its config.json) to use them instead.' }),
+      el('legend', { text: t('study:designer.stimuli') }),
+      el('p', { className: 'designer-hint', text: t(usesFiles ? 'study:designer.yourTakes' : 'study:designer.demoTakes') }),
       takeList,
-      button('Open a take…', () => takeInput.click()), takeInput,
-      ...(usesFiles ? [check(inputs.precompute, 'Precompute the stimuli into the folder'), el('span', { className: 'designer-hint', text: canPrecompute
-        ? 'The core makes the reconstructions now (stimuli.bin); participants load them instead of the take files and are ready sooner'
-        : 'Open these takes again to precompute their stimuli; as they are, participants\' browsers prepare them from the take files' })] : []),
+      button(t('study:designer.openTake'), () => takeInput.click()), takeInput,
+      ...(usesFiles ? [check(inputs.precompute, t('study:designer.precompute')), el('span', { className: 'designer-hint',
+        text: t(canPrecompute ? 'study:designer.precomputeHint' : 'study:designer.precomputeReopen') })] : []),
     ]),
     el('div', { className: 'designer-grid' }, [
-      field('Study id', inputs.id, 'Recorded as study_id with every trial'),
-      field('Title', inputs.title),
-      el('fieldset', { className: 'designer-field designer-performers' }, [el('legend', { text: 'Performers' }), ...performerBoxes.map((b) => b.label)]),
-      field('Dimensions', inputs.dimensions, "K' of the reconstructions, e.g. 3 or 1, 3"),
-      field('Approach', inputs.approach),
-      field('Sequences per participant', inputs.sequences, 'Empty: every performer × dimensions'),
-      field('Repetitions of each sequence', inputs.repetitions, 'Sides are balanced over the repetitions'),
-      field('Plays per trial', inputs.playsPerTrial),
-      field('Randomisation seed', inputs.seed),
+      field(t('study:designer.id'), inputs.id, t('study:designer.idHint')),
+      textField('title', t('study:designer.titleField')),
+      el('fieldset', { className: 'designer-field designer-performers' }, [el('legend', { text: t('study:designer.performers') }), ...performerBoxes.map((b) => b.label)]),
+      field(t('study:designer.dimensions'), inputs.dimensions, t('study:designer.dimensionsHint')),
+      field(t('study:designer.approach'), inputs.approach),
+      field(t('study:designer.sequences'), inputs.sequences, t('study:designer.sequencesHint')),
+      field(t('study:designer.repetitions'), inputs.repetitions, t('study:designer.repetitionsHint')),
+      field(t('study:designer.playsPerTrial'), inputs.playsPerTrial),
+      field(t('study:designer.seed'), inputs.seed),
       el('div', { className: 'designer-field designer-checks' }, [
-        check(inputs.practice, 'Practice trial'), check(inputs.attentionCheck, 'Attention check'),
-        check(inputs.askWhatLookedAt, 'Ask what they looked at'), check(inputs.watchBeforeAnswer, 'Watch at least once before answering'),
+        check(inputs.practice, t('study:designer.practice')), check(inputs.attentionCheck, t('study:designer.attentionCheck')),
+        check(inputs.askWhatLookedAt, t('study:designer.askWhatLookedAt')), check(inputs.watchBeforeAnswer, t('study:designer.watchBeforeAnswer')),
       ]),
-      field('Consent text', inputs.consentText, 'Plain text; a blank line starts a paragraph'),
-      field('Instructions', inputs.instructionsText, 'Plain text; the number of rounds is added'),
-      field('Answers go to', inputs.target, 'Participants are told "saved" only when it has received every answer'),
-      field('POST endpoint', inputs.endpoint, 'Receives JSON Lines; must answer 2xx; keep one row per row_id'),
-      field('DataPipe experiment id', inputs.experimentId),
-      field('Completion URL', inputs.completionUrl, 'Participants go here after their answers are saved'),
-      el('div', { className: 'designer-field designer-checks' }, [check(inputs.kioskEnabled, 'Kiosk mode')]),
-      field('Kiosk idle timeout (s)', inputs.idleSeconds),
-      field('Owner PIN', inputs.pin, '4 to 8 digits'),
+      textField('consentText', t('study:designer.consent'), t('study:designer.consentHint')),
+      textField('instructionsText', t('study:designer.instructions'), t('study:designer.instructionsHint')),
+      textField('finishedText', t('study:designer.finished'), t('study:designer.finishedHint')),
+      field(t('study:designer.target'), inputs.target, t('study:designer.targetHint')),
+      field(t('study:designer.endpoint'), inputs.endpoint, t('study:designer.endpointHint')),
+      field(t('study:designer.experimentId'), inputs.experimentId),
+      field(t('study:designer.completionUrl'), inputs.completionUrl, t('study:designer.completionUrlHint')),
+      el('div', { className: 'designer-field designer-checks' }, [check(inputs.kioskEnabled, t('study:designer.kiosk'))]),
+      field(t('study:designer.idleSeconds'), inputs.idleSeconds),
+      field(t('study:designer.pin'), inputs.pin, t('study:designer.pinHint')),
+      textField('kiosk.consentText', t('study:designer.kioskConsent'), t('study:designer.kioskConsentHint')),
     ]),
     errors, warnings,
     el('div', { className: 'designer-actions' }, [zip, jzip, save, open, copy, use, fileInput]),
     notes,
-    field('Link to this study', link, 'Add Prolific’s ?PROLIFIC_PID={{%PROLIFIC_PID%}}&STUDY_ID={{%STUDY_ID%}}&SESSION_ID={{%SESSION_ID%}} before the #'),
+    field(t('study:designer.link'), link, t('study:designer.linkHint', { parameters: PROLIFIC_PARAMETERS })),
   );
   root.addEventListener('input', validate);
   root.addEventListener('change', validate);
   container.replaceChildren(root);
   validate();
+  // A language switch redraws the designer in the new language with what is typed so far.
+  stopRedrawing?.();
+  // (after the switch has told every listener: the redrawn designer adds a listener of its own)
+  stopRedrawing = onLanguageChanged(() => queueMicrotask(() => {
+    if (root.isConnected) rerender(validate() ? current : { ...current, ...read() });
+  }));
 }

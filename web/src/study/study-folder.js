@@ -4,8 +4,10 @@
 // folder under a directory of its own plus a .jas description is a JATOS study archive (.jzip).
 import { zipSync } from 'fflate';
 import { safeFileName } from '../export/download.js';
+import { t } from '../i18n/i18n.js';
 import { collectionOf, compactStudyConfig } from './study-config.js';
 import { contentSecurityPolicy, targetOrigin, withPolicyMeta } from './study-csp.js';
+import { studyText } from './study-text.js';
 
 const encoder = new TextEncoder();
 
@@ -101,7 +103,7 @@ export function jatosStudyDescription(config, { dirName, uuid = crypto.randomUUI
   return {
     version: '3',
     data: {
-      uuid, title: config.title, description: `Keypose Studio perception study ${config.id}`, groupStudy: false, linearStudy: false,
+      uuid, title: studyText(config.title, 'en', t('study:defaultTitle', { lng: 'en' })), description: `Keypose Studio perception study ${config.id}`, groupStudy: false, linearStudy: false,
       allowPreview: false, dirName, comments: '', jsonData: null, endRedirectUrl: '', studyEntryMsg: null,
       componentList: [{ uuid: componentUuid, title: 'Motion study', htmlFilePath: 'study.html', reloadable: true, active: true, comments: '', jsonData: null }],
       batchList: [{

@@ -7,6 +7,9 @@ import './study.css';
 import { initJsPsych } from 'jspsych';
 import { version as appVersion } from '../../../package.json';
 import { CoreClient } from '../core/core-client.js';
+import { forgetLanguageChoice, language, onLanguageChanged, t, translateElements } from '../i18n/i18n.js';
+import { mountLanguageSwitch } from '../i18n/language-switch.js';
+import { startAttractLoop } from './attract-loop.js';
 import { makeCollectionTarget } from './collection-target.js';
 import { createDeliveryQueue } from './delivery-queue.js';
 import { showFinishPage } from './finish-page.js';
@@ -21,6 +24,7 @@ import { collectionOf, describeConfigErrors, parseStudyConfig } from './study-co
 import { findSession, newSession, SessionStatus, studyFingerprint } from './study-session.js';
 import { ACTIVE_STUDY_KEY, chooseStudy } from './study-source.js';
 import { makeStudyStimuli } from './study-stimuli.js';
+import { showStudyText } from './study-text.js';
 import { buildStudyTimeline } from './study-timeline.js';
 import { completionTarget } from './submit-results.js';
 import { trialRow } from './trial-row.js';
@@ -29,8 +33,9 @@ const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
 const kioskParam = params.get('kiosk') === '1';
 let ownerLinkShown = false;
-// A phone or tablet: trials and instructions speak of tapping, not of keys.
-const touchScreen = matchMedia('(pointer: coarse)').matches;
+// A phone, tablet or touch kiosk: trials and instructions speak of tapping and name no keys.
+const touchScreen = matchMedia('(pointer: coarse)').matches || navigator.maxTouchPoints > 0 || 'ontouchstart' in window;
+let attract = null;
 
 function showOnly(id) {
   for (const section of ['welcome', 'experiment', 'finished', 'owner']) $(section).hidden = section !== id;
@@ -44,6 +49,8 @@ function showError(message) {
 }
 
 async function main() {
+  translateElements(document);
+  mountLanguageSwitch($('language-select'));
   const chosen = await chooseStudy(params);
   const config = chosen.ok ? chosen.config : null;
   const kiosk = kioskParam || Boolean(config?.kiosk.enabled);
@@ -51,14 +58,17 @@ async function main() {
   document.body.classList.toggle('touch', touchScreen);
   if (!chosen.ok) {
     showOnly('welcome');
-    $('welcome-title').textContent = 'This study link is broken';
-    showError(`The study could not be read:\n${describeConfigErrors(chosen.errors)}`);
+    $('welcome-title').textContent = t('study:errors.brokenTitle');
+    showError(`${t('study:errors.unreadable')}\n${describeConfigErrors(chosen.errors)}`);
     return;
   }
   const collection = collectionOf(config);
-  $('welcome-title').textContent = config.title;
+  const showTitle = () => showStudyText($('welcome-title'), config.title, language(), t('study:defaultTitle'));
+  showTitle();
+  onLanguageChanged(showTitle);
   showOnly('welcome');
   const status = (text) => { $('welcome-status').textContent = text; };
+  status(t('study:welcome.loading'));
 
   let jatos = null;
   if (collection.target === 'jatos') {
@@ -74,7 +84,7 @@ async function main() {
   ownerLinkShown = kiosk || (!identity && chosen.source !== 'link' && chosen.source !== 'folder') || params.has('owner');
   showOnly('welcome');
   if (identity?.preview) {
-    status('Please accept the HIT to start the study.');
+    status(t('study:welcome.acceptHit'));
     return;
   }
   if (kiosk) registerStudyServiceWorker();
@@ -85,19 +95,19 @@ async function main() {
   try {
     store = await openResponseStore();
   } catch (error) {
-    showError(`This browser cannot store your answers (${error.message}). Please use a normal (not private) window.`);
+    showError(t('study:errors.noStorage', { reason: error.message }));
     return;
   }
   const prepareStart = performance.now();
   try {
     stimuli = await makeStudyStimuli(core, config, status, { baseUrl: chosen.baseUrl });
   } catch (error) {
-    showError(`The study's animations could not be made: ${error.message}`);
+    showError(t('study:errors.noStimuli', { reason: error.message }));
     return;
   }
   const checked = parseStudyConfig(config, { performerCount: stimuli.performerCount });
   if (!checked.ok) {
-    showError(`The study does not fit its stimuli:\n${describeConfigErrors(checked.errors)}`);
+    showError(`${t('study:errors.misfit')}\n${describeConfigErrors(checked.errors)}`);
     return;
   }
   status('');
@@ -115,7 +125,7 @@ async function main() {
     store, studyId: config.id, target,
     onChange: (s) => {
       page.deliveryStatus = refused && s.lastError
-        ? { ...s, lastError: `this page's Content-Security-Policy does not allow sending to ${refused}; tell the study team` } : s;
+        ? { ...s, lastError: t('study:delivery.refusedByPolicy', { origin: refused }) } : s;
       page.finishPage?.update(page.deliveryStatus);
     },
   });
@@ -140,18 +150,35 @@ async function main() {
   document.body.dataset.ready = 'true';
 }
 
+// The kiosk's welcome screen plays the study's dancers until a visitor taps them (or Start).
+function playAttractLoop(page, begin) {
+  const takes = page.config.stimuli.performers ?? page.stimuli.performers.map((p) => p.index);
+  $('attract').hidden = false;
+  attract = startAttractLoop($('attract-stage'), page.stimuli, { takes, dimensions: Math.max(...page.config.dimensions) }, begin);
+}
+
+function stopAttractLoop() {
+  attract?.stop();
+  attract = null;
+  $('attract').hidden = true;
+}
+
 function armStart(page) {
   showOnly('welcome');
   const start = $('start-button');
   start.disabled = false;
   start.focus();
-  start.onclick = async () => {
+  const begin = async () => {
+    stopAttractLoop();
+    if (start.disabled) return;
     start.disabled = true;
     if (page.kiosk) requestFullscreen();
     const session = newSession(page.config, { identity: page.identity, kiosk: page.kiosk, performerCount: page.stimuli.performerCount });
     await page.store.saveSession(session);
     runSession(page, session);
   };
+  start.onclick = begin;
+  if (page.kiosk && !attract) playAttractLoop(page, begin);
 }
 
 function sessionFields(page, session) {
@@ -159,7 +186,7 @@ function sessionFields(page, session) {
     session_key: session.session_key, study_id: session.study_id, participant_id: session.participant_id,
     session_id: session.session_id, platform: session.platform, platform_study_id: session.platform_study_id,
     condition: session.condition, seed: page.config.seed, participant_seed: session.participant_seed, approach: page.config.approach,
-    kiosk: page.kiosk, app_version: appVersion, user_agent: navigator.userAgent,
+    kiosk: page.kiosk, app_version: appVersion, user_agent: navigator.userAgent, language: language(),
   };
 }
 
@@ -173,8 +200,8 @@ function runSession(page, session) {
     display_element: $('experiment'),
     on_trial_start: (trial) => {
       const d = trial.data ?? {};
-      $('study-progress').textContent = d.trial_kind === 'practice' ? 'Practice'
-        : d.trial_number ? `Round ${d.trial_number - (config.practice ? 1 : 0)} of ${rounds}` : '';
+      $('study-progress').textContent = d.trial_kind === 'practice' ? t('study:progress.practice')
+        : d.trial_number ? t('study:progress.round', { n: d.trial_number - (config.practice ? 1 : 0), total: rounds }) : '';
     },
     on_finish: async () => {
       idle?.stop();
@@ -187,7 +214,7 @@ function runSession(page, session) {
     try {
       await Promise.all([page.store.saveTrial({ ...trialRow(data, sessionFields(page, session)) }), page.store.saveSession(session)]);
     } catch (error) {
-      showError(`Your answer could not be stored in this browser: ${error.message}`);
+      showError(t('study:errors.answerNotStored', { reason: error.message }));
       return;
     }
     page.delivery?.kick();
@@ -200,28 +227,34 @@ function runSession(page, session) {
     jsPsych.abortExperiment('');
     showFinished(page, session, { declined: true });
   };
-  jsPsych.run(buildStudyTimeline({ config, session, stimuli: page.stimuli, onStepDone, onDeclined, touch: touchScreen }));
+  jsPsych.run(buildStudyTimeline({ config, session, stimuli: page.stimuli, onStepDone, onDeclined, touch: touchScreen, kiosk: page.kiosk }));
 }
 
 async function abandon(page, session) {
   session.status = SessionStatus.ABANDONED;
   await page.store.saveSession(session);
   await page.store.flush();
-  location.reload();  // the welcome screen, for the next visitor (a fresh page also frees the WebGL context)
+  nextVisitor();
+}
+
+// The welcome screen, for the next visitor, in the browser's language (a fresh page also frees the WebGL context).
+function nextVisitor() {
+  forgetLanguageChoice();
+  location.reload();
 }
 
 async function finishSession(page, session) {
   showOnly('finished');
   $('study-progress').textContent = '';
-  $('finished-title').textContent = 'Almost done';
-  $('finished-text').textContent = 'Storing your answers…';
+  $('finished-title').textContent = t('study:finished.almostDone');
+  $('finished-text').textContent = t('study:finished.storing');
   session.status = SessionStatus.FINISHED;
   session.finished_at = new Date().toISOString();
   try {
     await page.store.saveSession(session);
     await page.store.flush();
   } catch (error) {
-    showError(`Your answers could not be stored: ${error.message}. Please do not close this page; tell the study team.`);
+    showError(t('study:errors.answersNotStored', { reason: error.message }));
     return;
   }
   if (page.jatos) keepSessionInJatos(page.jatos, session);
@@ -233,30 +266,30 @@ function showFinished(page, session, { again = false, declined = false }) {
   document.body.dataset.finished = 'true';
   const link = $('completion-link');
   if (declined) {
-    $('finished-title').textContent = 'No problem';
-    $('finished-text').textContent = 'You chose not to take part; nothing more is recorded.';
+    $('finished-title').textContent = t('study:finished.declinedTitle');
+    $('finished-text').textContent = t('study:finished.declined');
     link.hidden = true;
     return;
   }
   const target = completionTarget(page.config.completionUrl);
   page.finishPage = showFinishPage({
-    store: page.store, session, hasTarget: Boolean(page.target),
+    store: page.store, session, hasTarget: Boolean(page.target), finishedText: page.config.finishedText,
     retryNow: () => page.delivery?.retryNow(),
     onSaved: (how) => {
-      if (again && how) $('finished-text').textContent = 'You have already completed this study. Your answers are saved.';
+      if (again && how) $('finished-text').textContent = t('study:finished.already');
       if (page.jatos) {
         endOnJatos(page.jatos, target);
         return;
       }
       link.hidden = !target;
       if (!target) {
-        if (page.kiosk) setTimeout(() => location.reload(), 8000);
+        if (page.kiosk) setTimeout(nextVisitor, 8000);
         return;
       }
       link.href = target;
       // Sent on only when the answers are with the study team; with none, the participant decides.
       if (how === 'saved') {
-        $('finished-text').textContent += ' Taking you back…';
+        $('finished-text').textContent += ` ${t('study:finished.takingBack')}`;
         setTimeout(() => location.assign(target), 800);
       }
     },
@@ -267,6 +300,7 @@ function showFinished(page, session, { again = false, declined = false }) {
 
 async function openOwner(page) {
   if (page.kiosk && !(await askForPin(document.body, page.config.kiosk.pin))) return;
+  stopAttractLoop();
   showOnly('owner');
   await renderOwnerView($('owner'), {
     config: page.config, performers: page.stimuli.performers, store: page.store, core: page.core, source: page.source, baseUrl: page.baseUrl,
@@ -281,4 +315,4 @@ async function openOwner(page) {
   });
 }
 
-main().catch((error) => showError(`The study stopped: ${error.message}`));
+main().catch((error) => showError(t('study:errors.stopped', { reason: error.message })));

@@ -1,6 +1,7 @@
 // Which study the page runs: a study folder's study.json (?study=<path>, or the path an exported study.html
 // names in <meta name="keypose-study">), a study carried in the link (#study=…), the one saved on this
 // device, or the default. A study file is read only from the page's own origin.
+import { t } from '../i18n/i18n.js';
 import { decodeStudyHash, defaultStudyConfig, parseStudyConfig, parseStudyJson } from './study-config.js';
 
 export const ACTIVE_STUDY_KEY = 'keypose-study:active-study';
@@ -19,14 +20,14 @@ export async function chooseStudy(params) {
   const file = studyFileAddress(params);
   if (file) {
     const fail = (message) => ({ ok: false, errors: [{ path: '(the study file)', message }], source: 'folder', baseUrl: file.href });
-    if (file.origin !== location.origin) return fail(`the study file must be on this page's own origin (${location.origin}), not ${file.origin}`);
+    if (file.origin !== location.origin) return fail(t('study:errors.otherOrigin', { here: location.origin, there: file.origin }));
     let response;
     try {
       response = await fetch(file, { credentials: 'same-origin', cache: 'no-cache' });
     } catch (error) {
-      return fail(`${file.pathname} could not be loaded (${error.message})`);
+      return fail(t('study:errors.fileNotLoaded', { file: file.pathname, status: error.message }));
     }
-    if (!response.ok) return fail(`${file.pathname} could not be loaded (${response.status} ${response.statusText})`.trim());
+    if (!response.ok) return fail(t('study:errors.fileNotLoaded', { file: file.pathname, status: `${response.status} ${response.statusText}`.trim() }));
     return { ...parseStudyJson(await response.text()), source: 'folder', baseUrl: file.href };
   }
   const fromHash = decodeStudyHash(location.hash);

@@ -2,6 +2,7 @@
 // files of a study folder, read by the core's readTake like the studio reads them), each one's keyposes, and
 // for every performer × dimensions the original cycle with its keypose-based and uniform-based reconstructions;
 // or, for a folder whose designer precomputed them with the same core, those arrays read from its stimuli.bin.
+import { t } from '../i18n/i18n.js';
 import { CoreMessage } from '../core/messages.js';
 import { precomputedStimulusSet } from './precomputed-stimuli.js';
 import { stimulusSet } from './stimulus-set.js';
@@ -9,7 +10,7 @@ import { stimulusSet } from './stimulus-set.js';
 /** Reads the bytes of a file of the study folder (same origin as the page: the page's CSP allows no other). */
 async function fetchBytes(url) {
   const response = await fetch(url, { credentials: 'same-origin' });
-  if (!response.ok) throw new Error(`${url.pathname} could not be loaded (${response.status} ${response.statusText})`.trim());
+  if (!response.ok) throw new Error(t('study:errors.fileNotLoaded', { file: url.pathname, status: `${response.status} ${response.statusText}`.trim() }));
   return new Uint8Array(await response.arrayBuffer());
 }
 
@@ -35,14 +36,14 @@ export function stimulusCycle(positions, keyposeFrames) {
 /** The demo's performers with keyposes found on its beats. */
 async function demoTakes(core, config, chosen, onProgress) {
   const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options: config.stimuli.demoOptions ?? {} });
-  const performers = demo.performers.map((p, index) => ({ index, name: p.name || `Performer ${index + 1}`, file: null }));
+  const performers = demo.performers.map((p, index) => ({ index, name: p.name || t('study:performer', { n: index + 1 }), file: null }));
   const list = chosen ?? performers.map((p) => p.index);
   for (const index of list) {
-    if (index >= performers.length) throw new Error(`the study asks for performer ${index}, but the demo has ${performers.length} (0 to ${performers.length - 1})`);
+    if (index >= performers.length) throw new Error(t('study:errors.noSuchPerformer', { index, n: performers.length, last: performers.length - 1 }));
   }
   const takes = [];
   for (const [n, index] of list.entries()) {
-    onProgress(`Finding keyposes (${n + 1} of ${list.length})…`);
+    onProgress(t('study:welcome.findingKeyposes', { n: n + 1, total: list.length }));
     const p = demo.performers[index];
     const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: p.positions, fps: p.fps, beatTimes: demo.beats.times });
     takes.push({ positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(keyposes, (k) => k.frame), name: performers[index].name });
@@ -58,7 +59,7 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
   const takes = [];
   for (const [n, index] of list.entries()) {
     const entry = entries[index];
-    onProgress(`Loading the dancers (${n + 1} of ${list.length})…`);
+    onProgress(t('study:welcome.loadingDancers', { n: n + 1, total: list.length }));
     const bytes = await fetchBytes(new URL(entry.file, baseUrl));
     const companion = entry.companion ? { fileName: baseName(entry.companion), bytes: await fetchBytes(new URL(entry.companion, baseUrl)) } : undefined;
     const { take } = await core.call(CoreMessage.READ_TAKE, { bytes, fileName: baseName(entry.file), companion },
@@ -69,7 +70,7 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
       frames = keyposes.map((k) => k.frame);
     }
     const last = Math.max(...frames);
-    if (last >= take.frameCount) throw new Error(`${entry.file}: keyposeFrames reaches frame ${last}, but the take has ${take.frameCount} frames`);
+    if (last >= take.frameCount) throw new Error(t('study:errors.keyposeBeyondTake', { file: entry.file, last, frames: take.frameCount }));
     takes.push({ positions: take.positions, fps: take.fps, keyposeFrames: Int32Array.from(frames), name: entry.name,
       cycle: stimulusCycle(take.positions, frames) });
   }
@@ -88,7 +89,7 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
  *   bytes: number, sequence: (take: number, dims: number) => {original, keypose, uniform, frozen, fps}}>}
  */
 export async function makeStudyStimuli(core, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
-  onProgress('Preparing the dancers…');
+  onProgress(t('study:welcome.preparing'));
   if (config.stimuli.source === 'file' && config.stimuli.precomputed) {
     return precomputedStimulusSet(await fetchBytes(new URL(config.stimuli.precomputed, baseUrl)), config);
   }
@@ -102,13 +103,13 @@ async function prepareInThisBrowser(core, config, onProgress, baseUrl) {
   const { performers, list, takes } = config.stimuli.source === 'file'
     ? await fileTakes(core, config, chosen, onProgress, baseUrl)
     : await demoTakes(core, config, chosen, onProgress);
-  onProgress('Making the low-dimensional motions…');
+  onProgress(t('study:welcome.makingMotions'));
   const dims = Int32Array.from(config.dimensions);
   const lowDim = await core.call(CoreMessage.LOW_DIM, { takes, dims, approach: config.approach });
   // The core clips dimensions to what its prototypes have; a study must show what it says it shows.
   config.dimensions.forEach((d, i) => {
     if (lowDim.dims && lowDim.dims[i] !== d) {
-      throw new Error(`dimensions asks for ${d}, but the eigen prototypes have only ${lowDim.maxDims}: choose at most ${lowDim.maxDims}`);
+      throw new Error(t('study:errors.tooManyDims', { wrong: d, max: lowDim.maxDims }));
     }
   });
   return { performers, list, lowDim };

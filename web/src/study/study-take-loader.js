@@ -2,6 +2,7 @@
 // worker, music decoded and aligned as in the studio, an AMC with its ASF), into a small state of its own,
 // then the core's beat tracker on the music and its keypose extraction on those beats. The files are kept as
 // they are: the study folder ships them, and participants' browsers read them with the same core.
+import { t } from '../i18n/i18n.js';
 import { CoreMessage } from '../core/messages.js';
 import { FileLoader } from '../load-files.js';
 
@@ -32,10 +33,10 @@ export async function openStudyTake(core, files) {
   await new FileLoader({ state, core, player: { setMusic() {} }, analyseMusic }).open(files);
   const take = state.takes[0];
   if (!take) return { messages };
-  if (state.takes.length > 1) messages.push({ level: 'warning', text: `one take at a time: using ${take.fileName}` });
+  if (state.takes.length > 1) messages.push({ level: 'warning', text: t('study:designer.oneTake', { file: take.fileName }) });
 
   const beatTimes = beats?.times ?? new Float64Array(0);
-  if (!beats) messages.push({ level: 'warning', text: `${take.fileName}: no music, so keyposes are found without beats` });
+  if (!beats) messages.push({ level: 'warning', text: t('study:designer.noMusic', { file: take.fileName }) });
   const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: take.positions, fps: take.fps, beatTimes });
   const motion = files.find((f) => f.name === take.fileName);
   const music = state.music ? files.find((f) => f.name === state.music.name) : undefined;

@@ -2,16 +2,16 @@
 // (with the attention check among them), the "what did you look at?" question. Steps already done in an
 // earlier visit (the session's `completed` list) are left out, so a reload resumes where it stopped.
 import HtmlButtonResponsePlugin from '@jspsych/plugin-html-button-response';
+import { language, t } from '../i18n/i18n.js';
 import { escapeHtml, paragraphsHtml } from './html-text.js';
 import { Method, TrialKind } from './plan-trials.js';
 import { AbMotionPlugin } from './plugin-ab-motion.js';
 import { ChoiceQuestionPlugin } from './plugin-choice-question.js';
+import { studyText, studyTextIn } from './study-text.js';
 
-const DEFAULT_CONSENT = `This short study is about how people see dance movement. You will watch a few short animated dancers and pick, each time, the one that moves most like the dancer in the middle. It takes about five minutes.
-
-Your answers are stored without your name. You can stop at any time by closing the page. Please continue only if you are 18 or older and agree to take part.`;
-
+// Recorded as they are here (the export is the same in every language); shown in the participant's language.
 export const LOOKED_AT_OPTIONS = ['Hands and arms', 'Legs and feet', 'Head', 'The whole body', 'The timing of the movement'];
+const LOOKED_AT_KEYS = ['hands', 'legs', 'head', 'body', 'timing'];
 
 const page = (html, button, data) => ({
   type: HtmlButtonResponsePlugin,
@@ -30,17 +30,27 @@ const page = (html, button, data) => ({
  *   done; jsPsych waits for it before the next trial, so a response is on disk before the next one can be given
  * @param {() => void} p.onDeclined
  * @param {boolean} [p.touch] a touch screen: "tap", no keys
+ * @param {boolean} [p.kiosk] a museum kiosk: the visitor consent (kiosk.consentText, else the built-in one, which asks no age)
  */
-export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDeclined, touch = false }) {
+export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDeclined, touch = false, kiosk = false }) {
+  const lang = language();
   const isDone = (step) => session.completed.includes(step);
+  // A study text in its own language (lang attribute), else the built-in text of `key`.
+  const textHtml = (text, key) => {
+    const shown = studyTextIn(text, lang);
+    if (!shown) return paragraphsHtml(t(key));
+    return shown.language ? `<div lang="${escapeHtml(shown.language)}">${paragraphsHtml(shown.text)}</div>` : paragraphsHtml(shown.text);
+  };
+  const title = studyText(config.title, lang, t('study:defaultTitle'));
   const timeline = [];
   const after = (step) => (data) => onStepDone(step, data);
 
   if (!isDone('consent')) {
     timeline.push({
       type: HtmlButtonResponsePlugin,
-      stimulus: `<div class="study-page"><h2>${escapeHtml(config.title)}</h2>${paragraphsHtml(config.consentText ?? DEFAULT_CONSENT)}</div>`,
-      choices: ['I agree — continue', 'I do not agree'],
+      stimulus: `<div class="study-page"><h2>${escapeHtml(title)}</h2>${kiosk
+        ? textHtml(config.kiosk.consentText, 'kiosk:consent') : textHtml(config.consentText, 'study:consent.text')}</div>`,
+      choices: [t('study:consent.agree'), t('study:consent.decline')],
       button_html: (choice, i) => `<button type="button" class="jspsych-btn ${i === 0 ? 'study-primary' : 'study-secondary'}">${escapeHtml(choice)}</button>`,
       data: { trial_id: 'consent', trial_kind: 'consent' },
       on_finish: async (data) => {
@@ -50,19 +60,19 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       },
     });
   }
-  const tests = session.plan.filter((t) => t.kind !== TrialKind.PRACTICE);
+  const tests = session.plan.filter((planned) => planned.kind !== TrialKind.PRACTICE);
   if (!isDone('instructions')) {
-    const rounds = `<p class="muted">${config.practice ? 'First, one practice round. Then ' : ''}${tests.length} rounds.</p>`;
-    const html = config.instructionsText ? `<h2>How it works</h2>${paragraphsHtml(config.instructionsText)}${rounds}` : `<h2>How it works</h2>
-      <p>You will see three dancers. The one in the <strong>middle</strong> is the original dance.
-      The dancers on the left (A) and on the right (B) try to copy it, each in its own way.</p>
-      <p>Watch them — each dance plays ${config.playsPerTrial === 1 ? 'once' : `${config.playsPerTrial} times`}, and you can replay it as often as you like — then choose the side
-      that moves <strong>most like the original</strong>.</p>
-      <p>${touch ? 'Tap the large button under the side you choose.' : 'Answer with the large buttons, or with the keys <kbd>F</kbd> (left) and <kbd>J</kbd> (right).'}
-      ${config.watchBeforeAnswer ? 'The buttons work once the dance has played through once.' : ''}
-      There are no right or wrong answers; go with your impression.</p>${rounds}`;
+    const rounds = `<p class="muted">${escapeHtml(t(config.practice ? 'study:instructions.roundsWithPractice' : 'study:instructions.rounds', { n: tests.length }))}</p>`;
+    const plays = config.playsPerTrial === 1 ? t('study:instructions.playsOnce') : t('study:instructions.playsTimes', { n: config.playsPerTrial });
+    // The built-in instructions are ours (markup in the catalogue); a study's own are shown as text.
+    const html = config.instructionsText ? `<h2>${escapeHtml(t('study:instructions.title'))}</h2>${textHtml(config.instructionsText)}${rounds}` : `<h2>${escapeHtml(t('study:instructions.title'))}</h2>
+      <p>${t('study:instructions.threeDancers')}</p>
+      <p>${t('study:instructions.watch', { plays: escapeHtml(plays) })}</p>
+      <p>${escapeHtml(t(touch ? 'study:instructions.answerTouch' : 'study:instructions.answerKeys'))}
+      ${config.watchBeforeAnswer ? escapeHtml(t('study:instructions.watchFirst')) : ''}
+      ${escapeHtml(t('study:instructions.noWrongAnswers'))}</p>${rounds}`;
     timeline.push(page(html,
-    'Start', { trial_id: 'instructions', trial_kind: 'instructions' }));
+      t('study:instructions.start'), { trial_id: 'instructions', trial_kind: 'instructions' }));
     timeline[timeline.length - 1].on_finish = after('instructions');
   }
 
@@ -82,7 +92,8 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       plays: config.playsPerTrial,
       response_after_plays: config.watchBeforeAnswer ? 1 : 0,
       key_hints: !touch,
-      prompt: `${planned.kind === TrialKind.PRACTICE ? 'Practice: which' : 'Which'} side moves most like the original in the middle?${touch ? ' Tap it.' : ''}`,
+      prompt: t(`study:trial.${planned.kind === TrialKind.PRACTICE ? 'practicePrompt' : 'prompt'}${touch ? 'Touch' : ''}`),
+      original_label: t('study:trial.original'),
       data: {
         trial_id: planned.trial_id, trial_number: planned.trial_number, trial_kind: planned.kind,
         is_practice: planned.kind === TrialKind.PRACTICE, is_attention_check: planned.kind === TrialKind.ATTENTION,
@@ -98,16 +109,19 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       },
     });
     if (planned.kind === TrialKind.PRACTICE) {
-      timeline.push(page(`<h2>That was the practice</h2><p>Now the ${tests.length} real rounds. Take your time with each.</p>`,
-        'Continue', { trial_id: 'after-practice', trial_kind: 'instructions' }));
+      timeline.push(page(`<h2>${escapeHtml(t('study:practiceDone.title'))}</h2><p>${escapeHtml(t('study:practiceDone.text', { n: tests.length }))}</p>`,
+        t('study:continue'), { trial_id: 'after-practice', trial_kind: 'instructions' }));
       timeline[timeline.length - 1].on_finish = after('after-practice');
     }
   }
   if (config.askWhatLookedAt && !isDone('question')) {
     timeline.push({
       type: ChoiceQuestionPlugin,
-      question: 'What did you look at to decide? Tick all that apply.',
+      question: t('study:question.text'),
       options: LOOKED_AT_OPTIONS,
+      option_labels: LOOKED_AT_KEYS.map((key) => t(`study:question.${key}`)),
+      other_label: t('study:question.other'),
+      button_label: t('study:continue'),
       data: { trial_id: 'question', trial_kind: 'question' },
       on_finish: after('question'),
     });

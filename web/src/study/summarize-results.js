@@ -1,6 +1,7 @@
 // The study's results from its stored trials: per sequence and in total, how many test trials chose the
 // keypose-based reconstruction, the exact binomial test against chance, response times, and the participants
 // excluded for failing the attention check (their trials are not counted).
+import { t } from '../i18n/i18n.js';
 import { binomialTestTwoSided } from './binomial-test.js';
 
 const median = (values) => {
@@ -30,7 +31,8 @@ export function summarizeResults(rows) {
   const failed = new Map();
   for (const r of rows) {
     if (r.trial_kind === 'attention' && r.attention_passed === false) {
-      failed.set(sessionOf(r), { participant_id: r.participant_id, session_id: r.session_id, reason: `chose the ${r.chosen_method} side in the attention check` });
+      failed.set(sessionOf(r), { participant_id: r.participant_id, session_id: r.session_id,
+        reason: t('study:results.failedCheck', { method: t(`study:methods.${r.chosen_method}`) }) });
     }
   }
   const counted = rows.filter((r) => r.trial_kind === 'test' && r.response_side && !failed.has(sessionOf(r)));
@@ -42,7 +44,7 @@ export function summarizeResults(rows) {
   }
   const sequences = [...bySequence.entries()]
     .sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))
-    .map(([id, s]) => ({ id, ...summarize(s.rows, `${s.take} · ${s.dims} dims`) }));
+    .map(([id, s]) => ({ id, ...summarize(s.rows, t('study:results.sequenceLabel', { take: s.take, dims: s.dims })) }));
   // Pooled over performers: one condition per approach × dimensions (the factors the study varies).
   const byCondition = new Map();
   for (const r of counted) {
@@ -53,11 +55,12 @@ export function summarizeResults(rows) {
   }
   const conditions = [...byCondition.values()]
     .sort((a, b) => a.approach - b.approach || a.dimensions - b.dimensions)
-    .map((c) => ({ id: `${c.approach}/${c.dimensions}`, approach: c.approach, dimensions: c.dimensions, ...summarize(c.rows, `approach ${c.approach} · ${c.dimensions} dims`) }));
+    .map((c) => ({ id: `${c.approach}/${c.dimensions}`, approach: c.approach, dimensions: c.dimensions,
+      ...summarize(c.rows, t('study:results.conditionLabel', { approach: c.approach, dims: c.dimensions })) }));
   return {
     sequences,
     conditions,
-    total: summarize(counted, 'Total'),
+    total: summarize(counted, t('study:results.total')),
     participants: new Set(counted.map(sessionOf)).size,
     excluded: [...failed.values()],
   };

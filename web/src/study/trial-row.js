@@ -10,6 +10,8 @@ export const TRIAL_COLUMNS = Object.freeze([
   'looked_at', 'kiosk', 'app_version', 'user_agent', 'saved_at',
   // Added with study folders and collection targets (after the older columns, so old analyses still read).
   'stimulus_file', 'dimensions', 'row_id', 'delivered_at',
+  // The language the participant saw the study in ("en", "ja"); every other column is the same in every language.
+  'language',
 ]);
 
 // jsPsych's node id says nothing a researcher needs; html-button-response's `stimulus` is the page's own HTML.
