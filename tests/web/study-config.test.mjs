@@ -81,3 +81,39 @@ test('the schema file on disk is the one the parser uses, and every property doc
     assert.ok(property.default !== undefined || property.description, `${key} has neither a default nor a description`);
   }
 });
+
+test('a study text may be one string or one text per language, in the title, consent, instructions, end text and kiosk consent', () => {
+  const r = parseStudyConfig({
+    schemaVersion: 1, id: 'texts', title: { en: 'Dance', ja: '踊り' }, consentText: 'One text for all', instructionsText: { ja: '説明' },
+    finishedText: { en: 'Bye' }, kiosk: { enabled: true, consentText: { en: 'Welcome', ja: 'ようこそ' } },
+  });
+  assert.ok(r.ok, r.errors?.map((e) => e.message).join('\n'));
+  assert.deepEqual(r.config.title, { en: 'Dance', ja: '踊り' });
+  assert.equal(r.config.consentText, 'One text for all');
+  assert.deepEqual(r.config.kiosk.consentText, { en: 'Welcome', ja: 'ようこそ' });
+  // Without a title the page shows its built-in one in the participant's language: no English default is filled in.
+  assert.equal(parseStudyConfig({ schemaVersion: 1, id: 'x' }).config.title, undefined);
+});
+
+test('a study text of a wrong shape is told by its field: not text, an unknown language, a language that is not text, none given, too long', () => {
+  const wrong = (fields) => messages(parseStudyConfig({ schemaVersion: 1, id: 'a', ...fields }));
+  assert.deepEqual(wrong({ consentText: 42 }), ['consentText must be text or an object with one text per language ("en", "ja"), got 42']);
+  assert.deepEqual(wrong({ title: ['Dance'] }), ['title must be text or an object with one text per language ("en", "ja"), got ["Dance"]']);
+  assert.deepEqual(wrong({ instructionsText: { en: 'Hi', fr: 'Salut' } }), ['instructionsText.fr is not a known field (known: en, ja)']);
+  assert.deepEqual(wrong({ title: { ja: 3 } }), ['title.ja must be text, got 3']);
+  assert.deepEqual(wrong({ kiosk: { consentText: {} } }),
+    ['kiosk.consentText gives no text in any language: give "en" or "ja" (or one text for every language), or leave it out']);
+  assert.deepEqual(wrong({ finishedText: { en: '  ', ja: '' } }),
+    ['finishedText gives no text in any language: give "en" or "ja" (or one text for every language), or leave it out']);
+  assert.deepEqual(wrong({ title: { en: 'x'.repeat(201) } }), ['title.en must be at most 200 characters long, got 201']);
+});
+
+test('the schema file describes both shapes of a study text (one string, or one per language)', () => {
+  const file = JSON.parse(fs.readFileSync(new URL('../../shared/study-schema.json', import.meta.url), 'utf8'));
+  for (const name of ['shortText', 'longText']) {
+    assert.deepEqual(file.$defs[name].anyOf.map((b) => b.type), ['string', 'object'], name);
+    assert.deepEqual(Object.keys(file.$defs[name].anyOf[1].properties), ['en', 'ja'], name);
+  }
+  assert.equal(studySchema.properties.consentText.$ref, '#/$defs/longText');
+  assert.equal(studySchema.properties.kiosk.properties.consentText.$ref, '#/$defs/longText');
+});

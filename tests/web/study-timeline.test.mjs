@@ -8,6 +8,7 @@ const { parseStudyConfig } = await import('../../web/src/study/study-config.js')
 const { newSession } = await import('../../web/src/study/study-session.js');
 const { buildStudyTimeline } = await import('../../web/src/study/study-timeline.js');
 const { AbMotionPlugin } = await import('../../web/src/study/plugin-ab-motion.js');
+const { setLanguage } = await import('../../web/src/i18n/i18n.js');
 
 // Distinct motions per take, dimensions and method, so that each side's array says what it is.
 function fakeStimuli() {
@@ -25,12 +26,13 @@ function fakeStimuli() {
   };
 }
 
-const setup = (fields = {}) => {
+const setup = (fields = {}, { touch = false, kiosk = false } = {}) => {
   const { config } = parseStudyConfig({ schemaVersion: 1, id: 't', repetitions: 2, dimensions: [2, 3], ...fields });
-  const session = newSession(config, { identity: null, kiosk: false, performerCount: 2 });
+  const session = newSession(config, { identity: null, kiosk, performerCount: 2 });
   const stored = [];
   const timeline = buildStudyTimeline({
     config, session, stimuli: fakeStimuli(), onStepDone: async (step, data) => stored.push({ step, data }), onDeclined: () => stored.push('declined'),
+    touch, kiosk,
   });
   return { config, session, timeline, stored };
 };
@@ -93,4 +95,40 @@ test('without practice and question, the timeline is consent, instructions and t
   const { timeline, session } = setup({ practice: false, askWhatLookedAt: false, attentionCheck: false });
   assert.deepEqual(timeline.map((t) => t.data.trial_id), ['consent', 'instructions', ...session.plan.map((t) => t.trial_id)]);
   assert.ok(session.plan.every((t) => t.kind === 'test'));
+});
+
+// Everything the participant reads on a step: the page's HTML, the buttons, the prompt, the question and its options.
+const shown = (step) => [step.stimulus, ...(step.choices ?? []), step.prompt, step.question, ...(step.option_labels ?? [])].filter(Boolean).join('\n');
+
+test('a kiosk asks its visitors for consent without asking their age; online, the built-in consent asks for 18 or older', () => {
+  assert.match(shown(setup().timeline[0]), /18 or older/);
+  const visitor = shown(setup({}, { kiosk: true }).timeline[0]);
+  assert.doesNotMatch(visitor, /18|older|adult/);
+  assert.match(visitor, /Would you like to take part\?/);
+  const own = shown(setup({ kiosk: { enabled: true, consentText: 'Our museum asks you kindly.' } }, { kiosk: true }).timeline[0]);
+  assert.match(own, /Our museum asks you kindly\./);
+});
+
+test('on a touch screen no step names a key; with a keyboard the instructions and buttons do', () => {
+  const keyNames = /\b[FJ]\b|\bkeys?\b|←|→/;
+  assert.ok(setup({}, { touch: true }).timeline.every((step) => !keyNames.test(shown(step))));
+  assert.match(shown(setup().timeline[1]), /keys F \(left\) and J \(right\)/);
+  assert.ok(setup({}, { touch: true }).timeline.filter((step) => step.type === AbMotionPlugin).every((step) => step.key_hints === false));
+});
+
+test('in Japanese the built-in texts are Japanese and the study\'s texts are its Japanese ones, marked lang="ja"; the question still records the English option', async () => {
+  await setLanguage('ja');
+  try {
+    const { timeline } = setup({ title: { en: 'Dance', ja: '踊り' }, instructionsText: { en: 'Watch closely.', ja: 'よく見てください。' } });
+    assert.match(shown(timeline[0]), /<h2>踊り<\/h2>/);
+    assert.match(shown(timeline[0]), /18歳以上/);
+    assert.deepEqual(timeline[0].choices, ['同意して進む', '同意しない']);
+    assert.match(shown(timeline[1]), /<div lang="ja"><p>よく見てください。<\/p><\/div>/);
+    assert.doesNotMatch(shown(timeline[1]), /Watch closely/);
+    const question = timeline.at(-1);
+    assert.equal(question.option_labels[0], '手と腕');
+    assert.equal(question.options[0], 'Hands and arms');
+  } finally {
+    await setLanguage('en');
+  }
 });

@@ -38,9 +38,16 @@ const firstPerRowId = (rows) => {
 export async function renderOwnerView(container, { config, performers, store, core, source, baseUrl, onUse, onClose }) {
   container.replaceChildren();
   const head = el('div', undefined, 'owner-head');
-  head.append(el('h2', t('study:owner.heading', { id: config.id })));
+  // The study's id and performers' names are the owner's words, the same in every language.
+  const id = el('span', config.id);
+  id.translate = false;
+  const heading = el('h2');
+  heading.append(el('span'), id);
+  head.append(heading);
   const names = performers.filter((p) => !config.stimuli.performers || config.stimuli.performers.includes(p.index)).map((p) => p.name);
   const summary = el('p', undefined, 'muted owner-study');
+  const namesShown = el('span', names.join(', '));
+  namesShown.translate = false;
   const close = el('button', t('study:owner.back'));
   close.type = 'button';
   close.addEventListener('click', onClose);
@@ -65,9 +72,9 @@ export async function renderOwnerView(container, { config, performers, store, co
 
   // Redrawn on a language switch (the texts with values); the designer redraws itself.
   const retell = () => {
-    head.firstChild.textContent = t('study:owner.heading', { id: config.id });
-    summary.textContent = t(config.stimuli.source === 'file' ? 'study:owner.summaryTakes' : 'study:owner.summaryDemo',
-      { names: names.join(', '), dims: config.dimensions.join(', '), approach: config.approach, source: t(`study:owner.from.${source}`) });
+    heading.firstChild.textContent = `${t('study:owner.label')} · `;
+    summary.replaceChildren(`${t(config.stimuli.source === 'file' ? 'study:owner.takes' : 'study:owner.demoPerformers')}: `, namesShown,
+      ` · ${t('study:owner.summary', { dims: config.dimensions.join(', '), approach: config.approach, source: t(`study:owner.from.${source}`) })}`);
     close.textContent = t('study:owner.back');
   };
   retell();

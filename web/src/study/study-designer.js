@@ -159,7 +159,9 @@ export function renderStudyDesigner(container, options) {
   const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
   const performerBoxes = performers.map((p) => {
     const box = el('input', { type: 'checkbox', checked: chosen.has(p.index), value: String(p.index), name: 'performer' });
-    return { p, box, label: check(box, p.name) };
+    const label = check(box, p.name);
+    label.translate = false;  // a performer's name, as the take or the demo gives it
+    return { p, box, label };
   });
 
   const errors = el('pre', { className: 'designer-errors', role: 'alert' });
