@@ -117,3 +117,17 @@ test('the schema file describes both shapes of a study text (one string, or one 
   assert.equal(studySchema.properties.consentText.$ref, '#/$defs/longText');
   assert.equal(studySchema.properties.kiosk.properties.consentText.$ref, '#/$defs/longText');
 });
+
+test('the messages follow the page\'s language and still name the field as the file spells it', async () => {
+  const { setLanguage } = await import('../../web/src/i18n/i18n.js');
+  await setLanguage('ja');
+  try {
+    assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 1, id: 'a', repetitions: 0, consentText: 42 })), [
+      'repetitions は1〜10 の整数にしてください（値：0）',
+      'consentText はテキストまたは言語ごとのテキストを持つオブジェクト（"en", "ja"）にしてください（値：42）',
+    ]);
+  } finally {
+    await setLanguage('en');
+  }
+  assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 1, id: 'a', repetitions: 0 })), ['repetitions must be a whole number from 1 to 10, got 0']);
+});

@@ -1,9 +1,12 @@
 // Checks a value against the subset of JSON Schema that shared/study-schema.json uses (type, const, enum,
 // minimum/maximum, pattern, maxLength, items/minItems/maxItems/uniqueItems, properties/required/additionalProperties,
-// default, $ref to its own $defs, anyOf of branches of different types) and fills in the defaults. Every error names the field and says what is wrong and what was found.
+// default, $ref to its own $defs, anyOf of branches of different types) and fills in the defaults. Every error names the field and says what is wrong and what was found,
+// in the page's language (the field names and the values found are the file's own).
+import { t } from '../i18n/i18n.js';
+
 
 const describe = (value) => {
-  if (value === undefined) return 'nothing';
+  if (value === undefined) return t('study:schema.nothing');
   const text = JSON.stringify(value);
   return text.length > 60 ? `${text.slice(0, 57)}...` : text;
 };
@@ -17,15 +20,15 @@ const typeOk = {
   boolean: (v) => typeof v === 'boolean',
 };
 
-const typeName = { object: 'an object', array: 'a list', string: 'text', integer: 'a whole number', number: 'a number', boolean: 'true or false' };
-
-function range(schema) {
-  const hasMin = schema.minimum !== undefined;
-  const hasMax = schema.maximum !== undefined;
-  if (hasMin && hasMax) return ` from ${schema.minimum} to ${schema.maximum}`;
-  if (hasMin) return ` of at least ${schema.minimum}`;
-  if (hasMax) return ` of at most ${schema.maximum}`;
-  return '';
+// What a value must be: its type, with the range a number must lie in.
+function expected(schema) {
+  const kind = schema.type === 'integer' ? 'integer' : 'number';
+  const bounds = { min: schema.minimum, max: schema.maximum };
+  if ((schema.type === 'integer' || schema.type === 'number') && (schema.minimum !== undefined || schema.maximum !== undefined)) {
+    const which = schema.minimum === undefined ? 'AtMost' : schema.maximum === undefined ? 'AtLeast' : 'Between';
+    return t(`study:schema.${kind}${which}`, bounds);
+  }
+  return t(`study:schema.types.${schema.type}`);
 }
 
 /**
@@ -36,41 +39,42 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
   if (schema.anyOf) return validateAnyOf(value, schema.anyOf, path, root);
   const errors = [];
   const fail = (message) => errors.push({ path: path || '(the study)', message });
-  const label = path || 'the study';
+  const label = path || t('study:schema.theStudy');
+  const say = (key, values) => fail(t(`study:schema.${key}`, { field: label, ...values }));
 
   if (schema.const !== undefined && value !== schema.const) {
-    fail(`${label} must be ${describe(schema.const)}, got ${describe(value)}`);
+    say('mustBe', { expected: describe(schema.const), got: describe(value) });
     return { value, errors };
   }
   if (schema.enum && !schema.enum.includes(value)) {
-    fail(`${label} must be one of ${schema.enum.map(describe).join(', ')}, got ${describe(value)}`);
+    say('oneOf', { choices: schema.enum.map(describe).join(', '), got: describe(value) });
     return { value, errors };
   }
   if (schema.type && !typeOk[schema.type](value)) {
-    fail(`${label} must be ${typeName[schema.type]}${schema.type === 'integer' ? range(schema) : ''}, got ${describe(value)}`);
+    say('mustBe', { expected: expected(schema), got: describe(value) });
     return { value, errors };
   }
   if (typeof value === 'number' && ((schema.minimum !== undefined && value < schema.minimum)
     || (schema.maximum !== undefined && value > schema.maximum))) {
-    fail(`${label} must be a ${schema.type === 'integer' ? 'whole number' : 'number'}${range(schema)}, got ${describe(value)}`);
+    say('mustBe', { expected: expected(schema), got: describe(value) });
   }
   if (typeof value === 'string') {
     if (schema.maxLength !== undefined && value.length > schema.maxLength) {
-      fail(`${label} must be at most ${schema.maxLength} characters long, got ${value.length}`);
+      say('maxLength', { max: schema.maxLength, got: value.length });
     }
     if (schema.pattern && !new RegExp(schema.pattern, 'u').test(value)) {
-      fail(`${label} does not have the expected form (${schema.pattern}): ${describe(value)}`);
+      say('pattern', { pattern: schema.pattern, got: describe(value) });
     }
   }
   if (Array.isArray(value)) {
     if (schema.minItems !== undefined && value.length < schema.minItems) {
-      fail(`${label} must have at least ${schema.minItems} entr${schema.minItems === 1 ? 'y' : 'ies'}`);
+      say(schema.minItems === 1 ? 'minItemsOne' : 'minItems', { min: schema.minItems });
     }
     if (schema.maxItems !== undefined && value.length > schema.maxItems) {
-      fail(`${label} must have at most ${schema.maxItems} entries, got ${value.length}`);
+      say('maxItems', { max: schema.maxItems, got: value.length });
     }
     if (schema.uniqueItems && new Set(value.map((v) => JSON.stringify(v))).size !== value.length) {
-      fail(`${label} lists the same entry twice: ${describe(value)}`);
+      say('uniqueItems', { got: describe(value) });
     }
     if (schema.items) {
       value = value.map((item, i) => {
@@ -83,14 +87,14 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
   if (typeOk.object(value) && (schema.properties || schema.required)) {
     const out = {};
     for (const key of schema.required ?? []) {
-      if (value[key] === undefined) errors.push({ path: join(path, key), message: `${join(path, key)} is missing` });
+      if (value[key] === undefined) errors.push({ path: join(path, key), message: t('study:schema.missing', { field: join(path, key) }) });
     }
     for (const [key, item] of Object.entries(value)) {
       const sub = schema.properties?.[key];
       if (!sub) {
         if (schema.additionalProperties === false) {
           const known = Object.keys(schema.properties ?? {}).filter((k) => !k.startsWith('$')).join(', ');
-          errors.push({ path: join(path, key), message: `${join(path, key)} is not a known field (known: ${known})` });
+          errors.push({ path: join(path, key), message: t('study:schema.unknownField', { field: join(path, key), known }) });
         }
         continue;
       }
@@ -120,11 +124,11 @@ function resolveRef(ref, root) {
 function validateAnyOf(value, branches, path, root) {
   const branch = branches.find((b) => typeOk[b.type](value));
   if (branch) return validateAgainstSchema(value, branch, path, root);
-  const label = path || 'the study';
+  const label = path || t('study:schema.theStudy');
   const kinds = branches.map((b) => (b.type === 'object' && b.properties
-    ? `an object with one text per language (${Object.keys(b.properties).map((k) => `"${k}"`).join(', ')})`
-    : typeName[b.type]));
-  return { value, errors: [{ path: path || '(the study)', message: `${label} must be ${kinds.join(' or ')}, got ${describe(value)}` }] };
+    ? t('study:schema.textsPerLanguage', { languages: Object.keys(b.properties).map((k) => `"${k}"`).join(', ') })
+    : expected(b)));
+  return { value, errors: [{ path: path || '(the study)', message: t('study:schema.mustBe', { field: label, expected: kinds.join(t('study:schema.or')), got: describe(value) }) }] };
 }
 
 function join(path, key) {

@@ -1,6 +1,7 @@
 // The study file: parsed and checked against shared/study-schema.json (defaults filled in), the checks the
 // schema cannot express, and the study carried in a link (the URL hash, base64url of its JSON).
 import schema from '@shared/study-schema.json';
+import { t } from '../i18n/i18n.js';
 import { validateAgainstSchema } from './schema-validator.js';
 import { studyTextIn } from './study-text.js';
 
@@ -30,17 +31,17 @@ export function parseStudyConfig(value, known = {}) {
   if (count !== undefined) {
     config.stimuli.performers?.forEach((p, i) => {
       if (p >= count) {
-        errors.push({ path: `stimuli.performers[${i}]`, message: `stimuli.performers[${i}] is performer ${p}, but the stimuli have only ${count} (0 to ${count - 1})` });
+        errors.push({ path: `stimuli.performers[${i}]`, message: t('study:schema.noSuchPerformer', { field: `stimuli.performers[${i}]`, p, n: count, last: count - 1 }) });
       }
     });
   }
   const available = (config.stimuli.performers?.length ?? count ?? Infinity) * config.dimensions.length;
   if (config.sequences !== undefined && config.sequences > available) {
-    errors.push({ path: 'sequences', message: `sequences is ${config.sequences}, but the performers × dimensions give only ${available}` });
+    errors.push({ path: 'sequences', message: t('study:schema.tooManySequences', { n: config.sequences, available }) });
   }
   for (const field of ['completionUrl', 'postEndpoint']) {
     if (config[field] && !isHttpUrl(config[field])) {
-      errors.push({ path: field, message: `${field} must be an http(s) address, got ${JSON.stringify(config[field])}` });
+      errors.push({ path: field, message: t('study:schema.notHttp', { field, got: JSON.stringify(config[field]) }) });
     }
   }
   errors.push(...stimulusErrors(config), ...collectionErrors(config), ...textErrors(config));
@@ -50,28 +51,28 @@ export function parseStudyConfig(value, known = {}) {
 function stimulusErrors(config) {
   const { source, takes, precomputed } = config.stimuli;
   if (source === 'demo') {
-    if (precomputed) return [{ path: 'stimuli.precomputed', message: 'stimuli.precomputed is for source "file"; the demo makes its stimuli in the browser' }];
-    return takes ? [{ path: 'stimuli.takes', message: 'stimuli.takes is for source "file"; the demo makes its own takes' }] : [];
+    if (precomputed) return [{ path: 'stimuli.precomputed', message: t('study:schema.precomputedNeedsFile') }];
+    return takes ? [{ path: 'stimuli.takes', message: t('study:schema.takesNeedFile') }] : [];
   }
-  return takes ? [] : [{ path: 'stimuli.takes', message: 'stimuli.takes is missing: source "file" needs the take files of the study folder' }];
+  return takes ? [] : [{ path: 'stimuli.takes', message: t('study:schema.takesMissing') }];
 }
 
 // An object of texts per language must give at least one text (an empty one would silently show nothing).
 function textErrors(config) {
   return STUDY_TEXT_FIELDS.filter((field) => typeof fieldAt(config, field) === 'object' && !studyTextIn(fieldAt(config, field), 'en'))
-    .map((field) => ({ path: field, message: `${field} gives no text in any language: give "en" or "ja" (or one text for every language), or leave it out` }));
+    .map((field) => ({ path: field, message: t('study:schema.noText', { field }) }));
 }
 
 function collectionErrors(config) {
   const c = config.collection;
   if (config.postEndpoint && c.target !== 'browser' && c.target !== 'post') {
-    return [{ path: 'postEndpoint', message: `postEndpoint is set, but collection.target is "${c.target}": use one of them` }];
+    return [{ path: 'postEndpoint', message: t('study:schema.endpointAndTarget', { target: c.target }) }];
   }
   if (c.target === 'post' && !isHttpUrl(c.endpoint)) {
-    return [{ path: 'collection.endpoint', message: `collection.endpoint must be an http(s) address for target "post", got ${JSON.stringify(c.endpoint)}` }];
+    return [{ path: 'collection.endpoint', message: t('study:schema.postEndpointNotHttp', { got: JSON.stringify(c.endpoint) }) }];
   }
   if (c.target === 'datapipe' && !c.experimentId) {
-    return [{ path: 'collection.experimentId', message: 'collection.experimentId is missing: target "datapipe" needs the experiment id DataPipe gave you' }];
+    return [{ path: 'collection.experimentId', message: t('study:schema.experimentIdMissing') }];
   }
   return [];
 }
@@ -88,7 +89,7 @@ export function parseStudyJson(text, known) {
   try {
     value = JSON.parse(text);
   } catch (error) {
-    return { ok: false, errors: [{ path: '(the file)', message: `the study file is not valid JSON: ${error.message}` }] };
+    return { ok: false, errors: [{ path: '(the file)', message: t('study:schema.notJson', { reason: error.message }) }] };
   }
   return parseStudyConfig(value, known);
 }
