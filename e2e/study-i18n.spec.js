@@ -6,6 +6,7 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import { englishLeft } from './support/english-left.js';
 import { watchStudyPage } from './support/study-pages.js';
+import { studyShot } from './support/study-shots.js';
 
 const studyLink = (study, query = '') => `/study.html${query}#study=${Buffer.from(JSON.stringify({ schemaVersion: 1, ...study })).toString('base64url')}`;
 const ready = (page) => expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
@@ -130,6 +131,8 @@ test('a touch kiosk names no keys, has the language switch and the attract loop 
   await expect(page.locator('#language-select')).toBeVisible();
   await expectNoEnglish(page, 'the kiosk welcome');
   expect(await page.locator('body').innerText()).not.toMatch(KEY_NAMES);
+  await page.waitForTimeout(800);  // the loop a little way in
+  await page.screenshot({ path: studyShot('study-kiosk-welcome-ja.png') });
 
   // A visitor who reads English switches, taps the dancers, and meets a consent that asks no age.
   await page.locator('#language-select').selectOption('en');
