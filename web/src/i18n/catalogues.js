@@ -3,6 +3,8 @@
 // A node test holds every language to English's keys and placeholders.
 import enCommon from './locales/en/common.json' with { type: 'json' };
 import jaCommon from './locales/ja/common.json' with { type: 'json' };
+import enLearn from './locales/en/learn.json' with { type: 'json' };
+import jaLearn from './locales/ja/learn.json' with { type: 'json' };
 import enKiosk from './locales/en/kiosk.json' with { type: 'json' };
 import jaKiosk from './locales/ja/kiosk.json' with { type: 'json' };
 import enStudy from './locales/en/study.json' with { type: 'json' };
@@ -13,6 +15,6 @@ export const LANGUAGES = ['en', 'ja'];
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {
-  en: { common: enCommon, study: enStudy, kiosk: enKiosk },
-  ja: { common: jaCommon, study: jaStudy, kiosk: jaKiosk },
+  en: { common: enCommon, learn: enLearn, study: enStudy, kiosk: enKiosk },
+  ja: { common: jaCommon, learn: jaLearn, study: jaStudy, kiosk: jaKiosk },
 };

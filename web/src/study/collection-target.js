@@ -39,6 +39,10 @@ export function jatosTarget(jatos) {
 // The plugin is loaded only for a DataPipe study (it brings jsPsych's page code along).
 const pipeSave = async (...args) => (await import('@jspsych-contrib/plugin-pipe')).default.saveData(...args);
 
+// DataPipe's reply when the file (this row) is on the OSF already: the row was stored by an earlier try.
+// Its API renamed OSF_FILE_EXISTS to FILE_EXISTS; a 202 (queued for upload) has error null and counts as stored.
+const DATAPIPE_ALREADY_STORED = new Set(['OSF_FILE_EXISTS', 'FILE_EXISTS']);
+
 export function dataPipeTarget(experimentId, saveData = pipeSave) {
   return {
     kind: 'datapipe',
@@ -46,7 +50,9 @@ export function dataPipeTarget(experimentId, saveData = pipeSave) {
       for (const row of rows) {
         const result = await saveData(experimentId, `${row.row_id.replace(/[^\w.-]+/g, '_')}.json`, JSON.stringify(row));
         if (result instanceof Error) throw new Error(t('study:delivery.dataPipeUnreachable', { reason: result.message }));
-        if (result?.error && !/exist/i.test(String(result.error))) throw new Error(t('study:delivery.dataPipeRefused', { reason: result.error }));
+        if (result?.error && !DATAPIPE_ALREADY_STORED.has(String(result.error))) {
+          throw new Error(t('study:delivery.dataPipeRefused', { reason: `${result.error}${result.message ? ` (${result.message})` : ''}` }));
+        }
       }
     },
   };
