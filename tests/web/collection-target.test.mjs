@@ -36,8 +36,12 @@ test('the DataPipe target writes one file per row_id; a network error (which the
   }).send(rows);
   assert.deepEqual(files, [['abc123XYZ', 'st_p_s_t1-0-k3.json', 812], ['abc123XYZ', 'st_p_s_t2-1-k3.json', 640]]);
   await assert.rejects(dataPipeTarget('abc123XYZ', async () => new TypeError('Failed to fetch')).send(rows), /could not be reached \(Failed to fetch\)/);
-  await assert.rejects(dataPipeTarget('abc123XYZ', async () => ({ error: 'INVALID_EXPERIMENT_ID' })).send(rows), /refused the answer: INVALID_EXPERIMENT_ID/);
-  await dataPipeTarget('abc123XYZ', async () => ({ error: 'FILE_ALREADY_EXISTS' })).send(rows);
+  await assert.rejects(dataPipeTarget('abc123XYZ', async () => ({ error: 'EXPERIMENT_NOT_FOUND' })).send(rows), /EXPERIMENT_NOT_FOUND/);
+  // DataPipe's codes for "that file is there already" (renamed in 2026), and its 202 "queued" reply.
+  await dataPipeTarget('abc123XYZ', async () => ({ error: 'OSF_FILE_EXISTS' })).send(rows);
+  await dataPipeTarget('abc123XYZ', async () => ({ error: 'FILE_EXISTS' })).send(rows);
+  await dataPipeTarget('abc123XYZ', async () => ({ error: null, message: 'Data received. OSF upload will be retried automatically.' })).send(rows);
+  await assert.rejects(dataPipeTarget('abc123XYZ', async () => ({ error: 'FILE_ALREADY_EXISTS_NOT_A_CODE' })).send(rows));
 });
 
 test('the older postEndpoint is a "post" collection, and naming both a postEndpoint and another target is an error', () => {
