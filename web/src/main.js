@@ -10,6 +10,8 @@ import { CoreClient } from './core/core-client.js';
 import { CoreMessage } from './core/messages.js';
 import { loadDemo } from './demo.js';
 import { download, safeFileName } from './export/download.js';
+import { mountExhibit } from './exhibit/exhibit-mode.js';
+import { exhibitFromUrl, loadExhibitSettings } from './exhibit/exhibit-settings.js';
 import { keyposeSheet } from './export/keypose-sheet.js';
 import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
@@ -39,12 +41,14 @@ const $ = (id) => document.getElementById(id);
 translateElements(document);
 mountLanguageSwitch($('language-select'));
 
+const exhibitSettings = loadExhibitSettings();
+const exhibit = exhibitFromUrl(new URLSearchParams(location.search), exhibitSettings);
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
 core.onRestart = (reason) => state.report('warning', `${reason[0].toUpperCase()}${reason.slice(1)}. The analysis worker was restarted; your takes and settings are kept.`);
 const clock = new PlaybackClock();
 const player = new Player(state, clock);
-persistKeyposeOptions(state);
+if (!exhibit.on) persistKeyposeOptions(state);  // an exhibit keeps no visitor's settings: it starts from the owner's
 const beatKeeper = new BeatEditKeeper(state);
 const metronome = new Metronome(state, clock);
 
@@ -124,11 +128,15 @@ $('demo-button').addEventListener('click', () => loadDemo({ state, core, player,
 window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener };
 window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
-mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
+const viewTabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
   studio: { elements: [$('stage').parentElement] },
   lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
   style: { elements: [$('style-view')], setVisible: (visible) => window.keyposeStudio.style?.setVisible(visible) },
 });
+
+if (exhibit.on) {
+  window.keyposeStudio.exhibit = mountExhibit({ state, core, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds });
+}
 
 loadDemo({ state, core, player, analyseMusic }).then(() => {
   document.body.dataset.ready = 'true';

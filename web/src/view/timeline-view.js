@@ -1,7 +1,8 @@
 // The timeline under the 3D view. Top lane: the music's onset curve and the beats (red), which can be corrected
 // here (drag a beat, double-click to add one, right-click or alt-click one to remove it). Bottom lane: the
 // selected take's global and local energy with the prime thresholds (dashed), candidates (grey ticks: global
-// above, local below) and keyposes (green). Click or drag elsewhere to scrub; the wheel zooms around the pointer.
+// above, local below) and keyposes (green). Click or drag elsewhere to scrub; the wheel zooms around the pointer,
+// and so do two fingers pinching (the canvas takes every touch: touch-action none, so a drag never pans or goes back).
 // Reads the state; seeking and beat corrections go out through onSeek and onEditBeats.
 import { StateEvent } from '../app-state.js';
 import { addBeat, moveBeat, nearestBeat, removeBeat } from '../beats/beat-grid-edits.js';
@@ -29,9 +30,23 @@ export class TimelineView {
     new ResizeObserver(() => this.draw()).observe(canvas);
 
     let scrubbing = false;
+    const touches = new Map();  // pointerId → clientX of each finger down
+    let pinch = null;           // {distance, centre} of the last two-finger move
+    const fingerSpread = () => {
+      const [a, b] = [...touches.values()];
+      return { distance: Math.max(1, Math.abs(a - b)), centre: (a + b) / 2 };
+    };
     canvas.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
       canvas.setPointerCapture(e.pointerId);
+      if (e.pointerType === 'touch') touches.set(e.pointerId, e.clientX);
+      if (touches.size === 2) {  // a second finger: the gesture is a pinch, not a scrub or a beat drag
+        scrubbing = false;
+        this.dragBeat = null;
+        this.preview = null;
+        pinch = fingerSpread();
+        return;
+      }
       const beat = this.beatUnder(e);
       if (beat >= 0 && e.altKey) {
         this.onEditBeats(removeBeat(this.state.beats, beat));
@@ -43,7 +58,14 @@ export class TimelineView {
       }
     });
     canvas.addEventListener('pointermove', (e) => {
-      if (this.dragBeat) {
+      if (touches.has(e.pointerId)) touches.set(e.pointerId, e.clientX);
+      if (pinch && touches.size === 2) {
+        const now = fingerSpread();
+        this.zoomAround(now.centre, pinch.distance / now.distance);
+        pinch = now;
+      } else if (pinch) {
+        // one finger of a pinch lifted: the other does nothing until it lifts too
+      } else if (this.dragBeat) {
         this.preview = moveBeat(this.dragBeat.grid, this.dragBeat.index, this.timeAt(e.clientX));
         this.draw();
       } else if (scrubbing) {
@@ -52,12 +74,20 @@ export class TimelineView {
         canvas.style.cursor = this.beatUnder(e) >= 0 ? 'ew-resize' : 'pointer';
       }
     });
-    canvas.addEventListener('pointerup', () => {
+    const release = (e, cancelled) => {
+      touches.delete(e.pointerId);
+      if (pinch) {
+        if (!touches.size) pinch = null;
+        return;
+      }
       scrubbing = false;
-      if (this.dragBeat && this.preview) this.onEditBeats(this.preview);
+      if (this.dragBeat && this.preview && !cancelled) this.onEditBeats(this.preview);
       this.dragBeat = null;
       this.preview = null;
-    });
+      if (cancelled) this.draw();
+    };
+    canvas.addEventListener('pointerup', (e) => release(e, false));
+    canvas.addEventListener('pointercancel', (e) => release(e, true));
     canvas.addEventListener('dblclick', (e) => {
       if (!this.inBeatLane(e) || !this.state.beats || this.beatUnder(e) >= 0) return;
       this.onEditBeats(addBeat(this.state.beats, this.timeAt(e.clientX)));
@@ -112,10 +142,14 @@ export class TimelineView {
 
   zoom(e) {
     e.preventDefault();
+    this.zoomAround(e.clientX, Math.exp(e.deltaY * 0.002));
+  }
+
+  /** Scales the visible span by `factor` (> 1 shows more), keeping the time under `clientX` in place. */
+  zoomAround(clientX, factor) {
     const duration = this.state.duration || 1;
     const [a, b] = this.visible();
-    const at = this.timeAt(e.clientX);
-    const factor = Math.exp(e.deltaY * 0.002);
+    const at = this.timeAt(clientX);
     const span = Math.min(duration, Math.max(0.5, (b - a) * factor));
     const start = Math.min(Math.max(0, at - ((at - a) / (b - a)) * span), duration - span);
     this.view = span >= duration ? [0, 0] : [start, start + span];

@@ -1,0 +1,29 @@
+// Every visitor starts from the owner's choices: the keypose settings, the view tab, the eigen dimensions, the
+// camera, the first performer at the start of the dance at normal speed. Applied when the exhibit opens and at
+// every idle reset, so nothing a visitor changed is left for the next one.
+import { DEFAULT_KEYPOSE_OPTIONS } from '../app-state.js';
+import { validKeyposeOptions } from '../settings-store.js';
+
+/**
+ * @param {{state, player, stage, viewTabs: {show: (name: string) => void}, panel: {setDims: (d: number) => void}}} context
+ * @param {{tab: string, dims: number, keyposeOptions: object}} start the owner's stored start (exhibit-settings.js)
+ */
+export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start) {
+  if (state.playing) player.pause();
+  player.setSpeed(1);
+  const options = { ...DEFAULT_KEYPOSE_OPTIONS, ...validKeyposeOptions(start.keyposeOptions) };
+  const changed = Object.keys(options).some((k) => options[k] !== state.keyposeOptions[k]);
+  if (changed) state.setKeyposeOptions(options);
+  if (state.takes.length && state.selectedTakeId !== state.takes[0].id) state.select(state.takes[0].id);
+  if (state.compareTakeId !== null) state.setCompare(null);
+  player.seek(0);
+  panel.setDims(start.dims);
+  viewTabs.show(start.tab);
+  stage.frameAll();
+}
+
+/** What is on screen now as a start the owner can store. */
+export function currentStart({ state, panel }) {
+  const tab = document.querySelector('.view-tabs [aria-pressed="true"]')?.dataset.view ?? 'studio';
+  return { tab, dims: panel.dims(), keyposeOptions: { ...state.keyposeOptions } };
+}
