@@ -65,7 +65,7 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
   const leave = element('a', 'exhibit-owner-leave button', { text: 'exhibit:owner.leave' });
   leave.href = `${location.pathname}?exhibit=0`;
 
-  const store_ = (messageKey) => {
+  const saveDraft = (messageKey) => {
     draft.enabled = enabled.checked;
     draft.allowFiles = files.checked;
     const seconds = Number(idle.value);
