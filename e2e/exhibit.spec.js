@@ -94,17 +94,19 @@ for (const size of SIZES) {
 
     test("a visitor's changes are gone after the idle reset and after a reload", async ({ page }) => {
       // A longer idle time than the other tests: the visitor's steps must fit in it on a busy machine.
-      await openExhibit(page, 'exhibit=1&idle=8');
+      await openExhibit(page, 'exhibit=1&idle=12');
       const dims = page.locator('input[name="exhibit-dims"]');
       await expect(dims).toHaveValue('3');
       // A visitor arrives (the tap that ends the attract loop), then moves the slider.
-      await expect(page.locator('body')).toHaveAttribute('data-attract', 'on', { timeout: 8000 + 2000 });
+      await expect(page.locator('body')).toHaveAttribute('data-attract', 'on', { timeout: 12_000 + 3000 });
       await tapCentre(page);
       await dims.fill('5');
       await expect(page.locator('.view-tabs [data-view="lowdim"]')).toHaveAttribute('aria-pressed', 'true');
       await expect(page.locator('#lowdim-view input[name="lowdim-dims"]')).toHaveValue('5');
       await page.evaluate(() => window.keyposeStudio.player.seek(20));
-      await expect(page.locator('body')).toHaveAttribute('data-attract', 'on', { timeout: 8000 + 2000 });
+      // Still the visitor's visit (the idle reset is yet to come).
+      expect(await page.evaluate(() => [document.body.dataset.attract, window.keyposeStudio.state.time])).toEqual(['off', 20]);
+      await expect(page.locator('body')).toHaveAttribute('data-attract', 'on', { timeout: 12_000 + 3000 });
       await expect(dims).toHaveValue('3');
       await expect(page.locator('.view-tabs [data-view="studio"]')).toHaveAttribute('aria-pressed', 'true');
       expect(await page.evaluate(() => window.keyposeStudio.state.time)).toBeLessThan(5);
