@@ -132,6 +132,7 @@ for (const size of SIZES) {
       await touchDrag(page, { x: from.x, y }, { x: from.x, y });  // a touch where the drag starts: the playhead goes there
       const start = await page.evaluate(() => window.keyposeStudio.state.time);
       await touchDrag(page, from, to);
+      expect(page.url(), 'a rightward drag must not take the browser back').toBe(url);  // without touch-action it does
       const end = await page.evaluate(() => window.keyposeStudio.state.time);
       const [a, b] = await page.evaluate(() => window.keyposeStudio.timeline.visible());
       const expected = ((to.x - from.x) / box.width) * (b - a);
