@@ -5,10 +5,12 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { c3dFile } from './support/c3d-fixture.js';
 import { englishLeft } from './support/english-left.js';
 
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const screenshots = path.join(repo, 'build/screenshots');
+const bodyModel = JSON.parse(fs.readFileSync(path.join(repo, 'shared/body-model.json'), 'utf8'));
 const SIZES = [{ width: 1024, height: 768 }, { width: 390, height: 844 }];
 
 async function openExhibit(page, query = 'exhibit=1&idle=3') {
@@ -220,6 +222,35 @@ test.describe('exhibit mini study and owner', () => {
     await page.reload();
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
     await expect(page.locator('input[name="exhibit-dims"]')).toHaveValue('5');
+    expect(errors).toEqual([]);
+  });
+});
+
+test.describe('exhibit with the owner\'s takes', () => {
+  test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+
+  test("the owner's chosen take replaces the demo and opens again at every reload; the demo comes back when chosen", async ({ page }) => {
+    const errors = await openExhibit(page, 'exhibit=1&idle=120');
+    await page.locator('.exhibit-owner-button').tap();
+    for (const key of ['0', '0', '0', '0']) await page.locator(`.pin-key[data-key="${key}"]`).tap();
+    const bytes = c3dFile({
+      labels: bodyModel.markers.map((m) => m.name), frames: 600, rate: 60,
+      positions: (f, m) => bodyModel.markers[m].rest.map((v, axis) => 1000 * v + (axis === 2 ? 80 * Math.abs(Math.sin((Math.PI * f) / 30)) : 0)),
+    });
+    await page.locator('input[name="exhibit-takes"]').setInputFiles({ name: 'museum-dance.c3d', mimeType: 'application/octet-stream', buffer: bytes });
+    await expect(page.locator('.exhibit-owner-note')).toHaveText('The exhibit now opens the chosen files (1).');
+    await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.map((t) => t.name))).toEqual(['museum-dance']);
+    await page.reload();
+    await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+    expect(await page.evaluate(() => window.keyposeStudio.state.takes.map((t) => t.name))).toEqual(['museum-dance']);
+
+    await page.locator('.exhibit-owner-button').tap();
+    for (const key of ['0', '0', '0', '0']) await page.locator(`.pin-key[data-key="${key}"]`).tap();
+    await page.locator('.exhibit-owner-demo').tap();
+    await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.length)).toBe(8);
+    await page.reload();
+    await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+    expect(await page.evaluate(() => window.keyposeStudio.state.takes.every((t) => t.source === 'demo'))).toBe(true);
     expect(errors).toEqual([]);
   });
 });

@@ -135,9 +135,10 @@ const viewTabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]
 });
 
 if (exhibit.on) {
-  window.keyposeStudio.exhibit = mountExhibit({ state, core, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds });
+  window.keyposeStudio.exhibit = mountExhibit({ state, core, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds,
+    openFiles: (files) => { state.setTakes([]); loader.clearDemo(); return loader.open(files); }, openDemo: () => loadDemo({ state, core, player, analyseMusic }) });
 }
 
-loadDemo({ state, core, player, analyseMusic }).then(() => {
+(window.keyposeStudio.exhibit?.openStart() ?? loadDemo({ state, core, player, analyseMusic })).then(() => {
   document.body.dataset.ready = 'true';
 });

@@ -13,6 +13,7 @@ import { AttractLoop } from './attract-loop.js';
 import { mountExhibitPanel } from './exhibit-panel.js';
 import { ExhibitRebuilds } from './exhibit-rebuilds.js';
 import { openOwnerPanel } from './exhibit-owner.js';
+import { loadOwnerTakes } from './exhibit-takes-store.js';
 import { MiniStudy } from './mini-study.js';
 import { applyOwnerStart, currentStart } from './owner-start.js';
 
@@ -29,10 +30,12 @@ function guardFiles(allowed) {
 }
 
 /**
- * @param {{state, core, player, stage, viewTabs: {show: (name: string) => void}, settings: object, idleSeconds: number}} context
- *   settings: the owner's (exhibit-settings.js); idleSeconds: this visit's (the URL may shorten it)
+ * @param {{state, core, player, stage, viewTabs: {show: (name: string) => void}, settings: object, idleSeconds: number,
+ *   openFiles: (files: File[]) => Promise<void>, openDemo: () => Promise<void>}} context
+ *   settings: the owner's (exhibit-settings.js); idleSeconds: this visit's (the URL may shorten it); openFiles: in
+ *   place of the takes on screen
  */
-export function mountExhibit({ state, core, player, stage, viewTabs, settings, idleSeconds }) {
+export function mountExhibit({ state, core, player, stage, viewTabs, settings, idleSeconds, openFiles, openDemo }) {
   let owner = settings;
   const body = document.body;
   body.classList.add('exhibit');
@@ -72,6 +75,7 @@ export function mountExhibit({ state, core, player, stage, viewTabs, settings, i
         settings: owner, store, currentStart: () => currentStart({ state, panel }),
         onSaved: (next) => { owner = next; showFileAccess(); },
         onStudio: () => body.classList.add('exhibit-owner-tools'),
+        onTakes: (files) => (files.length ? openFiles(files) : openDemo()),
       });
     },
   });
@@ -103,5 +107,11 @@ export function mountExhibit({ state, core, player, stage, viewTabs, settings, i
   reset();
   body.dataset.attract = 'off';
   watchForIdle();
-  return { attract, reset, panel, study, idleSeconds, settings: () => owner, visitor: () => visitor };
+  /** Opens the exhibit's dance: the owner's stored takes, else (or when they cannot be read) the demo. */
+  const openStart = async () => {
+    const files = await loadOwnerTakes().catch(() => []);
+    if (files.length) await openFiles(files);
+    if (!state.takes.length) await openDemo();
+  };
+  return { attract, reset, panel, study, idleSeconds, openStart, settings: () => owner, visitor: () => visitor };
 }

@@ -9,6 +9,7 @@ import { renderResults } from '../study/results-view.js';
 import { TRIAL_COLUMNS } from '../study/trial-row.js';
 import { EXHIBIT_STUDY_ID } from './exhibit-answer-row.js';
 import { MIN_OWNER_IDLE_SECONDS, saveExhibitSettings } from './exhibit-settings.js';
+import { saveOwnerTakes } from './exhibit-takes-store.js';
 
 function element(tag, className, keys) {
   const e = keys ? localize(document.createElement(tag), keys) : document.createElement(tag);
@@ -25,12 +26,41 @@ function field(labelKey, input) {
 
 const exportName = () => `exhibit-answers-${new Date().toISOString().slice(0, 19).replaceAll(':', '-')}.csv`;
 
+/** The exhibit's dance: the owner's own takes and music (kept for every reload), or the built-in demo. */
+function dancePicker({ onTakes, note }) {
+  const input = Object.assign(document.createElement('input'), { type: 'file', multiple: true, hidden: true, name: 'exhibit-takes' });
+  input.accept = '.c3d,.trc,.bvh,.asf,.amc,.json,.csv,.fbx,.glb,.gltf,.wav,.mp3,.ogg,.flac,.m4a,audio/*';
+  const choose = element('button', 'exhibit-owner-takes', { text: 'exhibit:owner.chooseTakes' });
+  choose.addEventListener('click', () => input.click());
+  const demo = element('button', 'exhibit-owner-demo', { text: 'exhibit:owner.useDemo' });
+  const use = async (files) => {
+    try {
+      await saveOwnerTakes(files);
+      note.textContent = t(files.length ? 'exhibit:owner.takesSaved' : 'exhibit:owner.demoSaved', { files: files.length });
+    } catch {
+      note.textContent = t('exhibit:owner.notSaved');
+    }
+    await onTakes(files);
+  };
+  input.addEventListener('change', () => {
+    if (input.files.length) use([...input.files]);
+    input.value = '';
+  });
+  demo.addEventListener('click', () => use([]));
+  const box = element('div', 'exhibit-owner-dance');
+  const buttons = element('div', 'exhibit-owner-actions');
+  buttons.append(choose, demo, input);
+  box.append(element('h3', '', { text: 'exhibit:owner.dance' }), element('p', 'exhibit-owner-hint', { text: 'exhibit:owner.danceHint' }), buttons);
+  return box;
+}
+
 /**
  * @param {HTMLElement} parent
  * @param {{settings: object, store: Promise<object>, currentStart: () => object, onSaved: (settings) => void,
- *   onStudio: () => void}} context onStudio: show the full studio (to set the thresholds visitors start from)
+ *   onStudio: () => void, onTakes: (files: File[]) => Promise<void>}} context onStudio: show the full studio (to
+ *   set the thresholds visitors start from); onTakes: open the owner's files (none: the demo)
  */
-export async function openOwnerPanel(parent, { settings, store, currentStart, onSaved, onStudio }) {
+export async function openOwnerPanel(parent, { settings, store, currentStart, onSaved, onStudio, onTakes }) {
   const panel = element('section', 'exhibit-owner');
   panel.setAttribute('role', 'dialog');
   const close = element('button', 'exhibit-owner-close', { text: 'exhibit:owner.close' });
@@ -100,7 +130,7 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
 
   const resultsBox = element('div', 'exhibit-owner-results-box');
   resultsBox.append(element('h3', '', { text: 'exhibit:owner.results' }), count, exportCsv, results);
-  panel.append(top, settingsBox, resultsBox);
+  panel.append(top, settingsBox, dancePicker({ onTakes, note }), resultsBox);
   parent.append(panel);
   return panel;
 }
