@@ -22,6 +22,7 @@ function studyServiceWorker() {
       const files = Object.keys(bundle).filter((name) => !name.endsWith('.map')).sort();
       const source = readFileSync(here('web/study-sw.js'), 'utf8')
         .replace('self.__STUDY_PRECACHE__', JSON.stringify(['./study.html', ...files.filter((f) => f !== 'study.html')]))
+        .replace('self.__STUDY_OPTIONAL__', JSON.stringify(['./index.html']))
         .replace('self.__STUDY_BUILD__', JSON.stringify(String(Date.now())));
       this.emitFile({ type: 'asset', fileName: 'study-sw.js', source });
       // What an exported study folder copies of the app (study-folder.js): everything but the studio's page.

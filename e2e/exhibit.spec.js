@@ -255,6 +255,27 @@ test.describe('exhibit with the owner\'s takes', () => {
   });
 });
 
+test.describe('exhibit offline', () => {
+  test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+
+  test('the exhibit keeps working offline once it has loaded (the study service worker caches the studio page too)', async ({ page, context }) => {
+    await openExhibit(page, 'exhibit=1&idle=120');
+    await expect.poll(() => page.evaluate(async () => Boolean((await navigator.serviceWorker.ready).active)), { timeout: 30_000 }).toBe(true);
+    const cached = await page.evaluate(async () => {
+      const names = await caches.keys();
+      const cache = await caches.open(names.find((n) => n.startsWith('keypose-study-')));
+      return (await cache.keys()).map((r) => new URL(r.url).pathname);
+    });
+    expect(cached).toContain('/index.html');
+    await context.setOffline(true);
+    await page.reload();
+    await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+    await expect(page.locator('#exhibit-panel')).toBeVisible();
+    expect(await page.evaluate(() => window.keyposeStudio.state.takes.length)).toBe(8);
+    await context.setOffline(false);
+  });
+});
+
 test.describe('the Japanese exhibit', () => {
   test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
 
