@@ -87,9 +87,12 @@ for (const size of SIZES) {
       await expect(page.locator('body[data-attract-keypose]')).toHaveCount(1, { timeout: 30_000 });
       await expect(page.locator('.exhibit-attract-keypose')).toHaveText(/^Keypose \d+ of \d+$/);
       await expect(page.locator('.keypose-thumb.current')).toHaveCount(1);
-      await tapCentre(page);
+      // The waking tap lands where the play button is: it wakes the exhibit and presses nothing.
+      const play = await page.locator('.exhibit-play').boundingBox();
+      await page.touchscreen.tap(play.x + play.width / 2, play.y + play.height / 2);
       await expect(page.locator('body')).toHaveAttribute('data-attract', 'off');
       await expect(page.locator('.exhibit-attract')).toBeHidden();
+      await page.waitForTimeout(300);
       expect(await page.evaluate(() => window.keyposeStudio.state.playing)).toBe(false);
       expect(errors).toEqual([]);
     });

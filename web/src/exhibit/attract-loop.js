@@ -7,6 +7,21 @@ import { localize, t, onLanguageChanged } from '../i18n/i18n.js';
 // How long a keypose stays announced after the playhead passed it.
 const HIGHLIGHT_S = 0.6;
 
+/** The click a touch sends after the layer is gone would land on what lies under it: the waking tap presses nothing. */
+function swallowNextClick() {
+  const swallow = (e) => {
+    e.preventDefault();
+    e.stopPropagation();
+    done();
+  };
+  const done = () => {
+    clearTimeout(timer);
+    window.removeEventListener('click', swallow, true);
+  };
+  const timer = setTimeout(done, 700);
+  window.addEventListener('click', swallow, true);
+}
+
 export class AttractLoop {
   /**
    * @param {HTMLElement} parent where its layer goes (the body)
@@ -31,6 +46,7 @@ export class AttractLoop {
     parent.append(this.layer);
     this.layer.addEventListener('pointerdown', (e) => {
       e.preventDefault();
+      swallowNextClick();
       this.stop();
       this.onWake();
     });
