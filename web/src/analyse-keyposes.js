@@ -3,6 +3,8 @@
 // supersedes an older one still running; while it runs the previous result stays on screen (sliders feel live).
 import { CoreMessage } from './core/messages.js';
 import { StateEvent } from './app-state.js';
+import { errorMessage } from './ui/error-message.js';
+import { message } from './ui/message-text.js';
 
 const SETTLE_MS = 60;  // slider moves closer together than this are one request
 
@@ -33,7 +35,7 @@ export function keepKeyposesCurrent(state, core) {
         state.setKeyposes(take.id, result);
       } catch (error) {
         if (mine !== generation) return;
-        state.report('error', `${take.name}: keyposes could not be extracted: ${error.message}`);
+        state.report('error', message('keyposes:extractFailed', { take: take.name, error: errorMessage(error) }));
       }
     }
   };

@@ -45,8 +45,8 @@ export class AppState {
     this.time = 0;              // seconds
     this.playing = false;
     this.speed = 1;
-    this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}]
-    this.busy = null;           // {label} while long work runs
+    this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}], text a message {key, values} (ui/message-text.js)
+    this.busy = null;           // {label: a message} while long work runs
     this.keyposeOptions = { ...DEFAULT_KEYPOSE_OPTIONS };
     this.trackedBeats = null;   // the grid the tracker found, kept so that user edits can be undone
     this.demoTruth = null;      // the built-in demo's ground truth (beats, performers' keyposes), else null
@@ -93,6 +93,7 @@ export class AppState {
     const take = this.takes.find((t) => t.id === id);
     if (!take || !name.trim() || take.name === name.trim()) return;
     take.name = name.trim();
+    take.nameMessage = null;  // the user's own name stays whatever the language
     this.emit(StateEvent.TAKE_NAMES);
   }
 
@@ -172,6 +173,7 @@ export class AppState {
     this.emit(StateEvent.PLAYING);
   }
 
+  /** `text`: a message {key, values}, shown in the current language (a plain string is shown as it is). */
   report(level, text) {
     this.messages = [...this.messages, { id: this.nextMessageId++, level, text }].slice(-20);
     this.emit(StateEvent.MESSAGES);

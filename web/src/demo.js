@@ -1,24 +1,34 @@
 // The built-in demo: a dance synthesised by the core itself (performers, music, beat grid, ground truth).
 import { bufferFromSamples } from './audio/decode-audio.js';
+import { StateEvent } from './app-state.js';
 import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
+import { errorMessage } from './ui/error-message.js';
+import { message, messageText } from './ui/message-text.js';
 
 /**
  * @param {{state: import('./app-state.js').AppState, core: import('./core/core-client.js').CoreClient, player: any,
- *   analyseMusic: (samples: Float32Array, sampleRate: number, name: string) => Promise<void>}} context
+ *   analyseMusic: (samples: Float32Array, sampleRate: number, name: any) => Promise<void>}} context
  * @param {import('./core/boundary').SynthesizeDemoOptions} [options]
  */
 export async function loadDemo({ state, core, player, analyseMusic }, options = {}) {
-  state.setBusy({ label: 'Synthesising the demo dance…' });
+  state.setBusy({ label: message('studio:demoBusy') });
   try {
     const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options });
     player.pause();
     const truth = JSON.parse(demo.truthJson);
-    const takes = demo.performers.map((p, i) => ({
-      ...takeFromCore(p, { source: 'demo', fallbackName: `Performer ${i + 1}` }),
-      // What precision and recall are measured against (the synthesiser knows where every keypose is).
-      referenceKeyposes: { times: truth.performers[i].keyposes.times_s, label: 'demo\'s ground truth' },
-    }));
+    const takes = demo.performers.map((p, i) => {
+      // The performers are named by our code, so in the page's language (and again after a switch).
+      const nameMessage = message('studio:performerName', { number: i + 1 });
+      return {
+        ...takeFromCore(p, { source: 'demo' }),
+        name: messageText(nameMessage),
+        nameMessage,
+        demoPerformer: i,  // its record in the demo's truth (the name follows the language)
+        // What precision and recall are measured against (the synthesiser knows where every keypose is).
+        referenceKeyposes: { times: truth.performers[i].keyposes.times_s, label: 'keyposes:accuracy.demoTruth' },
+      };
+    });
     state.setTakes(takes);
     player.setMusic(bufferFromSamples(demo.music.samples, demo.music.sampleRate));
     state.setMusic({
@@ -29,10 +39,17 @@ export async function loadDemo({ state, core, player, analyseMusic }, options = 
     // any music a user opens.
     state.demoTruth = { beats: demo.beats, ...truth };
     player.seek(0);
-    await analyseMusic(demo.music.samples, demo.music.sampleRate, 'the demo music');
+    await analyseMusic(demo.music.samples, demo.music.sampleRate, message('studio:theDemoMusic'));
   } catch (error) {
-    state.report('error', `The demo could not be made: ${error.message}`);
+    state.report('error', message('studio:demoFailed', { error: errorMessage(error) }));
   } finally {
     state.setBusy(null);
   }
+}
+
+/** After a language switch: the demo performers the user has not renamed take their names in the new language. */
+export function translateDemoNames(state) {
+  const named = state.takes.filter((take) => take.nameMessage);
+  for (const take of named) take.name = messageText(take.nameMessage);
+  if (named.length) state.emit(StateEvent.TAKE_NAMES);
 }

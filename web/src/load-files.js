@@ -5,29 +5,34 @@ import { CoreMessage } from './core/messages.js';
 import { loadMapping, mappingDocument, rigSignature, saveMapping } from './io/mapping-store.js';
 import { readSkinnedAnimation, SKINNED } from './io/read-skinned-animation.js';
 import { takeFromCore } from './take-from-core.js';
+import { errorMessage } from './ui/error-message.js';
 import { chooseFromList, mappingIsUnsure, openMappingDialog } from './ui/mapping-dialog.js';
+import { message } from './ui/message-text.js';
 
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
 const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv|fbx|glb|gltf)$/i;
-const FORMAT_NAMES = { c3d: 'C3D', trc: 'TRC', bvh: 'BVH', amc: 'ASF/AMC', 'skeleton-json': 'skeleton JSON', 'keypose-joints': 'joint JSON', 'magnetic-csv': 'magnetic CSV' };
+// The formats by the core's names: codes as they are, described ones in the page's language.
+const FORMAT_NAMES = { c3d: 'C3D', trc: 'TRC', bvh: 'BVH', amc: 'ASF/AMC', 'skeleton-json': message('studio:format.skeletonJson'),
+  'keypose-joints': message('studio:format.jointJson'), 'magnetic-csv': message('studio:format.magneticCsv') };
 
 /** Frames per second as people say it: "60 fps", "29.97 fps". */
 export function fpsText(fps) {
   return `${Number.isInteger(fps) ? fps : Number(fps.toFixed(2))} fps`;
 }
 
-/** One line per opened file: format, rig, markers, height, rate. */
+/** One line per opened file: format, rig, markers, height, rate (a message; `format` a string or a message). */
 export function openedSummary(fileName, take, format) {
   const m = take.mapping ?? {};
   const found = take.found.reduce((a, b) => a + b, 0);
   const parts = [format];
-  if (m.rig) parts.push(`${/markers$/.test(m.rig) ? '' : 'rig recognised as '}${m.rig}`);
-  parts.push(`${found}/33 body markers`);
-  if (m.heightM > 0) parts.push(`${m.heightM.toFixed(2)} m tall${m.scale && m.scale !== 1 ? ' (size from its proportions)' : ''}`);
-  if (m.turnedUpright) parts.push('turned upright');
+  // The rig's name comes from the core (a name, like a file's): it stays as it is.
+  if (m.rig) parts.push(/markers$/.test(m.rig) ? m.rig : message('studio:opened.rig', { rig: m.rig }));
+  parts.push(message('studio:opened.markers', { found }));
+  if (m.heightM > 0) parts.push(message(m.scale && m.scale !== 1 ? 'studio:opened.heightScaled' : 'studio:opened.height', { height: m.heightM.toFixed(2) }));
+  if (m.turnedUpright) parts.push(message('studio:opened.upright'));
   parts.push(fpsText(take.fps));
-  return `${fileName}: ${parts.join(', ')}`;
+  return message('studio:opened.summary', { file: fileName, parts });
 }
 const ASF = /\.asf$/i;
 // dance-with-melody keeps, beside each dance, a config.json saying where in its music the dance starts.
@@ -81,16 +86,16 @@ export class FileLoader {
     const motion = files.filter((f) => MOTION.test(f.name) && !(f === alignment && musicStartS !== null));
     for (const f of files) {
       if (!AUDIO.test(f.name) && !MOTION.test(f.name) && !ASF.test(f.name) && !VIDEO.test(f.name)) {
-        this.state.report('error', `${f.name}: not a file Keypose Studio reads (motion: C3D, TRC, BVH, ASF+AMC, JSON, FBX, glTF/GLB; music: WAV, MP3, OGG, FLAC; video: WebM, MP4)`);
+        this.state.report('error', message('studio:notReadable', { file: f.name }));
       }
     }
     if (asfFiles.length && !motion.some((f) => /\.amc$/i.test(f.name))) {
-      this.state.report('warning', `${asfFiles.map((f) => f.name).join(', ')}: an ASF holds only the skeleton; open it together with its AMC motion`);
+      this.state.report('warning', message('studio:asfAlone', { files: asfFiles.map((f) => f.name) }));
     }
     // Music belongs to the takes opened with it; a take opened without music gets beats from its own motion.
     for (const f of motion) await this.openMotion(f, asfFiles, { withMusic: audio.length > 0 });
     if (audio.length) await this.openMusic(audio[0], musicStartS, { alone: motion.length === 0 });
-    if (audio.length > 1) this.state.report('warning', `one music file at a time: using ${audio[0].name}`);
+    if (audio.length > 1) this.state.report('warning', message('studio:oneMusic', { file: audio[0].name }));
     for (const f of files.filter((f) => VIDEO.test(f.name))) await this.openVideo?.(f);
   }
 
@@ -100,23 +105,23 @@ export class FileLoader {
     if (/\.amc$/i.test(file.name)) {
       const asf = asfFor(file.name, asfFiles);
       if (!asf) {
-        this.state.report('error', `${file.name}: an AMC file needs its skeleton; open the ASF (e.g. ${file.name.split('_')[0]}.asf) together with it`);
+        this.state.report('error', message('studio:amcNeedsAsf', { file: file.name, asf: `${file.name.split('_')[0]}.asf` }));
         return;
       }
       companion = { fileName: asf.name, bytes: new Uint8Array(await asf.arrayBuffer()) };
     }
-    this.state.setBusy({ label: `Reading ${file.name}…` });
+    this.state.setBusy({ label: message('studio:reading', { file: file.name }) });
     try {
       let bytes = new Uint8Array(await file.arrayBuffer());
       let coreName = file.name;
       let format = null;
       if (SKINNED.test(file.name)) {
         const animation = await readSkinnedAnimation(bytes, file.name, {
-          chooseAnimation: (names, index) => chooseFromList(`${file.name}: which animation?`, names, index),
+          chooseAnimation: (names, index) => chooseFromList(message('studio:mapping.whichAnimation', { file: file.name }), names, index),
         });
         bytes = new TextEncoder().encode(animation.json);
         coreName = `${file.name}.json`;
-        format = `${file.name.split('.').pop().toUpperCase()} (animation “${animation.clipName}”)`;
+        format = message('studio:format.skinned', { format: file.name.split('.').pop().toUpperCase(), clip: animation.clipName });
       }
       const signature = file.signature;
       const remembered = mapping ?? (signature ? loadMapping(signature) : null);
@@ -135,7 +140,7 @@ export class FileLoader {
         if (stored) {
           this.state.setBusy(null);
           await this.openMotion(file, asfFiles, { withMusic, mapping: stored, replace, ...extra });
-          this.state.report('info', `${file.name}: your mapping for this rig was applied (${Object.keys(stored.parts).length} parts)`);
+          this.state.report('info', message('studio:mapping.applied', { file: file.name, count: Object.keys(stored.parts).length }));
           return;
         }
       }
@@ -152,11 +157,11 @@ export class FileLoader {
       this.state.report('info', openedSummary(file.name, take, format ?? FORMAT_NAMES[take.format] ?? take.format));
       const m = take.mapping;
       if (m?.analysesUnavailable?.length) {
-        this.state.report('warning', `${file.name}: a partial marker set; missing ${m.missing.join(', ')}. It still gives leg energy and keyposes; not available: ${m.analysesUnavailable.join('; ')}`);
+        this.state.report('warning', message('studio:partialMarkers', { file: file.name, missing: m.missing, unavailable: m.analysesUnavailable }));
       }
       if (mappingIsUnsure(m) && !replace && !mapping) await this.editMapping(take);
     } catch (error) {
-      this.state.report('error', `${file.name}: ${error.message}`);
+      this.state.report('error', message('studio:fileError', { file: file.name, error: errorMessage(error) }));
     } finally {
       this.state.setBusy(null);
     }
@@ -168,10 +173,10 @@ export class FileLoader {
       const positions = take.positions.slice();
       const result = await this.core.call(CoreMessage.BEATS_FROM_MOTION, { positions, fps: take.fps }, { transfer: [positions.buffer] });
       take.ownBeats = { ...result.beats, source: 'motion' };
-      take.motionCurve = { values: result.curve.values, rate: result.curve.rate, label: 'motion energy (no music)' };
+      take.motionCurve = { values: result.curve.values, rate: result.curve.rate, label: 'studio:timeline.motionEnergy' };
     } catch (error) {
       take.ownBeats = null;
-      this.state.report('warning', `${take.name}: no beats could be found in the motion (${error.message}); tap along (B) to give them`);
+      this.state.report('warning', message('studio:noMotionBeats', { take: take.name, error: errorMessage(error) }));
     }
   }
 
@@ -184,7 +189,7 @@ export class FileLoader {
       exportDocument,
       onApply: async (parts) => {
         const doc = exportDocument(parts);
-        if (!saveMapping(doc)) this.state.report('warning', 'The browser refused to store the mapping; it applies to this take only.');
+        if (!saveMapping(doc)) this.state.report('warning', message('studio:mapping.notStored'));
         await this.openMotion(take.file, [], { withMusic: !take.withoutMusic, mapping: doc, replace: take });
       },
     });
@@ -200,13 +205,13 @@ export class FileLoader {
   }
 
   async openMusic(file, startS = null, { alone = true } = {}) {
-    this.state.setBusy({ label: `Decoding ${file.name}…` });
+    this.state.setBusy({ label: message('studio:decoding', { file: file.name }) });
     try {
       const decoded = await decodeAudio(await file.arrayBuffer(), file.name);
       const buffer = startS ? alignedMusic(decoded.buffer, startS) : decoded.buffer;
       const mono = startS ? mixToMono(buffer) : decoded.mono;
       const sampleRate = decoded.sampleRate;
-      if (startS) this.state.report('info', `${file.name}: the dance starts ${startS.toFixed(2)} s into the music (config.json); the music is aligned to it.`);
+      if (startS) this.state.report('info', message('studio:musicAligned', { file: file.name, start: startS.toFixed(2) }));
       if (this.state.music?.source === 'demo') this.clearDemo();
       // Music opened on its own belongs to the takes that had none.
       if (alone) for (const t of this.state.takes) t.withoutMusic = false;
@@ -214,7 +219,7 @@ export class FileLoader {
       this.state.setMusic({ name: file.name, source: 'file', samples: mono, sampleRate, durationS: buffer.duration, startS: startS ?? 0 });
       await this.analyseMusic(mono, sampleRate, file.name);
     } catch (error) {
-      this.state.report('error', error.message);
+      this.state.report('error', errorMessage(error));
     } finally {
       this.state.setBusy(null);
     }

@@ -7,13 +7,14 @@ import { Player } from './audio/player.js';
 import { BeatEditKeeper } from './beats/keep-beat-edits.js';
 import { TapAlong } from './beats/tap-along.js';
 import { CoreClient } from './core/core-client.js';
+import { ErrorCode } from './core/error-codes.js';
 import { CoreMessage } from './core/messages.js';
-import { loadDemo } from './demo.js';
+import { loadDemo, translateDemoNames } from './demo.js';
 import { download, safeFileName } from './export/download.js';
 import { keyposeSheet } from './export/keypose-sheet.js';
 import { keyposesCsv, keyposesJson } from './export/keypose-table.js';
 import { FileLoader } from './load-files.js';
-import { translateElements } from './i18n/i18n.js';
+import { onLanguageChanged, translateElements } from './i18n/i18n.js';
 import { mountLanguageSwitch } from './i18n/language-switch.js';
 import { mountLowDimView } from './lowdim/lowdim-view.js';
 import { mountStyleView } from './style/style-view.js';
@@ -26,6 +27,8 @@ import { mountMusicInfo, mountTakeList } from './ui/take-list.js';
 import { mountSweepPanel } from './ui/sweep-panel.js';
 import { mountTransport } from './ui/transport.js';
 import { mountViewTabs } from './ui/view-tabs.js';
+import { errorMessage } from './ui/error-message.js';
+import { message } from './ui/message-text.js';
 import { KeyposeStrip } from './view/keypose-strip.js';
 import { performerColor } from './view/performer-colors.js';
 import { PoseThumbnails } from './view/pose-thumbnails.js';
@@ -41,7 +44,8 @@ mountLanguageSwitch($('language-select'));
 
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
-core.onRestart = (reason) => state.report('warning', `${reason[0].toUpperCase()}${reason.slice(1)}. The analysis worker was restarted; your takes and settings are kept.`);
+core.onRestart = (reason, code) => state.report('warning', code === ErrorCode.ABORTED
+  ? message('studio:analysisStopped') : message('studio:workerRestarted', { detail: reason }));
 const clock = new PlaybackClock();
 const player = new Player(state, clock);
 persistKeyposeOptions(state);
@@ -74,7 +78,7 @@ mountKeyposeControls($('keypose-controls'), state, {
       const color = performerColor(state.takes.indexOf(e.take));
       download(await keyposeSheet({ ...e, color, thumbnails }), `${e.base}-keyposes.png`);
     } catch (error) {
-      state.report('error', `The keypose sheet could not be made: ${error.message}`);
+      state.report('error', message('keyposes:export.sheetFailed', { error: errorMessage(error) }));
     }
   },
   onExportCsv: () => {
@@ -97,21 +101,22 @@ state.on(StateEvent.MUSIC, () => { if (!state.music) musicCurve = null; showCurv
 state.on(StateEvent.SELECTION, showCurve);
 
 async function analyseMusic(samples, sampleRate, name) {
-  state.setBusy({ label: `Tracking the beats of ${name}…` });
+  state.setBusy({ label: message('studio:trackingBeats', { name }) });
   try {
     const copy = samples.slice();  // the state keeps its samples; the copy moves to the worker
     const { beats, onset } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
     beatKeeper.tracked(beats);
-    musicCurve = { values: onset.values, rate: onset.rate, label: 'onset strength' };
+    musicCurve = { values: onset.values, rate: onset.rate, label: 'studio:timeline.onset' };
     showCurve();
   } catch (error) {
-    state.report('error', `${name}: beats could not be tracked: ${error.message}`);
+    state.report('error', message('studio:beatsFailed', { name, error: errorMessage(error) }));
   } finally {
     state.setBusy(null);
   }
 }
 
 keepKeyposesCurrent(state, core);
+onLanguageChanged(() => translateDemoNames(state));
 
 let videoOpener = null;
 const loader = new FileLoader({ state, core, player, analyseMusic, openVideo: (file) => videoOpener.open(file) });

@@ -1,4 +1,5 @@
 // Decodes a music file with Web Audio (the browser's own decoders) and mixes it down to mono for analysis.
+import { LocalizedError } from '../ui/error-message.js';
 
 /**
  * @param {ArrayBuffer} bytes the file's contents
@@ -12,9 +13,9 @@ export async function decodeAudio(bytes, fileName) {
   try {
     buffer = await context.decodeAudioData(bytes);
   } catch (error) {
-    throw new Error(`${fileName}: not a music file this browser can decode (${error?.message || 'decode failed'})`, { cause: error });
+    throw new LocalizedError('studio:audio.notDecodable', { file: fileName, detail: error?.message || 'decode failed' }, { cause: error });
   }
-  if (buffer.length === 0) throw new Error(`${fileName}: the music file holds no samples`);
+  if (buffer.length === 0) throw new LocalizedError('studio:audio.noSamples', { file: fileName });
   return { buffer, mono: mixToMono(buffer), sampleRate: buffer.sampleRate };
 }
 

@@ -3,6 +3,7 @@
 import { StateEvent } from '../app-state.js';
 import { forgetEditedBeats, loadEditedBeats, musicKey, saveEditedBeats } from './beat-edits-store.js';
 import { tempoOf } from './beat-grid-edits.js';
+import { message } from '../ui/message-text.js';
 
 export class BeatEditKeeper {
   constructor(state) {
@@ -20,14 +21,15 @@ export class BeatEditKeeper {
     }
     const times = Float64Array.from(stored.times);
     this.state.setBeats({ times, confidence: new Float64Array(times.length).fill(1), tempoBpm: tempoOf(times), source: stored.source });
-    this.state.report('info', `Your corrected beat grid for ${this.state.music.name} was restored (${times.length} beats). “Reset beats” brings back the tracked one.`);
+    const music = this.state.music.source === 'demo' ? message('studio:theDemoMusic') : this.state.music.name;
+    this.state.report('info', message('studio:beats.restored', { music, count: times.length }));
   }
 
   /** A correction from the timeline or from tapping. */
   edited(grid) {
     this.state.setBeats(grid);
     if (this.key && !saveEditedBeats(this.key, grid)) {
-      this.state.report('warning', 'The browser refused to store the corrected beats; they apply until the page is closed.');
+      this.state.report('warning', message('studio:beats.notStored'));
     }
   }
 

@@ -1,6 +1,7 @@
 // Tap-along: the user taps (key B or the Tap button) with the music; after a pause in tapping (or when playback
 // stops) the taps replace the beat grid over the span they cover.
 import { StateEvent } from '../app-state.js';
+import { message } from '../ui/message-text.js';
 import { applyTaps } from './beat-grid-edits.js';
 
 const IDLE_S = 2.5;
@@ -16,7 +17,7 @@ export class TapAlong {
 
   tap() {
     if (!this.state.playing) {
-      this.state.report('info', 'Tap along while the music plays (press B or the Tap button on each beat).');
+      this.state.report('info', message('studio:beats.tapWhilePlaying'));
       return;
     }
     this.taps.push(this.state.time);
@@ -31,10 +32,10 @@ export class TapAlong {
     if (taps.length === 0) return;
     const grid = applyTaps(this.state.beats, taps);
     if (!grid) {
-      this.state.report('warning', `Only ${taps.length} tap${taps.length === 1 ? '' : 's'}: tap at least four beats to correct the grid.`);
+      this.state.report('warning', message('studio:beats.tooFewTaps', { count: taps.length }));
       return;
     }
     this.keeper.edited(grid);
-    this.state.report('info', `${taps.length} tapped beats replaced the grid from ${taps[0].toFixed(1)} s to ${taps.at(-1).toFixed(1)} s.`);
+    this.state.report('info', message('studio:beats.tapped', { count: taps.length, from: taps[0].toFixed(1), to: taps.at(-1).toFixed(1) }));
   }
 }

@@ -15,7 +15,7 @@ export class CoreClient {
     /** @type {Map<number, PendingCall>} */
     this.pending = new Map();
     this.nextId = 1;
-    /** @type {((reason: string) => void) | null} told when the worker had to be restarted */
+    /** @type {((reason: string, code: string) => void) | null} told when the worker had to be restarted (why, and the error code) */
     this.onRestart = null;
     this.start();
   }
@@ -67,7 +67,7 @@ export class CoreClient {
     this.pending.clear();
     for (const call of calls) call.reject(new CoreError(code, reason));
     this.start();
-    this.onRestart?.(reason);
+    this.onRestart?.(reason, code);
   }
 
   abort() {

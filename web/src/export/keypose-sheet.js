@@ -1,5 +1,10 @@
 // A printable sheet of a performer's keyposes (PNG): a title, then the poses in dance order in a grid, each with
 // its number, time and beat — what a teacher hands out.
+import { t } from '../i18n/i18n.js';
+import { LocalizedError } from '../ui/error-message.js';
+import { messageText } from '../ui/message-text.js';
+
+// The captions follow the page's language (the sheet is for people); the CSV and JSON exports stay English.
 const CELL = { width: 220, height: 290, caption: 34 };
 const COLUMNS = 6;
 const MARGIN = 40;
@@ -21,14 +26,15 @@ export async function keyposeSheet({ take, analysis, beats, color, thumbnails })
 
   g.fillStyle = '#111111';
   g.font = '600 30px system-ui, sans-serif';
-  g.fillText(`${take.name} — ${keyposes.length} keyposes`, MARGIN, MARGIN + 30);
+  g.fillText(t('keyposes:sheet.title', { name: take.name, count: keyposes.length }), MARGIN, MARGIN + 30);
   g.font = '18px system-ui, sans-serif';
   g.fillStyle = '#555555';
-  const tempo = beats?.tempoBpm ? ` · ${beats.tempoBpm.toFixed(1)} BPM (${beats.source})` : '';
-  g.fillText(`${take.durationS.toFixed(1)} s at ${take.fps} fps${tempo} · Keypose Studio`, MARGIN, MARGIN + 62);
+  const tempo = beats?.tempoBpm
+    ? t('keyposes:sheet.tempo', { tempo: beats.tempoBpm.toFixed(1), source: t(`studio:beatSource.${beats.source}`, { defaultValue: beats.source }) }) : '';
+  g.fillText(t('keyposes:sheet.facts', { seconds: take.durationS.toFixed(1), fps: take.fps, tempo }), MARGIN, MARGIN + 62);
   if (take.video) {
     g.font = '14px system-ui, sans-serif';
-    g.fillText(`From ${take.video.fileName}: ${take.video.note}`, MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
+    g.fillText(t('keyposes:sheet.video', { file: take.video.fileName, note: messageText(take.video.note) }), MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
   }
 
   keyposes.forEach((k, i) => {
@@ -51,7 +57,8 @@ export async function keyposeSheet({ take, analysis, beats, color, thumbnails })
     g.fillText(`${i + 1}`, x0 + 8, y + CELL.height + 18);
     g.font = '15px system-ui, sans-serif';
     g.fillStyle = '#444444';
-    g.fillText(`${(k.frame / analysis.energy.fps).toFixed(2)} s · beat ${k.beat + 1} · ${k.source}`, x0 + 44, y + CELL.height + 18);
+    g.fillText(t('keyposes:sheet.caption', { time: (k.frame / analysis.energy.fps).toFixed(2), beat: k.beat + 1, source: t(`keyposes:sourceShort.${k.source}`, { defaultValue: k.source }) }),
+      x0 + 44, y + CELL.height + 18);
   });
-  return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the sheet could not be drawn'))), 'image/png'));
+  return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new LocalizedError('keyposes:sheet.notDrawn'))), 'image/png'));
 }

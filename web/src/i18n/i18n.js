@@ -24,7 +24,7 @@ function safeStored() {
   }
 }
 
-i18next.init({
+i18next.init(/** @type {any} */ ({  // (showSupportNotice is newer than i18next's typings)
   resources: CATALOGUES,
   lng: preferredLanguage(),
   fallbackLng: 'en',
@@ -33,12 +33,17 @@ i18next.init({
   interpolation: { escapeValue: false },  // strings are set with textContent, never as HTML
   initAsync: false,
   showSupportNotice: false,
-});
+}));
 syncDocumentLanguage();
 
-/** The string of `key` ("namespace:key") in the current language, with {{placeholders}} filled from `values`. */
+/**
+ * The string of `key` ("namespace:key") in the current language, with {{placeholders}} filled from `values`.
+ * @param {string} key
+ * @param {Record<string, unknown>} [values]
+ * @returns {string}
+ */
 export function t(key, values) {
-  return i18next.t(key, values);
+  return /** @type {string} */ (i18next.t(key, values));
 }
 
 /** The current language's code ("en", "ja"). */
@@ -83,6 +88,10 @@ export function translateElements(root) {
 /**
  * Mark an element made in code so it is translated now and after every switch: `text` is the key of its text,
  * `title`/`ariaLabel`/`placeholder` the keys of those attributes. Returns the element.
+ * @template {HTMLElement} E
+ * @param {E} element
+ * @param {{text?: string, title?: string, ariaLabel?: string, placeholder?: string}} [keys]
+ * @returns {E}
  */
 export function localize(element, { text, title, ariaLabel, placeholder } = {}) {
   if (text) element.dataset.i18n = text;

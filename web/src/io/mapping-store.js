@@ -1,6 +1,8 @@
 // The user's mapping fixes, remembered per rig: a rig is known by its joint names (the signature), so the
 // next file of the same rig opens with the fix applied. Stored in localStorage; exported and imported as the
 // small JSON that `keypose ... --mapping FILE` reads (core/body/read_mapping_json.h).
+import { LocalizedError } from '../ui/error-message.js';
+
 const PREFIX = 'keypose.mapping.';
 
 /** A short key for a rig: FNV-1a of its sorted joint names, with their count. */
@@ -42,9 +44,9 @@ export function parseMappingDocument(text) {
   try {
     doc = JSON.parse(text);
   } catch {
-    throw new Error('not JSON');
+    throw new LocalizedError('studio:mapping.notJson');
   }
-  if (!doc || typeof doc !== 'object' || typeof doc.parts !== 'object' || doc.parts === null) throw new Error('no "parts" object (body part → joint name)');
-  for (const [part, label] of Object.entries(doc.parts)) if (typeof label !== 'string') throw new Error(`parts["${part}"] is not a joint name`);
+  if (!doc || typeof doc !== 'object' || typeof doc.parts !== 'object' || doc.parts === null) throw new LocalizedError('studio:mapping.noParts');
+  for (const [part, label] of Object.entries(doc.parts)) if (typeof label !== 'string') throw new LocalizedError('studio:mapping.notJointName', { part });
   return doc;
 }

@@ -5,6 +5,8 @@
 import { AnimationMixer, Vector3 } from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { t } from '../i18n/i18n.js';
+import { LocalizedError } from '../ui/error-message.js';
 
 export const SKINNED = /\.(fbx|glb|gltf)$/i;
 const DEFAULT_FPS = 30;
@@ -46,16 +48,16 @@ export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } 
   try {
     scene = await parseScene(bytes, fileName);
   } catch (error) {
-    throw new Error(`not a readable ${fileName.split('.').pop().toUpperCase()} file (${error?.message ?? error})`, { cause: error });
+    throw new LocalizedError('studio:skinned.notReadable', { format: fileName.split('.').pop().toUpperCase(), detail: String(error?.message ?? error) }, { cause: error });
   }
   const bones = bonesOf(scene.root);
-  if (bones.length < 8) throw new Error(`no skeleton: ${bones.length} bones found (a humanoid needs its limbs)`);
+  if (bones.length < 8) throw new LocalizedError('studio:skinned.noSkeleton', { count: bones.length });
   const clips = scene.animations.filter((c) => c.duration > 0);
-  if (!clips.length) throw new Error('the file has a skeleton but no animation');
+  if (!clips.length) throw new LocalizedError('studio:skinned.noAnimation');
   let index = clips.reduce((best, c, i) => (c.duration > clips[best].duration ? i : best), 0);
   if (clips.length > 1 && chooseAnimation) {
-    const chosen = await chooseAnimation(clips.map((c) => `${c.name || 'animation'} (${c.duration.toFixed(1)} s)`), index);
-    if (chosen === null || chosen === undefined) throw new Error('no animation chosen');
+    const chosen = await chooseAnimation(clips.map((c) => t('studio:skinned.clip', { name: c.name || t('studio:skinned.unnamedClip'), seconds: c.duration.toFixed(1) })), index);
+    if (chosen === null || chosen === undefined) throw new LocalizedError('studio:skinned.noneChosen');
     index = chosen;
   }
   const clip = clips[index];

@@ -1,6 +1,7 @@
 // The end-effector error per dimension for one performer (dissertation Tables 3.2-3.3): the summed 3D distance
 // of hands and feet between rebuilt and original poses over the cycle, keypose-based vs uniform-based. One
 // column per dimension count, so that the table stays short beside the figures.
+import { t } from '../i18n/i18n.js';
 
 // Metres with one decimal: the sums run to hundreds of thousands of millimetres over a cycle.
 const formatMetres = (mm) => (mm / 1000).toFixed(1);
@@ -30,9 +31,9 @@ export function renderErrorTable(table, dims, errors, focus) {
   };
   const body = document.createElement('tbody');
   body.append(
-    row('keypose', 'keypose', dims.map((_, i) => cell('td', formatMetres(errors.keypose[i]), focused(i)))),
-    row('uniform', 'uniform', dims.map((_, i) => cell('td', formatMetres(errors.uniform[i]), focused(i)))),
-    row('better by', '', dims.map((_, i) => {
+    row(t('lowdim:row.keypose'), 'keypose', dims.map((_, i) => cell('td', formatMetres(errors.keypose[i]), focused(i)))),
+    row(t('lowdim:row.uniform'), 'uniform', dims.map((_, i) => cell('td', formatMetres(errors.uniform[i]), focused(i)))),
+    row(t('lowdim:errors.betterBy'), '', dims.map((_, i) => {
       const u = errors.uniform[i];
       const share = u > 0 ? (u - errors.keypose[i]) / u : 0;
       return cell('td', `${share >= 0 ? '+' : '−'}${Math.abs(100 * share).toFixed(1)} %`, focused(i, share >= 0 ? 'better' : 'worse'));

@@ -5,6 +5,9 @@
 import './lowdim-view.css';
 import { StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
+import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message, showMessage } from '../ui/message-text.js';
 import { EigenSpaceView, AXIS_COLORS, CURVE_COLOR } from './eigen-space-view.js';
 import { renderErrorTable } from './error-table.js';
 import { exportPrototypeJson, exportTrc } from './lowdim-export.js';
@@ -22,9 +25,14 @@ function el(tag, className, text) {
   return e;
 }
 
-function labelled(text, control) {
+/** An element whose text (and title) are the keys `text` (and `title`), in the current language. */
+function tr(tag, className, text, title) {
+  return localize(el(tag, className), { text, title });
+}
+
+function labelled(key, control) {
   const label = el('label', 'lowdim-control');
-  label.append(document.createTextNode(text), control);
+  label.append(tr('span', '', key), ' ', control);
   return label;
 }
 
@@ -33,83 +41,75 @@ function buildDom(container) {
   performer.name = 'lowdim-performer';
   const approach = el('select');
   approach.name = 'lowdim-approach';
-  for (const [value, text, title] of [['1', '1 · joint', 'Approach 1: one PCA of the x, y, z coordinates together'],
-    ['2', '2 · per axis', 'Approach 2: three PCAs, one each for x, y and z']]) {
-    const option = el('option', '', text);
+  for (const value of ['1', '2']) {
+    const option = tr('option', '', `lowdim:approach.${value}`, `lowdim:approach.${value}Title`);
     option.value = value;
-    option.title = title;
     approach.append(option);
   }
   const dims = el('input');
   Object.assign(dims, { type: 'range', min: '1', max: String(REBUILT_DIMS.length), step: '1', value: '3', name: 'lowdim-dims' });
   const dimsValue = el('output', 'lowdim-dims-value', '3D');
-  const dimsLabel = labelled('Dimensions ', dims);
+  const dimsLabel = labelled('lowdim:dimensions', dims);
   dimsLabel.append(dimsValue);
   const stretched = el('input');
   stretched.type = 'checkbox';
   stretched.name = 'lowdim-stretched';
-  const exportTrcButton = el('button', 'lowdim-export-trc', 'TRC');
+  const exportTrcButton = localize(el('button', 'lowdim-export-trc', 'TRC'), { title: 'lowdim:export.trcTitle' });
   exportTrcButton.type = 'button';
-  exportTrcButton.title = 'The keypose-based rebuild of the selected performer’s cycle with the chosen dimensions, as TRC';
-  const exportJsonButton = el('button', 'lowdim-export-json', 'Prototype');
+  const exportJsonButton = tr('button', 'lowdim-export-json', 'lowdim:export.prototype', 'lowdim:export.prototypeTitle');
   exportJsonButton.type = 'button';
-  exportJsonButton.title = 'The keypose eigen prototype (mean pose, components, eigenvalues) as JSON';
-  const cycleStart = el('button', 'lowdim-cycle-start', 'Start here');
+  const cycleStart = tr('button', 'lowdim-cycle-start', 'lowdim:cycle.start', 'lowdim:cycle.startTitle');
   cycleStart.type = 'button';
-  cycleStart.title = 'Mark the selected performer’s dance cycle: it starts at the playhead';
-  const cycleEnd = el('button', 'lowdim-cycle-end', 'End here');
+  const cycleEnd = tr('button', 'lowdim-cycle-end', 'lowdim:cycle.end', 'lowdim:cycle.endTitle');
   cycleEnd.type = 'button';
-  cycleEnd.title = 'Mark the selected performer’s dance cycle: it ends at the playhead';
-  const cycleAuto = el('button', 'lowdim-cycle-auto', 'Auto');
+  const cycleAuto = tr('button', 'lowdim-cycle-auto', 'lowdim:cycle.auto', 'lowdim:cycle.autoTitle');
   cycleAuto.type = 'button';
-  cycleAuto.title = 'Forget the marked cycle: the repeat of the keypose sequence is found by itself';
   const status = el('span', 'lowdim-status muted');
   status.setAttribute('role', 'status');
   const toolbar = el('div', 'lowdim-toolbar');
-  toolbar.append(labelled('Performer ', performer), labelled('Approach ', approach), dimsLabel,
-    labelled(`Limbs off > ${Math.round(STRETCH_LIMIT * 100)} % `, stretched), el('span', 'lowdim-control', 'Cycle'),
-    cycleStart, cycleEnd, cycleAuto, el('span', 'lowdim-control', 'Export'), exportTrcButton, exportJsonButton);
-  stretched.parentElement.title = 'Colour the limbs whose rebuilt length departs from the body model’s by more than ' +
-    `${Math.round(STRETCH_LIMIT * 100)} % (unnatural postures)`;
+  const stretchedLabel = el('label', 'lowdim-control');
+  stretchedLabel.append(el('span', 'lowdim-stretched-label'), ' ', stretched);
+  toolbar.append(labelled('lowdim:performer', performer), labelled('lowdim:approach.label', approach), dimsLabel,
+    stretchedLabel, tr('span', 'lowdim-control', 'lowdim:cycle.label'),
+    cycleStart, cycleEnd, cycleAuto, tr('span', 'lowdim-control', 'lowdim:export.label'), exportTrcButton, exportJsonButton);
 
   const figures = el('div', 'lowdim-figures');
-  figures.setAttribute('aria-label', 'Original and rebuilt motion with 1 to 6 dimensions');
+  localize(figures, { ariaLabel: 'lowdim:figures' });
   const figureArea = el('div', 'lowdim-figure-area');
   figureArea.append(figures, status);
   const eigen = el('div', 'lowdim-eigen');
-  eigen.setAttribute('aria-label', 'Eigen space: eigen keyposes and the eigen motion (drag to rotate)');
+  localize(eigen, { ariaLabel: 'lowdim:eigen.label' });
   const eigenLegend = el('p', 'lowdim-legend muted');
   const space = el('select', 'lowdim-space');
   space.name = 'lowdim-space';
-  space.title = 'Whose eigen space: the keypose-based prototype with its eigen keyposes (figure 3.2), or the ' +
-    'uniform-based one with its uniformly sampled poses (figure 3.3)';
-  for (const [value, text] of [['keypose', 'keyposes'], ['uniform', 'uniform poses']]) {
-    const option = el('option', '', text);
+  localize(space, { title: 'lowdim:eigen.spaceTitle' });
+  for (const value of ['keypose', 'uniform']) {
+    const option = tr('option', '', `lowdim:eigen.space.${value}`);
     option.value = value;
     space.append(option);
   }
   const variance = el('canvas', 'lowdim-variance');
   variance.setAttribute('role', 'img');
   const errors = el('table', 'lowdim-errors');
-  const errorNote = el('p', 'lowdim-legend muted',
-    'Hands and feet: 3D distance between rebuilt and original, summed over the cycle’s frames, in metres (Tables 3.2–3.3).');
+  const errorNote = tr('p', 'lowdim-legend muted', 'lowdim:errors.note');
   const panel = (className, title, ...children) => {
     const p = el('div', `lowdim-panel ${className}`);
-    const heading = el('h2', '', title);
+    const heading = el('h2');
+    heading.append(tr('span', '', title), ' ');
     p.append(heading, ...children);
     return p;
   };
-  const variancePanel = panel('lowdim-variance-panel', 'Variance ', variance);
+  const variancePanel = panel('lowdim-variance-panel', 'lowdim:variance.heading', variance);
   variancePanel.firstChild.append(el('span', 'lowdim-math', 'ρ(K′)'));
   const side = el('div', 'lowdim-side');
-  const eigenPanel = panel('lowdim-eigen-panel', 'Eigen space ', eigen, eigenLegend);
+  const eigenPanel = panel('lowdim-eigen-panel', 'lowdim:eigen.heading', eigen, eigenLegend);
   eigenPanel.firstChild.append(space);
   side.append(eigenPanel, variancePanel,
-    panel('lowdim-errors-panel', 'End-effector error', errors, errorNote));
+    panel('lowdim-errors-panel', 'lowdim:errors.heading', errors, errorNote));
   const body = el('div', 'lowdim-body');
   body.append(figureArea, side);
   container.replaceChildren(toolbar, body);
-  return { performer, approach, dims, dimsValue, stretched, cycleStart, cycleEnd, cycleAuto, exportTrcButton, exportJsonButton, status, figures, eigen,
+  return { performer, approach, dims, dimsValue, stretched, stretchedLabel, cycleStart, cycleEnd, cycleAuto, exportTrcButton, exportJsonButton, status, figures, eigen,
     eigenLegend, space, variance, errors };
 }
 
@@ -130,12 +130,23 @@ export function mountLowDimView(container, { state, core }) {
   let shownIndex = -1;    // index into result.takes of the performer on screen
 
   const focusIndex = () => Number(dom.dims.value) - 1;
-  const setStatus = (text) => { dom.status.textContent = text; };
+  let statusMessage = '';
+  const setStatus = (text) => {
+    statusMessage = text;
+    showMessage(dom.status, text);
+  };
+  const showStretchedLabel = () => {
+    const limit = Math.round(STRETCH_LIMIT * 100);
+    dom.stretchedLabel.firstChild.textContent = t('lowdim:stretched', { limit });
+    dom.stretchedLabel.title = t('lowdim:stretchedTitle', { limit });
+  };
+  showStretchedLabel();
 
   const fillPerformers = () => {
     dom.performer.replaceChildren(...state.takes.map((take) => {
       const option = el('option', '', take.name);
       option.value = String(take.id);
+      option.translate = false;  // a performer's name
       return option;
     }));
     dom.performer.value = String(state.selectedTakeId ?? '');
@@ -170,9 +181,31 @@ export function mountLowDimView(container, { state, core }) {
   };
 
   const curveLabel = () => {
-    const s = el('span', '', 'curve');
+    const s = el('span', '', t('lowdim:eigen.curve'));
     s.style.color = CURVE_COLOR;
     return s;
+  };
+
+  // The legend under the eigen space and the status line: text only, drawn again after a language switch.
+  const describePerformer = () => {
+    const r = result.takes[shownIndex];
+    const uniformSpace = dom.space.value === 'uniform';
+    const axes = Array.from(result.eigenAxes);
+    const name = el('span', '', state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? '');
+    name.translate = false;
+    dom.eigenLegend.replaceChildren(
+      ...axes.map((axis, a) => {
+        const s = el('span', 'lowdim-axis', axis);
+        s.style.color = AXIS_COLORS[a];
+        return s;
+      }),
+      el('span', '', ` · ${t(uniformSpace ? 'lowdim:eigen.pointsUniform' : 'lowdim:eigen.pointsKeyposes')} · `),
+      curveLabel(), ': ', name);
+    const cycleSeconds = (r.cycle.end - r.cycle.start) / r.fps;
+    const marked = markedCycle(state.cycles.get(resultIds[shownIndex]));
+    setStatus(message(marked ? 'lowdim:status.markedCycle' : 'lowdim:status.foundCycle', {
+      start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length, performers: result.takes.length,
+    }));
   };
 
   const showPerformer = () => {
@@ -184,20 +217,7 @@ export function mountLowDimView(container, { state, core }) {
     const uniformSpace = dom.space.value === 'uniform';
     eigen.setData(uniformSpace ? result.eigenUniformPoses : result.eigenKeyposes,
       uniformSpace ? t.eigenCurveUniform : t.eigenCurve, index);
-    const axes = Array.from(result.eigenAxes);
-    dom.eigenLegend.replaceChildren(
-      ...axes.map((name, a) => {
-        const s = el('span', 'lowdim-axis', name);
-        s.style.color = AXIS_COLORS[a];
-        return s;
-      }),
-      el('span', '', ` · points: ${uniformSpace ? 'uniform poses' : 'keyposes'} of every cycle, hue = place in the cycle · `),
-      curveLabel(),
-      el('span', '', `: ${state.takes.find((x) => x.id === resultIds[index])?.name ?? ''}`));
-    const cycleSeconds = (t.cycle.end - t.cycle.start) / t.fps;
-    const marked = markedCycle(state.cycles.get(resultIds[index])) ? 'marked' : 'found';
-    setStatus(`cycle (${marked}) frames ${t.cycle.start}–${t.cycle.end} (${cycleSeconds.toFixed(2)} s, ${t.keyposeFrames.length} keyposes) · ` +
-      `prototype of ${result.takes.length} performers`);
+    describePerformer();
     showFocus();
     showTime();
   };
@@ -216,10 +236,10 @@ export function mountLowDimView(container, { state, core }) {
       dom.errors.replaceChildren();
       dom.variance.getContext('2d').clearRect(0, 0, dom.variance.width, dom.variance.height);
       container.dataset.state = 'empty';
-      setStatus(state.takes.length ? 'waiting for the keyposes…' : 'no takes loaded: open motion capture files or the demo');
+      setStatus(message(state.takes.length ? 'lowdim:status.waiting' : 'lowdim:status.noTakes'));
       return;
     }
-    setStatus(`computing the eigen prototypes of ${args.takes.length} performers…`);
+    setStatus(message('lowdim:status.computing', { count: args.takes.length }));
     container.dataset.state = 'computing';
     try {
       const r = await core.call(CoreMessage.LOW_DIM, args, { transfer });
@@ -231,8 +251,8 @@ export function mountLowDimView(container, { state, core }) {
     } catch (error) {
       if (mine !== generation) return;
       container.dataset.state = 'error';
-      setStatus(`could not be computed: ${error.message}`);
-      state.report('error', `Eigen motion: ${error.message}`);
+      setStatus(message('lowdim:status.failed', { error: errorMessage(error) }));
+      state.report('error', message('lowdim:failed', { error: errorMessage(error) }));
     }
   };
 
@@ -257,7 +277,7 @@ export function mountLowDimView(container, { state, core }) {
     state.setCycle(take.id, { ...state.cycles.get(take.id), [end]: frame });
     const cycle = state.cycles.get(take.id);
     if (cycle.start !== undefined && cycle.end !== undefined && !markedCycle(cycle)) {
-      state.report('warning', `${take.name}: a cycle must end after it starts (marked ${cycle.start}–${cycle.end}); mark the other end again.`);
+      state.report('warning', message('lowdim:cycle.backwards', { take: take.name, start: cycle.start, end: cycle.end }));
     }
   };
   dom.cycleStart.addEventListener('click', () => markCycle('start'));
@@ -289,7 +309,7 @@ export function mountLowDimView(container, { state, core }) {
     try {
       await exportTrc(core, t.keypose[i], t.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
     } catch (error) {
-      state.report('error', `TRC export: ${error.message}`);
+      state.report('error', message('lowdim:export.trcFailed', { error: errorMessage(error) }));
     }
   });
   dom.exportJsonButton.addEventListener('click', () => {
@@ -297,6 +317,19 @@ export function mountLowDimView(container, { state, core }) {
     exportPrototypeJson(result, resultIds.map((id) => state.takes.find((x) => x.id === id)?.name ?? String(id)));
   });
   fillPerformers();
+  state.on(StateEvent.TAKE_NAMES, () => {
+    fillPerformers();
+    if (result && shownIndex >= 0) describePerformer();
+  });
+  onLanguageChanged(() => {
+    showStretchedLabel();
+    if (result && shownIndex >= 0) {
+      describePerformer();
+      showFocus();  // the error table's and the variance chart's words
+    } else {
+      showMessage(dom.status, statusMessage);
+    }
+  });
 
   return {
     setVisible(show) {

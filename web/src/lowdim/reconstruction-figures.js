@@ -3,6 +3,7 @@
 // at the same frame of the cycle. One three.js canvas, an orthographic front view so that the HTML labels
 // line up with the columns.
 import * as THREE from 'three';
+import { localize } from '../i18n/i18n.js';
 import { bodyModel, centerMarkers } from '../body-model.js';
 import { poseCenter, SkeletonFigure } from '../view/skeleton-figure.js';
 import { boneLengthDeviations } from './limb-lengths.js';
@@ -149,11 +150,12 @@ export class ReconstructionFigures {
   layoutLabels() {
     if (!this.data) return;
     const columns = this.data.dims.length + 1;
-    const names = [...this.data.dims.map((d) => `${d}D`), 'original'];
+    const names = [...this.data.dims.map((d) => `${d}D`), null];  // null: the original's column
     const make = (text, className, world) => {
       const label = document.createElement('span');
       label.className = className;
-      label.textContent = text;
+      if (text === null || text.includes(':')) localize(label, { text: text ?? 'lowdim:original' });  // a key: follows the language
+      else label.textContent = text;
       label.dataset.x = String(world.x);
       label.dataset.z = String(world.z);
       return label;
@@ -161,8 +163,8 @@ export class ReconstructionFigures {
     const top = this.rowZ('keypose') + WAIST_HEIGHT_M + 1.0;
     const items = names.map((n, i) => make(n, 'lowdim-column-label', { x: this.columnX(i, columns), z: top }));
     const left = this.columnX(0, columns) - COLUMN_SPACING_M * 0.5;
-    items.push(make('keypose', 'lowdim-row-label keypose', { x: left, z: this.rowZ('keypose') + WAIST_HEIGHT_M }));
-    items.push(make('uniform', 'lowdim-row-label uniform', { x: left, z: this.rowZ('uniform') + WAIST_HEIGHT_M }));
+    items.push(make('lowdim:row.keypose', 'lowdim-row-label keypose', { x: left, z: this.rowZ('keypose') + WAIST_HEIGHT_M }));
+    items.push(make('lowdim:row.uniform', 'lowdim-row-label uniform', { x: left, z: this.rowZ('uniform') + WAIST_HEIGHT_M }));
     this.labels.replaceChildren(...items);
     this.placeLabels();
   }

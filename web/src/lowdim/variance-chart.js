@@ -1,6 +1,8 @@
 // The variance plot (dissertation figure 3.6): ρ(K′), the share of the total variance the first K′
 // components cover (eq. 3.10), for the keypose-based and the uniform-based prototype, on a 2D canvas.
 
+import { t } from '../i18n/i18n.js';
+
 const STYLE = { keypose: '#4fb3ff', uniform: '#ff9f43', axis: '#8d96a5', grid: '#262c35', text: '#e6e9ee' };
 const MAX_SHOWN_DIMS = 10;
 
@@ -47,7 +49,7 @@ export function drawVarianceChart(canvas, variance, focusDims) {
   g.textAlign = 'center';
   g.textBaseline = 'top';
   for (let k = 1; k <= n; k++) g.fillText(String(k), x(k), box.bottom + 3);
-  g.fillText('dimensions K′', (box.left + box.right) / 2, box.bottom + 16);
+  g.fillText(t('lowdim:variance.axis'), (box.left + box.right) / 2, box.bottom + 16);
   g.save();
   g.translate(9, (box.top + box.bottom) / 2);
   g.rotate(-Math.PI / 2);
@@ -86,7 +88,7 @@ export function drawVarianceChart(canvas, variance, focusDims) {
     g.fillRect(box.right - 64, ly - 1, 12, 3);
     g.fillStyle = STYLE.text;
     g.textAlign = 'left';
-    g.fillText(name, box.right - 48, ly);
+    g.fillText(t(`lowdim:row.${name}`), box.right - 48, ly);
   });
 }
 
@@ -94,5 +96,5 @@ export function drawVarianceChart(canvas, variance, focusDims) {
 export function describeVariance(variance) {
   const n = Math.min(MAX_SHOWN_DIMS, variance.keypose.length, variance.uniform.length);
   const list = (values) => Array.from(values.slice(0, n), (v, i) => `${i + 1}: ${(100 * v).toFixed(1)} %`).join(', ');
-  return `Variance covered ρ(K′). Keypose prototype ${list(variance.keypose)}. Uniform prototype ${list(variance.uniform)}.`;
+  return t('lowdim:variance.described', { keypose: list(variance.keypose), uniform: list(variance.uniform) });
 }

@@ -1,5 +1,11 @@
 // A confusion matrix as a table: rows the truth, columns the prediction, each cell's shade its share of the
 // row, the diagonal (correct) in green and the rest in red.
+import { t } from '../i18n/i18n.js';
+
+/** A label as shown: the core's 'new' category in the page's language, every other label (a name) as it is. */
+function labelText(label, shown = label) {
+  return label === 'new' ? t('style:confusion.new') : shown;
+}
 
 function el(tag, className, text) {
   const e = document.createElement(tag);
@@ -17,12 +23,13 @@ export function renderConfusion(table, confusion) {
   const rowName = (k) => (short[k] === labels[k] ? labels[k] : `${short[k]} · ${labels[k]}`);
   const head = el('thead');
   const headRow = el('tr');
-  const corner = el('th', 'style-confusion-corner', 'truth ╲');
-  corner.title = 'rows: the truth · columns: what was recognised';
+  const corner = el('th', 'style-confusion-corner', t('style:confusion.corner'));
+  corner.title = t('style:confusion.cornerTitle');
   headRow.append(corner, ...labels.map((label, k) => {
-    const th = el('th', 'style-confusion-column', short[k]);
+    const th = el('th', 'style-confusion-column', labelText(label, short[k]));
     th.scope = 'col';
-    th.title = `recognised as ${label}`;
+    th.translate = label === 'new';  // the labels are task codes and performers' names; 'new' is ours
+    th.title = t('style:confusion.recognisedAs', { label: labelText(label) });
     return th;
   }));
   head.append(headRow);
@@ -32,13 +39,14 @@ export function renderConfusion(table, confusion) {
     const total = row.reduce((s, v) => s + v, 0);
     if (total === 0 && labels[r] === 'new') continue;  // no unseen truth among the probes
     const tr = el('tr');
-    const th = el('th', '', rowName(r));
-    th.title = labels[r];
+    const th = el('th', '', labelText(labels[r], rowName(r)));
+    th.translate = labels[r] === 'new';
+    th.title = labelText(labels[r]);
     th.scope = 'row';
     tr.append(th, ...row.map((count, c) => {
       const td = el('td', count === 0 ? 'zero' : r === c ? 'hit' : 'miss', String(count));
       if (count > 0) td.style.setProperty('--share', String(count / total));
-      td.title = `${count} of ${total} probes of ${labels[r]} recognised as ${labels[c]}`;
+      td.title = t('style:confusion.cell', { count, total, truth: labelText(labels[r]), predicted: labelText(labels[c]) });
       return td;
     }));
     body.append(tr);

@@ -1,6 +1,7 @@
 // One recognition's scores as horizontal bars: per label the weighted share of markers that chose it (eq. 4.3),
 // the predicted label highlighted, the truth marked, and with alien recognition the labels whose trained range
 // admits the probe.
+import { t } from '../i18n/i18n.js';
 
 function el(tag, className, text) {
   const e = document.createElement(tag);
@@ -25,14 +26,15 @@ export function renderScoreBars(list, labels, result) {
     if (result.accepted?.includes(label)) row.classList.add('accepted');
     const name = el('span', 'style-bar-label', label);
     name.title = label;
+    name.translate = false;  // a task code or a performer's name
     const track = el('span', 'style-bar-track');
     const fill = el('span', 'style-bar-fill');
     fill.style.width = `${(100 * score) / best}%`;
     track.append(fill);
     const value = el('span', 'style-bar-value', `${(100 * score).toFixed(0)} %`);
     row.append(name, track, value);
-    row.title = `${label}: ${(100 * score).toFixed(1)} % of the weighted markers chose it` +
-      (label === result.truth ? ' (the truth)' : '') + (result.accepted?.includes(label) ? ' · within its trained range' : '');
+    row.title = t('style:bar.title', { label, share: (100 * score).toFixed(1) }) +
+      (label === result.truth ? t('style:bar.truth') : '') + (result.accepted?.includes(label) ? t('style:bar.accepted') : '');
     return row;
   });
   list.replaceChildren(...rows);

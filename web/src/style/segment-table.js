@@ -1,5 +1,6 @@
 // The list of task segments of every performer: who, which cycle, which task, when, and whether recognition
 // got its task and person right. A click (or Enter) on a row picks it as the probe.
+import { t } from '../i18n/i18n.js';
 
 function el(tag, className, text) {
   const e = document.createElement(tag);
@@ -8,13 +9,15 @@ function el(tag, className, text) {
   return e;
 }
 
-const ROLE_TEXT = { train: 'model', validation: 'F_k', probe: '' };
+// The role column: 'model' in the page's language; F_k is the method's symbol.
+const roleText = (role) => (role === 'train' ? t('style:role.train') : role === 'validation' ? 'F_k' : '');
 
 function mark(result) {
   if (!result || result.correct === null) return el('td', 'style-mark', '');
   const right = result.correct;
   const td = el('td', `style-mark ${right ? 'right' : 'wrong'}`, right ? '✓' : '✗');
-  td.title = `recognised ${result.predicted ?? 'new'}${right ? '' : `, truth ${result.truth}`}`;
+  const predicted = result.predicted ?? t('style:confusion.new');
+  td.title = right ? t('style:mark.right', { predicted }) : t('style:mark.wrong', { predicted, truth: result.truth });
   return td;
 }
 
@@ -33,11 +36,15 @@ export function renderSegmentRows(body, result, takeOf, onPick) {
     tr.tabIndex = 0;
     const fps = take?.fps ?? 1;
     const span = `${(s.startFrame / fps).toFixed(2)}–${(s.endFrame / fps).toFixed(2)} s`;
-    const role = el('td', 'style-role', ROLE_TEXT[s.role]);
-    if (s.role === 'train') role.title = 'in the tensor (the training cycle)';
-    if (s.role === 'validation') role.title = 'sets the trained variation F_k of alien recognition';
-    tr.append(el('td', 'style-performer', take?.name ?? `take ${s.take + 1}`), el('td', 'num', String(s.cycle + 1)),
-      el('td', '', s.task), el('td', 'num', span), role,
+    const role = el('td', 'style-role', roleText(s.role));
+    if (s.role === 'train') role.title = t('style:role.trainTitle');
+    if (s.role === 'validation') role.title = t('style:role.validationTitle');
+    const performer = el('td', 'style-performer', take?.name ?? t('style:takeNumber', { number: s.take + 1 }));
+    performer.translate = !take;  // a performer's name
+    const task = el('td', '', s.task);
+    task.translate = false;  // the task's code
+    tr.append(performer, el('td', 'num', String(s.cycle + 1)),
+      task, el('td', 'num', span), role,
       mark(result.task.results[i]), mark(result.person.results[i]));
     tr.addEventListener('click', () => onPick(i));
     tr.addEventListener('keydown', (event) => {

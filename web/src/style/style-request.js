@@ -12,10 +12,10 @@ export const KeyposeSource = Object.freeze({
   TRUTH: 'truth',          // the demo's ground-truth keyposes
 });
 
-/** The demo truth's record of a take (matched by its name), or null. */
+/** The demo truth's record of a take (its performer index), or null. */
 export function demoTruthOf(state, take) {
   if (take.source !== 'demo') return null;
-  return state.demoTruth?.performers?.find((p) => p.subject === take.name) ?? null;
+  return state.demoTruth?.performers?.[take.demoPerformer] ?? null;  // by index: the name follows the language
 }
 
 /**

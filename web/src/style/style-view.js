@@ -6,6 +6,9 @@
 import './style-view.css';
 import { StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
+import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message, messageNodes, messageText, showMessage } from '../ui/message-text.js';
 import { renderConfusion } from './confusion-table.js';
 import { renderScoreBars } from './score-bars.js';
 import { markPicked, renderSegmentRows } from './segment-table.js';
@@ -13,7 +16,7 @@ import { buildStyleRequest, demoTruthOf, KeyposeSource, MIN_KEYPOSES } from './s
 
 // Keypose analyses arrive one take at a time: wait this long after the last one before rebuilding.
 const SETTLE_MS = 400;
-const MODES = [['task', 'Task'], ['person', 'Person']];
+const MODES = ['task', 'person'];
 
 function el(tag, className, text) {
   const e = document.createElement(tag);
@@ -22,30 +25,34 @@ function el(tag, className, text) {
   return e;
 }
 
-function labelled(text, control, title) {
-  const label = el('label', 'style-control');
-  label.append(document.createTextNode(text), control);
-  if (title) label.title = title;
+/** A control with its label; `key` names the label's text and `key`Title its explanation. */
+function labelled(key, control) {
+  const label = localize(el('label', 'style-control'), { title: `${key}Title` });
+  label.append(localize(el('span'), { text: key }), ' ', control);
   return label;
 }
 
-function option(value, text) {
-  const o = el('option', '', text);
+/** An option whose text is a message (in the page's language) or a string: a name from the takes, as it is. */
+function option(value, content) {
+  const o = el('option', '', messageText(content));
   o.value = value;
+  if (typeof content === 'string') o.translate = false;
+  else if (!content.values) localize(o, { text: content.key });
   return o;
 }
+
+const key = (k) => ({ key: k });
 
 function percent(share) {
   return share === null || share === undefined ? '–' : `${(100 * share).toFixed(1)} %`;
 }
 
 function buildDom(container) {
-  const build = el('button', 'style-build primary', 'Build the model');
+  const build = localize(el('button', 'style-build primary'), { text: 'style:build', title: 'style:buildTitle' });
   build.type = 'button';
-  build.title = 'Train the tensor model on one cycle of every performer and recognise every other segment';
   const source = el('select');
   source.name = 'style-keyposes';
-  source.append(option(KeyposeSource.EXTRACTED, 'extracted'), option(KeyposeSource.TRUTH, 'demo truth'));
+  source.append(option(KeyposeSource.EXTRACTED, key('style:source.extracted')), option(KeyposeSource.TRUTH, key('style:source.truth')));
   const trainCycle = el('select');
   trainCycle.name = 'style-train-cycle';
   trainCycle.append(option('0', '1'));
@@ -61,31 +68,30 @@ function buildDom(container) {
   const epsilon = { task: epsilonInput('task'), person: epsilonInput('person') };
   const leaveOut = el('select');
   leaveOut.name = 'style-leave-out';
-  leaveOut.append(option('', 'nothing'));
+  leaveOut.append(option('', key('style:leaveOut.nothing')));
   const probeOnly = el('select');
   probeOnly.name = 'style-probe-only';
-  probeOnly.append(option('', 'none'));
+  probeOnly.append(option('', key('style:probeOnly.none')));
   const status = el('span', 'style-status muted');
   status.setAttribute('role', 'status');
   const toolbar = el('div', 'style-toolbar');
   toolbar.append(build,
-    labelled('Keyposes ', source, 'Which keyposes cut the takes into segments'),
-    labelled('Train on cycle ', trainCycle, 'The cycle of every performer whose segments build the tensor'),
-    labelled('Alien ', alien, 'Alien components (4.4.2): a probe outside every trained range is declared new'),
-    labelled('ε task ', epsilon.task, 'Threshold share of the trained and the probe\'s variation in task recognition (empty: the method\'s, Table 4.3)'),
-    labelled('ε person ', epsilon.person, 'Threshold share of the trained and the probe\'s variation in person recognition (empty: the method\'s, Table 4.2)'),
-    labelled('Leave out ', leaveOut, 'Keep one performer or task out of the model, to see it declared new'),
-    labelled('Unlabelled ', probeOnly, 'A take recognised without its name: never trained on, no truth (e.g. a take you dropped)'),
+    labelled('style:source.label', source),
+    labelled('style:trainCycle', trainCycle),
+    labelled('style:alien', alien),
+    labelled('style:epsilon.task', epsilon.task),
+    labelled('style:epsilon.person', epsilon.person),
+    labelled('style:leaveOut.label', leaveOut),
+    labelled('style:probeOnly.label', probeOnly),
     status);
 
   const table = el('table', 'style-segments');
   const head = el('thead');
   const headRow = el('tr');
-  for (const [text, title] of [['Performer'], ['Cycle'], ['Task'], ['Time'], ['', 'model: in the tensor · F_k: sets the trained variation'],
-    ['T', 'task recognised right'], ['P', 'person recognised right']]) {
-    const th = el('th', '', text);
+  for (const [text, title] of [['performer'], ['cycle'], ['task'], ['time'], ['role', 'roleTitle'], ['taskMark', 'taskMarkTitle'], ['personMark', 'personMarkTitle']]) {
+    const th = el('th');
     th.scope = 'col';
-    if (title) th.title = title;
+    localize(th, { text: `style:column.${text}`, title: title && `style:column.${title}` });
     headRow.append(th);
   }
   head.append(headRow);
@@ -94,37 +100,35 @@ function buildDom(container) {
   const list = el('div', 'style-list');
   list.append(table);
 
-  const probeTitle = el('h2', 'style-probe-title', 'Probe');
-  const probeInfo = el('p', 'style-probe-info muted', 'Build the model, then pick a segment.');
+  const probeTitle = localize(el('h2', 'style-probe-title'), { text: 'style:probe.heading' });
+  const probeInfo = localize(el('p', 'style-probe-info muted'), { text: 'style:probe.hint' });
   const verdicts = {};
   const bars = {};
   const confusions = {};
   const accuracies = {};
   const probeColumns = el('div', 'style-probe-columns');
   const confusionColumns = el('div', 'style-confusion-columns');
-  for (const [mode, name] of MODES) {
+  for (const mode of MODES) {
     const column = el('div', 'style-probe-mode');
     column.dataset.mode = mode;
     verdicts[mode] = el('p', 'style-verdict');
     verdicts[mode].dataset.mode = mode;
-    bars[mode] = el('div', 'style-bars');
-    bars[mode].setAttribute('aria-label', `${name} scores`);
-    column.append(el('h3', '', name), verdicts[mode], bars[mode]);
+    bars[mode] = localize(el('div', 'style-bars'), { ariaLabel: `style:${mode}.scores` });
+    column.append(localize(el('h3'), { text: `style:${mode}.name` }), verdicts[mode], bars[mode]);
     probeColumns.append(column);
 
     const panel = el('div', 'style-confusion-panel');
     panel.dataset.mode = mode;
-    confusions[mode] = el('table', 'style-confusion');
-    confusions[mode].setAttribute('aria-label', `${name} confusion matrix`);
-    accuracies[mode] = el('p', 'style-accuracy');
+    confusions[mode] = localize(el('table', 'style-confusion'), { ariaLabel: `style:${mode}.confusion` });
+    accuracies[mode] = localize(el('p', 'style-accuracy'), { title: 'style:accuracyTitle' });
     accuracies[mode].dataset.mode = mode;
-    panel.append(el('h3', '', `${name} recognition`), accuracies[mode], confusions[mode]);
+    panel.append(localize(el('h3'), { text: `style:${mode}.recognition` }), accuracies[mode], confusions[mode]);
     confusionColumns.append(panel);
   }
   const probe = el('div', 'style-panel style-probe');
   probe.append(probeTitle, probeInfo, probeColumns);
   const confusion = el('div', 'style-panel');
-  confusion.append(el('h2', '', 'Confusion · the probes of the other cycles'), confusionColumns);
+  confusion.append(localize(el('h2'), { text: 'style:confusionHeading' }), confusionColumns);
   const side = el('div', 'style-side');
   side.append(probe, confusion);
   const body = el('div', 'style-body');
@@ -133,9 +137,10 @@ function buildDom(container) {
   return { build, source, trainCycle, alien, epsilon, leaveOut, probeOnly, status, rows, probeInfo, verdicts, bars, confusions, accuracies };
 }
 
+/** Fills a select with [value, content] entries (see option()), keeping the chosen value when it is still there. */
 function fillSelect(select, entries) {
   const value = select.value;
-  select.replaceChildren(...entries.map(([v, text]) => option(v, text)));
+  select.replaceChildren(...entries.map(([v, content]) => option(v, content)));
   if (entries.some(([v]) => v === value)) select.value = value;
 }
 
@@ -151,12 +156,18 @@ export function mountStyleView(container, { state, core, player }) {
   let picked = -1;        // index into result.segments
   let resultOptions = null;  // the options the result was computed with
   let pickedKey = null;   // {takeId, startFrame} of the segment the user picked, kept across rebuilds
+  let modelStatus = null;  // the status line of the last result
   container.dataset.state = 'idle';
 
-  const setStatus = (text) => { dom.status.textContent = text; };
+  let status = [];  // the status line's messages, drawn again after a language switch
+  const showStatus = () => dom.status.replaceChildren(...status.flatMap((m, i) => [...(i ? [' · '] : []), ...messageNodes(m)]));
+  const setStatus = (...messages) => {
+    status = messages.filter(Boolean);
+    showStatus();
+  };
   const takeOf = (index) => state.takes.find((t) => t.id === resultIds[index]) ?? null;
 
-  const fillProbeOnly = () => fillSelect(dom.probeOnly, [['', 'none'], ...state.takes.map((t) => [String(t.id), t.name])]);
+  const fillProbeOnly = () => fillSelect(dom.probeOnly, [['', key('style:probeOnly.none')], ...state.takes.map((t) => [String(t.id), t.name])]);
 
   const showSourceChoice = () => {
     const demo = state.takes.some((t) => demoTruthOf(state, t));
@@ -186,23 +197,26 @@ export function mountStyleView(container, { state, core, player }) {
     const s = result.segments[picked];
     const take = takeOf(s.take);
     const fps = take?.fps ?? 1;
-    dom.probeInfo.textContent = `${take?.name ?? `take ${s.take + 1}`} · cycle ${s.cycle + 1} · ${s.task} · ` +
-      `${(s.startFrame / fps).toFixed(2)}–${(s.endFrame / fps).toFixed(2)} s (frames ${s.startFrame}–${s.endFrame})` +
-      (s.role === 'train' ? ' · in the model' : s.role === 'validation' ? ' · sets F_k' : '');
-    for (const [mode, name] of MODES) {
+    showMessage(dom.probeInfo, message(`style:probe.info${s.role === 'train' ? 'Train' : s.role === 'validation' ? 'Validation' : ''}`, {
+      name: take?.name ?? message('style:takeNumber', { number: s.take + 1 }), cycle: s.cycle + 1, task: s.task,
+      from: (s.startFrame / fps).toFixed(2), to: (s.endFrame / fps).toFixed(2), startFrame: s.startFrame, endFrame: s.endFrame,
+    }));
+    for (const mode of MODES) {
       const r = result[mode].results[picked];
       const verdict = dom.verdicts[mode];
       const unseen = r.truthInModel === false;
       const right = r.correct;
-      verdict.replaceChildren(
-        el('span', `style-predicted${r.newCategory ? ' new' : ''}`, r.newCategory ? `new ${mode}` : r.predicted),
-        el('span', `style-truth ${right === null ? '' : right ? 'right' : 'wrong'}`,
-          r.truth === null ? 'no truth' : `${right ? '✓' : '✗'} truth ${r.truth}${unseen ? ' (not in the model)' : ''}`));
+      const predicted = el('span', `style-predicted${r.newCategory ? ' new' : ''}`, r.newCategory ? t(`style:${mode}.new`) : r.predicted);
+      if (!r.newCategory) predicted.translate = false;  // a task code or a performer's name
+      const truth = el('span', `style-truth ${right === null ? '' : right ? 'right' : 'wrong'}`);
+      showMessage(truth, r.truth === null ? message('style:verdict.noTruth')
+        : message(unseen ? 'style:verdict.truthUnseen' : 'style:verdict.truth', { mark: right ? '✓' : '✗', truth: r.truth }));
+      verdict.replaceChildren(predicted, truth);
       verdict.dataset.predicted = r.predicted ?? 'new';
       verdict.dataset.truth = r.truth ?? '';
       verdict.dataset.correct = right === null ? '' : String(right);
-      verdict.title = `${name}: nearest neighbour says ${r.nearestNeighbour}` +
-        (r.accepted ? ` · within the trained range of: ${r.accepted.join(', ') || 'none'}` : '');
+      verdict.title = t('style:verdict.nearest', { mode: t(`style:${mode}.name`), label: r.nearestNeighbour }) +
+        (r.accepted ? t('style:verdict.accepted', { labels: r.accepted.join(t('studio:listSeparator')) || t('style:verdict.acceptedNone') }) : '');
       renderScoreBars(dom.bars[mode], Array.from(result[mode].labels), r);
     }
     markPicked(dom.rows, picked);
@@ -224,23 +238,24 @@ export function mountStyleView(container, { state, core, player }) {
     const segments = result.segments;
     fillSelect(dom.trainCycle, [...new Set(segments.map((s) => s.cycle))].sort((a, b) => a - b)
       .map((c) => [String(c), String(c + 1)]));
-    const people = [...new Set(segments.filter((s) => s.person !== null).map((s) => s.person))];
+    // People by their takes' current names (a rename or a language switch renames them before the next build).
+    const people = [...new Set(segments.filter((s) => s.person !== null).map((s) => takeOf(s.take)?.name ?? s.person))];
     const tasks = [...new Set(segments.map((s) => s.task))].sort((a, b) => Number(a.slice(1)) - Number(b.slice(1)));
-    fillSelect(dom.leaveOut, [['', 'nothing'], ...people.map((p) => [`person:${p}`, p]), ...tasks.map((t) => [`task:${t}`, `task ${t}`])]);
+    fillSelect(dom.leaveOut, [['', key('style:leaveOut.nothing')], ...people.map((p) => [`person:${p}`, p]),
+      ...tasks.map((task) => [`task:${task}`, message('style:leaveOut.task', { task })])]);
     renderSegmentRows(dom.rows, result, takeOf, pick);
     for (const mode of ['task', 'person']) dom.epsilon[mode].placeholder = String(result.epsilon[mode]);
-    for (const [mode, name] of MODES) {
+    for (const mode of MODES) {
       const m = result[mode];
       renderConfusion(dom.confusions[mode], m.confusion);
       dom.accuracies[mode].textContent = m.probes
-        ? `${m.correct} of ${m.probes} probes right (${percent(m.accuracy)}) · NN ${percent(m.nearestNeighbourAccuracy)}`
-        : `${name}: no labelled probes`;
+        ? t('style:accuracy', { correct: m.correct, probes: m.probes, share: percent(m.accuracy), nn: percent(m.nearestNeighbourAccuracy) })
+        : t('style:noProbes', { mode: t(`style:${mode}.name`) });
       dom.accuracies[mode].dataset.accuracy = m.accuracy === null ? '' : String(m.accuracy);
-      dom.accuracies[mode].title = 'NN: a plain nearest neighbour on the same normalised segments, for comparison';
     }
-    const { people: p, tasks: t, ranks } = result.model;
-    setStatus(`model: ${p.length} people × ${t.length} tasks (ranks ${Array.from(ranks).join('·')}) · ` +
-      `${segments.length} segments · ${result.recognitionMs.toFixed(1)} ms per recognition`);
+    const { people: modelPeople, tasks: modelTasks, ranks } = result.model;
+    modelStatus = message('style:status.model', { people: modelPeople.length, tasks: modelTasks.length, ranks: Array.from(ranks).join('·'),
+      segments: segments.length, ms: result.recognitionMs.toFixed(1) });
     // Keep the picked segment when it is still there (same take, start within a few frames); else the first
     // probe of the selected performer.
     picked = -1;
@@ -261,15 +276,15 @@ export function mountStyleView(container, { state, core, player }) {
     const mine = ++generation;
     const asked = options();
     const { args, transfer, takeIds, skipped } = buildStyleRequest(state, asked);
-    const skippedNote = skipped.length ? ` · left out for too few keyposes (< ${MIN_KEYPOSES}): ${skipped.join(', ')}` : '';
+    const skippedNote = skipped.length ? message('style:status.skipped', { least: MIN_KEYPOSES, takes: skipped }) : null;
     if (args.takes.length === 0) {
       container.dataset.state = 'idle';
-      setStatus(state.takes.length ? `waiting for the keyposes…${skippedNote}` : 'no takes loaded: open motion capture files or the demo');
+      setStatus(message(state.takes.length ? 'style:status.waiting' : 'style:status.noTakes'), state.takes.length ? skippedNote : null);
       return;
     }
     container.dataset.state = 'computing';
     dom.build.disabled = true;
-    setStatus(`building the model of ${args.takes.length} performers and recognising their segments…`);
+    setStatus(message('style:status.building', { count: args.takes.length }));
     try {
       const r = await core.call(CoreMessage.STYLE_RECOGNIZE, args, { transfer });
       if (mine !== generation) return;
@@ -278,12 +293,12 @@ export function mountStyleView(container, { state, core, player }) {
       resultOptions = asked;
       container.dataset.state = 'ready';
       showResult();
-      dom.status.textContent += skippedNote;
+      setStatus(modelStatus, skippedNote);
     } catch (error) {
       if (mine !== generation) return;
       container.dataset.state = 'error';
-      setStatus(`could not be built: ${error.message}`);
-      state.report('error', `Style: ${error.message}`);
+      setStatus(message('style:status.failed', { error: errorMessage(error) }));
+      state.report('error', message('style:failed', { error: errorMessage(error) }));
     } finally {
       if (mine === generation) dom.build.disabled = false;
     }
@@ -313,6 +328,26 @@ export function mountStyleView(container, { state, core, player }) {
     showSourceChoice();
     fillProbeOnly();
     rebuildSoon();
+  });
+  // A left-out person is kept by take: renamed (by the user, or a demo performer by a language switch), it stays out.
+  let leftOutTake = null;
+  dom.leaveOut.addEventListener('change', () => {
+    const value = dom.leaveOut.value;
+    leftOutTake = value.startsWith('person:') ? state.takes.find((take) => `person:${take.name}` === value)?.id ?? null : null;
+  });
+  state.on(StateEvent.TAKE_NAMES, () => {
+    fillProbeOnly();
+    const take = state.takes.find((x) => x.id === leftOutTake);
+    if (take && dom.leaveOut.value !== `person:${take.name}`) {
+      dom.leaveOut.append(option(`person:${take.name}`, take.name));
+      dom.leaveOut.value = `person:${take.name}`;
+    }
+    if (result) showResult();
+    rebuildSoon();
+  });
+  onLanguageChanged(() => {
+    showStatus();
+    if (result) showResult();
   });
   // The demo's truth arrives after its takes: offer the choice once keyposes are there.
   state.on(StateEvent.KEYPOSES, () => {

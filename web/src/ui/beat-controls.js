@@ -1,5 +1,6 @@
 // Beat tools beside the music: the metronome switch, tap-along, and undoing corrections.
 import { StateEvent } from '../app-state.js';
+import { localize } from '../i18n/i18n.js';
 import { loadSettings, saveSettings } from '../settings-store.js';
 
 export function mountBeatControls(element, state, { metronome, tapAlong, keeper }) {
@@ -14,13 +15,12 @@ export function mountBeatControls(element, state, { metronome, tapAlong, keeper 
     metronome.setEnabled(box.checked);
     saveSettings({ metronome: box.checked });
   });
-  click.append(box, document.createTextNode(' Metronome click'));
+  click.append(box, document.createTextNode(' '), localize(document.createElement('span'), { text: 'studio:beats.metronome' }));
 
   const tap = document.createElement('button');
   tap.type = 'button';
   tap.id = 'tap-button';
-  tap.textContent = 'Tap (B)';
-  tap.title = 'Tap on each beat while the music plays; the taps replace the grid where you tapped';
+  localize(tap, { text: 'studio:beats.tap', title: 'studio:beats.tapTitle' });
   tap.addEventListener('click', () => tapAlong.tap());
   window.addEventListener('keydown', (e) => {
     if (e.key !== 'b' && e.key !== 'B') return;
@@ -31,8 +31,7 @@ export function mountBeatControls(element, state, { metronome, tapAlong, keeper 
   const reset = document.createElement('button');
   reset.type = 'button';
   reset.id = 'reset-beats';
-  reset.textContent = 'Reset beats';
-  reset.title = 'Forget your corrections and use the tracked beats again';
+  localize(reset, { text: 'studio:beats.reset', title: 'studio:beats.resetTitle' });
   reset.addEventListener('click', () => keeper.reset());
   const showReset = () => { reset.disabled = !state.beats || state.beats === state.trackedBeats; };
   state.on(StateEvent.BEATS, showReset);
@@ -40,7 +39,7 @@ export function mountBeatControls(element, state, { metronome, tapAlong, keeper 
 
   const hint = document.createElement('p');
   hint.className = 'muted hint';
-  hint.textContent = 'On the timeline: drag a beat to move it, double-click to add one, right-click to remove one.';
+  localize(hint, { text: 'studio:beats.editHint' });
 
   const row = document.createElement('div');
   row.className = 'button-row';

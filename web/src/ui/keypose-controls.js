@@ -3,22 +3,38 @@
 // sliders that re-extract live, the weights, a reset to the method's values, the exports, and the performer to
 // compare with.
 import { DEFAULT_KEYPOSE_OPTIONS, StateEvent } from '../app-state.js';
+import { localize } from '../i18n/i18n.js';
 
+// Each threshold by a plain name (keyposes:threshold.<name>) with the method's symbol beside it, small, for the
+// researchers who know the method by its symbols (section 2.3.3); G and L mark the global and local energy.
 const SLIDERS = [
-  { name: 'globalPrime', label: 'Th_Pr global', title: 'Prime threshold on the global energy: a minimum at or below it is a candidate', min: 0, max: 10, step: 0.1 },
-  { name: 'globalHeight', label: 'Diff_Ht global', title: 'Height threshold on the global energy: else its rise to the neighbouring maxima must reach this', min: 0, max: 15, step: 0.1 },
-  { name: 'localPrime', label: 'Th_Pr local', title: 'Prime threshold on the body-centred energy', min: 0, max: 10, step: 0.1 },
-  { name: 'localHeight', label: 'Diff_Ht local', title: 'Height threshold on the body-centred energy', min: 0, max: 15, step: 0.1 },
-  { name: 'globalDistanceS', label: 'Diff_Dt (s)', title: 'How far from a beat a minimum may lie', min: 0.05, max: 0.6, step: 0.01, also: 'localDistanceS' },
-  { name: 'globalIntervalS', label: 'Diff_In (s)', title: 'The least time between consecutive candidates', min: 0.05, max: 1.5, step: 0.01, also: 'localIntervalS' },
+  { name: 'globalPrime', symbol: 'Th_Pr', scope: 'G', min: 0, max: 10, step: 0.1 },
+  { name: 'globalHeight', symbol: 'Diff_Ht', scope: 'G', min: 0, max: 15, step: 0.1 },
+  { name: 'localPrime', symbol: 'Th_Pr', scope: 'L', min: 0, max: 10, step: 0.1 },
+  { name: 'localHeight', symbol: 'Diff_Ht', scope: 'L', min: 0, max: 15, step: 0.1 },
+  { name: 'globalDistanceS', symbol: 'Diff_Dt', min: 0.05, max: 0.6, step: 0.01, also: 'localDistanceS' },
+  { name: 'globalIntervalS', symbol: 'Diff_In', min: 0.05, max: 1.5, step: 0.01, also: 'localIntervalS' },
 ];
+
+/** The method's symbol of a threshold, e.g. Th_Pr with a superscript G: the same in every language. */
+function symbolLabel(spec) {
+  const symbol = document.createElement('span');
+  symbol.className = 'symbol';
+  symbol.translate = false;
+  symbol.textContent = spec.symbol;
+  if (spec.scope) symbol.append(Object.assign(document.createElement('sup'), { textContent: spec.scope }));
+  return symbol;
+}
+
+const text = (tag, key) => localize(document.createElement(tag), { text: key });
 
 function slider(spec, state) {
   const wrap = document.createElement('label');
   wrap.className = 'slider';
-  wrap.title = spec.title;
+  localize(wrap, { title: `keyposes:threshold.${spec.name}.title` });
   const name = document.createElement('span');
-  name.textContent = spec.label;
+  name.className = 'slider-name';
+  name.append(text('span', `keyposes:threshold.${spec.name}.label`), symbolLabel(spec));
   const input = document.createElement('input');
   Object.assign(input, { type: 'range', min: spec.min, max: spec.max, step: spec.step });
   input.dataset.option = spec.name;
@@ -48,25 +64,26 @@ function methodControls(state) {
   wrap.className = 'keypose-method';
   const method = document.createElement('label');
   method.className = 'inline';
-  method.textContent = 'Keyposes by ';
+  method.append(text('span', 'keyposes:method.label'), ' ');
   const select = document.createElement('select');
   select.id = 'keypose-method-select';
-  select.title = 'Energy: the method\'s stops near the beats. Optimal: the near-beat poses that rebuild the motion best by interpolation';
-  for (const [value, text] of [['energy', 'energy (the method)'], ['optimal', 'optimal rebuild']]) select.append(new Option(text, value));
+  localize(select, { title: 'keyposes:method.title' });
+  for (const value of ['energy', 'optimal']) select.append(localize(new Option('', value), { text: `keyposes:method.${value}` }));
   method.append(select);
-  const number = (id, label, title, step) => {
+  const number = (id, key, step) => {
     const field = document.createElement('label');
     field.className = 'inline';
-    field.title = title;
-    field.textContent = label;
+    localize(field, { title: `keyposes:method.${key}Title` });
+    field.append(text('span', `keyposes:method.${key}`), ' ');
     const input = document.createElement('input');
-    Object.assign(input, { type: 'number', id, min: '0', step, placeholder: 'auto' });
+    Object.assign(input, { type: 'number', id, min: '0', step });
+    localize(input, { placeholder: 'keyposes:method.auto' });
     input.className = 'method-number';
     field.append(input);
     return { field, input };
   };
-  const count = number('keypose-count', 'K ', 'How many keyposes the optimal selection picks (empty: as many as the energy method finds)', '1');
-  const budget = number('keypose-budget', 'or ≤ mm ', 'With no K: the fewest keyposes whose rebuild stays within this RMS error per marker', '1');
+  const count = number('keypose-count', 'count', '1');
+  const budget = number('keypose-budget', 'budget', '1');
   const apply = () => state.setKeyposeOptions({ method: select.value, count: countOrZero(count.input), budgetMm: Math.max(0, Number(budget.input.value) || 0) });
   select.addEventListener('change', apply);
   count.input.addEventListener('change', apply);
@@ -91,39 +108,40 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
 
   const weights = document.createElement('label');
   weights.className = 'inline';
-  weights.textContent = 'Weights ';
+  weights.append(text('span', 'keyposes:weights.label'), ' ');
   const select = document.createElement('select');
   select.id = 'weights-select';
-  for (const [value, text] of [['uniform', 'all 1 (the method)'], ['mass', 'mass distribution']]) select.append(new Option(text, value));
+  for (const value of ['uniform', 'mass']) select.append(localize(new Option('', value), { text: `keyposes:weights.${value}` }));
   select.addEventListener('change', () => state.setKeyposeOptions({ weights: select.value }));
   state.on(StateEvent.KEYPOSE_OPTIONS, () => { select.value = state.keyposeOptions.weights; });
   select.value = state.keyposeOptions.weights;
   weights.append(select);
 
-  const reset = button('Method defaults', 'Back to the method\'s thresholds', () => state.setKeyposeOptions({ ...DEFAULT_KEYPOSE_OPTIONS }));
+  const reset = button('keyposes:defaults', () => state.setKeyposeOptions({ ...DEFAULT_KEYPOSE_OPTIONS }));
 
   const compare = document.createElement('label');
   compare.className = 'inline';
-  compare.textContent = 'Compare with ';
+  compare.append(text('span', 'keyposes:compare.label'), ' ');
   const compareSelect = document.createElement('select');
   compareSelect.id = 'compare-select';
   const fillCompare = () => {
-    compareSelect.replaceChildren(new Option('nobody', ''), ...state.takes
+    compareSelect.replaceChildren(localize(new Option('', ''), { text: 'keyposes:compare.nobody' }), ...state.takes
       .filter((t) => t.id !== state.selectedTakeId)
-      .map((t) => new Option(t.name, String(t.id))));
+      .map((t) => Object.assign(new Option(t.name, String(t.id)), { translate: false })));
     compareSelect.value = state.compareTakeId !== null && state.compareTakeId !== state.selectedTakeId ? String(state.compareTakeId) : '';
   };
   compareSelect.addEventListener('change', () => state.setCompare(compareSelect.value === '' ? null : Number(compareSelect.value)));
   state.on(StateEvent.TAKES, fillCompare);
   state.on(StateEvent.SELECTION, fillCompare);
+  state.on(StateEvent.TAKE_NAMES, fillCompare);
   compare.append(compareSelect);
 
   const exports = document.createElement('div');
   exports.className = 'button-row';
   exports.append(
-    button('Sheet (PNG)', 'A printable sheet of the selected performer\'s keyposes', onExportSheet, 'export-sheet'),
-    button('CSV', 'The keyposes as a table', onExportCsv, 'export-csv'),
-    button('JSON', 'The keyposes with their beats and thresholds', onExportJson, 'export-json'),
+    button('keyposes:export.sheet', onExportSheet, 'export-sheet'),
+    button('keyposes:export.csv', onExportCsv, 'export-csv'),
+    button('keyposes:export.json', onExportJson, 'export-json'),
   );
   const enableExports = () => {
     const ready = !!state.selectedKeyposes;
@@ -136,11 +154,11 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   element.replaceChildren(methodControls(state), sliders, weights, reset, compare, exports);
 }
 
-function button(text, title, onClick, id) {
+/** A button whose text is `key` and whose title is `key`Title. */
+function button(key, onClick, id) {
   const b = document.createElement('button');
   b.type = 'button';
-  b.textContent = text;
-  b.title = title;
+  localize(b, { text: key, title: `${key}Title` });
   if (id) b.id = id;
   b.addEventListener('click', onClick);
   return b;

@@ -2,7 +2,10 @@
 // the joint it was mapped to and how sure the mapper is, each changeable from a list of the file's joints.
 // Apply re-reads the take with the fix (remembered for the rig); the fix can be exported and imported as JSON.
 import { download } from '../export/download.js';
+import { t } from '../i18n/i18n.js';
 import { parseMappingDocument } from '../io/mapping-store.js';
+import { errorMessage } from './error-message.js';
+import { message, messageNodes, messageText, showMessage } from './message-text.js';
 
 export const UNSURE_BELOW = 0.8;  // a part placed with less confidence than this makes the dialog open
 
@@ -26,18 +29,21 @@ function el(tag, props = {}, children = []) {
 export function openMappingDialog({ take, onApply, exportDocument }) {
   const mapping = take.mapping;
   const dialog = el('dialog', { className: 'mapping-dialog' });
-  dialog.setAttribute('aria-label', `Body mapping of ${take.fileName || take.name}`);
+  dialog.setAttribute('aria-label', t('studio:mapping.label', { name: take.fileName || take.name }));
   const selects = new Map();
   const rows = mapping.parts.map((part, i) => {
     const select = el('select', { name: part });
-    select.setAttribute('aria-label', part);
-    select.append(el('option', { value: '', textContent: '(none)' }));
-    for (const label of take.labels) select.append(el('option', { value: label, textContent: label }));
+    const partName = t(`studio:bodyPart.${part.replaceAll(' ', '_')}`, { defaultValue: part });
+    select.setAttribute('aria-label', partName);
+    select.append(el('option', { value: '', textContent: t('studio:mapping.none') }));
+    for (const label of take.labels) select.append(el('option', { value: label, textContent: label, translate: false }));
     select.value = mapping.sources[i] ?? '';
     selects.set(part, select);
     const confidence = mapping.confidence[i];
     const sure = el('td', { className: confidence < UNSURE_BELOW ? 'unsure' : 'sure', textContent: mapping.sources[i] ? `${Math.round(100 * confidence)} %` : '—' });
-    return el('tr', {}, [el('th', { textContent: part, scope: 'row' }), el('td', {}, [select]), sure]);
+    // The part is shown in the page's language (the core's English name is the mapping file's key); the joints
+    // are the file's names.
+    return el('tr', {}, [el('th', { textContent: partName, scope: 'row' }), el('td', {}, [select]), sure]);
   });
   const chosen = () => {
     const parts = {};
@@ -56,9 +62,9 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
     try {
       const doc = parseMappingDocument(await file.text());
       for (const [part, label] of Object.entries(doc.parts)) if (selects.has(part)) selects.get(part).value = label;
-      status.textContent = `${file.name}: ${Object.keys(doc.parts).length} parts imported; Apply to use them.`;
+      showMessage(status, message('studio:mapping.imported', { file: file.name, count: Object.keys(doc.parts).length }));
     } catch (error) {
-      status.textContent = `${file.name}: ${error.message}`;
+      showMessage(status, message('studio:fileError', { file: file.name, error: errorMessage(error) }));
     }
   });
   const button = (text, onClick, className = '') => {
@@ -68,21 +74,22 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
   };
   const done = /** @type {Promise<void>} */ (new Promise((resolve) => dialog.addEventListener('close', () => { dialog.remove(); resolve(); })));
   dialog.append(
-    el('h2', { textContent: `Body mapping: ${take.fileName || take.name}` }),
-    el('p', { textContent: `${mapping.rig || 'Rig not recognised by name'}. Parts marked in colour were placed by the skeleton's shape, not by a name: check them, fix any from the lists, then Apply. The fix is remembered for this rig.` }),
-    el('table', {}, [el('thead', {}, [el('tr', {}, [el('th', { textContent: 'Body part' }), el('th', { textContent: 'Joint' }), el('th', { textContent: 'Sure' })])]), el('tbody', {}, rows)]),
+    el('h2', {}, messageNodes(message('studio:mapping.title', { name: take.fileName || take.name }))),
+    el('p', {}, messageNodes(message('studio:mapping.explain', { rig: mapping.rig || message('studio:mapping.rigUnknown') }))),
+    el('table', {}, [el('thead', {}, [el('tr', {}, [el('th', { textContent: t('studio:mapping.part') }), el('th', { textContent: t('studio:mapping.joint') }),
+      el('th', { textContent: t('studio:mapping.sure') })])]), el('tbody', {}, rows)]),
     status,
     el('div', { className: 'mapping-buttons' }, [
-      button('Apply', async () => {
+      button(t('studio:mapping.apply'), async () => {
         dialog.close();
         await onApply(chosen());
       }, 'primary'),
-      button('Export JSON', () => {
+      button(t('studio:mapping.export'), () => {
         const doc = exportDocument(chosen());
         download(new Blob([JSON.stringify(doc, null, 1)], { type: 'application/json' }), `${(take.name || 'rig').replace(/[^\w.-]+/g, '_')}-mapping.json`);
       }),
-      button('Import JSON…', () => importInput.click()),
-      button('Close', () => dialog.close()),
+      button(t('studio:mapping.import'), () => importInput.click()),
+      button(t('studio:mapping.close'), () => dialog.close()),
       importInput,
     ]),
   );
@@ -91,20 +98,20 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
   return done;
 }
 
-/** Asks which of several animations to read; resolves with its index or null. */
+/** Asks which of several animations to read (`title` a message); resolves with its index or null. */
 export function chooseFromList(title, names, defaultIndex) {
   const dialog = el('dialog', { className: 'mapping-dialog' });
-  dialog.setAttribute('aria-label', title);
+  dialog.setAttribute('aria-label', messageText(title));
   const select = el('select', { name: 'animation' });
-  select.setAttribute('aria-label', 'Animation');
-  names.forEach((n, i) => select.append(el('option', { value: String(i), textContent: n })));
+  select.setAttribute('aria-label', t('studio:mapping.animation'));
+  names.forEach((n, i) => select.append(el('option', { value: String(i), textContent: n, translate: false })));
   select.value = String(defaultIndex);
   let result = null;
-  const ok = el('button', { type: 'button', textContent: 'Open', className: 'primary' });
+  const ok = el('button', { type: 'button', textContent: t('studio:mapping.open'), className: 'primary' });
   ok.addEventListener('click', () => { result = Number(select.value); dialog.close(); });
-  const cancel = el('button', { type: 'button', textContent: 'Cancel' });
+  const cancel = el('button', { type: 'button', textContent: t('studio:mapping.cancel') });
   cancel.addEventListener('click', () => dialog.close());
-  dialog.append(el('h2', { textContent: title }), select, el('div', { className: 'mapping-buttons' }, [ok, cancel]));
+  dialog.append(el('h2', {}, messageNodes(title)), select, el('div', { className: 'mapping-buttons' }, [ok, cancel]));
   document.body.append(dialog);
   dialog.showModal();
   return new Promise((resolve) => dialog.addEventListener('close', () => { dialog.remove(); resolve(result); }));

@@ -2,6 +2,8 @@
 // after a while, and only the latest few messages show (the rest behind "N earlier"), so the strip below
 // stays in view however many files were opened.
 import { StateEvent } from '../app-state.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
+import { showMessage } from './message-text.js';
 
 const INFO_FADES_MS = 12000;
 const SHOWN = 3;
@@ -14,12 +16,12 @@ export function mountStatusArea(element, state) {
     r.className = `message ${m.level}`;
     r.setAttribute('role', m.level === 'error' ? 'alert' : 'status');
     const text = document.createElement('span');
-    text.textContent = m.text;  // file names and messages are text, never HTML
+    showMessage(text, m.text);  // file names and messages are text, never HTML
     const close = document.createElement('button');
     close.className = 'dismiss';
     close.type = 'button';
-    close.title = 'Dismiss';
-    close.setAttribute('aria-label', 'Dismiss message');
+    close.title = t('studio:dismiss');
+    close.setAttribute('aria-label', t('studio:dismissMessage'));
     close.textContent = '×';
     close.addEventListener('click', () => state.dismiss(m.id));
     r.append(text, close);
@@ -39,7 +41,7 @@ export function mountStatusArea(element, state) {
       const more = document.createElement('button');
       more.type = 'button';
       more.className = 'message-more';
-      more.textContent = expanded ? 'Show fewer messages' : `${hidden.length} earlier message${hidden.length === 1 ? '' : 's'}`;
+      more.textContent = expanded ? t('studio:fewerMessages') : t('studio:earlierMessages', { count: hidden.length });
       more.addEventListener('click', () => { expanded = !expanded; render(); });
       children.unshift(more);
     }
@@ -47,11 +49,13 @@ export function mountStatusArea(element, state) {
     element.dataset.errors = String(errors.length);
   };
   state.on(StateEvent.MESSAGES, render);
+  onLanguageChanged(render);
   render();
 }
 
 export function mountBusyIndicator(element, label, state, { onStop } = {}) {
   let timer = null;
+  onLanguageChanged(() => { if (state.busy) showMessage(label, state.busy.label); });
   element.querySelector('button')?.addEventListener('click', () => onStop?.());
   state.on(StateEvent.BUSY, () => {
     clearTimeout(timer);
@@ -59,7 +63,7 @@ export function mountBusyIndicator(element, label, state, { onStop } = {}) {
       element.hidden = true;
       return;
     }
-    label.textContent = state.busy.label;
+    showMessage(label, state.busy.label);
     // Only work that lasts longer than half a second shows progress (no flicker for quick steps).
     timer = setTimeout(() => { element.hidden = !state.busy; }, 500);
   });

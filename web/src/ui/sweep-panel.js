@@ -2,7 +2,10 @@
 // thresholds and as Th_Pr^G and Diff_Ht^G vary (the method's figures 2.27–2.30).
 import { DEFAULT_SWEEP, StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
+import { localize, onLanguageChanged } from '../i18n/i18n.js';
 import { drawSweepPlot } from '../view/sweep-plot.js';
+import { errorMessage } from './error-message.js';
+import { message, showMessage } from './message-text.js';
 
 const PRIMES = [...DEFAULT_SWEEP.primes];
 const HEIGHTS = [...DEFAULT_SWEEP.heightsAtBasePrime];
@@ -18,7 +21,7 @@ export function mountSweepPanel(element, state, core) {
   const run = document.createElement('button');
   run.type = 'button';
   run.id = 'sweep-button';
-  run.textContent = 'Sweep the thresholds';
+  localize(run, { text: 'keyposes:accuracy.sweep' });
   const primePlot = document.createElement('canvas');
   const heightPlot = document.createElement('canvas');
   primePlot.className = heightPlot.className = 'sweep-plot';
@@ -36,6 +39,14 @@ export function mountSweepPanel(element, state, core) {
   };
 
   let generation = 0;
+  /** @type {import('./message-text.js').Message | string} */
+  let summaryMessage = '';
+  let plots = null;  // what the sweep plots show, drawn again in a new language
+  const drawPlots = () => {
+    if (!plots) return;
+    drawSweepPlot(primePlot, plots.prime);
+    drawSweepPlot(heightPlot, plots.height);
+  };
   const showCurrent = async () => {
     const mine = ++generation;
     const take = state.selectedTake;
@@ -46,11 +57,14 @@ export function mountSweepPanel(element, state, core) {
       const { rows } = await request(take, [state.keyposeOptions.globalPrime], [state.keyposeOptions.globalHeight], []);
       if (mine !== generation) return;
       const s = rows[0].combined;
-      summary.textContent = `Against the ${take.referenceKeyposes.label}: ${s.matched} of ${s.reference} keyposes found, ` +
-        `${s.extracted} extracted — precision ${s.precision.toFixed(2)}, recall ${s.recall.toFixed(2)}.`;
+      summaryMessage = message('keyposes:accuracy.summary', {
+        reference: message(take.referenceKeyposes.label), matched: s.matched, total: s.reference, extracted: s.extracted,
+        precision: s.precision.toFixed(2), recall: s.recall.toFixed(2),
+      });
     } catch (error) {
-      if (mine === generation) summary.textContent = `Precision and recall could not be computed: ${error.message}`;
+      if (mine === generation) summaryMessage = message('keyposes:accuracy.failed', { error: errorMessage(error) });
     }
+    if (mine === generation) showMessage(summary, summaryMessage);
   };
 
   run.addEventListener('click', async () => {
@@ -62,14 +76,21 @@ export function mountSweepPanel(element, state, core) {
       const { rows } = await request(take, PRIMES, [o.globalHeight], HEIGHTS);
       const point = (r, x) => ({ x, precision: r.combined.precision, recall: r.combined.recall });
       primePlot.hidden = heightPlot.hidden = false;
-      drawSweepPlot(primePlot, { points: rows.slice(0, PRIMES.length).map((r) => point(r, r.prime)), label: `Th_Pr global (Diff_Ht ${o.globalHeight})`, current: o.globalPrime });
-      drawSweepPlot(heightPlot, { points: rows.slice(PRIMES.length).map((r) => point(r, r.height)), label: `Diff_Ht global (Th_Pr ${o.globalPrime})`, current: o.globalHeight });
+      plots = {
+        prime: { points: rows.slice(0, PRIMES.length).map((r) => point(r, r.prime)), label: message('keyposes:accuracy.primeAxis', { height: o.globalHeight }), current: o.globalPrime },
+        height: { points: rows.slice(PRIMES.length).map((r) => point(r, r.height)), label: message('keyposes:accuracy.heightAxis', { prime: o.globalPrime }), current: o.globalHeight },
+      };
+      drawPlots();
     } catch (error) {
-      state.report('error', `The threshold sweep failed: ${error.message}`);
+      state.report('error', message('keyposes:accuracy.sweepFailed', { error: errorMessage(error) }));
     } finally {
       run.disabled = false;
     }
   });
 
   for (const e of [StateEvent.SELECTION, StateEvent.KEYPOSES]) state.on(e, showCurrent);
+  onLanguageChanged(() => {
+    showMessage(summary, summaryMessage);
+    if (!primePlot.hidden) drawPlots();
+  });
 }

@@ -1,14 +1,16 @@
 // The list of loaded takes: performer name (double-click to rename), duration, frame rate, how well it maps
 // onto the body model, and for a skeleton the button that shows (and fixes) its body mapping.
 import { StateEvent } from '../app-state.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
 import { performerColor } from '../view/performer-colors.js';
+import { message, showMessage } from './message-text.js';
 
 function renameInPlace(nameElement, take, state) {
   const input = document.createElement('input');
   input.type = 'text';
   input.className = 'take-rename';
   input.value = take.name;
-  input.setAttribute('aria-label', `New name for ${take.name}`);
+  input.setAttribute('aria-label', t('studio:takes.renameLabel', { name: take.name }));
   let done = false;
   const finish = (commit) => {
     if (done) return;
@@ -38,7 +40,8 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       item.tabIndex = 0;
       const name = document.createElement('span');
       name.className = 'take-name';
-      name.title = 'Double-click to rename';
+      name.title = t('studio:takes.renameTitle');
+      name.translate = false;  // the performer's name, from a file or given by the user
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
       swatch.style.background = performerColor(index);
@@ -51,20 +54,28 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       meta.className = 'take-meta';
       const found = take.found.reduce((a, b) => a + b, 0);
       const height = take.mapping?.heightM;
-      meta.textContent = `${take.durationS.toFixed(1)} s · ${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps · ${found}/33 markers` +
-        (height > 0 ? ` · ${height.toFixed(2)} m` : '') +
-        (take.filledShare > 0 ? ` · ${(100 * take.filledShare).toFixed(1)} % filled` : '') +
-        (state.keyposes.has(take.id) ? ` · ${state.keyposes.get(take.id).keyposes.length} keyposes` : '') +
-        (take.withoutMusic ? ' · beats from motion' : '') +
-        (take.fileName ? ` · ${take.fileName}` : '');
-      item.title = take.warnings.join('\n');
+      const facts = [
+        `${take.durationS.toFixed(1)} s`, `${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps`, t('studio:takes.markers', { found }),
+        ...(height > 0 ? [`${height.toFixed(2)} m`] : []),
+        ...(take.filledShare > 0 ? [t('studio:takes.filled', { share: (100 * take.filledShare).toFixed(1) })] : []),
+        ...(state.keyposes.has(take.id) ? [t('studio:takes.keyposes', { count: state.keyposes.get(take.id).keyposes.length })] : []),
+        ...(take.withoutMusic ? [t('studio:takes.beatsFromMotion')] : []),
+      ];
+      meta.textContent = facts.join(' · ');
+      if (take.fileName) meta.append(' · ', Object.assign(document.createElement('span'), { translate: false, textContent: take.fileName }));
       item.append(name, meta);
+      if (take.warnings.length) {
+        // The core's warnings about the file, in its words: data, shown on hover of a mark.
+        const warning = Object.assign(document.createElement('span'), { className: 'take-warning', translate: false, textContent: '⚠' });
+        warning.title = take.warnings.join('\n');
+        meta.append(' ', warning);
+      }
       if (take.mapping?.parts?.[0] === 'left hip' && onEditMapping) {
         const edit = document.createElement('button');
         edit.type = 'button';
         edit.className = 'mapping-button';
-        edit.textContent = 'Mapping…';
-        edit.title = `How ${take.name}'s joints map onto the body (${take.mapping.rig || 'rig not recognised by name'})`;
+        edit.textContent = t('studio:takes.mapping');
+        edit.title = t('studio:takes.mappingTitle', { name: take.name, rig: take.mapping.rig || t('studio:takes.rigUnknown') });
         edit.addEventListener('click', (e) => {
           e.stopPropagation();
           onEditMapping(take);
@@ -80,22 +91,26 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
   state.on(StateEvent.SELECTION, render);
   state.on(StateEvent.KEYPOSES, render);
   state.on(StateEvent.TAKE_NAMES, render);
+  onLanguageChanged(render);
 }
 
 export function mountMusicInfo(musicElement, beatElement, state) {
   const showMusic = () => {
     const m = state.music;
     const take = state.selectedTake;
-    musicElement.textContent = take?.withoutMusic ? `No music with ${take.name}` :
-      m ? `${m.name} · ${m.durationS.toFixed(1)} s · ${m.sampleRate} Hz${m.startS ? ` · from ${m.startS.toFixed(2)} s` : ''}` : 'No music';
+    const name = m?.source === 'demo' ? message('studio:demoMusic') : m?.name;
+    showMessage(musicElement, take?.withoutMusic ? message('studio:musicInfo.noneWith', { take: take.name })
+      : m ? message(m.startS ? 'studio:musicInfo.aligned' : 'studio:musicInfo.music', { name, seconds: m.durationS.toFixed(1), rate: m.sampleRate, start: m.startS?.toFixed(2) ?? '' })
+        : message('studio:musicInfo.none'));
   };
   state.on(StateEvent.MUSIC, showMusic);
   state.on(StateEvent.SELECTION, showMusic);
   state.on(StateEvent.TAKE_NAMES, showMusic);
-  state.on(StateEvent.BEATS, () => {
+  const showBeats = () => {
     const b = state.beats;
-    beatElement.textContent = !b ? '' : b.source === 'motion'
-      ? `${b.times.length} beats · ${b.tempoBpm.toFixed(1)} BPM · from the motion (no music): tap along (B) to set your own`
-      : `${b.times.length} beats · ${b.tempoBpm.toFixed(1)} BPM · from ${b.source}`;
-  });
+    beatElement.textContent = !b ? '' : t(b.source === 'motion' ? 'studio:beatInfo.fromMotion' : 'studio:beatInfo.grid',
+      { count: b.times.length, tempo: b.tempoBpm.toFixed(1), source: t(`studio:beatSource.${b.source}`, { defaultValue: b.source }) });
+  };
+  state.on(StateEvent.BEATS, showBeats);
+  onLanguageChanged(() => { showMusic(); showBeats(); });
 }

@@ -1,5 +1,6 @@
 // Play/pause, the time display, the speed selector and the keyboard shortcuts.
 import { StateEvent } from '../app-state.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
 
 function formatTime(s) {
   const m = Math.floor(s / 60);
@@ -8,6 +9,9 @@ function formatTime(s) {
 
 export function mountTransport({ playButton, timeDisplay, speedSelect }, state, player) {
   playButton.addEventListener('click', () => player.toggle());
+  const showPlayLabel = () => playButton.setAttribute('aria-label', t(state.playing ? 'studio:transport.pause' : 'studio:transport.play'));
+  onLanguageChanged(showPlayLabel);
+  showPlayLabel();
   speedSelect.addEventListener('change', () => player.setSpeed(Number(speedSelect.value)));
   const showTime = () => { timeDisplay.textContent = `${formatTime(state.time)} / ${formatTime(state.duration)}`; };
   state.on(StateEvent.TIME, showTime);
@@ -15,7 +19,7 @@ export function mountTransport({ playButton, timeDisplay, speedSelect }, state, 
   state.on(StateEvent.MUSIC, showTime);
   state.on(StateEvent.PLAYING, () => {
     playButton.textContent = state.playing ? '❚❚' : '▶';
-    playButton.setAttribute('aria-label', state.playing ? 'Pause' : 'Play');
+    showPlayLabel();
     speedSelect.value = String(state.speed);
   });
 

@@ -2,6 +2,9 @@
 // them from the cache), hands each dancer's landmarks to the core as a joint take, and keeps stills of the
 // keyposes. The panel (video-panel.js) is its face; analysis is the core's.
 import { StateEvent } from '../app-state.js';
+import { t } from '../i18n/i18n.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message } from '../ui/message-text.js';
 import { downloadText, safeFileName } from '../export/download.js';
 import { createPoseEstimator, webglRenderer } from './pose-estimator.js';
 import { estimateVideoPoses } from './estimate-video-poses.js';
@@ -47,21 +50,21 @@ export class VideoOpener {
     } catch (error) {
       URL.revokeObjectURL(url);
       // An audio-only WebM is music.
-      if (/no picture/.test(error.message) && await hasAudioTrack(file)) return this.loader.openMusic(file);
-      this.state.report('error', error.message);
+      if (error.key === 'video:noPicture' && await hasAudioTrack(file)) return this.loader.openMusic(file);
+      this.state.report('error', errorMessage(error));
       return;
     }
     this.stop();
     this.current = { file, url, width: video.videoWidth, height: video.videoHeight, duration: video.duration };
     video.removeAttribute('src');
     this.picks = [];
-    this.state.report('info', `${file.name}: video, ${video.videoWidth}×${video.videoHeight}, ${video.duration.toFixed(1)} s. Several people in view? Click the dancer in the video (two for a couple), then Find poses.`);
+    this.state.report('info', message('video:opened', { file: file.name, size: `${video.videoWidth}×${video.videoHeight}`, seconds: video.duration.toFixed(1) }));
     this.changed();
     if (await hasAudioTrack(file)) {
       this.current.withAudio = true;
       await this.loader.openMusic(file);
     } else {
-      this.state.report('warning', `${file.name}: the video has no sound track, so there is no music: the beats will come from the dancer's motion (tap along with B to correct them).`);
+      this.state.report('warning', message('video:noSound', { file: file.name }));
     }
     // The same video with the same settings was estimated before: no need to ask.
     if (await cachedRun(cacheKey(file, this.settings(null)))) await this.findPoses();
@@ -106,16 +109,17 @@ export class VideoOpener {
         const key = cacheKey(file, this.settings(pick));
         let run = await cachedRun(key);
         if (run) {
-          this.state.report('info', `${file.name}: poses from the browser's cache (estimated before at ${run.rate} fps).`);
+          this.state.report('info', message('video:fromCache', { file: file.name, rate: run.rate }));
         } else {
           if (!estimator) {
-            this.changed({ done: 0, total: 1, label: 'Loading the pose estimator…' });
+            this.changed({ done: 0, total: 1, label: message('video:loadingEstimator') });
             estimator = await createPoseEstimator({ modelComplexity: this.options.modelComplexity });
             video = await openVideoElement(url, file.name);
           }
-          const label = who.length > 1 ? `Dancer ${i + 1}: estimating poses` : 'Estimating poses';
+          const dancer = who.length > 1 ? i + 1 : null;
           run = await estimateVideoPoses({ video, estimator, ...this.settings(pick), signal,
-            onProgress: (done, total) => this.changed({ done, total, label: `${label}: frame ${done} of ${total}` }) });
+            onProgress: (done, total) => this.changed({ done, total, label: dancer
+              ? message('video:estimatingDancer', { dancer, done, total }) : message('video:estimating', { done, total }) }) });
           this.measured = { secondsPerFrame: run.secondsPerFrame, renderer: webglRenderer(), frames: run.times.length };
           if (!run.stopped) await keepRun(key, run);
         }
@@ -123,7 +127,7 @@ export class VideoOpener {
         if (signal.aborted) break;
       }
     } catch (error) {
-      this.state.report('error', `${file.name}: poses could not be estimated: ${error.message}`);
+      this.state.report('error', message('video:estimateFailed', { file: file.name, error: errorMessage(error) }));
     } finally {
       estimator?.close();
       if (video) video.removeAttribute('src');
@@ -138,22 +142,22 @@ export class VideoOpener {
     for (const t of this.state.takes.filter((t) => t.video?.key === key)) this.state.removeTake(t.id);
     const frames = run.times.length;
     const base = file.name.replace(/\.[^.]+$/, '');
-    const name = dancer ? `${base} · dancer ${dancer}` : base;
+    const name = dancer ? t('video:dancerTake', { base, dancer }) : base;
     const { json, confidence, confidentFrames } = landmarksToJoints(run.landmarks, { fps: run.rate, subject: name });
-    if (run.stopped) this.state.report('warning', `${file.name}: stopped after ${frames} frames; the take is those ${(frames / run.rate).toFixed(1)} s.`);
+    if (run.stopped) this.state.report('warning', message('video:stopped', { file: file.name, frames, seconds: (frames / run.rate).toFixed(1) }));
     if (confidentFrames === 0) {
-      this.state.report('error', `${file.name}: no person found in ${frames} frames of the video${dancer ? ' where you clicked' : ''}; no take was made.`);
+      this.state.report('error', message(dancer ? 'video:nobodyWhereClicked' : 'video:nobody', { file: file.name, frames }));
       return;
     }
     const share = confidentFrames / frames;
-    const note = `${confidentFrames} of ${frames} frames (${Math.round(share * 100)}%) have a confident pose; depth is estimated from one camera and travel across the floor is not measured (the pose is centred on the hips).`;
+    const note = message('video:takeNote', { confident: confidentFrames, frames, share: Math.round(share * 100) });
     const joints = JSON.stringify(json);
     const jsonFile = new File([joints], `${name}.json`, { type: 'application/json' });
     await this.loader.openMotion(jsonFile, [], {
       withMusic: Boolean(this.current?.withAudio),
       video: { key, url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
     });
-    this.state.report('info', `${name}: ${note}`);
+    this.state.report('info', message('video:takeMade', { name, note }));
   }
 
   /** Saves the selected video take's poses as joint JSON: the file the CLI and the app open like any other take. */
@@ -180,7 +184,7 @@ export class VideoOpener {
         this.onStills?.();
       }
     } catch (error) {
-      this.state.report('warning', `video stills could not be made: ${error.message}`);
+      this.state.report('warning', message('video:stillsFailed', { error: errorMessage(error) }));
     } finally {
       this.capturing = false;
     }

@@ -2,6 +2,7 @@
 // model are copied into dist/mediapipe/pose/ by vite.config.js and found through locateFile, so nothing is
 // fetched from elsewhere. Its solution API needs the page's DOM (script tags, a WebGL canvas), so it runs on the
 // page, not in a worker; the caller hands it one frame at a time and yields between frames.
+import { LocalizedError } from '../ui/error-message.js';
 const ASSETS = './mediapipe/pose/';
 
 let scriptLoaded = null;
@@ -10,8 +11,8 @@ function loadScript() {
   scriptLoaded ??= new Promise((resolve, reject) => {
     const script = document.createElement('script');
     script.src = new URL(`${ASSETS}pose.js`, document.baseURI).href;
-    script.onload = () => (window.Pose ? resolve(window.Pose) : reject(new Error('the pose estimator did not load')));
-    script.onerror = () => { scriptLoaded = null; reject(new Error('the pose estimator could not be loaded from this site')); };
+    script.onload = () => (window.Pose ? resolve(window.Pose) : reject(new LocalizedError('video:estimatorNotLoaded')));
+    script.onerror = () => { scriptLoaded = null; reject(new LocalizedError('video:estimatorUnreachable')); };
     document.head.append(script);
   });
   return scriptLoaded;
@@ -32,7 +33,7 @@ export function webglRenderer() {
  *   world: 33 landmarks {x, y, z, visibility} in metres, hip-centred, Y down; image: the same in 0..1 image units.
  */
 export async function createPoseEstimator({ modelComplexity = 1 } = {}) {
-  if (!webglRenderer()) throw new Error('this browser has no WebGL, which the pose estimator needs');
+  if (!webglRenderer()) throw new LocalizedError('video:noWebgl');
   const Pose = await loadScript();
   const pose = new Pose({ locateFile: (file) => new URL(`${ASSETS}${file}`, document.baseURI).href });
   // No smoothing here: frames are sampled sparsely; the core's filters smooth and fill gaps.

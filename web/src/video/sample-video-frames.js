@@ -1,5 +1,6 @@
 // A video file as frames at a chosen rate: an offscreen <video> is seeked to each sample time and the frame (or
 // a region of it) drawn into a canvas the pose estimator reads. Times are the video's own media timestamps.
+import { LocalizedError } from '../ui/error-message.js';
 
 const MAX_SIDE = 640;  // larger frames only cost time: BlazePose looks at 256×256
 
@@ -11,7 +12,7 @@ export function openVideoElement(url, fileName) {
     video.playsInline = true;
     video.preload = 'auto';
     video.onloadeddata = async () => {
-      if (!video.videoWidth) { reject(new Error(`${fileName}: the file has no picture (audio only?)`)); return; }
+      if (!video.videoWidth) { reject(new LocalizedError('video:noPicture', { file: fileName })); return; }
       // WebM written by a browser's MediaRecorder has no duration in its header: seeking far finds the end.
       if (!Number.isFinite(video.duration)) {
         await new Promise((done) => { video.ondurationchange = () => Number.isFinite(video.duration) && done(); video.currentTime = 1e7; });
@@ -20,7 +21,7 @@ export function openVideoElement(url, fileName) {
       }
       resolve(video);
     };
-    video.onerror = () => reject(new Error(`${fileName}: not a video this browser can play (WebM and MP4 work)`));
+    video.onerror = () => reject(new LocalizedError('video:notPlayable', { file: fileName }));
     video.src = url;
   });
 }

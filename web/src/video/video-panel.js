@@ -2,6 +2,8 @@
 // video follows it, as the skeleton does), lets the user click the dancer(s) to follow, choose the sample rate,
 // start and stop pose estimation, and says plainly what one camera cannot know.
 import { StateEvent } from '../app-state.js';
+import { localize, onLanguageChanged } from '../i18n/i18n.js';
+import { message, showMessage } from '../ui/message-text.js';
 
 const RATES = [5, 10, 15, 25, 30];
 const DRIFT_S = 0.12;  // a playing video further than this from the clock is put back
@@ -15,22 +17,21 @@ function element(tag, props = {}, ...children) {
 export function mountVideoPanel(panel, state, opener) {
   const title = element('span', { className: 'video-title' });
   const video = element('video', { muted: true, playsInline: true, preload: 'auto', className: 'video-picture' });
-  video.setAttribute('aria-label', 'The dance video');
+  localize(video, { ariaLabel: 'video:video' });
   const marks = element('div', { className: 'video-picks' });
-  const frame = element('div', { className: 'video-frame', title: 'Click a dancer to follow (two for a couple)' }, video, marks);
-  const rate = element('select', { id: 'video-rate', title: 'Frames per second at which the video is sampled for poses' },
-    ...RATES.map((r) => element('option', { value: String(r), textContent: `${r} fps` })));
-  const find = element('button', { type: 'button', id: 'video-find', textContent: 'Find poses' });
-  const stop = element('button', { type: 'button', id: 'video-stop', className: 'small', textContent: 'Stop' });
-  const clear = element('button', { type: 'button', id: 'video-clear-picks', className: 'small', textContent: 'Whole frame' });
-  clear.title = 'Forget the clicked dancers: one person, found anywhere in the frame';
-  const save = element('button', { type: 'button', id: 'video-save', className: 'small', textContent: 'Save poses (JSON)' });
-  save.title = 'The selected video take\'s joints as JSON, which the keypose command line and the app open like any take';
+  const frame = localize(element('div', { className: 'video-frame' }, video, marks), { title: 'video:frameTitle' });
+  const rate = localize(element('select', { id: 'video-rate' },
+    ...RATES.map((r) => element('option', { value: String(r), textContent: `${r} fps` }))), { title: 'video:rateTitle' });
+  const find = localize(element('button', { type: 'button', id: 'video-find' }), { text: 'video:find' });
+  const stop = localize(element('button', { type: 'button', id: 'video-stop', className: 'small' }), { text: 'video:stop' });
+  const clear = localize(element('button', { type: 'button', id: 'video-clear-picks', className: 'small' }), { text: 'video:wholeFrame', title: 'video:wholeFrameTitle' });
+  const save = localize(element('button', { type: 'button', id: 'video-save', className: 'small' }), { text: 'video:save', title: 'video:saveTitle' });
   const progress = element('progress', { id: 'video-progress', max: 1, value: 0 });
   const status = element('p', { id: 'video-status', className: 'muted' });
-  const note = element('p', { className: 'video-note', textContent: 'Poses from video: depth is estimated from one camera, and travel across the floor is not measured (each pose is centred on the hips).' });
+  const note = localize(element('p', { className: 'video-note' }), { text: 'video:note' });
+  title.translate = false;  // the video's file name
   panel.replaceChildren(title, frame, element('div', { className: 'video-controls' },
-    element('label', {}, 'Rate ', rate), find, stop, clear, save), progress, status, note);
+    element('label', {}, localize(element('span'), { text: 'video:rate' }), ' ', rate), find, stop, clear, save), progress, status, note);
 
   rate.addEventListener('change', () => opener.setRate(Number(rate.value)));
   find.addEventListener('click', () => opener.findPoses());
@@ -59,17 +60,19 @@ export function mountVideoPanel(panel, state, opener) {
     stop.disabled = !o.running;
     progress.value = step ? step.done / step.total : 0;
     progress.hidden = !o.running;
-    const picks = o.picks.length ? `${o.picks.length === 1 ? 'one dancer' : 'two dancers'} picked` : 'one person, anywhere in the frame';
     const take = state.selectedTake?.video ? state.selectedTake : null;
     save.disabled = !take;
-    status.textContent = step?.label ?? (take ? take.video.note : `Following: ${picks}.`);
+    const following = message('video:following', { who: message(o.picks.length ? 'video:picked' : 'video:anyone', { count: o.picks.length }) });
+    showMessage(status, step?.label ?? (take ? take.video.note : following));
     marks.replaceChildren(...o.picks.map((p, i) => {
       const mark = element('span', { className: 'video-pick', textContent: String(i + 1) });
       Object.assign(mark.style, { left: `${p.x * 100}%`, top: `${p.y * 100}%` });  // CSSOM: allowed by the CSP
       return mark;
     }));
   };
-  opener.onChange(render);
+  let lastStep = null;
+  opener.onChange((o, step) => { lastStep = step; render(o, step); });
+  onLanguageChanged(() => render(opener, lastStep));
   state.on(StateEvent.SELECTION, () => render(opener));
   state.on(StateEvent.TAKES, () => render(opener));
 

@@ -2,6 +2,7 @@
 // second performer's beside them when comparing), each a button that jumps there; the keypose now showing is
 // highlighted. Reads the state; seeking goes through onSeek.
 import { StateEvent } from '../app-state.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
 import { performerColor } from './performer-colors.js';
 
 const THUMB = { width: 72, height: 96 };
@@ -16,6 +17,8 @@ export class KeyposeStrip {
     for (const e of [StateEvent.KEYPOSES, StateEvent.SELECTION, StateEvent.COMPARE]) state.on(e, () => this.render());
     state.on(StateEvent.TAKES, () => { this.pictures.clear(); this.render(); });
     state.on(StateEvent.TIME, () => this.highlight());
+    state.on(StateEvent.TAKE_NAMES, () => this.render());
+    onLanguageChanged(() => this.render());
   }
 
   picture(take, frame) {
@@ -38,21 +41,23 @@ export class KeyposeStrip {
     const name = document.createElement('span');
     name.className = 'strip-name';
     name.textContent = take.name;
+    name.translate = false;  // the performer's name, from a file or given by the user
     label.append(name);
     if (analysis) {
       const method = document.createElement('span');
       method.className = 'strip-method';
-      method.textContent = analysis.method === 'optimal' ? 'optimal' : 'energy';
+      method.dataset.method = analysis.method === 'optimal' ? 'optimal' : 'energy';
+      method.textContent = t(`keyposes:strip.${method.dataset.method}`);
       label.append(method);
     }
     if (analysis) label.title = analysis.method === 'optimal'
-      ? `${take.name}: keyposes by the optimal selection (rebuild error ${analysis.optimalRmsMm.toFixed(1)} mm RMS)`
-      : `${take.name}: keyposes by the energy method`;
+      ? t('keyposes:strip.byOptimal', { name: take.name, error: analysis.optimalRmsMm.toFixed(1) })
+      : t('keyposes:strip.byEnergy', { name: take.name });
     row.append(label);
     if (!analysis) {
       const wait = document.createElement('span');
       wait.className = 'muted';
-      wait.textContent = this.state.beats ? 'finding keyposes…' : 'no beat grid yet';
+      wait.textContent = t(this.state.beats ? 'keyposes:strip.finding' : 'keyposes:strip.noBeats');
       row.append(wait);
       return row;
     }
@@ -63,18 +68,18 @@ export class KeyposeStrip {
       button.className = 'keypose-thumb';
       button.dataset.time = String(time);
       button.dataset.source = k.source;
-      const seen = take.video ? `, ${Math.round(take.video.confidence[k.frame] * 100)}% of the video's landmarks seen` : '';
-      button.title = `Keypose ${i + 1}: ${time.toFixed(2)} s, beat ${k.beat + 1}, ` +
-        (k.source === 'optimal' ? 'by the optimal selection' : `from the ${k.source} energy`) + seen;
+      const how = t(`keyposes:source.${k.source}`, { defaultValue: k.source });
+      const seen = take.video ? t('keyposes:strip.seen', { share: Math.round(take.video.confidence[k.frame] * 100) }) : '';
+      button.title = t('keyposes:strip.thumb', { number: i + 1, time: time.toFixed(2), beat: k.beat + 1, how }) + seen;
       const img = document.createElement('img');
-      img.alt = `Keypose ${i + 1} of ${take.name}`;
+      img.alt = t('keyposes:strip.thumbAlt', { number: i + 1, name: take.name });
       img.width = THUMB.width;
       img.height = THUMB.height;
       img.src = this.picture(take, k.frame);
       const caption = document.createElement('span');
       caption.textContent = `${i + 1} · ${time.toFixed(1)}s`;
       const still = take.video?.stills.get(k.frame);  // a video take's frame beside its pose (web/src/video)
-      if (still) button.append(Object.assign(document.createElement('img'), { className: 'keypose-still', alt: `Video frame of keypose ${i + 1}`, height: THUMB.height, src: still.toDataURL('image/jpeg', 0.85) }));
+      if (still) button.append(Object.assign(document.createElement('img'), { className: 'keypose-still', alt: t('keyposes:strip.stillAlt', { number: i + 1 }), height: THUMB.height, src: still.toDataURL('image/jpeg', 0.85) }));
       button.classList.toggle('has-still', !!still);
       button.append(img, caption);
       button.addEventListener('click', () => this.onSeek(time));

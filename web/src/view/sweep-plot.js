@@ -1,8 +1,13 @@
 // A small line chart of precision and recall against one threshold (the method's figures 2.27–2.30), with the
 // current value of the threshold marked.
+import { t } from '../i18n/i18n.js';
+import { messageText } from '../ui/message-text.js';
+
 const COLORS = { bg: '#101317', axis: '#3a414d', text: '#8d96a5', precision: '#4fb3ff', recall: '#ff9f43', current: '#5fd38d' };
 
-export function drawSweepPlot(canvas, { points, label, current }) {
+/** `label`: the threshold's axis, a message (drawn in the current language). */
+export function drawSweepPlot(canvas, { points, label: labelMessage, current }) {
+  const label = messageText(labelMessage);
   const dpr = window.devicePixelRatio || 1;
   const w = Math.round(canvas.clientWidth * dpr) || 256;
   const h = Math.round(canvas.clientHeight * dpr) || 140;
@@ -48,7 +53,11 @@ export function drawSweepPlot(canvas, { points, label, current }) {
     g.stroke();
   }
   g.fillStyle = COLORS.precision;
-  g.fillText('precision', w - pad.right - 100 * dpr, pad.top + 10 * dpr);
+  // The legend from the right: recall, then precision before it, however long the words are in the language.
+  const recall = t('keyposes:accuracy.recall');
+  const precision = t('keyposes:accuracy.precision');
+  const recallX = w - pad.right - g.measureText(recall).width - 4 * dpr;
+  g.fillText(precision, recallX - g.measureText(precision).width - 10 * dpr, pad.top + 10 * dpr);
   g.fillStyle = COLORS.recall;
-  g.fillText('recall', w - pad.right - 44 * dpr, pad.top + 10 * dpr);
+  g.fillText(recall, recallX, pad.top + 10 * dpr);
 }

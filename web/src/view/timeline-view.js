@@ -5,6 +5,7 @@
 // Reads the state; seeking and beat corrections go out through onSeek and onEditBeats.
 import { StateEvent } from '../app-state.js';
 import { addBeat, moveBeat, nearestBeat, removeBeat } from '../beats/beat-grid-edits.js';
+import { onLanguageChanged, t } from '../i18n/i18n.js';
 
 const COLORS = {
   bg: '#101317', grid: '#232932', curve: '#9fb0c4', global: '#c9a0ff', local: '#58c4c9', candidate: '#9aa3ad',
@@ -18,7 +19,7 @@ export class TimelineView {
     this.state = state;
     this.onSeek = onSeek;
     this.onEditBeats = onEditBeats;
-    this.curve = null;     // {values: Float32Array, rate: Hz, label}
+    this.curve = null;     // {values: Float32Array, rate: Hz, label: the key of its name in the legend}
     this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
     this.dragBeat = null;  // {index, grid} while a beat is dragged
     for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES,
@@ -27,6 +28,7 @@ export class TimelineView {
     }
     state.on(StateEvent.TAKES, () => { this.view = [0, 0]; });
     new ResizeObserver(() => this.draw()).observe(canvas);
+    onLanguageChanged(() => this.draw());
 
     let scrubbing = false;
     canvas.addEventListener('pointerdown', (e) => {
@@ -171,7 +173,7 @@ export class TimelineView {
       g.fillStyle = COLORS.grid;
       g.fillRect(x(s), 0, dpr, h);
       g.fillStyle = COLORS.text;
-      g.fillText(`${s}s`, x(s) + 3 * dpr, h - 4 * dpr);
+      g.fillText(t('studio:timeline.seconds', { seconds: s }), x(s) + 3 * dpr, h - 4 * dpr);
     }
 
     const axis = 14 * dpr;  // room for the seconds labels
@@ -221,9 +223,10 @@ export class TimelineView {
   }
 
   drawLegend(g, w, lane, dpr) {
-    const items = [['onset', COLORS.curve, 0], ['beats', COLORS.beat, 0]];
+    const items = [[t(this.curve?.label ?? 'studio:timeline.onset'), COLORS.curve, 0], [t('studio:timeline.beats'), COLORS.beat, 0]];
     if (this.state.selectedKeyposes) {
-      items.push(['global energy', COLORS.global, 1], ['local energy', COLORS.local, 1], ['candidates', COLORS.candidate, 1], ['keyposes', COLORS.keypose, 1]);
+      items.push([t('studio:timeline.globalEnergy'), COLORS.global, 1], [t('studio:timeline.localEnergy'), COLORS.local, 1],
+        [t('studio:timeline.candidates'), COLORS.candidate, 1], [t('studio:timeline.keyposes'), COLORS.keypose, 1]);
     }
     g.font = `${10 * dpr}px system-ui, sans-serif`;
     const cursor = [w - 8 * dpr, w - 8 * dpr];
