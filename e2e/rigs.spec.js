@@ -69,7 +69,7 @@ test('a take without music shows keyposes from its own motion, labelled so', asy
     const s = window.keyposeStudio.state;
     return { source: s.beats?.source, music: s.music, curve: window.keyposeStudio.timeline.curve?.label };
   });
-  expect(shown).toEqual({ source: 'motion', music: null, curve: 'motion energy (no music)' });
+  expect(shown).toEqual({ source: 'motion', music: null, curve: 'studio:timeline.motionEnergy' });  // the lane's legend, by key
   await expect(page.locator('#beat-info')).toContainText('from the motion (no music)');
 });
 
