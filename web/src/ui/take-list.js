@@ -55,7 +55,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       const found = take.found.reduce((a, b) => a + b, 0);
       const height = take.mapping?.heightM;
       const facts = [
-        `${take.durationS.toFixed(1)} s`, `${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps`, t('studio:takes.markers', { found }),
+        t('studio:takes.seconds', { seconds: take.durationS.toFixed(1) }), `${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps`, t('studio:takes.markers', { found }),
         ...(height > 0 ? [`${height.toFixed(2)} m`] : []),
         ...(take.filledShare > 0 ? [t('studio:takes.filled', { share: (100 * take.filledShare).toFixed(1) })] : []),
         ...(state.keyposes.has(take.id) ? [t('studio:takes.keyposes', { count: state.keyposes.get(take.id).keyposes.length })] : []),
