@@ -1,7 +1,8 @@
 // A Japanese dance student opens the studio: with the browser in Japanese the page is in Japanese
 // (<html lang="ja">), and no English is left in any view — the keyposes with the demo, the precision and recall
 // panel, the Eigen motion tab once computed, the Style tab once its model is built, and the body mapping dialog.
-// Switching to English brings English back without losing the takes or a moved slider; a reload keeps the choice.
+// Switching to English brings English back (a message already shown too) without losing the takes or a moved
+// slider; a reload keeps the choice.
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import { dropFiles, openApp } from './support/app.js';
@@ -23,7 +24,9 @@ test('in a Japanese browser every studio view is in Japanese; English comes back
   await expect(page.locator('.view-tabs [data-view="studio"]')).toHaveText('キーポーズ');
   await expect(page.locator('#take-list .take-name').first()).toHaveText('演者 1');
 
-  // Keyposes, with the precision and recall panel open.
+  // Keyposes, with the precision and recall panel open and a message in the status area (B while paused).
+  await page.keyboard.press('b');
+  await expect(page.locator('#status .message.info')).toContainText('音楽の再生中に');
   await page.locator('#accuracy-details summary').click();
   await expect(page.locator('#accuracy-summary')).toContainText('適合率');
   expect(await englishLeft(page, { allowed: KEY_NAMES })).toEqual([]);
@@ -51,6 +54,7 @@ test('in a Japanese browser every studio view is in Japanese; English comes back
   await expect(page.locator('#take-list .take-name').first()).toHaveText('Performer 1');
   await expect(page.locator('.slider', { has: page.locator('[data-option="globalPrime"]') })).toContainText('How still (global)');
   await expect(page.locator('#accuracy-summary')).toContainText('precision');
+  await expect(page.locator('#status .message.info')).toContainText('Tap along while the music plays');
   const kept = await page.evaluate(() => ({
     takes: window.keyposeStudio.state.takes.length,
     prime: window.keyposeStudio.state.keyposeOptions.globalPrime,

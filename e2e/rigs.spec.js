@@ -35,7 +35,7 @@ test('every rig file opens upright, of human height, with a message saying what 
   for (const [i, name] of RIGS.entries()) {
     await dropFiles(page, [{ name, bytes: fs.readFileSync(dataFile(`rigs/${name}`)) }]);
     await waitForTake(page, i + 1);
-    summaries.push(...await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => m.text)));
+    summaries.push(...await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => window.keyposeStudio.messageText(m.text))));
   }
   const names = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers.map((m) => m.name);
   const index = ['LFHD', 'RFHD', 'LANK', 'RANK'].map((n) => names.indexOf(n));

@@ -28,7 +28,7 @@ const videoTakes = (page) => page.evaluate(() => window.keyposeStudio.state.take
   meanSeen: t.video.confidence.reduce((a, b) => a + b, 0) / t.frameCount,
 })));
 
-const messages = (page) => page.evaluate(() => window.keyposeStudio.state.messages.map((m) => `${m.level}: ${m.text}`));
+const messages = (page) => page.evaluate(() => window.keyposeStudio.state.messages.map((m) => `${m.level}: ${window.keyposeStudio.messageText(m.text)}`));
 
 /** Records a short WebM in the page (MediaRecorder on a canvas) and drops it on the app as a person would. */
 async function dropRecordedClip(page, { name, withSound, drawDancerFrom = null }) {

@@ -28,7 +28,7 @@ import { mountSweepPanel } from './ui/sweep-panel.js';
 import { mountTransport } from './ui/transport.js';
 import { mountViewTabs } from './ui/view-tabs.js';
 import { errorMessage } from './ui/error-message.js';
-import { message } from './ui/message-text.js';
+import { message, messageText } from './ui/message-text.js';
 import { KeyposeStrip } from './view/keypose-strip.js';
 import { performerColor } from './view/performer-colors.js';
 import { PoseThumbnails } from './view/pose-thumbnails.js';
@@ -126,7 +126,8 @@ mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => l
 $('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
-window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener };
+// messageText: a status message ({key, values}) as the text shown, in the page's language.
+window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener, messageText };
 window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
 const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
 mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {

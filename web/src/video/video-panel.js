@@ -72,9 +72,10 @@ export function mountVideoPanel(panel, state, opener) {
   };
   let lastStep = null;
   opener.onChange((o, step) => { lastStep = step; render(o, step); });
+  // Redrawn for a switch or another take, the panel keeps showing the estimation's progress while it runs.
   onLanguageChanged(() => render(opener, lastStep));
-  state.on(StateEvent.SELECTION, () => render(opener));
-  state.on(StateEvent.TAKES, () => render(opener));
+  state.on(StateEvent.SELECTION, () => render(opener, lastStep));
+  state.on(StateEvent.TAKES, () => render(opener, lastStep));
 
   // Following the clock.
   state.on(StateEvent.PLAYING, () => {
