@@ -35,7 +35,7 @@ test('every rig file opens upright, of human height, with a message saying what 
   for (const [i, name] of RIGS.entries()) {
     await dropFiles(page, [{ name, bytes: fs.readFileSync(dataFile(`rigs/${name}`)) }]);
     await waitForTake(page, i + 1);
-    summaries.push(...await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => m.text)));
+    summaries.push(...await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => window.keyposeStudio.messageText(m.text))));
   }
   const names = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers.map((m) => m.name);
   const index = ['LFHD', 'RFHD', 'LANK', 'RANK'].map((n) => names.indexOf(n));
@@ -69,7 +69,7 @@ test('a take without music shows keyposes from its own motion, labelled so', asy
     const s = window.keyposeStudio.state;
     return { source: s.beats?.source, music: s.music, curve: window.keyposeStudio.timeline.curve?.label };
   });
-  expect(shown).toEqual({ source: 'motion', music: null, curve: 'motion energy (no music)' });
+  expect(shown).toEqual({ source: 'motion', music: null, curve: 'studio:timeline.motionEnergy' });  // the lane's legend, by key
   await expect(page.locator('#beat-info')).toContainText('from the motion (no music)');
 });
 

@@ -4,6 +4,8 @@
 // Captions are measured and shrunk (then cut with an ellipsis) to their cell, so that they never overlap.
 import { beatNumber, countLabel } from '../beats/count-label.js';
 import { t } from '../i18n/i18n.js';
+import { LocalizedError } from '../ui/error-message.js';
+import { messageText } from '../ui/message-text.js';
 
 const CELL = { width: 220, height: 290, caption: 46 };
 const COLUMNS = 6;
@@ -38,7 +40,8 @@ function drawCaption(g, { index, keypose, fps, beats, counts }, x, y, width) {
   const count = countLabel(counts, beats, keypose.beat);
   fitText(g, count ? `${index}  ${count}` : `${index}`, x + 8, y + 18, width - 16, { size: 17, weight: '600' });
   g.fillStyle = '#444444';
-  const detail = `${(keypose.frame / fps).toFixed(2)} s · ${t('counts:sheetBeat', { beat: beatNumber(keypose) })} · ${keypose.source}`;
+  const source = t(`keyposes:sourceShort.${keypose.source}`, { defaultValue: keypose.source });
+  const detail = `${(keypose.frame / fps).toFixed(2)} s · ${t('counts:sheetBeat', { beat: beatNumber(keypose) })} · ${source}`;
   fitText(g, detail, x + 8, y + 38, width - 16, { size: 15 });
 }
 
@@ -53,7 +56,7 @@ function newCanvas(width, height) {
 }
 
 function toPng(canvas, layout) {
-  return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve({ blob, layout }) : reject(new Error('the sheet could not be drawn'))), 'image/png'));
+  return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve({ blob, layout }) : reject(new LocalizedError('keyposes:sheet.notDrawn'))), 'image/png'));
 }
 
 /**
@@ -71,14 +74,15 @@ export async function keyposeSheet({ take, analysis, beats, counts = null, color
 
   g.fillStyle = '#111111';
   g.font = '600 30px system-ui, sans-serif';
-  g.fillText(`${take.name} — ${keyposes.length} keyposes`, MARGIN, MARGIN + 30);
+  g.fillText(t('keyposes:sheet.title', { name: take.name, count: keyposes.length }), MARGIN, MARGIN + 30);
   g.font = '18px system-ui, sans-serif';
   g.fillStyle = '#555555';
-  const tempo = beats?.tempoBpm ? ` · ${beats.tempoBpm.toFixed(1)} BPM (${beats.source})` : '';
-  g.fillText(`${take.durationS.toFixed(1)} s at ${take.fps} fps${tempo} · Keypose Studio`, MARGIN, MARGIN + 62);
+  const tempo = beats?.tempoBpm
+    ? t('keyposes:sheet.tempo', { tempo: beats.tempoBpm.toFixed(1), source: t(`studio:beatSource.${beats.source}`, { defaultValue: beats.source }) }) : '';
+  g.fillText(t('keyposes:sheet.facts', { seconds: take.durationS.toFixed(1), fps: take.fps, tempo }), MARGIN, MARGIN + 62);
   if (take.video) {
     g.font = '14px system-ui, sans-serif';
-    g.fillText(`From ${take.video.fileName}: ${take.video.note}`, MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
+    g.fillText(t('keyposes:sheet.video', { file: take.video.fileName, note: messageText(take.video.note) }), MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
   }
 
   keyposes.forEach((k, i) => {
