@@ -7,7 +7,8 @@ import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import { dropFiles, openApp } from './support/app.js';
 import { englishLeft } from './support/english-left.js';
-import { requireData } from './support/fixtures.js';
+import path from 'node:path';
+import { requireData, screenshotDir } from './support/fixtures.js';
 
 test.use({ locale: 'ja-JP' });
 
@@ -30,6 +31,7 @@ test('in a Japanese browser every studio view is in Japanese; English comes back
   await page.locator('#accuracy-details summary').click();
   await expect(page.locator('#accuracy-summary')).toContainText('適合率');
   expect(await englishLeft(page, { allowed: KEY_NAMES })).toEqual([]);
+  await page.screenshot({ path: path.join(screenshotDir, 'studio-ja.png') });
 
   // Eigen motion, computed.
   await showTab(page, 'lowdim');
