@@ -46,6 +46,8 @@ int run_inspect(const Args& args) {
                      {"body_markers_found", found},
                      {"rig", mapped.rig},
                      {"height_m", std::round(mapped.height_m * 100) / 100},
+                     {"missing_markers", mapped.missing},
+                     {"analyses_unavailable", mapped.analyses_unavailable},
                      {"warnings", warnings}});
 }
 

@@ -28,6 +28,11 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   const Eigen::Index frames = take.positions.rows();
   if (frames == 0) return make_error(ErrorCode::kEmptyInput, "the take has no frames");
   std::vector<int> source(kBodyMarkerCount, -1);
+  // The user's assignments first (body marker → the file's label), then the names.
+  for (const auto& [part, label] : take.mapping_override.parts)
+    if (const int b = model.index_of(part); b >= 0)
+      for (int m = 0; m < take.marker_count(); ++m)
+        if (take.labels[m] == label) source[b] = m;
   for (int m = 0; m < take.marker_count(); ++m)
     if (const int b = body_marker_for_label(take.labels[m]); b >= 0 && source[b] < 0) source[b] = m;
 
@@ -186,18 +191,24 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     if (!motion.found(0, b)) motion.mapping.missing.push_back(marker.name);
     if (source[b] >= 0) {
       std::string set;
-      body_marker_alias(marker_base_name(take.labels[source[b]]), &set);
-      ++sets[set.empty() ? "Vicon" : set];
+      const bool by_name = body_marker_alias(marker_base_name(take.labels[source[b]]), &set) == marker.name;
+      ++sets[!by_name ? "hand-assigned" : set.empty() ? "Vicon" : set];
     }
   }
   std::string rig;
   int most = 0;
-  for (const auto& [set, n] : sets)
-    if (n > most) most = n, rig = set;
+  for (const auto& [set, n] : sets)  // a named set before the plain Vicon names it shares (Plug-in Gait)
+    if (set != "Vicon" && n > most) most = n, rig = set;
+  if (rig.empty()) rig = "Vicon";
   motion.mapping.rig = rig + " markers";
   const bool arms = have("LELB") || have("RELB") || have("LWRA") || have("RWRA");
   if (!arms)
     motion.mapping.analyses_unavailable.push_back("arm energy (no arm markers: the arms follow the trunk)");
+  const bool feet =
+      have("LHEE") || have("RHEE") || have("LTOE") || have("RTOE") || have("LMT5") || have("RMT5");
+  if (!feet)
+    motion.mapping.analyses_unavailable.push_back(
+        "foot direction (no heel or toe markers: the feet point where the pelvis faces)");
   const bool head = have("LFHD") || have("RFHD") || have("LBHD") || have("RBHD");
   if (!head)
     motion.mapping.analyses_unavailable.push_back(

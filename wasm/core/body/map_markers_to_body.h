@@ -17,7 +17,8 @@ int count_body_markers(const std::vector<std::string>& labels);
 // synthesised from its parent by the rest-pose offset, turned with the body frame (marked in `synthesized`).
 // Samples invalid in the take stay invalid in `valid` (#frames by 33) for the gap filler.
 // Marker names of Plug-in Gait, ISB/CAST and OptiTrack sets are read as the body model's
-// (marker_set_aliases.h); SACR stands for both back waist markers when they are absent.
+// (marker_set_aliases.h); take.mapping_override.parts naming body markers ("LFWT" → "Channel101") come
+// first (unlabelled markers assigned by hand); SACR stands for both back waist markers when they are absent.
 // A partial set maps what it has: without C7 or CLAV they are placed from the other, or (neither: a
 // lower-body set) from the pelvis by the rest pose, said in mapping.analyses_unavailable; mapping names the
 // set, each body marker's label and the markers missing.

@@ -60,6 +60,22 @@ const std::map<std::string, Alias>& aliases() {
     sided("LHEEL", "RHEEL", "LHEE", "RHEE", opti);
     sided("LTOEIN", "RTOEIN", "LTOE", "RTOE", opti);
     sided("LTOEOUT", "RTOEOUT", "LMT5", "RMT5", opti);
+    // OptiTrack Biomech (57): the ISB landmarks written without the underscore.
+    const char* biomech = "OptiTrack Biomech";
+    sided("LIAS", "RIAS", "LFWT", "RFWT", biomech);
+    sided("LIPS", "RIPS", "LBWT", "RBWT", biomech);
+    sided("LCAJ", "RCAJ", "LSHO", "RSHO", biomech);
+    sided("LHLE", "RHLE", "LELB", "RELB", biomech);
+    sided("LRSP", "RRSP", "LWRA", "RWRA", biomech);
+    sided("LUSP", "RUSP", "LWRB", "RWRB", biomech);
+    sided("LHM2", "RHM2", "LFIN", "RFIN", biomech);
+    sided("LFLE", "RFLE", "LKNE", "RKNE", biomech);
+    sided("LFAL", "RFAL", "LANK", "RANK", biomech);
+    sided("LFCC", "RFCC", "LHEE", "RHEE", biomech);
+    sided("LFM2", "RFM2", "LTOE", "RTOE", biomech);
+    sided("LFM5", "RFM5", "LMT5", "RMT5", biomech);
+    sided("LAH", "RAH", "LFHD", "RFHD", biomech);
+    sided("LPH", "RPH", "LBHD", "RBHD", biomech);
     a["BACKTOP"] = {"C7", opti};
     a["CHEST"] = {"CLAV", opti};
     return a;

@@ -10,8 +10,12 @@
 //   →
 //                    LSHO, LElbowOut → LELB, LWristIn/LWristOut → LWRA/LWRB, LHandOut → LFIN, LThigh → LTHI,
 //                    LKneeOut → LKNE, LAnkleOut → LANK, LHeel → LHEE, LToeIn → LTOE, LToeOut → LMT5
-// and the same for R. Names are compared upper case after any "subject:" prefix and OptiTrack's
-// "Skeleton…_" prefix.
+//   OptiTrack Biomech (57)  LIAS/LIPS → LFWT/LBWT, LCAJ → LSHO, LHLE → LELB, LRSP/LUSP → LWRA/LWRB, LHM2
+//                    → LFIN, LFLE → LKNE, LFAL → LANK, LFCC → LHEE, LFM2 → LTOE, LFM5 → LMT5, LAH/LPH →
+//                    LFHD/LBHD (CV7, SJN, SXS as ISB)
+// and the same for R; Motive's Conventional sets use the Plug-in Gait names. Numbered segment clusters
+// (`Skeleton_LThigh1…`) are read by landmarks_from_marker_clusters.h. Names are compared upper case after any
+// "subject:" prefix and OptiTrack's "Skeleton…_" prefix.
 #pragma once
 
 #include <string>
@@ -23,7 +27,7 @@ std::string marker_base_name(const std::string& label);
 
 // The body-model marker name a base name stands for in one of the sets above ("LASI" → "LFWT"), the name
 // itself when it is a body-model name, or "" when it is neither. set, when given, receives the set's name
-// ("Plug-in Gait", "ISB/CAST", "OptiTrack", or "" for body-model names).
+// ("Plug-in Gait", "ISB/CAST", "OptiTrack", "OptiTrack Biomech", or "" for body-model names).
 std::string body_marker_alias(const std::string& base_name, std::string* set = nullptr);
 
 }  // namespace keypose

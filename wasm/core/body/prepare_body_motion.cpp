@@ -2,9 +2,12 @@
 
 #include <cmath>
 
+#include "core/body/body_model.h"
 #include "core/body/fit_upright_and_scale.h"
+#include "core/body/landmarks_from_marker_clusters.h"
 #include "core/body/map_joints_to_body.h"
 #include "core/body/map_markers_to_body.h"
+#include "core/body/unlabelled_markers_message.h"
 #include "core/signal/fill_gaps.h"
 #include "core/signal/gaussian_smooth.h"
 
@@ -12,33 +15,66 @@ namespace keypose {
 
 namespace {
 
+// The marker route: map onto the body model, fill gaps, stand upright at human size, smooth. facts: the take
+// as read (its warnings and unit); clusters: how markers were made from segment clusters, when they were.
+Result<BodyMotion> prepare_markers(const Take& markers, const Take& facts, const PrepareOptions& options,
+                                   Take* release, const ClusterLandmarks* clusters) {
+  auto mapped = map_markers_to_body(markers);
+  if (!mapped) return mapped.error();
+  if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
+  BodyMotion motion = std::move(mapped->motion);
+  if (clusters) {
+    motion.mapping.rig = clusters->set;
+    for (std::size_t b = 0; b < motion.mapping.sources.size(); ++b)
+      for (std::size_t i = 0; i < clusters->take.labels.size(); ++i)
+        if (motion.mapping.sources[b] == clusters->take.labels[i]) {
+          motion.mapping.sources[b] = clusters->sources[i];
+          break;
+        }
+    motion.warnings.insert(motion.warnings.begin(), clusters->note);
+  }
+  FilledPositions filled = fill_gaps(std::move(motion.positions), mapped->valid);
+  motion.filled_share = filled.filled_share;
+  const bool unit_stated = facts.format == "c3d" || facts.format == "trc" || facts.format == "magnetic-csv";
+  if (!filled.never_valid.empty())
+    motion.warnings.push_back(std::to_string(filled.never_valid.size()) + " body markers are never visible");
+  motion.positions = std::move(filled.positions);
+  fit_upright_and_scale(motion, facts.source_unit, unit_stated, facts.mapping_override.scale);
+  motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * facts.fps);
+  for (const auto& w : facts.warnings) motion.warnings.push_back(w);
+  return motion;
+}
+
+// How many body markers the user assigned by hand (mapping parts named by body marker).
+int assigned_markers(const Take& take) {
+  int n = 0;
+  for (const auto& part : take.mapping_override.parts) n += body_model().index_of(part.first) >= 0;
+  return n;
+}
+
 // release: the same take, whose positions are freed once mapped (nullptr to keep them).
 Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take* release) {
   if (take.frame_count() == 0) return make_error(ErrorCode::kEmptyInput, "the take has no frames");
   if (!(take.fps > 0) || !std::isfinite(take.fps))
     return make_error(ErrorCode::kInvalidArgument, "the take has no valid frame rate");
-  // Few body marker names: a skeleton (BVH, ASF/AMC, JSON joints), mapped by virtual markers on its joints.
-  if (count_body_markers(take.labels) < options.min_body_markers) {
-    auto joints = map_joints_to_body(take);
-    if (!joints) return joints.error();
-    BodyMotion motion = std::move(*joints);
-    if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
-    fit_upright_and_scale(motion, take.source_unit, false, take.mapping_override.scale);
-    motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
-    for (const auto& w : take.warnings) motion.warnings.push_back(w);
-    return motion;
+  if (count_body_markers(take.labels) + assigned_markers(take) >= options.min_body_markers)
+    return prepare_markers(take, take, options, release, nullptr);
+  // Markers in numbered segment clusters (OptiTrack Skeleton_LThigh1…, PV1…/LTH1…): landmarks from them.
+  auto clusters = landmarks_from_marker_clusters(take);
+  if (clusters) {
+    clusters->take.mapping_override = take.mapping_override;
+    return prepare_markers(clusters->take, take, options, release, &*clusters);
   }
-  auto mapped = map_markers_to_body(take);
-  if (!mapped) return mapped.error();
+  if (clusters.error().code != ErrorCode::kUnsupportedFormat) return clusters.error();
+  if (take.parents.empty())
+    if (const std::string unlabelled = unlabelled_markers_message(take.labels); !unlabelled.empty())
+      return make_error(ErrorCode::kNotEnoughData, unlabelled);
+  // Few body marker names: a skeleton (BVH, ASF/AMC, JSON joints), mapped by virtual markers on its joints.
+  auto joints = map_joints_to_body(take);
+  if (!joints) return joints.error();
+  BodyMotion motion = std::move(*joints);
   if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
-  BodyMotion motion = std::move(mapped->motion);
-  FilledPositions filled = fill_gaps(std::move(motion.positions), mapped->valid);
-  motion.filled_share = filled.filled_share;
-  const bool unit_stated = take.format == "c3d" || take.format == "trc" || take.format == "magnetic-csv";
-  if (!filled.never_valid.empty())
-    motion.warnings.push_back(std::to_string(filled.never_valid.size()) + " body markers are never visible");
-  motion.positions = std::move(filled.positions);
-  fit_upright_and_scale(motion, take.source_unit, unit_stated, take.mapping_override.scale);
+  fit_upright_and_scale(motion, take.source_unit, false, take.mapping_override.scale);
   motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
   for (const auto& w : take.warnings) motion.warnings.push_back(w);
   return motion;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/body/body_model.h"
 #include "core/body/humanoid_keypoints.h"
 
 namespace keypose {
@@ -20,9 +21,11 @@ Result<MappingOverride> read_mapping_json(ByteView bytes) {
       const json& label = it.value();
       if (!label.is_string())
         return make_error(ErrorCode::kMalformedFile, "mapping: parts[\"" + part + "\"] must be a joint name");
-      if (keypoint_from_name(part) < 0)
+      if (keypoint_from_name(part) < 0 && body_model().index_of(part) < 0)
         return make_error(ErrorCode::kInvalidArgument,
-                          "mapping: '" + part + "' is not a body part (e.g. \"left elbow\", \"head top\")");
+                          "mapping: '" + part +
+                              "' is not a body part (e.g. \"left elbow\", \"head "
+                              "top\") or a body marker (\"LFWT\")");
       out.parts.emplace_back(part, label.get<std::string>());
     }
   }

@@ -1,7 +1,8 @@
 // A user's fix of a rig's body mapping, as the app exports it and `--mapping FILE` reads it:
 //   {"format": "keypose-mapping", "signature": "...", "parts": {"left elbow": "qx_17", ...}, "scale": 0.01}
-// parts: keypoint names of humanoid_keypoints.h → the file's joint labels; scale (optional, > 0) replaces the
-// size found from the rig's proportions; signature (optional) is the app's key for the rig's joint names.
+// parts: keypoint names of humanoid_keypoints.h → the file's joint labels, or body-model marker names
+// ("LFWT") → the file's marker labels (unlabelled markers assigned by hand); scale (optional, > 0) replaces
+// the size found from the rig's proportions; signature (optional) is the app's key for the rig's joint names.
 #pragma once
 
 #include "core/io/bytes.h"
