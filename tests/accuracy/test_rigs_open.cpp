@@ -104,13 +104,16 @@ TEST(RigsOpen, EveryRigFileOpensUprightAndOfHumanHeightPin) {
   EXPECT_EQ(opened, files);
 }
 
-TEST(RigsOpen, EveryMotionFileOfTheDataOpensOrSaysWhyPin) {
+// Every motion file opens with at least 30 of the 33 markers or as a stated partial mapping (what it lacks in
+// analyses_unavailable), upright and 1.0-2.2 m tall; the only files refused are those whose markers are
+// unlabelled (PhoeniX Channel101…), with the message that says so and how to assign them.
+TEST(RigsOpen, EveryMotionFileOfTheDataOpensWithThirtyMarkersOrAStatedPartialMappingPin) {
   const std::string dir = testing::data_dir();
   if (dir.empty()) {
     if (testing::data_required()) FAIL() << "missing test data";
     GTEST_SKIP() << "test data absent (set KEYPOSE_DATA)";
   }
-  int files = 0, opened = 0, not_upright_or_sized = 0;
+  int files = 0, opened = 0, partial = 0, unlabelled = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     const std::string ext = lower_extension(entry.path());
@@ -123,19 +126,29 @@ TEST(RigsOpen, EveryMotionFileOfTheDataOpensOrSaysWhyPin) {
     const std::string rel = fs::relative(entry.path(), dir).string();
     if (!o.ok) {
       std::printf("REFUSED %-60s %s\n", rel.c_str(), o.message.c_str());
-      EXPECT_FALSE(o.message.empty()) << rel;
+      const bool says_unlabelled = o.message.find("unlabelled") != std::string::npos;
+      unlabelled += says_unlabelled;
+      EXPECT_TRUE(says_unlabelled) << rel << ": refused for another reason: " << o.message;
       continue;
     }
     ++opened;
-    const double h = o.motion.mapping.height_m;
-    const bool fine = upright_share(o.motion) > 0.9 && h >= 1.0 && h <= 2.2;
-    not_upright_or_sized += !fine;
-    if (!fine)
-      std::printf("ODD     %-60s %.2f m, upright %.0f %%\n", rel.c_str(), h, 100 * upright_share(o.motion));
+    const BodyMapping& m = o.motion.mapping;
+    const int found = static_cast<int>(o.motion.found.sum());
+    const bool stated_partial = !m.analyses_unavailable.empty() && !m.missing.empty();
+    partial += found < 30;
+    std::printf("%-60s %-32s %2d/33  %.2f m  upright %3.0f %%%s\n", rel.c_str(), m.rig.c_str(), found,
+                m.height_m, 100 * upright_share(o.motion), stated_partial ? "  (partial)" : "");
+    EXPECT_TRUE(found >= 30 || stated_partial) << rel << ": " << found << "/33 and no partial mapping stated";
+    EXPECT_GT(upright_share(o.motion), 0.9) << rel;
+    EXPECT_GE(m.height_m, 1.0) << rel;
+    EXPECT_LE(m.height_m, 2.2) << rel;
   }
-  std::printf("data: %d of %d motion files open as a dancer; %d of them not upright or not 1.0-2.2 m\n",
-              opened, files, not_upright_or_sized);
+  std::printf(
+      "data: %d of %d motion files open as a dancer (%d of them partial marker sets); %d refused as "
+      "unlabelled\n",
+      opened, files, partial, unlabelled);
   EXPECT_GT(files, 0);
+  EXPECT_EQ(opened + unlabelled, files);
 }
 
 // The mapper's cost (recognising the rig, standing it upright at human size) against reading the file, on the
