@@ -1,9 +1,12 @@
 // Any humanoid file opens as a dancer: the ten rig conventions of ../shared/data/rigs (BVH of six rigs, FBX and
 // GLB through three.js, two C3D marker sets), each upright and of human height; a take without music gets
-// keyposes from its own motion; a rig the mapper is unsure of is fixed by hand, and the fix is remembered.
+// keyposes from its own motion; a rig the mapper is unsure of is fixed by hand, and the fix is remembered;
+// marker-cluster sets open, unlabelled markers are assigned by hand, and the height can be typed over.
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
-import { dropFiles, openApp } from './support/app.js';
+import { dropFiles, openApp, takeRows } from './support/app.js';
+import { c3dFile } from './support/c3d-fixture.js';
+import { englishLeft } from './support/english-left.js';
 import { dataFile, requireData } from './support/fixtures.js';
 
 const RIGS = [
@@ -111,4 +114,92 @@ test('takes can be renamed in the list', async ({ page }) => {
   await input.fill('Anna, trial 2');
   await input.press('Enter');
   await expect(page.locator('#take-list .take-name').first()).toHaveText('Anna, trial 2');
+});
+
+test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-body cluster set saying what it lacks, rates as people say them', async ({ page }) => {
+  const optitrack = requireData(test, 'conformance/mocap36.c3d');
+  const legs = requireData(test, 'conformance/Eb015pi.c3d');
+  await openApp(page);
+  await dropFiles(page, [{ name: 'mocap36.c3d', bytes: fs.readFileSync(optitrack) }]);
+  await waitForTake(page, 1);
+  await dropFiles(page, [{ name: 'Eb015pi.c3d', bytes: fs.readFileSync(legs) }]);
+  await waitForTake(page, 2);
+  const takes = await page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({
+    rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), height: t.mapping.heightM, unavailable: t.mapping.analysesUnavailable.join('; '),
+  })));
+  expect(takes[0]).toMatchObject({ rig: 'OptiTrack Skeleton clusters', found: 27 });
+  expect(takes[1]).toMatchObject({ rig: 'segment marker clusters', found: 9 });
+  expect(takes[1].unavailable).toContain('normalisation by the trunk');
+  for (const t of takes) expect(t.height).toBeGreaterThan(1.0);
+  const rows = await takeRows(page);
+  expect(rows[0]).toContain('100 fps');
+  expect(rows[1]).toContain('50 fps');
+  expect(rows.join(' ')).not.toMatch(/\d\.\d\d fps/);
+  const messages = await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => m.text));
+  expect(messages.some((m) => /^mocap36\.c3d: C3D, rig recognised as OptiTrack Skeleton clusters, 27\/33 body markers, \d\.\d\d m tall/.test(m))).toBe(true);
+  expect(messages.some((m) => /^Eb015pi\.c3d: a partial marker set; missing .*not available: normalisation by the trunk/.test(m))).toBe(true);
+});
+
+/** A C3D of the body model's rest pose (mm) whose markers are only numbered: Channel101… */
+function unlabelledC3d() {
+  const markers = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers;
+  const labels = markers.map((_, i) => `Channel${101 + i}`);
+  return { markers, labels, bytes: c3dFile({ labels, frames: 50, rate: 50, positions: (f, m) => markers[m].rest.map((v, k) => 1000 * v + (k === 0 ? 5 * f : 0)) }) };
+}
+
+test('unlabelled markers are refused with the reason, assigned by hand in the dialog, and the assignment is remembered', async ({ page }) => {
+  const { markers, labels, bytes } = unlabelledC3d();
+  await openApp(page);
+  await dropFiles(page, [{ name: 'unlabelled.c3d', bytes }]);
+  const dialog = page.locator('dialog[open]');
+  await expect(dialog).toBeVisible({ timeout: 60_000 });
+  await expect(page.locator('#status')).toContainText('markers are unlabelled');
+  await expect(dialog.locator('.mapping-assign-intro')).toContainText('no names that say where they are on the body');
+  for (const [i, m] of markers.entries()) await dialog.getByRole('combobox', { name: m.name, exact: true }).selectOption(labels[i]);
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  const opened = () => page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0) })));
+  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33 }]);
+
+  await page.reload();
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+  await dropFiles(page, [{ name: 'unlabelled.c3d', bytes }]);
+  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33 }]);
+  await expect(page.locator('dialog[open]')).toHaveCount(0);
+  await expect(page.locator('#status')).toContainText('your marker assignment was applied (33 markers)');
+});
+
+test('the height found from the proportions is shown in the mapping dialog and can be typed over', async ({ page }) => {
+  const file = requireData(test, 'rigs/bvh_mixamo_gangnam_style.bvh');
+  await openApp(page);
+  await dropFiles(page, [{ name: 'gangnam.bvh', bytes: fs.readFileSync(file) }]);
+  await waitForTake(page, 1);
+  const height = () => page.evaluate(() => window.keyposeStudio.state.takes[0]?.mapping.heightM);
+  const found = await height();
+  await page.locator('#take-list .mapping-button').first().click();
+  const dialog = page.locator('dialog[open]');
+  const input = dialog.getByRole('spinbutton', { name: 'Height (m)' });
+  await expect(input).toHaveValue(found.toFixed(2));
+  await input.fill('0.2');
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  await expect(dialog.locator('.mapping-status')).toContainText('between 0.5 and 2.5 m');
+  await input.fill('1.50');
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  await expect.poll(height, { timeout: 60_000 }).toBeCloseTo(1.5, 2);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.length)).toBe(1);
+});
+
+test('in Japanese, the height field and the marker assignment have no English left', async ({ page }) => {
+  const file = requireData(test, 'rigs/bvh_mixamo_gangnam_style.bvh');
+  await page.addInitScript(() => localStorage.setItem('keypose.language', 'ja'));
+  await openApp(page);
+  await dropFiles(page, [{ name: 'gangnam.bvh', bytes: fs.readFileSync(file) }]);
+  await waitForTake(page, 1);
+  expect((await takeRows(page))[0]).toMatch(/\d+(\.\d+)? fps/);
+  await page.locator('#take-list .mapping-button').first().click();
+  await expect(page.locator('dialog[open] .mapping-height')).toBeVisible();
+  expect(await englishLeft(page, { rootSelector: 'dialog[open] .mapping-height' })).toEqual([]);
+  await page.locator('dialog[open]').evaluate((d) => d.close());
+  await dropFiles(page, [{ name: 'unlabelled.c3d', bytes: unlabelledC3d().bytes }]);
+  await expect(page.locator('dialog[open] .mapping-assign-intro')).toBeVisible({ timeout: 60_000 });
+  expect(await englishLeft(page, { rootSelector: 'dialog[open] .mapping-assign-intro', allowed: ['LFWT', 'RFWT', 'LBWT', 'RBWT'] })).toEqual([]);
 });

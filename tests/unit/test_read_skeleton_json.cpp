@@ -1,5 +1,6 @@
 #include "core/io/read_skeleton_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -40,6 +41,10 @@ TEST(ReadSkeletonJson, DanceLayoutAddsTheCentreAndTurnsCentimetresYUpIntoMetresZ
   EXPECT_EQ(take.frame_count(), 2);
   EXPECT_EQ(take.marker_count(), 23);
   EXPECT_DOUBLE_EQ(take.fps, 25.0);
+  EXPECT_TRUE(take.fps_assumed);  // the layout has no rate: said as "25 fps assumed", not "25.000000"
+  EXPECT_NE(std::find(take.warnings.begin(), take.warnings.end(),
+                      "skeleton JSON: no frame rate in the file; 25 fps assumed"),
+            take.warnings.end());
   EXPECT_EQ(take.source_unit, "cm");
   EXPECT_EQ(take.source_up_axis, 'y');
   EXPECT_EQ(take.labels[11], "right_toe");
@@ -62,6 +67,7 @@ TEST(ReadSkeletonJson, KeyposeLayoutWithUnitsUpAxisAndNulls) {
   EXPECT_EQ(take.format, "keypose-joints");
   EXPECT_EQ(take.subject, "ann");
   EXPECT_DOUBLE_EQ(take.fps, 120.0);
+  EXPECT_FALSE(take.fps_assumed);
   EXPECT_EQ(take.labels, (std::vector<std::string>{"hips", "head"}));
   EXPECT_EQ(take.source_unit, "cm");
   EXPECT_EQ(take.source_up_axis, 'y');

@@ -22,5 +22,13 @@ TEST(Text, CaseChangesOnlyAsciiLetters) {
   EXPECT_EQ(to_lower("\xC3\x89"), "\xC3\x89");  // UTF-8 bytes kept as they are
 }
 
+TEST(Text, NumbersForPeopleHaveAtMostTwoDecimalsAndNoTrailingZeros) {
+  EXPECT_EQ(number_text(25.0), "25");
+  EXPECT_EQ(number_text(119.9999), "120");
+  EXPECT_EQ(number_text(29.97), "29.97");
+  EXPECT_EQ(number_text(65.0533447), "65.05");
+  EXPECT_EQ(number_text(0.5), "0.5");
+}
+
 }  // namespace
 }  // namespace keypose

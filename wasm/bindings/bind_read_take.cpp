@@ -116,7 +116,12 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion, c
                                       std::to_string(take->marker_count()) + " markers",
                                   needed));
   auto body = prepare_body_motion(std::move(*take));  // frees the take's positions once mapped
-  if (!body) return error_object(body.error());
+  if (!body) {
+    // The file's labels travel with the refusal: unlabelled markers can then be assigned by hand.
+    val refused = error_object(body.error());
+    refused["error"].set("labels", string_array(take->labels));
+    return refused;
+  }
   // Only the take's facts are needed from here on: free its positions before the Float32 copy is made.
   take->positions.resize(0, 0);
   take->valid.resize(0, 0);
@@ -124,6 +129,7 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion, c
   val t = body_motion_object(*body);
   t.set("name", take->subject);
   t.set("format", take->format);
+  t.set("fpsAssumed", take->fps_assumed);
   t.set("labels", string_array(take->labels));
   t.set("unit", take->source_unit);
   t.set("upAxis", std::string(1, take->source_up_axis));

@@ -45,6 +45,7 @@ struct Take {
   MatrixRX positions;               // #frames by 3·#markers (x, y, z per marker), metres, Z up
   ValidityRX valid;                 // #frames by #markers, 1 where the sample was measured
   double fps = 0;                   // frames per second
+  bool fps_assumed = false;         // the file gives no rate: fps is the reader's default
   std::vector<std::string> labels;  // #markers, as in the file (prefix included)
   std::string format;               // "c3d", "trc", "bvh", "amc", "skeleton-json", "keypose-json", ...
   std::string source_unit = "m";    // the file's length unit before conversion

@@ -1,21 +1,22 @@
 // Opening files: sorts dropped/picked files into music and motion, reads each (I/O here, parsing in the core),
 // and puts the results into the state. A bad file gives its message and leaves everything else as it was.
 import { decodeAudio, mixToMono } from './audio/decode-audio.js';
+import { bodyModel } from './body-model.js';
+import { ErrorCode } from './core/error-codes.js';
 import { CoreMessage } from './core/messages.js';
+import { t } from './i18n/i18n.js';
 import { loadMapping, mappingDocument, rigSignature, saveMapping } from './io/mapping-store.js';
 import { readSkinnedAnimation, SKINNED } from './io/read-skinned-animation.js';
 import { takeFromCore } from './take-from-core.js';
+import { fpsText } from './ui/fps-text.js';
 import { chooseFromList, mappingIsUnsure, openMappingDialog } from './ui/mapping-dialog.js';
+
+export { fpsText };
 
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
 const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv|fbx|glb|gltf)$/i;
 const FORMAT_NAMES = { c3d: 'C3D', trc: 'TRC', bvh: 'BVH', amc: 'ASF/AMC', 'skeleton-json': 'skeleton JSON', 'keypose-joints': 'joint JSON', 'magnetic-csv': 'magnetic CSV' };
-
-/** Frames per second as people say it: "60 fps", "29.97 fps". */
-export function fpsText(fps) {
-  return `${Number.isInteger(fps) ? fps : Number(fps.toFixed(2))} fps`;
-}
 
 /** One line per opened file: format, rig, markers, height, rate. */
 export function openedSummary(fileName, take, format) {
@@ -26,7 +27,7 @@ export function openedSummary(fileName, take, format) {
   parts.push(`${found}/33 body markers`);
   if (m.heightM > 0) parts.push(`${m.heightM.toFixed(2)} m tall${m.scale && m.scale !== 1 ? ' (size from its proportions)' : ''}`);
   if (m.turnedUpright) parts.push('turned upright');
-  parts.push(fpsText(take.fps));
+  parts.push(fpsText(take.fps, take.fpsAssumed));
   return `${fileName}: ${parts.join(', ')}`;
 }
 const ASF = /\.asf$/i;
@@ -106,6 +107,7 @@ export class FileLoader {
       companion = { fileName: asf.name, bytes: new Uint8Array(await asf.arrayBuffer()) };
     }
     this.state.setBusy({ label: `Reading ${file.name}…` });
+    let refused = null;  // markers the core could not place by name: assigned by hand
     try {
       let bytes = new Uint8Array(await file.arrayBuffer());
       let coreName = file.name;
@@ -156,10 +158,37 @@ export class FileLoader {
       }
       if (mappingIsUnsure(m) && !replace && !mapping) await this.editMapping(take);
     } catch (error) {
-      this.state.report('error', `${file.name}: ${error.message}`);
+      const assignable = error.code === ErrorCode.NOT_ENOUGH_DATA && error.labels?.length > 0 && mapping === undefined;
+      const stored = assignable ? loadMapping(rigSignature(error.labels)) : null;
+      if (!stored) this.state.report('error', `${file.name}: ${error.message}`);
+      if (assignable) refused = { labels: error.labels, stored };
     } finally {
       this.state.setBusy(null);
     }
+    if (refused?.stored) {
+      await this.openMotion(file, asfFiles, { withMusic, mapping: refused.stored, replace, ...extra });
+      this.state.report('info', t('rigs:assignedApplied', { file: file.name, count: Object.keys(refused.stored.parts).length }));
+    } else if (refused) {
+      await this.assignMarkers(file, refused.labels, { withMusic, asfFiles });
+    }
+  }
+
+  /** Markers without usable names: the dialog lists the 33 body markers, each to be given one of the file's. */
+  assignMarkers(file, labels, { withMusic, asfFiles }) {
+    const signature = rigSignature(labels);
+    const parts = bodyModel.markers.map((m) => m.name);
+    const take = { name: file.name.replace(/\.[^.]+$/, ''), fileName: file.name, labels, mapping: { rig: '', parts, sources: [], confidence: [] } };
+    const exportDocument = (chosen) => mappingDocument(signature, chosen);
+    return openMappingDialog({
+      take,
+      assign: true,
+      exportDocument,
+      onApply: async (chosen) => {
+        const doc = exportDocument(chosen);
+        if (!saveMapping(doc)) this.state.report('warning', 'The browser refused to store the mapping; it applies to this take only.');
+        await this.openMotion(file, asfFiles, { withMusic, mapping: doc });
+      },
+    });
   }
 
   /** Beats for a take without music, from its own motion (labelled so), with the lane showing its energy. */
@@ -178,12 +207,15 @@ export class FileLoader {
   /** The mapping dialog for a skeleton take: a fix re-reads the file with it and is remembered for the rig. */
   editMapping(take) {
     if (!take.mapping?.parts?.length || !take.file) return Promise.resolve();
-    const exportDocument = (parts) => mappingDocument(take.signature, { ...(loadMapping(take.signature)?.parts ?? {}), ...parts });
+    const exportDocument = (parts, scale = 0) => {
+      const stored = loadMapping(take.signature);
+      return mappingDocument(take.signature, { ...(stored?.parts ?? {}), ...parts }, scale || stored?.scale || 0);
+    };
     return openMappingDialog({
       take,
       exportDocument,
-      onApply: async (parts) => {
-        const doc = exportDocument(parts);
+      onApply: async (parts, { scale = 0 } = {}) => {
+        const doc = exportDocument(parts, scale);
         if (!saveMapping(doc)) this.state.report('warning', 'The browser refused to store the mapping; it applies to this take only.');
         await this.openMotion(take.file, [], { withMusic: !take.withoutMusic, mapping: doc, replace: take });
       },

@@ -9,6 +9,7 @@ export function takeFromCore(core, { fileName = '', source = 'file', fallbackNam
     source,
     format: core.format,
     fps: core.fps,
+    fpsAssumed: core.fpsAssumed ?? false,
     frameCount: core.frameCount,
     durationS: core.frameCount / core.fps,
     positions: core.positions,  // Float32Array, #frames · 33 · 3, metres, Z up

@@ -204,7 +204,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
           if (ok(s, side, t)) up += p - centre(s, side, t);
     if (right.norm() < 1e-6 || up.norm() < 1e-6) continue;
     pelvis_axes[t] = frame_of(right, up);
-    pelvis_ok[t] = 1;
+    pelvis_ok[t] = pelvis_axes[t].allFinite();  // not when the left→right axis points up
   }
 
   const Vec waist_centre = model.rest_center();
@@ -232,6 +232,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
       const Vec right = shoulders ? Vec(centre(kShoulder, kRight, t) - centre(kShoulder, kLeft, t))
                                   : Vec(pelvis_axes[t].col(0));
       trunk_axes[t] = frame_of(right, thorax - p);
+      if (!trunk_axes[t].allFinite()) trunk_axes[t] = pelvis_axes[t];
       trunk_origin[t] = thorax;
       trunk_ok[t] = 1;
       int i = 0;

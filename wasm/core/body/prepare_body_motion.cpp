@@ -57,7 +57,8 @@ Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take
   if (take.frame_count() == 0) return make_error(ErrorCode::kEmptyInput, "the take has no frames");
   if (!(take.fps > 0) || !std::isfinite(take.fps))
     return make_error(ErrorCode::kInvalidArgument, "the take has no valid frame rate");
-  if (count_body_markers(take.labels) + assigned_markers(take) >= options.min_body_markers)
+  // Marker names, or markers the user assigned by hand (however few: what is missing is then said).
+  if (count_body_markers(take.labels) >= options.min_body_markers || assigned_markers(take) > 0)
     return prepare_markers(take, take, options, release, nullptr);
   // Markers in numbered segment clusters (OptiTrack Skeleton_LThigh1…, PV1…/LTH1…): landmarks from them.
   auto clusters = landmarks_from_marker_clusters(take);

@@ -378,7 +378,8 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
     take.warnings.push_back("AMC: " + std::to_string(missing_bones) +
                             " bone lines missing from frames; those bones keep zero angles");
   if (gaps) take.warnings.push_back("AMC: frame numbers are not consecutive; frames are taken in file order");
-  take.warnings.push_back("AMC: no frame rate in the file; " + std::to_string(options.fps) + " fps assumed");
+  take.fps_assumed = true;
+  take.warnings.push_back("AMC: no frame rate in the file; " + number_text(options.fps) + " fps assumed");
 
   // Joints: root, every bone at its proximal end, then the tips of the leaf bones.
   std::vector<int> leaves;

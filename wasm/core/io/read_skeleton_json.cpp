@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/rotation_to_z_up.h"
+#include "core/io/text.h"
 #include "core/io/units.h"
 
 namespace keypose {
@@ -103,8 +104,8 @@ Result<Take> read_dance_layout(const json& doc, double fps) {
   if (length.is_number() && length.get<double>() != static_cast<double>(n))
     take.warnings.push_back("skeleton JSON: length says " + std::to_string(length.get<double>()) +
                             " frames, skeletons has " + std::to_string(n));
-  take.warnings.push_back("skeleton JSON: no frame rate in the file; " + std::to_string(fps) +
-                          " fps assumed");
+  take.fps_assumed = true;
+  take.warnings.push_back("skeleton JSON: no frame rate in the file; " + number_text(fps) + " fps assumed");
   return take;
 }
 
@@ -117,7 +118,8 @@ Result<Take> read_keypose_layout(const json& doc, double fps_default) {
     if (take.fps <= 0) return malformed("fps must be positive");
   } else if (fps_default > 0) {
     take.fps = fps_default;
-    take.warnings.push_back("keypose-joints: no fps; " + std::to_string(fps_default) + " assumed");
+    take.fps_assumed = true;
+    take.warnings.push_back("keypose-joints: no fps; " + number_text(fps_default) + " fps assumed");
   } else {
     return make_error(ErrorCode::kInvalidArgument, "keypose-joints: no fps in the file and no default");
   }

@@ -1,6 +1,7 @@
 #include "core/io/text.h"
 
 #include <cctype>
+#include <cstdio>
 
 namespace keypose {
 
@@ -30,6 +31,15 @@ std::string to_lower(std::string_view s) {
 
 std::string to_upper(std::string_view s) {
   return mapped(s, [](int c) { return std::toupper(c); });
+}
+
+std::string number_text(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", v);
+  std::string s = buffer;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
 }
 
 }  // namespace keypose

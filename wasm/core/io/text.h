@@ -16,4 +16,8 @@ std::string_view trim(std::string_view s);
 std::string to_lower(std::string_view s);
 std::string to_upper(std::string_view s);
 
+// A number as people read it in a message: at most two decimals, no trailing zeros (25 → "25", 29.97 →
+// "29.97").
+std::string number_text(double v);
+
 }  // namespace keypose

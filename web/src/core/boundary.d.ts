@@ -8,7 +8,7 @@
 /** A failure: the code is one of error-codes.js, the message says what and where. */
 export interface CoreFailure {
   ok: false;
-  error: { code: string; message: string };
+  error: { code: string; message: string; labels?: string[] };  // labels: the file's, when a take was refused
 }
 /** A binding's answer: its result with ok: true, or a failure. */
 export type Outcome<T> = ({ ok: true } & T) | CoreFailure;
@@ -87,6 +87,7 @@ export interface ReadTakeResult {
   take: BodyMotion & {
     name: string;
     format: string;
+    fpsAssumed: boolean;  // the file gives no rate: fps is the reader's default
     labels: string[];
     unit: string;
     upAxis: string;

@@ -12,11 +12,12 @@ export const ErrorCode = Object.freeze({
   ABORTED: 'aborted',
 });
 
-/** An Error carrying the core's {code, message}. */
+/** An Error carrying the core's {code, message} (and the file's labels when a take was refused). */
 export class CoreError extends Error {
-  constructor(code, message) {
+  constructor(code, message, labels = undefined) {
     super(message);
     this.name = 'CoreError';
     this.code = code;
+    this.labels = labels;
   }
 }

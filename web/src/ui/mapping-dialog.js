@@ -1,7 +1,10 @@
 // The body mapping of a skeleton take, shown when the mapper is not sure (or on request): each body part with
 // the joint it was mapped to and how sure the mapper is, each changeable from a list of the file's joints.
 // Apply re-reads the take with the fix (remembered for the rig); the fix can be exported and imported as JSON.
+// The height found from the body's proportions is shown and can be typed over (a scale in the fix). With
+// `assign`, a file whose markers have no usable names gets each body marker assigned one of them by hand.
 import { download } from '../export/download.js';
+import { t } from '../i18n/i18n.js';
 import { parseMappingDocument } from '../io/mapping-store.js';
 
 export const UNSURE_BELOW = 0.8;  // a part placed with less confidence than this makes the dialog open
@@ -20,10 +23,10 @@ function el(tag, props = {}, children = []) {
 }
 
 /**
- * Opens the dialog; resolves when it closes. onApply(parts) re-reads the take with {part: label}; onImport
- * receives an imported document; exportDocument(parts) → the JSON object to download.
+ * Opens the dialog; resolves when it closes. onApply(parts, {scale}) re-reads the take with {part: label} and
+ * the size the user typed (scale 0: from the proportions); exportDocument(parts, scale) → the JSON to download.
  */
-export function openMappingDialog({ take, onApply, exportDocument }) {
+export function openMappingDialog({ take, onApply, exportDocument, assign = false }) {
   const mapping = take.mapping;
   const dialog = el('dialog', { className: 'mapping-dialog' });
   dialog.setAttribute('aria-label', `Body mapping of ${take.fileName || take.name}`);
@@ -49,6 +52,20 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
     return parts;
   };
   const status = el('p', { className: 'mapping-status' });
+  // The size: the height found, typed over to rescale (the factor on the current scale goes into the fix).
+  const height = mapping.heightM > 0
+    ? el('input', { type: 'number', name: 'height', min: '0.5', max: '2.5', step: '0.01', value: mapping.heightM.toFixed(2) })
+    : null;
+  height?.setAttribute('aria-label', t('rigs:heightLabel'));
+  const chosenScale = () => {
+    const h = Number(height?.value);
+    if (!height || !Number.isFinite(h) || Math.abs(h - mapping.heightM) < 0.005) return 0;
+    return (mapping.scale || 1) * h / mapping.heightM;
+  };
+  const heightValid = () => !height || (Number(height.value) >= 0.5 && Number(height.value) <= 2.5);
+  const heightRow = height
+    ? el('p', { className: 'mapping-height' }, [el('label', {}, [el('span', { textContent: `${t('rigs:heightLabel')} ` }), height]), el('small', { textContent: ` ${t('rigs:heightHint')}` })])
+    : '';
   const importInput = el('input', { type: 'file', accept: '.json,application/json', hidden: true });
   importInput.addEventListener('change', async () => {
     const file = importInput.files?.[0];
@@ -68,17 +85,22 @@ export function openMappingDialog({ take, onApply, exportDocument }) {
   };
   const done = /** @type {Promise<void>} */ (new Promise((resolve) => dialog.addEventListener('close', () => { dialog.remove(); resolve(); })));
   dialog.append(
-    el('h2', { textContent: `Body mapping: ${take.fileName || take.name}` }),
-    el('p', { textContent: `${mapping.rig || 'Rig not recognised by name'}. Parts marked in colour were placed by the skeleton's shape, not by a name: check them, fix any from the lists, then Apply. The fix is remembered for this rig.` }),
-    el('table', {}, [el('thead', {}, [el('tr', {}, [el('th', { textContent: 'Body part' }), el('th', { textContent: 'Joint' }), el('th', { textContent: 'Sure' })])]), el('tbody', {}, rows)]),
+    assign ? el('h2', { textContent: t('rigs:assignTitle', { file: take.fileName || take.name }) }) : el('h2', { textContent: `Body mapping: ${take.fileName || take.name}` }),
+    assign ? el('p', { className: 'mapping-assign-intro', textContent: t('rigs:assignIntro') }) : el('p', { textContent: `${mapping.rig || 'Rig not recognised by name'}. Parts marked in colour were placed by the skeleton's shape, not by a name: check them, fix any from the lists, then Apply. The fix is remembered for this rig.` }),
+    heightRow,
+    el('table', {}, [el('thead', {}, [el('tr', {}, [el('th', { textContent: 'Body part' }), el('th', { textContent: assign ? t('rigs:markerColumn') : 'Joint' }), el('th', { textContent: 'Sure' })])]), el('tbody', {}, rows)]),
     status,
     el('div', { className: 'mapping-buttons' }, [
       button('Apply', async () => {
+        if (!heightValid()) {
+          status.textContent = t('rigs:heightInvalid');
+          return;
+        }
         dialog.close();
-        await onApply(chosen());
+        await onApply(chosen(), { scale: chosenScale() });
       }, 'primary'),
       button('Export JSON', () => {
-        const doc = exportDocument(chosen());
+        const doc = exportDocument(chosen(), chosenScale());
         download(new Blob([JSON.stringify(doc, null, 1)], { type: 'application/json' }), `${(take.name || 'rig').replace(/[^\w.-]+/g, '_')}-mapping.json`);
       }),
       button('Import JSON…', () => importInput.click()),

@@ -1,6 +1,7 @@
 // The list of loaded takes: performer name (double-click to rename), duration, frame rate, how well it maps
-// onto the body model, and for a skeleton the button that shows (and fixes) its body mapping.
+// onto the body model, and the button that shows (and fixes) its body mapping and size.
 import { StateEvent } from '../app-state.js';
+import { fpsText } from './fps-text.js';
 import { performerColor } from '../view/performer-colors.js';
 
 function renameInPlace(nameElement, take, state) {
@@ -51,7 +52,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       meta.className = 'take-meta';
       const found = take.found.reduce((a, b) => a + b, 0);
       const height = take.mapping?.heightM;
-      meta.textContent = `${take.durationS.toFixed(1)} s · ${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps · ${found}/33 markers` +
+      meta.textContent = `${take.durationS.toFixed(1)} s · ${fpsText(take.fps, take.fpsAssumed)} · ${found}/33 markers` +
         (height > 0 ? ` · ${height.toFixed(2)} m` : '') +
         (take.filledShare > 0 ? ` · ${(100 * take.filledShare).toFixed(1)} % filled` : '') +
         (state.keyposes.has(take.id) ? ` · ${state.keyposes.get(take.id).keyposes.length} keyposes` : '') +
@@ -59,7 +60,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
         (take.fileName ? ` · ${take.fileName}` : '');
       item.title = take.warnings.join('\n');
       item.append(name, meta);
-      if (take.mapping?.parts?.[0] === 'left hip' && onEditMapping) {
+      if (take.mapping?.parts?.length && onEditMapping) {
         const edit = document.createElement('button');
         edit.type = 'button';
         edit.className = 'mapping-button';
