@@ -157,7 +157,8 @@ test('unlabelled markers are refused with the reason, assigned by hand in the di
   await expect(dialog.locator('.mapping-assign-intro')).toContainText('no names that say where they are on the body');
   for (const [i, m] of markers.entries()) await dialog.getByRole('combobox', { name: m.name, exact: true }).selectOption(labels[i]);
   await dialog.getByRole('button', { name: 'Apply' }).click();
-  const opened = () => page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0) })));
+  const opened = () => page.evaluate(() => window.keyposeStudio.state.takes.filter((t) => t.fileName === 'unlabelled.c3d')
+    .map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0) })));
   await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33 }]);
 
   await page.reload();
