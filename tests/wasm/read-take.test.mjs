@@ -63,3 +63,28 @@ test('readTake errors arrive as {ok:false, error:{code, message}}', async () => 
   assert.equal(truncated.error.code, 'malformed_file');
   assert.match(truncated.error.message, /BVH/);
 });
+
+test('readTake refuses unlabelled markers with the file labels, opens them once assigned, and says when fps was assumed', async (t) => {
+  const core = await loadCore();
+  const dance = dataFile(t, 'conformance/Dance.c3d');
+  if (dance) {
+    const r = core.readTake(dance, 'Dance.c3d', noCompanion, {});
+    assert.equal(r.ok, false);
+    assert.equal(r.error.code, 'not_enough_data');
+    assert.match(r.error.message, /40 markers are unlabelled/);
+    assert.equal(r.error.labels.length, 40);
+    assert.equal(r.error.labels[0], 'Channel101');
+    // Hand-assigned body markers take the marker route (here only the four waist markers: the rest is said missing).
+    const parts = { LFWT: 'Channel101', RFWT: 'Channel102', LBWT: 'Channel103', RBWT: 'Channel104' };
+    const assigned = core.readTake(dance, 'Dance.c3d', noCompanion, { mapping: { parts } });
+    assert.equal(assigned.ok, true, JSON.stringify(assigned.error));
+    assert.equal(assigned.take.mapping.rig, 'hand-assigned markers');
+    assert.equal(assigned.take.fpsAssumed, false);
+  }
+  const skeleton = dataFile(t, 'dance-with-melody/DANCE_C_2/skeletons.json');
+  if (!skeleton) return;
+  const r = core.readTake(skeleton, 'skeletons.json', noCompanion, {});
+  assert.equal(r.ok, true, JSON.stringify(r.error));
+  assert.equal(r.take.fpsAssumed, true);
+  assert.ok(r.take.warnings.includes('skeleton JSON: no frame rate in the file; 25 fps assumed'), r.take.warnings.join('\n'));
+});
