@@ -17,6 +17,8 @@ import enLearn from './locales/en/learn.json' with { type: 'json' };
 import jaLearn from './locales/ja/learn.json' with { type: 'json' };
 import enLowdim from './locales/en/lowdim.json' with { type: 'json' };
 import jaLowdim from './locales/ja/lowdim.json' with { type: 'json' };
+import enRigs from './locales/en/rigs.json' with { type: 'json' };
+import jaRigs from './locales/ja/rigs.json' with { type: 'json' };
 import enStudio from './locales/en/studio.json' with { type: 'json' };
 import jaStudio from './locales/ja/studio.json' with { type: 'json' };
 import enStudy from './locales/en/study.json' with { type: 'json' };
@@ -31,6 +33,6 @@ export const LANGUAGES = ['en', 'ja'];
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {
-  en: { common: enCommon, counts: enCounts, errors: enErrors, exhibit: enExhibit, keyposes: enKeyposes, kiosk: enKiosk, learn: enLearn, lowdim: enLowdim, studio: enStudio, study: enStudy, style: enStyle, video: enVideo },
-  ja: { common: jaCommon, counts: jaCounts, errors: jaErrors, exhibit: jaExhibit, keyposes: jaKeyposes, kiosk: jaKiosk, learn: jaLearn, lowdim: jaLowdim, studio: jaStudio, study: jaStudy, style: jaStyle, video: jaVideo },
+  en: { common: enCommon, counts: enCounts, errors: enErrors, exhibit: enExhibit, keyposes: enKeyposes, kiosk: enKiosk, learn: enLearn, lowdim: enLowdim, rigs: enRigs, studio: enStudio, study: enStudy, style: enStyle, video: enVideo },
+  ja: { common: jaCommon, counts: jaCounts, errors: jaErrors, exhibit: jaExhibit, keyposes: jaKeyposes, kiosk: jaKiosk, learn: jaLearn, lowdim: jaLowdim, rigs: jaRigs, studio: jaStudio, study: jaStudy, style: jaStyle, video: jaVideo },
 };

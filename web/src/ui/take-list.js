@@ -1,7 +1,8 @@
 // The list of loaded takes: performer name (double-click to rename), duration, frame rate, how well it maps
-// onto the body model, and for a skeleton the button that shows (and fixes) its body mapping.
+// onto the body model, and the button that shows (and fixes) its body mapping and size.
 import { StateEvent } from '../app-state.js';
 import { onLanguageChanged, t } from '../i18n/i18n.js';
+import { fpsText } from './fps-text.js';
 import { performerColor } from '../view/performer-colors.js';
 import { message, showMessage } from './message-text.js';
 
@@ -55,7 +56,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       const found = take.found.reduce((a, b) => a + b, 0);
       const height = take.mapping?.heightM;
       const facts = [
-        t('studio:takes.seconds', { seconds: take.durationS.toFixed(1) }), `${Number.isInteger(take.fps) ? take.fps : take.fps.toFixed(2)} fps`, t('studio:takes.markers', { found }),
+        t('studio:takes.seconds', { seconds: take.durationS.toFixed(1) }), fpsText(take.fps, take.fpsAssumed), t('studio:takes.markers', { found }),
         ...(height > 0 ? [`${height.toFixed(2)} m`] : []),
         ...(take.filledShare > 0 ? [t('studio:takes.filled', { share: (100 * take.filledShare).toFixed(1) })] : []),
         ...(state.keyposes.has(take.id) ? [t('studio:takes.keyposes', { count: state.keyposes.get(take.id).keyposes.length })] : []),
@@ -70,7 +71,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
         warning.title = take.warnings.join('\n');
         meta.append(' ', warning);
       }
-      if (take.mapping?.parts?.[0] === 'left hip' && onEditMapping) {
+      if (take.mapping?.parts?.length && onEditMapping) {
         const edit = document.createElement('button');
         edit.type = 'button';
         edit.className = 'mapping-button';
