@@ -282,14 +282,14 @@ test.describe('exhibit offline', () => {
 test.describe('the Japanese exhibit', () => {
   test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
 
-  test('the Japanese exhibit has no English left (attract loop, panel, mini study)', async ({ page }) => {
+  test('the Japanese exhibit has no English left (attract loop, the whole page, mini study)', async ({ page }) => {
     await page.addInitScript(() => localStorage.setItem('keypose.language', 'ja'));
     await openExhibit(page, 'exhibit=1&idle=2');
     await expect(page.locator('body')).toHaveAttribute('data-attract', 'on', { timeout: 5000 });
     await expect(page.locator('body[data-attract-keypose]')).toHaveCount(1, { timeout: 30_000 });
     expect(await englishLeft(page, { rootSelector: '.exhibit-attract' })).toEqual([]);
     await openExhibit(page, 'exhibit=1&idle=120');
-    expect(await englishLeft(page, { rootSelector: '#exhibit-panel' })).toEqual([]);
+    expect(await englishLeft(page)).toEqual([]);  // the whole exhibit page, the studio's parts included
     await page.locator('.exhibit-natural').tap();
     await expect(page.locator('.exhibit-study')).toHaveAttribute('data-state', 'asking', { timeout: 60_000 });
     expect(await englishLeft(page, { rootSelector: '.exhibit-study' })).toEqual([]);

@@ -12,10 +12,6 @@ import { requireData, screenshotDir } from './support/fixtures.js';
 
 test.use({ locale: 'ja-JP' });
 
-// The same in every language: key names (printed on the keys in Japan too), RMS (a code, like PCA) and the
-// method's symbol F_k (like Th_Pr).
-const KEY_NAMES = ['shift', 'home', 'end', 'rms', 'f_k'];
-
 const showTab = (page, view) => page.locator(`.view-tabs [data-view="${view}"]`).click();
 
 test('in a Japanese browser every studio view is in Japanese; English comes back on the switch, keeping the work', async ({ page }) => {
@@ -30,19 +26,19 @@ test('in a Japanese browser every studio view is in Japanese; English comes back
   await expect(page.locator('#status .message.info')).toContainText('音楽の再生中に');
   await page.locator('#accuracy-details summary').click();
   await expect(page.locator('#accuracy-summary')).toContainText('適合率');
-  expect(await englishLeft(page, { allowed: KEY_NAMES })).toEqual([]);
+  expect(await englishLeft(page)).toEqual([]);
   await page.screenshot({ path: path.join(screenshotDir, 'studio-ja.png') });
 
   // Eigen motion, computed.
   await showTab(page, 'lowdim');
   await expect(page.locator('#lowdim-view')).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
-  expect(await englishLeft(page, { allowed: KEY_NAMES })).toEqual([]);
+  expect(await englishLeft(page)).toEqual([]);
 
   // Style, with its model built.
   await showTab(page, 'style');
   await page.locator('#style-view .style-build').click();
   await expect(page.locator('#style-view')).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
-  expect(await englishLeft(page, { allowed: KEY_NAMES })).toEqual([]);
+  expect(await englishLeft(page)).toEqual([]);
 
   // A moved slider and the loaded takes survive the switch to English.
   await showTab(page, 'studio');

@@ -185,7 +185,7 @@ test('the Japanese Learn path and camera controls have no English left, and a st
       const n = await stateNumbers(page);
       await expect(panel(page).locator('.learn-live')).toContainText(`${n.nearestGap.toFixed(2)} 秒`);
     }
-    expect(await englishLeft(page, { rootSelector: '.learn-panel' }), `step ${id}`).toEqual([]);
+    expect(await englishLeft(page), `step ${id}`).toEqual([]);  // the whole page at every step
     await panel(page).locator('.learn-next').click();
   }
   await expect(panel(page)).toBeHidden();

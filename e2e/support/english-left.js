@@ -7,7 +7,8 @@ const SAME_IN_EVERY_LANGUAGE = new Set([
   'bpm', 'fps', 'c3d', 'trc', 'bvh', 'asf', 'amc', 'fbx', 'glb', 'gltf', 'json', 'csv', 'png', 'wav', 'mp3', 'ogg',
   'flac', 'webm', 'mp4', 'pca', 'hosvd', 'pin', 'jatos', 'datapipe', 'osf', 'prolific', 'mturk', 'url', 'id',
   'keypose', 'studio', 'vicon', 'mediapipe', 'blazepose', 'english', 'max', 'min', 'th_pr', 'diff_ht', 'diff_dt',
-  'diff_in', 'rmse', 'nn', 'mm', 'ms', 'jzip', 'jsonl', 'http', 'https', 'www',
+  'diff_in', 'rmse', 'rms', 'f_k', 'nn', 'mm', 'ms', 'jzip', 'jsonl', 'http', 'https', 'www',
+  'shift', 'home', 'end',  // key names, printed on the keys in Japan too
 ]);
 
 /**
