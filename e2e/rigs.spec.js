@@ -135,9 +135,12 @@ test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-bod
   expect(rows[0]).toContain('100 fps');
   expect(rows[1]).toContain('50 fps');
   expect(rows.join(' ')).not.toMatch(/\d\.\d\d fps/);
-  const messages = await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => m.text));
+  const messages = await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => window.keyposeStudio.messageText(m.text)));
   expect(messages.some((m) => /^mocap36\.c3d: C3D, rig recognised as OptiTrack Skeleton clusters, 27\/33 body markers, \d\.\d\d m tall/.test(m))).toBe(true);
-  expect(messages.some((m) => /^Eb015pi\.c3d: a partial marker set; missing .*not available: normalisation by the trunk/.test(m))).toBe(true);
+  // One line per file: the partial set says what is missing and what cannot run in its summary.
+  const eb = messages.filter((m) => m.startsWith('Eb015pi.c3d:'));
+  expect(eb).toHaveLength(1);
+  expect(eb[0]).toMatch(/9\/33 body markers.*a partial marker set: missing .*not available: normalisation by the trunk/);
 });
 
 /** A C3D of the body model's rest pose (mm) whose markers are only numbered: Channel101… */

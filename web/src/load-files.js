@@ -32,6 +32,8 @@ export function openedSummary(fileName, take, format) {
   parts.push(message('studio:opened.markers', { found }));
   if (m.heightM > 0) parts.push(message(m.scale && m.scale !== 1 ? 'studio:opened.heightScaled' : 'studio:opened.height', { height: m.heightM.toFixed(2) }));
   if (m.turnedUpright) parts.push(message('studio:opened.upright'));
+  // A partial marker set says it in the same line: what is missing and which analyses cannot run.
+  if (m.analysesUnavailable?.length) parts.push(message('studio:opened.partial', { missing: m.missing, unavailable: m.analysesUnavailable }));
   parts.push(fpsText(take.fps, take.fpsAssumed));
   return message('studio:opened.summary', { file: fileName, parts });
 }
@@ -156,11 +158,8 @@ export class FileLoader {
       } else {
         this.state.addTake(take);
       }
-      this.state.report('info', openedSummary(file.name, take, format ?? FORMAT_NAMES[take.format] ?? take.format));
       const m = take.mapping;
-      if (m?.analysesUnavailable?.length) {
-        this.state.report('warning', message('studio:partialMarkers', { file: file.name, missing: m.missing, unavailable: m.analysesUnavailable }));
-      }
+      this.state.report(m?.analysesUnavailable?.length ? 'warning' : 'info', openedSummary(file.name, take, format ?? FORMAT_NAMES[take.format] ?? take.format));
       if (mappingIsUnsure(m) && !replace && !mapping) await this.editMapping(take);
     } catch (error) {
       const assignable = error.code === ErrorCode.NOT_ENOUGH_DATA && error.labels?.length > 0 && mapping === undefined;
