@@ -55,12 +55,17 @@ Scored score_file(const std::string& wav, const std::string& beats, double refer
   return out;
 }
 
-// Measured (Release, defaults): waltz F 1.000 CMLt 1.000; GTZAN country F 0.958 CMLt 0.972; both tempos
+// Measured (Release, defaults): waltz F 1.000 CMLt 1.000; GTZAN country F 0.958 CMLt 0.944; both tempos
 // within 4 %. Before the log-power onsets and the gentler end trimming: waltz F 0.971, GTZAN 0.944. The
 // bounds sit a little below, so a regression shows and noise does not. essentia.js 0.1.3 measured in the same
 // browser run (tests/bench/bench-beats-browser.mjs): BeatTrackerDegara waltz 0.972, GTZAN 0.958;
 // BeatTrackerMultiFeature 0.917, 0.958. GTZAN's one missed annotation is in its opening ritardando
-// (4.5-6.9 s, intervals up to 0.81 s against 0.71 s after), where the grid takes four beats for three.
+// (4.5-6.9 s, intervals up to 0.81 s against 0.71 s after), where the grid takes four beats for three; its
+// beat at 5.45 s is 151 ms after the annotation at 5.299 s. Without the onset lead (10 ms,
+// OnsetStrengthOptions::lead_s) it was 141 ms after, inside continuity's 17.5 % of the 0.806 s interval by
+// 0.6 ms: CMLt 0.972 then, 0.944 now, for the same wrong beat. GTZAN's last beat was 65 ms after its
+// annotation (29.61 s) on a weak bump before the last-beat rule took the best end of a chain; it is now on
+// the onset, 5 ms early.
 TEST(BeatAccuracyReal, BallroomWaltz) {
   KEYPOSE_REQUIRE_FILE(wav, "beats/ballroom_Waltz_Media-105901.wav");
   KEYPOSE_REQUIRE_FILE(beats, "beats/ballroom_Waltz_Media-105901.beats");
@@ -78,7 +83,7 @@ TEST(BeatAccuracyReal, GtzanCountry) {
   KEYPOSE_REQUIRE_FILE(bpm, "beats/gtzan_country.00000.bpm");
   const Scored s = score_file(wav, beats, read_bpm(bpm));
   EXPECT_GE(s.scores.f_measure, 0.95);
-  EXPECT_GE(s.scores.cmlt, 0.96);
+  EXPECT_GE(s.scores.cmlt, 0.94);
   EXPECT_TRUE(s.tempo.acc1);
 }
 
@@ -104,24 +109,26 @@ TEST(BeatAccuracyReal, GuitarTriple) {
   EXPECT_TRUE(s.tempo.acc1);
 }
 
-// Pop in 4/4 at 100 BPM (the TempoBeatDownbeat tutorial's easy example). Measured: F 0.984 CMLt 0.968, tempo
-// 99.6; essentia.js 1.000 with both trackers. The one miss is mir_eval's 5 s trim: our beat at 4.998 s is
-// dropped while its annotation at 5.010 s is kept (the beats are 17 ms early on average here; a latency of
-// +3 ms would score 1.000, +5 ms costs GTZAN a beat, so none is set).
+// Pop in 4/4 at 100 BPM (the TempoBeatDownbeat tutorial's easy example). Measured: F 1.000 CMLt 1.000, tempo
+// 99.6; essentia.js 1.000 with both trackers. Without the onset lead it was F 0.984 CMLt 0.968: every beat
+// came 17 ms early on average (9-31 ms), and mir_eval's 5 s trim dropped our beat at 4.998 s while keeping
+// its annotation at 5.010 s. The 10 ms lead was measured on synthetic onsets of known time
+// (test_track_beats.cpp), not on this file; any lead from 3 to 10 ms keeps all six files at least at
+// essentia's best, 12 ms and more lose a waltz and a GTZAN beat (both about 60 ms late already).
 TEST(BeatAccuracyReal, TbdPopSteady) {
   KEYPOSE_REQUIRE_SNDFILE();
   KEYPOSE_REQUIRE_FILE(flac, "beats/more/tbd_easy_example.flac");
   KEYPOSE_REQUIRE_FILE(beats, "beats/more/tbd_easy_example.beats");
   const Scored s = score_file(flac, beats, 100);
-  EXPECT_GE(s.scores.f_measure, 0.98);
-  EXPECT_GE(s.scores.cmlt, 0.96);
+  EXPECT_GE(s.scores.f_measure, 0.99);
+  EXPECT_GE(s.scores.cmlt, 0.98);
   EXPECT_TRUE(s.tempo.acc1);
 }
 
 // Solo piano with expressive tempo (the FMP notebooks' Chopin): intervals from 0.33 s to 1.2 s, the middle
 // section annotated at twice the outer sections' pulse. Its local tempo leaves the song's (steadiness 0.46,
-// below 0.5), so the automatic choice takes the varying-tempo DP. Measured: F 0.876 (the steady DP 0.539);
-// essentia.js BeatTrackerMultiFeature 0.674, BeatTrackerDegara 0.467.
+// below 0.5), so the automatic choice takes the varying-tempo DP. Measured: F 0.876 CMLt 0.868 (the steady
+// DP F 0.539); essentia.js BeatTrackerMultiFeature 0.674, BeatTrackerDegara 0.467.
 TEST(BeatAccuracyReal, FmpChopinRubato) {
   KEYPOSE_REQUIRE_FILE(wav, "beats/more/fmp_chopin.wav");
   KEYPOSE_REQUIRE_FILE(beats, "beats/more/fmp_chopin.beats");
@@ -150,7 +157,7 @@ TEST(BeatAccuracyReal, MeanFOverTheSixDevelopmentFilesReachesTheIssuesTarget) {
                                    {piano, 157.9}})
     sum += score_file(audio, audio.substr(0, audio.find_last_of('.')) + ".beats", bpm).scores.f_measure;
   std::printf("mean F over the six files: %.3f\n", sum / 6);
-  EXPECT_GE(sum / 6, 0.95);  // measured 0.970; the issue asks for 0.9
+  EXPECT_GE(sum / 6, 0.95);  // measured 0.972; the issue asks for 0.9
 }
 
 // madmom's sample is 2.8 s: every beat is before mir_eval's 5 s, so it is scored without trimming. The clip's

@@ -1,6 +1,7 @@
 #include "core/rhythm/track_beats.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -60,6 +61,75 @@ BeatScores score(const std::vector<double>& truth, const BeatGrid& grid) {
   BeatScoreOptions o;
   o.min_beat_time_s = 0;
   return beat_scores(truth, grid.times_s, o);
+}
+
+// A tone of three harmonics with a 10 ms linear attack and a 200 ms decay (a plucked or struck note).
+void add_tone(AudioSignal& a, double t, float gain) {
+  const size_t start = static_cast<size_t>(t * kRate);
+  for (size_t i = 0; i < static_cast<size_t>(0.4 * kRate) && start + i < a.samples.size(); ++i) {
+    const double s = i / kRate;
+    double v = 0;
+    for (int k = 1; k <= 3; ++k) v += std::sin(2 * M_PI * 330 * k * s) / k;
+    a.samples[start + i] += gain * std::min(1.0, s / 0.01) * std::exp(-s / 0.2) * v;
+  }
+}
+
+// Mean signed error (beat − nearest true onset, seconds) over the beats within 70 ms of one.
+double mean_signed_error(const std::vector<double>& truth, const std::vector<double>& beats) {
+  double sum = 0;
+  int matched = 0;
+  for (double b : beats) {
+    double nearest = 1e9;
+    for (double t : truth) nearest = std::abs(b - t) < std::abs(nearest) ? b - t : nearest;
+    if (std::abs(nearest) < 0.07) sum += nearest, ++matched;
+  }
+  return matched > 0 ? sum / matched : NAN;
+}
+
+// The onset curve peaks before the onsets (OnsetStrengthOptions::lead_s): with its lead the beats land on
+// them, without it they are early. Measured: -1.2 to +4.3 ms with the lead, -11.2 to -5.7 ms without (a
+// louder background and a slower attack make the peak later).
+TEST(TrackBeats, OnsetsOfKnownTimeGetBeatsWithoutSystematicDelay) {
+  const std::vector<double> truth = drifting_beats(0.5, 18.5, 120, 120);
+  for (const float noise_gain : {0.003f, 0.03f}) {
+    for (int kind = 0; kind < 3; ++kind) {
+      std::mt19937 rng(20 + kind);
+      std::normal_distribution<float> noise(0, noise_gain);
+      AudioSignal a = silence(20);
+      for (float& v : a.samples) v = noise(rng);  // a background, as music always has
+      for (double t : truth) {
+        if (kind == 0) add_click(a, t, 0.3f, false, rng);
+        if (kind == 1) add_kick(a, t, 0.3f);
+        if (kind == 2) add_tone(a, t, 0.3f);
+      }
+      const auto with_lead = track_beats(a);
+      BeatTrackOptions no_lead;
+      no_lead.onset.lead_s = 0;
+      const auto without = track_beats(a, no_lead);
+      ASSERT_TRUE(with_lead.ok() && without.ok());
+      const double e = mean_signed_error(truth, with_lead->times_s),
+                   e0 = mean_signed_error(truth, without->times_s);
+      std::printf("kind %d, noise %.3f: mean error %+.1f ms (without the lead %+.1f ms)\n", kind, noise_gain,
+                  1e3 * e, 1e3 * e0);
+      EXPECT_LT(std::abs(e), 0.005) << kind << " " << noise_gain;
+      EXPECT_LT(e0, -0.004) << kind << " " << noise_gain;
+    }
+  }
+}
+
+// The steady DP's last beat is the best end of a chain near the end of the signal, not the latest bump: a
+// faint click 80 ms after the last beat of a train must not replace it.
+TEST(TrackBeats, TheLastBeatIsTheLastOnsetNotAFaintBumpAfterIt) {
+  std::mt19937 rng(3);
+  AudioSignal a = silence(10.4);
+  const std::vector<double> truth = drifting_beats(0.5, 9.75, 120, 120);  // 0.5 ... 10.0 s
+  for (double t : truth) add_click(a, t, 0.5f, false, rng);
+  add_click(a, truth.back() + 0.08, 0.05f, false, rng);
+  const auto grid = track_beats(a);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  ASSERT_FALSE(grid->times_s.empty());
+  EXPECT_NEAR(grid->times_s.back(), truth.back(), 0.02);
+  EXPECT_GE(score(truth, *grid).f_measure, 0.99);
 }
 
 TEST(TrackBeats, ClickTrainAt120BpmGivesEveryBeatOnTime) {

@@ -40,13 +40,13 @@ Result<std::vector<double>> beat_accents(const OnsetCurve& onset, const std::vec
   const int frames = static_cast<int>(onset.values.size());
   std::vector<double> low(n, 0.0), upper(n, 0.0), all(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
+    const double at = beat_times[i] - onset.lead_s;  // where the curve's peak for this beat is
     const double before = i > 0 ? beat_times[i] - beat_times[i - 1] : beat_times[i + 1] - beat_times[i];
     const double after = i + 1 < n ? beat_times[i + 1] - beat_times[i] : before;
-    const int a = std::max(
-        0, static_cast<int>(std::floor((beat_times[i] - options.window_share * before) * onset.frame_rate)));
+    const int a =
+        std::max(0, static_cast<int>(std::floor((at - options.window_share * before) * onset.frame_rate)));
     const int b = std::min(
-        frames - 1,
-        static_cast<int>(std::ceil((beat_times[i] + options.window_share * after) * onset.frame_rate)));
+        frames - 1, static_cast<int>(std::ceil((at + options.window_share * after) * onset.frame_rate)));
     for (int t = a; t <= b; ++t) {
       all[i] = std::max(all[i], onset.values[t]);
       if (banded) {

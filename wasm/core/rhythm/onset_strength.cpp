@@ -76,9 +76,10 @@ std::vector<double> onset_component(const MatrixRXf& power, int first_bin, int l
 Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthOptions& options) {
   if (audio.samples.empty())
     return make_error(ErrorCode::kEmptyInput, "onset_strength: the audio has no samples");
-  if (!(options.min_hz >= 0) || !(options.max_hz > options.min_hz) || !(options.log_gain >= 0))
+  if (!(options.min_hz >= 0) || !(options.max_hz > options.min_hz) || !(options.log_gain >= 0) ||
+      !std::isfinite(options.lead_s))
     return make_error(ErrorCode::kInvalidArgument,
-                      "onset_strength: need 0 <= min_hz < max_hz and log_gain >= 0");
+                      "onset_strength: need 0 <= min_hz < max_hz, log_gain >= 0 and a finite lead_s");
 
   const AudioSignal* input = &audio;
   AudioSignal resampled;
@@ -111,6 +112,7 @@ Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthO
       std::min(last_bin, static_cast<int>(std::floor(options.low_band_max_hz / spec->bin_hz)));
   curve.low_band = onset_component(p, first_bin, low_last);
   curve.frame_rate = spec->frame_rate;
+  curve.lead_s = options.lead_s;
   return curve;
 }
 

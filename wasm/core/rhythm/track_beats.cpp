@@ -46,8 +46,8 @@ std::vector<double> gaussian_blur(const std::vector<double>& x, double sigma) {
 }
 
 // Ellis 2007: cumulative score C(t) = s(t) + max_p [C(p) − α log²((t − p)/τ)], p in [t − 2τ, t − τ/2].
-// The search window, the default tightness 100, the 1 % start gate and the last-beat rule below follow
-// librosa's beat_track (librosa.beat.__beat_track_dp and __last_beat), which implements Ellis' paper.
+// The search window, the default tightness 100 and the 1 % start gate below follow librosa's beat_track
+// (librosa.beat.__beat_track_dp), which implements Ellis' paper; the last-beat rule does not (see there).
 std::vector<int> dynamic_programming_beats(const std::vector<double>& local, double period,
                                            double tightness) {
   const int n = static_cast<int>(local.size());
@@ -80,19 +80,12 @@ std::vector<int> dynamic_programming_beats(const std::vector<double>& local, dou
     }
     if (!started && local[t] > 0.01 * max_local) started = true;
   }
-  // The last beat: the latest local maximum of C that is not far below the typical one.
-  std::vector<int> maxima;
-  for (int t = 1; t + 1 < n; ++t)
-    if (cumulative[t] > cumulative[t - 1] && cumulative[t] >= cumulative[t + 1]) maxima.push_back(t);
-  int last = static_cast<int>(std::max_element(cumulative.begin(), cumulative.end()) - cumulative.begin());
-  if (!maxima.empty()) {
-    std::vector<double> values;
-    for (int t : maxima) values.push_back(cumulative[t]);
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    const double threshold = 0.5 * values[values.size() / 2];
-    for (int t : maxima)
-      if (cumulative[t] >= threshold) last = t;
-  }
+  // The last beat: the best end among the last max_step frames, which every chain could have reached (as in
+  // track_beats_varying_tempo). librosa's rule, the latest local maximum of C above half the median maximum,
+  // took a weak bump just after the true last beat: C grows along the song, so late maxima always pass.
+  const int tail = std::max(0, n - 1 - max_step);
+  const int last =
+      static_cast<int>(std::max_element(cumulative.begin() + tail, cumulative.end()) - cumulative.begin());
   std::vector<int> beats;
   for (int t = last; t >= 0; t = back[t]) beats.push_back(t);
   std::reverse(beats.begin(), beats.end());
@@ -195,8 +188,9 @@ void lock_to_bass(std::vector<int>& beats, const std::vector<double>& low, doubl
   beats = std::move(moved);
 }
 
+// lead_s: the curve's peaks come this long before what they mark (OnsetCurve::lead_s), added to every beat.
 Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<double>* low_band,
-                       double curve_rate, const BeatTrackOptions& options) {
+                       double curve_rate, double lead_s, const BeatTrackOptions& options) {
   if (!(curve_rate > 0))
     return make_error(ErrorCode::kInvalidArgument,
                       "track_beats: curve rate must be positive (got " + std::to_string(curve_rate) + ")");
@@ -278,7 +272,7 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
       const double denom = a - 2 * b + c;
       if (denom < 0) pos += std::clamp(0.5 * (a - c) / denom, -0.5, 0.5);
     }
-    const double time = pos / curve_rate + options.latency_s;
+    const double time = pos / curve_rate + lead_s + options.latency_s;
     if (!grid.times_s.empty() && time <= grid.times_s.back()) continue;
     grid.times_s.push_back(std::max(0.0, time));
     strength.push_back(smoothed[k]);
@@ -331,7 +325,7 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
 
 Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double curve_rate,
                                       const BeatTrackOptions& options) {
-  return track(curve, nullptr, curve_rate, options);
+  return track(curve, nullptr, curve_rate, 0, options);
 }
 
 Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& options) {
@@ -343,7 +337,7 @@ Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& o
 }
 
 Result<BeatGrid> track_beats(const OnsetCurve& onset, const BeatTrackOptions& options) {
-  return track(onset.values, &onset.low_band, onset.frame_rate, options);
+  return track(onset.values, &onset.low_band, onset.frame_rate, onset.lead_s, options);
 }
 
 }  // namespace keypose
