@@ -32,7 +32,7 @@ test('an AMC picked together with its ASF, and a BVH, become two performers', as
   await page.locator('#file-input').setInputFiles([amc, asf, bvh]);
   await waitForTakes(page, 2);
   const rows = await takeRows(page);
-  expect(rows.find((r) => r.includes('05_02.amc'))).toMatch(/120 fps · \d+\/33 markers/);
+  expect(rows.find((r) => r.includes('05_02.amc'))).toMatch(/120 fps assumed · \d+\/33 markers/);
   expect(rows.find((r) => r.includes('test_freebvh.bvh'))).toMatch(/fps · \d+\/33 markers/);
   await page.screenshot({ path: path.join(screenshotDir, 'open-amc-bvh.png') });
 });
