@@ -4,6 +4,7 @@
 
 #include "core/body/body_model.h"
 #include "core/body/fit_upright_and_scale.h"
+#include "core/body/label_markers_by_geometry.h"
 #include "core/body/landmarks_from_marker_clusters.h"
 #include "core/body/map_joints_to_body.h"
 #include "core/body/map_markers_to_body.h"
@@ -52,6 +53,37 @@ int assigned_markers(const Take& take) {
   return n;
 }
 
+// Unlabelled markers: labelled by their places on the body as a first guess, shown as unsure (confidence
+// below 1, at most kGuessConfidence) for the user to confirm or fix. A guess that too few frames agree on is
+// not used: the take is refused with `unlabelled`, the way out by hand.
+Result<BodyMotion> prepare_unlabelled(const Take& take, const PrepareOptions& options, Take* release,
+                                      const std::string& unlabelled) {
+  constexpr double kGuessConfidence = 0.75;  // below the app's "unsure" line: the mapping dialog opens
+  constexpr double kAgreed = 0.6;            // a body marker most frames agree on
+  constexpr int kAgreedMarkers = 28;         // of 33: fewer agreed ones and the guess is not trusted
+  auto guess = label_markers_by_geometry(take);
+  if (!guess) return make_error(ErrorCode::kNotEnoughData, unlabelled);
+  int agreed = 0;
+  for (double c : guess->confidence) agreed += c >= kAgreed;
+  if (agreed < kAgreedMarkers)
+    return make_error(ErrorCode::kNotEnoughData,
+                      unlabelled + " (labelling them by their places on the body was too unsure: " +
+                          std::to_string(agreed) + " of 33 body markers agreed)");
+  Take labelled = take;
+  labelled.mapping_override.parts = geometric_label_parts(*guess, take);
+  auto motion = prepare_markers(labelled, take, options, release, nullptr);
+  if (!motion) return motion;
+  BodyMapping& mapping = motion->mapping;
+  mapping.rig = "markers labelled by their places (a guess)";
+  for (int b = 0; b < kBodyMarkerCount && b < static_cast<int>(mapping.confidence.size()); ++b)
+    if (guess->marker[b] >= 0) mapping.confidence[b] = kGuessConfidence * guess->confidence[b];
+  motion->warnings.insert(motion->warnings.begin(),
+                          "the markers are unlabelled: " + std::to_string(agreed) +
+                              " of 33 body markers were labelled by their places on the body (a guess over " +
+                              std::to_string(guess->frames_used) + " frames; confirm it in the mapping dialog)");
+  return motion;
+}
+
 // release: the same take, whose positions are freed once mapped (nullptr to keep them).
 Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take* release) {
   if (take.frame_count() == 0) return make_error(ErrorCode::kEmptyInput, "the take has no frames");
@@ -69,7 +101,7 @@ Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take
   if (clusters.error().code != ErrorCode::kUnsupportedFormat) return clusters.error();
   if (take.parents.empty())
     if (const std::string unlabelled = unlabelled_markers_message(take.labels); !unlabelled.empty())
-      return make_error(ErrorCode::kNotEnoughData, unlabelled);
+      return prepare_unlabelled(take, options, release, unlabelled);
   // Few body marker names: a skeleton (BVH, ASF/AMC, JSON joints), mapped by virtual markers on its joints.
   auto joints = map_joints_to_body(take);
   if (!joints) return joints.error();

@@ -11,9 +11,13 @@ import { message, messageNodes, messageText, showMessage } from './message-text.
 
 export const UNSURE_BELOW = 0.8;  // a part placed with less confidence than this makes the dialog open
 
-/** True when a mapping has an essential part (the twelve limb joints) missing or placed without a name. */
+/**
+ * True when a mapping has an essential part (the twelve limb joints) missing or placed without a name, or
+ * (marker sets) a marker whose label was guessed from where it is on the body rather than read from its name.
+ */
 export function mappingIsUnsure(mapping) {
-  if (!mapping?.parts?.length || mapping.parts[0] !== 'left hip') return false;  // marker sets are not edited here
+  if (!mapping?.parts?.length) return false;
+  if (mapping.parts[0] !== 'left hip') return mapping.sources.some((s, i) => s && mapping.confidence[i] < UNSURE_BELOW);
   return mapping.confidence.slice(0, 12).some((c) => c < UNSURE_BELOW);
 }
 

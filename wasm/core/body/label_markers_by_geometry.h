@@ -1,0 +1,32 @@
+// A first guess of which body marker each unlabelled marker is (Channel1…N), from where the markers are on the
+// body: in frames where the markers are seen, the take is stood on the floor, scaled to the rest pose's height
+// and turned about the vertical (Z up) until an optimal one-to-one assignment (assign_by_least_cost) of the
+// observed markers to the 33 body markers' rest positions (shared/body-model.json) costs least; the frames'
+// assignments then vote for one labelling. Toes ahead of heels, the head's and chest's front markers ahead
+// of the back ones: the rest pose's front/back and left/right come with the turn (a turn never mirrors).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "core/types.h"
+
+namespace keypose {
+
+struct GeometricLabels {
+  std::vector<int> marker;          // kBodyMarkerCount: the take's marker index for each body marker, or -1
+  std::vector<double> confidence;   // kBodyMarkerCount: share of the voting frames that agree (0..1)
+  int frames_used = 0;              // how many frames voted
+};
+
+// take: #frames by 3·#markers, metres, Z up, with at least 20 markers. A body marker that fewer than a third
+// of the frames agree on is left unassigned (-1). Fails with kNotEnoughData when too few markers or no frame
+// where most of them are seen.
+Result<GeometricLabels> label_markers_by_geometry(const Take& take);
+
+// The guess as the user's assignments would be given: body marker name → the take's label.
+std::vector<std::pair<std::string, std::string>> geometric_label_parts(const GeometricLabels& labels,
+                                                                       const Take& take);
+
+}  // namespace keypose
