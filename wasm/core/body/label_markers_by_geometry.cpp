@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
+
+#include <Eigen/Geometry>
 
 #include "core/body/assign_by_least_cost.h"
 #include "core/body/body_model.h"
@@ -85,47 +88,35 @@ void fit_arms(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, FrameF
     if (assigned[r] < cols) fit.marker[arms[r]] = free[assigned[r]];
 }
 
-// Where the feet point (horizontal, not normalised; zero when no foot is on the floor): in each foot on the
-// floor (markers below ankle height split into two groups across the floor), from its highest marker (the
-// ankle) to the marker farthest from it (the toe). Toes ahead of heels tell front from back, which the rest
-// pose's near symmetry under a half turn does not.
+// Where the feet point (horizontal, not normalised; zero when no foot is on the floor): the ankles are the
+// highest markers below ankle height (the second one at least 10 cm from the first), each of the other low
+// markers belongs to the nearer ankle, and the one farthest from its ankle is that foot's toe. Toes ahead of
+// heels tell front from back, which the rest pose's near symmetry under a half turn does not. (Feet stand
+// closer side by side than they are long, so grouping the low markers by distance alone splits toes from
+// heels rather than left from right.)
 Eigen::Vector2d feet_direction(const Eigen::Matrix3Xd& seen) {
   std::vector<int> low;
   for (int i = 0; i < seen.cols(); ++i)
     if (seen(2, i) < 0.2) low.push_back(i);
-  if (low.size() < 3) return Eigen::Vector2d::Zero();
-  // The two feet: seeded by the farthest pair, then two rounds of nearest-seed grouping.
-  Eigen::Vector2d a = seen.col(low[0]).head<2>(), b = a;
-  double far = -1;
-  for (int i : low)
-    for (int j : low)
-      if (double d = (seen.col(i) - seen.col(j)).head<2>().norm(); d > far) {
-        far = d;
-        a = seen.col(i).head<2>(), b = seen.col(j).head<2>();
-      }
-  std::vector<std::vector<int>> feet(2);
-  for (int round = 0; round < 3; ++round) {
-    feet[0].clear(), feet[1].clear();
+  auto across = [&](int i, int j) { return (seen.col(i) - seen.col(j)).head<2>().norm(); };
+  std::vector<int> ankles;
+  for (int pass = 0; pass < 2; ++pass) {
+    int best = -1;
     for (int i : low)
-      feet[(seen.col(i).head<2>() - a).norm() <= (seen.col(i).head<2>() - b).norm() ? 0 : 1].push_back(i);
-    for (int f = 0; f < 2; ++f) {
-      if (feet[f].empty()) continue;
-      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-      for (int i : feet[f]) mean += seen.col(i).head<2>();
-      (f == 0 ? a : b) = mean / static_cast<double>(feet[f].size());
-    }
+      if ((ankles.empty() || across(i, ankles[0]) > 0.1) && (best < 0 || seen(2, i) > seen(2, best))) best = i;
+    if (best >= 0) ankles.push_back(best);
   }
+  if (ankles.empty() || low.size() < 3) return Eigen::Vector2d::Zero();
   Eigen::Vector2d direction = Eigen::Vector2d::Zero();
-  for (const auto& foot : feet) {
-    if (foot.size() < 3) continue;
-    int ankle = foot[0];
-    for (int i : foot)
-      if (seen(2, i) > seen(2, ankle)) ankle = i;
-    int toe = ankle;
-    for (int i : foot)
-      if ((seen.col(i) - seen.col(ankle)).head<2>().norm() > (seen.col(toe) - seen.col(ankle)).head<2>().norm())
-        toe = i;
-    direction += (seen.col(toe) - seen.col(ankle)).head<2>().normalized();
+  for (int a = 0; a < static_cast<int>(ankles.size()); ++a) {
+    int toe = -1;
+    for (int i : low) {
+      if (i == ankles[0] || (ankles.size() > 1 && i == ankles[1])) continue;
+      const bool mine = ankles.size() == 1 || across(i, ankles[a]) <= across(i, ankles[1 - a]);
+      if (mine && (toe < 0 || across(i, ankles[a]) > across(toe, ankles[a]))) toe = i;
+    }
+    if (toe >= 0 && across(toe, ankles[a]) > 0.08)
+      direction += (seen.col(toe) - seen.col(ankles[a])).head<2>().normalized();
   }
   return direction;
 }
@@ -172,6 +163,8 @@ FrameFit fit_frame(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, c
   fit_arms(seen, rest, best);
   if (getenv("KP_DEBUG")) {
     FrameFit flip = fit_at(seen, centre, best_yaw + pi, rest, core);
+    int lows = 0; for (int i = 0; i < seen.cols(); ++i) lows += seen(2, i) < 0.2;
+    fprintf(stderr, "low %d feet %.2f %.2f ", lows, feet.x(), feet.y());
     fprintf(stderr, "yaw %.0f cost %.3f flipped %.3f centre %.2f %.2f\n", best_yaw * 180 / pi, best.cost, flip.cost, centre.x(), centre.y());
   }
   return best;
@@ -212,61 +205,100 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
   const int count = std::min<int>(kVotingFrames, static_cast<int>(candidates.size()));
   for (int k = 0; k < count; ++k) chosen.push_back(candidates[(k * candidates.size()) / count]);
 
-  // Floor and height: the lowest marker over the chosen frames stands on the floor, the frames' median top
-  // marker is the rest pose's top (the arms are mostly below the head).
   Eigen::Matrix3Xd rest(3, kBodyMarkerCount);
   for (int b = 0; b < kBodyMarkerCount; ++b) rest.col(b) = model.markers[b].rest;
-  const double rest_top = rest.row(2).maxCoeff();
-  const double rest_floor = rest.row(2).minCoeff();
-  double floor = std::numeric_limits<double>::infinity();
-  std::vector<double> tops;
-  for (Eigen::Index t : chosen) {
-    double top = -std::numeric_limits<double>::infinity();
-    for (int m = 0; m < n; ++m)
-      if (seen_at(t, m)) {
-        floor = std::min(floor, take.positions(t, 3 * m + 2));
-        top = std::max(top, take.positions(t, 3 * m + 2));
-      }
-    tops.push_back(top);
-  }
-  const double height = median(tops) - floor;
-  if (!(height > 0))
-    return make_error(ErrorCode::kNotEnoughData, "the markers have no height to label them by");
-  const double scale = (rest_top - rest_floor) / height;
-
   std::vector<int> waist = model.center_markers, core;
   for (int b = 0; b < kBodyMarkerCount; ++b)
     if (!is_arm(b)) core.push_back(b);
-  Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(kBodyMarkerCount, n);
-  for (Eigen::Index t : chosen) {
-    std::vector<int> index;
-    for (int m = 0; m < n; ++m)
-      if (seen_at(t, m)) index.push_back(m);
-    Eigen::Matrix3Xd seen(3, static_cast<Eigen::Index>(index.size()));
-    for (std::size_t i = 0; i < index.size(); ++i) {
-      const Eigen::Vector3d p = take.positions.block<1, 3>(t, 3 * index[i]).transpose();
-      seen.col(static_cast<Eigen::Index>(i)) =
-          Eigen::Vector3d(scale * p.x(), scale * p.y(), scale * (p.z() - floor) + rest_floor);
+
+  // The labelling with the take turned by `turn` (so that its up is Z): the frames' fits and their votes.
+  // Returns the mean cost of the frames' fits through `mean_cost`.
+  auto label_turned = [&](const Eigen::Matrix3d& turn, double* mean_cost) -> std::optional<GeometricLabels> {
+    auto at = [&](Eigen::Index t, int m) -> Eigen::Vector3d {
+      return turn * take.positions.block<1, 3>(t, 3 * m).transpose();
+    };
+    // Floor and height: the lowest marker over the chosen frames stands on the floor, the frames' median top
+    // marker is the rest pose's top (the arms are mostly below the head).
+    const double rest_top = rest.row(2).maxCoeff();
+    const double rest_floor = rest.row(2).minCoeff();
+    double floor = std::numeric_limits<double>::infinity();
+    std::vector<double> tops;
+    for (Eigen::Index t : chosen) {
+      double top = -std::numeric_limits<double>::infinity();
+      for (int m = 0; m < n; ++m)
+        if (seen_at(t, m)) floor = std::min(floor, at(t, m).z()), top = std::max(top, at(t, m).z());
+      tops.push_back(top);
     }
-    const FrameFit fit = fit_frame(seen, rest, waist, core);
+    const double height = median(tops) - floor;
+    if (!(height > 0)) return std::nullopt;
+    const double scale = (rest_top - rest_floor) / height;
+    std::vector<std::pair<FrameFit, std::vector<int>>> fits;
+    *mean_cost = 0;
+    for (Eigen::Index t : chosen) {
+      std::vector<int> index;
+      for (int m = 0; m < n; ++m)
+        if (seen_at(t, m)) index.push_back(m);
+      Eigen::Matrix3Xd seen(3, static_cast<Eigen::Index>(index.size()));
+      for (std::size_t i = 0; i < index.size(); ++i) {
+        const Eigen::Vector3d p = at(t, index[i]);
+        seen.col(static_cast<Eigen::Index>(i)) =
+            Eigen::Vector3d(scale * p.x(), scale * p.y(), scale * (p.z() - floor) + rest_floor);
+      }
+      fits.emplace_back(fit_frame(seen, rest, waist, core), index);
+      *mean_cost += fits.back().first.cost / static_cast<double>(chosen.size());
+    }
+    // The frames nearest the rest pose vote (the better half of the fits): a dance's far reaches fit worst.
+    std::sort(fits.begin(), fits.end(), [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
+    fits.resize((fits.size() + 1) / 2);
+    const double voters = static_cast<double>(fits.size());
+    Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(kBodyMarkerCount, n);
+    for (const auto& [fit, index] : fits)
+      for (int b = 0; b < kBodyMarkerCount; ++b)
+        if (fit.marker[b] >= 0) votes(b, index[fit.marker[b]]) += 1;
+    // One labelling that the most frames agree on; a body marker with too little agreement stays unassigned.
+    Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(kBodyMarkerCount, n + kBodyMarkerCount, -voters / 3);
+    cost.leftCols(n) = -votes;
+    const std::vector<int> assigned = assign_by_least_cost(cost);
+    GeometricLabels out;
+    out.frames_used = static_cast<int>(fits.size());
+    out.marker.assign(kBodyMarkerCount, -1);
+    out.confidence.assign(kBodyMarkerCount, 0.0);
     for (int b = 0; b < kBodyMarkerCount; ++b)
-      if (fit.marker[b] >= 0) votes(b, index[fit.marker[b]]) += 1;
-  }
-  // One labelling that the most frames agree on; a body marker with too little agreement stays unassigned.
-  const double voters = static_cast<double>(chosen.size());
-  Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(kBodyMarkerCount, n + kBodyMarkerCount, -voters / 3);
-  cost.leftCols(n) = -votes;
-  const std::vector<int> assigned = assign_by_least_cost(cost);
-  GeometricLabels out;
-  out.frames_used = static_cast<int>(chosen.size());
-  out.marker.assign(kBodyMarkerCount, -1);
-  out.confidence.assign(kBodyMarkerCount, 0.0);
-  for (int b = 0; b < kBodyMarkerCount; ++b)
-    if (assigned[b] < n) {
-      out.marker[b] = assigned[b];
-      out.confidence[b] = votes(b, assigned[b]) / voters;
+      if (assigned[b] < n) {
+        out.marker[b] = assigned[b];
+        out.confidence[b] = votes(b, assigned[b]) / voters;
+      }
+    return out;
+  };
+
+  // Up: the readers turn a file Z up when it says which axis is up; one that does not (a PhoeniX C3D) stands
+  // along the axis of the markers' largest extent, up either way along it: the way whose fits cost less.
+  Eigen::Vector3d extent = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> spans;
+    for (Eigen::Index t : chosen) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int m = 0; m < n; ++m)
+        if (seen_at(t, m)) lo = std::min(lo, take.positions(t, 3 * m + k)), hi = std::max(hi, take.positions(t, 3 * m + k));
+      spans.push_back(hi - lo);
     }
-  return out;
+    extent(k) = median(spans);
+  }
+  Eigen::Index axis = 2;
+  if (extent(2) < 1.2 * extent.head<2>().maxCoeff()) extent.maxCoeff(&axis);
+  std::optional<GeometricLabels> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (double sign : {1.0, -1.0}) {
+    if (axis == 2 && sign < 0) continue;  // Z up as read: the readers' up is trusted
+    const Eigen::Matrix3d turn =
+        Eigen::Quaterniond::FromTwoVectors(sign * Eigen::Vector3d::Unit(axis), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    double mean_cost = 0;
+    auto labels = label_turned(turn, &mean_cost);
+    if (labels && mean_cost < best_cost) best = std::move(labels), best_cost = mean_cost;
+  }
+  if (!best) return make_error(ErrorCode::kNotEnoughData, "the markers have no height to label them by");
+  return *best;
 }
 
 std::vector<std::pair<std::string, std::string>> geometric_label_parts(const GeometricLabels& labels,
