@@ -1,4 +1,5 @@
-// The optimal one-to-one assignment of rows to columns of a cost matrix (the Hungarian method, with potentials).
+// The optimal one-to-one assignment of rows to columns of a cost matrix (the Hungarian method, with
+// potentials).
 #pragma once
 
 #include <vector>

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -16,12 +14,14 @@ namespace keypose {
 namespace {
 
 constexpr int kMinMarkers = 20;
-constexpr int kVotingFrames = 30;
+constexpr int kVotingFrames = 60;
 constexpr double kMissCost = 0.2 * 0.2;  // m²: leaving a body marker unmatched costs as much as 20 cm
 
 struct FrameFit {
   std::vector<int> marker;  // per body marker, -1 unmatched
   double cost = 0;
+  double yaw = 0;                                    // the turn about the vertical
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // through this point
 };
 
 bool is_arm(int b) {
@@ -47,6 +47,7 @@ FrameFit fit_at(const Eigen::Matrix3Xd& seen, const Eigen::Vector2d& centre, dou
   }
   const std::vector<int> assigned = assign_by_least_cost(cost);
   FrameFit fit;
+  fit.yaw = yaw, fit.centre = centre;
   fit.marker.assign(kBodyMarkerCount, -1);
   for (int r = 0; r < rows; ++r) {
     fit.cost += cost(r, assigned[r]);
@@ -57,7 +58,7 @@ FrameFit fit_at(const Eigen::Matrix3Xd& seen, const Eigen::Vector2d& centre, dou
 
 // The arms, from the markers the trunk, head and legs left: each arm marker at its rest-pose distance from
 // its own side's shoulder marker (an arm turns about the shoulder), and nearer to that shoulder than to the
-// other one.
+// other one; where the reach does not tell (the two wrist markers), the nearer to the rest pose's place.
 void fit_arms(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, FrameFit& fit) {
   const BodyModel& model = body_model();
   const int lsho = fit.marker[model.index_of("LSHO")], rsho = fit.marker[model.index_of("RSHO")];
@@ -73,6 +74,11 @@ void fit_arms(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, FrameF
     if (is_arm(b)) arms.push_back(b);
   const int rows = static_cast<int>(arms.size()), cols = static_cast<int>(free.size());
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(rows, cols + rows, kMissCost);
+  const double c = std::cos(fit.yaw), s = std::sin(fit.yaw);
+  auto turned = [&](int i) {
+    const double x = seen(0, i) - fit.centre.x(), y = seen(1, i) - fit.centre.y();
+    return Eigen::Vector3d(c * x - s * y, s * x + c * y, seen(2, i));
+  };
   for (int r = 0; r < rows; ++r) {
     const bool left = model.markers[arms[r]].name[0] == 'L';
     const int own = left ? lsho : rsho, other = left ? rsho : lsho;
@@ -80,7 +86,8 @@ void fit_arms(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, FrameF
     for (int k = 0; k < cols; ++k) {
       const double d_own = (seen.col(free[k]) - seen.col(own)).norm();
       const double d_other = (seen.col(free[k]) - seen.col(other)).norm();
-      cost(r, k) = (d_own - reach) * (d_own - reach) + (d_own < d_other ? 0.0 : kMissCost);
+      cost(r, k) = (d_own - reach) * (d_own - reach) + (d_own < d_other ? 0.0 : kMissCost) +
+                   0.1 * (turned(free[k]) - rest.col(arms[r])).squaredNorm();
     }
   }
   const std::vector<int> assigned = assign_by_least_cost(cost);
@@ -103,7 +110,8 @@ Eigen::Vector2d feet_direction(const Eigen::Matrix3Xd& seen) {
   for (int pass = 0; pass < 2; ++pass) {
     int best = -1;
     for (int i : low)
-      if ((ankles.empty() || across(i, ankles[0]) > 0.1) && (best < 0 || seen(2, i) > seen(2, best))) best = i;
+      if ((ankles.empty() || across(i, ankles[0]) > 0.1) && (best < 0 || seen(2, i) > seen(2, best)))
+        best = i;
     if (best >= 0) ankles.push_back(best);
   }
   if (ankles.empty() || low.size() < 3) return Eigen::Vector2d::Zero();
@@ -130,7 +138,8 @@ FrameFit fit_frame(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, c
   int near_waist = 0;
   for (int i = 0; i < seen.cols(); ++i)
     if (std::abs(seen(2, i) - 1.0) < 0.15) centre += seen.col(i).head<2>(), ++near_waist;
-  centre = near_waist > 0 ? Eigen::Vector2d(centre / near_waist) : Eigen::Vector2d(seen.topRows<2>().rowwise().mean());
+  centre = near_waist > 0 ? Eigen::Vector2d(centre / near_waist)
+                          : Eigen::Vector2d(seen.topRows<2>().rowwise().mean());
   FrameFit best;
   double best_yaw = 0;
   best.cost = std::numeric_limits<double>::infinity();
@@ -161,12 +170,6 @@ FrameFit fit_frame(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, c
     for (double step : {-10.0, -5.0, -2.5, 2.5, 5.0, 10.0}) consider(around + step * pi / 180);
   }
   fit_arms(seen, rest, best);
-  if (getenv("KP_DEBUG")) {
-    FrameFit flip = fit_at(seen, centre, best_yaw + pi, rest, core);
-    int lows = 0; for (int i = 0; i < seen.cols(); ++i) lows += seen(2, i) < 0.2;
-    fprintf(stderr, "low %d feet %.2f %.2f ", lows, feet.x(), feet.y());
-    fprintf(stderr, "yaw %.0f cost %.3f flipped %.3f centre %.2f %.2f\n", best_yaw * 180 / pi, best.cost, flip.cost, centre.x(), centre.y());
-  }
   return best;
 }
 
@@ -248,8 +251,9 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
       *mean_cost += fits.back().first.cost / static_cast<double>(chosen.size());
     }
     // The frames nearest the rest pose vote (the better half of the fits): a dance's far reaches fit worst.
-    std::sort(fits.begin(), fits.end(), [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
-    fits.resize((fits.size() + 1) / 2);
+    std::sort(fits.begin(), fits.end(),
+              [](const auto& a, const auto& b) { return a.first.cost < b.first.cost; });
+    fits.resize((fits.size() + 2) / 3);
     const double voters = static_cast<double>(fits.size());
     Eigen::MatrixXd votes = Eigen::MatrixXd::Zero(kBodyMarkerCount, n);
     for (const auto& [fit, index] : fits)
@@ -267,6 +271,7 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
       if (assigned[b] < n) {
         out.marker[b] = assigned[b];
         out.confidence[b] = votes(b, assigned[b]) / voters;
+        out.agreed += out.confidence[b] >= kGeometricAgreed;
       }
     return out;
   };
@@ -279,7 +284,8 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
     for (Eigen::Index t : chosen) {
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (int m = 0; m < n; ++m)
-        if (seen_at(t, m)) lo = std::min(lo, take.positions(t, 3 * m + k)), hi = std::max(hi, take.positions(t, 3 * m + k));
+        if (seen_at(t, m))
+          lo = std::min(lo, take.positions(t, 3 * m + k)), hi = std::max(hi, take.positions(t, 3 * m + k));
       spans.push_back(hi - lo);
     }
     extent(k) = median(spans);
@@ -305,7 +311,8 @@ std::vector<std::pair<std::string, std::string>> geometric_label_parts(const Geo
                                                                        const Take& take) {
   std::vector<std::pair<std::string, std::string>> parts;
   for (int b = 0; b < kBodyMarkerCount; ++b)
-    if (labels.marker[b] >= 0) parts.emplace_back(body_model().markers[b].name, take.labels[labels.marker[b]]);
+    if (labels.marker[b] >= 0)
+      parts.emplace_back(body_model().markers[b].name, take.labels[labels.marker[b]]);
   return parts;
 }
 

@@ -59,13 +59,10 @@ int assigned_markers(const Take& take) {
 Result<BodyMotion> prepare_unlabelled(const Take& take, const PrepareOptions& options, Take* release,
                                       const std::string& unlabelled) {
   constexpr double kGuessConfidence = 0.75;  // below the app's "unsure" line: the mapping dialog opens
-  constexpr double kAgreed = 0.6;            // a body marker most frames agree on
-  constexpr int kAgreedMarkers = 28;         // of 33: fewer agreed ones and the guess is not trusted
   auto guess = label_markers_by_geometry(take);
   if (!guess) return make_error(ErrorCode::kNotEnoughData, unlabelled);
-  int agreed = 0;
-  for (double c : guess->confidence) agreed += c >= kAgreed;
-  if (agreed < kAgreedMarkers)
+  const int agreed = guess->agreed;
+  if (agreed < kGeometricTrusted)
     return make_error(ErrorCode::kNotEnoughData,
                       unlabelled + " (labelling them by their places on the body was too unsure: " +
                           std::to_string(agreed) + " of 33 body markers agreed)");
@@ -80,7 +77,8 @@ Result<BodyMotion> prepare_unlabelled(const Take& take, const PrepareOptions& op
   motion->warnings.insert(motion->warnings.begin(),
                           "the markers are unlabelled: " + std::to_string(agreed) +
                               " of 33 body markers were labelled by their places on the body (a guess over " +
-                              std::to_string(guess->frames_used) + " frames; confirm it in the mapping dialog)");
+                              std::to_string(guess->frames_used) +
+                              " frames; confirm it in the mapping dialog)");
   return motion;
 }
 
