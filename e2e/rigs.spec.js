@@ -1,7 +1,8 @@
 // Any humanoid file opens as a dancer: the ten rig conventions of ../shared/data/rigs (BVH of six rigs, FBX and
 // GLB through three.js, two C3D marker sets), each upright and of human height; a take without music gets
 // keyposes from its own motion; a rig the mapper is unsure of is fixed by hand, and the fix is remembered;
-// marker-cluster sets open, unlabelled markers are assigned by hand, and the height can be typed over.
+// marker-cluster sets open, unlabelled markers are labelled by their places as a guess to confirm (or, too few
+// to guess from, assigned by hand), and the height can be typed over.
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import { dropFiles, openApp, takeRows } from './support/app.js';
@@ -150,26 +151,38 @@ function unlabelledC3d() {
   return { markers, labels, bytes: c3dFile({ labels, frames: 50, rate: 50, positions: (f, m) => markers[m].rest.map((v, k) => 1000 * v + (k === 0 ? 5 * f : 0)) }) };
 }
 
-test('unlabelled markers are refused with the reason, assigned by hand in the dialog, and the assignment is remembered', async ({ page }) => {
+test('unlabelled markers are labelled by their places on the body as a guess, the dialog opens to confirm it, and the confirmation is remembered', async ({ page }) => {
   const { markers, labels, bytes } = unlabelledC3d();
   await openApp(page);
   await dropFiles(page, [{ name: 'unlabelled.c3d', bytes }]);
   const dialog = page.locator('dialog[open]');
   await expect(dialog).toBeVisible({ timeout: 60_000 });
-  await expect(page.locator('#status')).toContainText('markers are unlabelled');
-  await expect(dialog.locator('.mapping-assign-intro')).toContainText('no names that say where they are on the body');
-  for (const [i, m] of markers.entries()) await dialog.getByRole('combobox', { name: m.name, exact: true }).selectOption(labels[i]);
-  await dialog.getByRole('button', { name: 'Apply' }).click();
   const opened = () => page.evaluate(() => window.keyposeStudio.state.takes.filter((t) => t.fileName === 'unlabelled.c3d')
-    .map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0) })));
-  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33 }]);
+    .map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), unsure: t.mapping.confidence.every((c) => c > 0 && c < 0.8) })));
+  // The guess opened the take already; every body marker is given its marker, each shown as unsure.
+  expect(await opened()).toEqual([{ rig: 'markers labelled by their places (a guess)', found: 33, unsure: true }]);
+  for (const [i, m] of markers.entries()) await expect(dialog.getByRole('combobox', { name: m.name, exact: true })).toHaveValue(labels[i]);
+  await expect(dialog.locator('td.unsure')).toHaveCount(33);
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33, unsure: false }]);
 
   await page.reload();
   await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
   await dropFiles(page, [{ name: 'unlabelled.c3d', bytes }]);
-  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33 }]);
+  await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33, unsure: false }]);
   await expect(page.locator('dialog[open]')).toHaveCount(0);
-  await expect(page.locator('#status')).toContainText('your marker assignment was applied (33 markers)');
+});
+
+test('markers too few to label by their places are refused with the reason and assigned by hand in the dialog', async ({ page }) => {
+  const markers = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers.slice(0, 12);
+  const labels = markers.map((_, i) => `Channel${101 + i}`);
+  const bytes = c3dFile({ labels, frames: 50, rate: 50, positions: (f, m) => markers[m].rest.map((v, k) => 1000 * v + (k === 0 ? 5 * f : 0)) });
+  await openApp(page);
+  await dropFiles(page, [{ name: 'few.c3d', bytes }]);
+  const dialog = page.locator('dialog[open]');
+  await expect(dialog).toBeVisible({ timeout: 60_000 });
+  await expect(page.locator('#status')).toContainText('markers are unlabelled');
+  await expect(dialog.locator('.mapping-assign-intro')).toContainText('no names that say where they are on the body');
 });
 
 test('the height found from the proportions is shown in the mapping dialog and can be typed over', async ({ page }) => {
@@ -203,7 +216,9 @@ test('in Japanese, the height field and the marker assignment have no English le
   await expect(page.locator('dialog[open] .mapping-height')).toBeVisible();
   expect(await englishLeft(page, { rootSelector: 'dialog[open] .mapping-height' })).toEqual([]);
   await page.locator('dialog[open]').evaluate((d) => d.close());
-  await dropFiles(page, [{ name: 'unlabelled.c3d', bytes: unlabelledC3d().bytes }]);
+  const few = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers.slice(0, 12);
+  const fewBytes = c3dFile({ labels: few.map((_, i) => `Channel${101 + i}`), frames: 50, rate: 50, positions: (f, m) => few[m].rest.map((v) => 1000 * v) });
+  await dropFiles(page, [{ name: 'few.c3d', bytes: fewBytes }]);
   await expect(page.locator('dialog[open] .mapping-assign-intro')).toBeVisible({ timeout: 60_000 });
   expect(await englishLeft(page, { rootSelector: 'dialog[open] .mapping-assign-intro', allowed: ['LFWT', 'RFWT', 'LBWT', 'RBWT'] })).toEqual([]);
 });
