@@ -147,13 +147,14 @@ TEST(UnlabelledMarkers, NamesAWordAndNumberSetAndTheWayToAssignIt) {
   EXPECT_EQ(unlabelled_markers_message({"LFWT", "RFWT", "LBWT", "RBWT"}), "");
 }
 
-TEST(UnlabelledMarkers, AreRefusedWithThatMessageAndOpenOnceTheUserAssignsThem) {
+TEST(UnlabelledMarkers, TooFewToLabelByPlaceAreRefusedWithThatMessageAndOpenOnceTheUserAssignsThem) {
   const BodyModel& model = body_model();
   std::vector<std::pair<std::string, Vec>> markers;
   for (std::size_t b = 0; b < model.markers.size(); ++b)
     markers.push_back({"Channel" + std::to_string(101 + b), model.markers[b].rest});
   Take take = cluster_take(markers, "");
-  auto refused = prepare_body_motion(take);
+  const Take few = cluster_take({markers.begin(), markers.begin() + 12}, "");  // too few to label by place
+  auto refused = prepare_body_motion(few);
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().code, ErrorCode::kNotEnoughData);
   EXPECT_NE(refused.error().message.find("unlabelled"), std::string::npos) << refused.error().message;
