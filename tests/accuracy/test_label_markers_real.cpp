@@ -113,9 +113,9 @@ TEST(LabelMarkersReal, StrippedLabelledFilesGetMostOfTheirOwnMarkersBackPin) {
   const double trusted_share = trusted_named ? static_cast<double>(trusted_right) / trusted_named : 1;
   std::printf("label by geometry: %d files trusted (>= %d agreed body markers): %d of %d right (%.1f %%)\n",
               trusted, kGeometricTrusted, trusted_right, trusted_named, 100 * trusted_share);
-  // Pins of what was measured (72.1 % of all, 61 wrong markers agreed; 87.7 % of the five trusted files): the
+  // Pins of what was measured (80.7 % of all, 71 wrong markers agreed; 87.3 % of the 12 trusted files): the
   // guess is not reliable enough to be taken without the user's look, so the app always shows it as unsure.
-  EXPECT_GE(share, 0.70);
+  EXPECT_GE(share, 0.78);
   EXPECT_GE(trusted_share, 0.85);
 }
 

@@ -15,7 +15,8 @@ namespace {
 
 constexpr int kMinMarkers = 20;
 constexpr int kVotingFrames = 60;
-constexpr double kMissCost = 0.2 * 0.2;  // m²: leaving a body marker unmatched costs as much as 20 cm
+constexpr double kMissCost =
+    0.3 * 0.3;  // m²: leaving a body marker unmatched costs as much as 30 cm (best of 15–60 cm measured)
 
 struct FrameFit {
   std::vector<int> marker;  // per body marker, -1 unmatched
