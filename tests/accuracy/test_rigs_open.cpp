@@ -174,7 +174,7 @@ TEST(RigsOpen, TheMapperAddsAtMostFivePercentToReadingAThreeMinuteTakePin) {
     const auto t1 = Clock::now();
     ASSERT_TRUE(take.ok()) << take.error().message;
     const JointMapping m =
-        map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
+        map_humanoid_joints(take->labels, take->parents, take->positions.topRows(1).cast<double>());
     auto joints = map_joints_to_body(*take);
     ASSERT_TRUE(joints.ok());
     const auto t2 = Clock::now();
@@ -184,7 +184,7 @@ TEST(RigsOpen, TheMapperAddsAtMostFivePercentToReadingAThreeMinuteTakePin) {
     // marker placement per frame is the old cost, timed apart.
     const auto r0 = Clock::now();
     const JointMapping again =
-        map_humanoid_joints(take->labels, take->parents, MatrixRX(take->positions.topRows(1)));
+        map_humanoid_joints(take->labels, take->parents, take->positions.topRows(1).cast<double>());
     const auto r1 = Clock::now();
     EXPECT_EQ(again.column, m.column);
     read_s = std::min(read_s, std::chrono::duration<double>(t1 - t0).count());

@@ -33,7 +33,7 @@ Take read(const Names& names, double scale = 1) {
 }
 
 JointMapping map(const Take& take, const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
-  return map_humanoid_joints(take.labels, take.parents, MatrixRX(take.positions.topRows(1)), overrides);
+  return map_humanoid_joints(take.labels, take.parents, take.positions.topRows(1).cast<double>(), overrides);
 }
 
 void expect_roles(const Names& names, const char* convention) {
@@ -281,7 +281,7 @@ TEST(MapHumanoidJoints, AUserOverrideWinsAndAnUnknownLabelIsWarnedAbout) {
   const Take take = read(names);
   std::vector<std::string> warnings;
   const JointMapping m =
-      map_humanoid_joints(take.labels, take.parents, MatrixRX(take.positions.topRows(1)),
+      map_humanoid_joints(take.labels, take.parents, take.positions.topRows(1).cast<double>(),
                           {{"left wrist", "LeftForeArm"}, {"left knee", "NoSuchJoint"}}, &warnings);
   EXPECT_EQ(take.labels[m.column[kLWrist]], "LeftForeArm");
   EXPECT_EQ(take.labels[m.column[kLKnee]], "LeftLeg");
@@ -312,7 +312,7 @@ TEST(PrepareBodyMotion, AZUpRigReadAsYUpIsTurnedUpright) {
   Take take = read(names);
   // Lay the body down: the Z-up positions turned −90° about X (the head along −Y).
   for (Eigen::Index c = 0; c < take.positions.cols(); c += 3) {
-    const Eigen::VectorXd y = take.positions.col(c + 1), z = take.positions.col(c + 2);
+    const Eigen::VectorXf y = take.positions.col(c + 1), z = take.positions.col(c + 2);
     take.positions.col(c + 1) = z, take.positions.col(c + 2) = -y;
   }
   auto body = prepare_body_motion(take);

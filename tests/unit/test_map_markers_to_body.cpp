@@ -22,7 +22,7 @@ Take rest_take(const std::vector<std::string>& drop, const std::string& prefix) 
   points.push_back(Eigen::Vector3d(0.16, 0.03, 0.7));
   take.positions.resize(2, 3 * points.size());
   for (size_t i = 0; i < points.size(); ++i)
-    for (int t = 0; t < 2; ++t) take.positions.block<1, 3>(t, 3 * i) = points[i].transpose();
+    for (int t = 0; t < 2; ++t) take.positions.block<1, 3>(t, 3 * i) = points[i].transpose().cast<float>();
   take.valid = ValidityRX::Ones(2, points.size());
   return take;
 }

@@ -261,8 +261,8 @@ TEST(ReadBvh, EveryRealFileReadsWithPlausibleSizeFloorAndRigidBones) {
     for (int f = 0; f < take.frame_count(); ++f) {
       double lo = INFINITY, hi = -INFINITY;
       for (int j = 0; j < take.marker_count(); ++j) {
-        lo = std::min(lo, take.positions(f, 3 * j + 2));
-        hi = std::max(hi, take.positions(f, 3 * j + 2));
+        lo = std::min<double>(lo, take.positions(f, 3 * j + 2));
+        hi = std::max<double>(hi, take.positions(f, 3 * j + 2));
       }
       extents.push_back(hi - lo);
       lowest = std::min(lowest, lo);

@@ -257,7 +257,8 @@ MarkerErrors errors_per_marker(const RoundTrip& rt) {
     for (int b = 0; b < kBodyMarkerCount; ++b) {
       if (!rt.back.valid(f, b)) continue;
       const double d =
-          (rt.back.positions.block<1, 3>(f, 3 * b) - rt.body.positions.block<1, 3>(f, 3 * b)).norm();
+          (rt.back.positions.block<1, 3>(f, 3 * b).cast<double>() - rt.body.positions.block<1, 3>(f, 3 * b))
+              .norm();
       e.max[b] = std::max(e.max[b], d);
       e.rms[b] += d * d;
       count[b] += 1;

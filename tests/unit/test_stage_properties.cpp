@@ -50,7 +50,7 @@ BodyMotion motion_of(const MatrixRX& positions, double fps = 120) {
 BodyMotion random_motion(int frames, unsigned seed) {
   auto dance = synthesize_dance();
   EXPECT_TRUE(dance.ok());
-  const MatrixRX& start = dance->performers.front().positions;
+  const MatrixRX start = dance->performers.front().positions.cast<double>();
   MatrixRX p(frames, 3 * kBodyMarkerCount);
   std::mt19937 random(seed);
   std::normal_distribution<double> step(0, 0.004);
@@ -114,7 +114,7 @@ TEST(StageProperties, EmptyAndOneFrameMotionGiveAClearErrorOrAFiniteResult) {
 TEST(StageProperties, APoseThatNeverMovesHasZeroEnergyAndNoNaN) {
   auto dance = synthesize_dance();
   ASSERT_TRUE(dance.ok());
-  MatrixRX still = dance->performers.front().positions.row(0).replicate(480, 1);
+  MatrixRX still = dance->performers.front().positions.row(0).cast<double>().replicate(480, 1);
   const BodyMotion m = motion_of(still);
   auto energy = compute_energy(m);
   ASSERT_TRUE(energy.ok());
@@ -137,7 +137,7 @@ TEST(StageProperties, OneMarkerAndNoMarkerTakesGiveAClearErrorOrFinitePositions)
   for (int markers : {0, 1}) {
     Take take;
     take.fps = 100;
-    take.positions = MatrixRX::Constant(50, 3 * markers, 0.1);
+    take.positions = MatrixRXf::Constant(50, 3 * markers, 0.1f);
     take.valid.setOnes(50, markers);
     for (int i = 0; i < markers; ++i) take.labels.push_back("LFHD");
     auto motion = prepare_body_motion(take);

@@ -107,7 +107,7 @@ TEST(SynthesizeDance, LimbLengthsStayThoseOfEachPerformersBody) {
   const SynthDance d = noiseless();
   const BodyModel& model = body_model();
   for (size_t p = 0; p < d.performers.size(); ++p) {
-    const MatrixRX& x = d.performers[p].positions;
+    const MatrixRX x = d.performers[p].positions.cast<double>();
     const BodyShape shape = body_shape(d.truth.performers[p].style.body);
     for (int m = 0; m < kBodyMarkerCount; ++m) {
       const int parent = model.markers[m].parent;
@@ -154,9 +154,10 @@ void expect_keyposes_at_speed_minima(const SynthDance& d, int tolerance, int smo
   int worst = 0;
   for (size_t p = 0; p < d.performers.size(); ++p) {
     const Take& take = d.performers[p];
-    const auto speed = moving_average(body_speed(take.positions, take.fps), smooth_half);
+    const MatrixRX positions = take.positions.cast<double>();
+    const auto speed = moving_average(body_speed(positions, take.fps), smooth_half);
     const auto local_speed =
-        local ? body_speed(to_body_frame(take.positions, body_frames(take.positions)), take.fps) : speed;
+        local ? body_speed(to_body_frame(positions, body_frames(positions)), take.fps) : speed;
     const PerformerTruth& truth = d.truth.performers[p];
     const int half = static_cast<int>(0.3 * take.fps);
     for (size_t j = 0; j < truth.keypose_frames.size(); ++j) {
@@ -282,7 +283,7 @@ TEST(SynthesizeDance, PerformersDifferInBodyTimingAndPath) {
   // and differ from every other performer's by centimetres in total.
   std::vector<std::vector<double>> links(d.performers.size(), std::vector<double>(kBodyMarkerCount, 0.0));
   for (size_t p = 0; p < d.performers.size(); ++p) {
-    const MatrixRX& x = d.performers[p].positions;
+    const MatrixRX x = d.performers[p].positions.cast<double>();
     for (int m = 0; m < kBodyMarkerCount; ++m) {
       const int parent = model.markers[m].parent;
       if (parent == kBodyCenter) continue;
@@ -317,7 +318,7 @@ TEST(SynthesizeDance, PerformersDifferInBodyTimingAndPath) {
 
 TEST(SynthesizeDance, PerformersTravelAndTurnSoGlobalAndBodyFramesDiffer) {
   const Take& t = default_dance().performers[2];
-  const BodyFrames frames = body_frames(t.positions);
+  const BodyFrames frames = body_frames(t.positions.cast<double>());
   const int last = t.frame_count() - 1;
   const Eigen::Vector3d start = frames.origin.row(0).transpose(), end = frames.origin.row(last).transpose();
   EXPECT_GT((end - start).norm(), 2.0);  // about 4 m along a 2.5 m circle

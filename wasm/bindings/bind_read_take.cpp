@@ -1,10 +1,11 @@
 // readTake(bytes, fileName, companion) → {ok, take: body motion + file facts}; companion: the ASF's bytes for
 // an AMC (a Uint8Array), else undefined or empty
 //
-// Memory: the file's bytes are released as soon as they are read, and a take whose preparation would need
-// more heap than kHeapBudgetBytes is refused with too_large (naming its size) before prepare_body_motion
-// allocates it, so a long take never ends in an out-of-memory abort (tests/wasm/memory.test.mjs measures the
-// peak).
+// Memory: the file's bytes are released as soon as the take is parsed, the take (floats) moves into the
+// place they left, and a take whose preparation would need more heap than kHeapBudgetBytes is refused with
+// too_large (naming its size) before prepare_body_motion allocates it, so a long take never ends in an
+// out-of-memory abort (tests/wasm/memory.test.mjs measures the peak).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -22,9 +23,10 @@ namespace {
 // Half of the module's 4 GB maximum: the later stages (keyposes, low-dimensional model) need heap too, and a
 // browser tab may fail to grow its memory well before 4 GB.
 constexpr double kHeapBudgetBytes = 2.0 * 1024 * 1024 * 1024;
-// Files above this are refused unread: the bytes and the take's doubles are held together, and an integer
-// C3D's take is 3.1 times its file (8 bytes a sample become 25), so reading could not stay within 4 GB. A
-// float C3D this big (about 110 minutes of 41 markers at 120 fps) would be refused after reading anyway.
+// Files above this are refused unread: the bytes and the take's floats are held together, an integer C3D's
+// take is 1.6 times its file (8 bytes a sample become 13) and its body motion twice more, so preparing it
+// could not stay within the budget. A float C3D this big (about 110 minutes of 41 markers at 120 fps) would
+// be refused after reading anyway.
 constexpr double kMaxFileBytes = kHeapBudgetBytes / 4;
 
 std::string megabytes(double bytes) {
@@ -33,17 +35,31 @@ std::string megabytes(double bytes) {
   return text;
 }
 
-// The heap's high-water mark while prepare_body_motion runs on a take read from file_bytes: the take (doubles
-// and validity) next to the mapped 33-marker positions with their validity (gaps are filled and smoothed in
-// place, and the take is freed once mapped), above the hole the file's bytes left (freed, but too small for
-// the 33-marker copy, so not reused). Measured: 515 MB for 30 minutes at 120 fps with 41 markers, as this
-// predicts (see memory.test.mjs).
-double prepare_peak_bytes(const Take& take, double file_bytes) {
+double take_bytes(const Take& take) {
+  return static_cast<double>(take.positions.size()) * sizeof(float) + static_cast<double>(take.valid.size());
+}
+
+// The file's bytes, freed, leave a hole at the bottom of the heap that the body motion (bigger) cannot use,
+// and wasm memory never shrinks: the take's arrays are copied down into that hole when they fit, so that the
+// body grows from where they end instead of above them. True when they moved.
+bool move_into_freed_bytes(Take& take, double file_bytes) {
+  if (take_bytes(take) > file_bytes) return false;  // a copy above the take would only add to the peak
+  MatrixRXf positions = take.positions;
+  take.positions.swap(positions);
+  ValidityRX valid = take.valid;
+  take.valid.swap(valid);
+  return true;
+}
+
+// The heap's high-water mark while prepare_body_motion runs on a take read from file_bytes: the take (floats
+// and validity) above the file's bytes while it is read, then next to the mapped 33-marker positions in doubles
+// with their validity (gaps are filled and smoothed in place, and the take is freed once mapped), above the
+// file's bytes still unless the take moved into their place. Measured: see memory.test.mjs (30 minutes at 120 fps with 41 markers).
+double prepare_peak_bytes(const Take& take, double file_bytes, bool moved) {
   const double frames = take.frame_count();
-  const double markers = take.marker_count();
-  const double take_bytes = frames * markers * (3 * sizeof(double) + 1);
   const double body_bytes = frames * kBodyMarkerCount * (3 * sizeof(double) + 1);
-  return file_bytes + take_bytes + body_bytes;
+  if (moved) return take_bytes(take) + std::max(file_bytes, body_bytes);
+  return file_bytes + take_bytes(take) + body_bytes;
 }
 
 Error too_large(const std::string& what, double needed) {
@@ -59,7 +75,7 @@ double byte_length(const val& bytes, const val& companion) {
 Result<Take> read_take_bytes(const val& bytes, const std::string& file_name, const val& companion) {
   const double file_bytes = byte_length(bytes, companion);
   if (file_bytes > kMaxFileBytes) return too_large("a file of " + megabytes(file_bytes), 4 * file_bytes);
-  // The copies of the file live only while it is read.
+  // The copies of the file live only while it is read: they are freed on return.
   const std::vector<std::uint8_t> data = bytes_from(bytes);
   const std::vector<std::uint8_t> extra =
       companion.isUndefined() ? std::vector<std::uint8_t>{} : bytes_from(companion);
@@ -110,8 +126,9 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion, c
   auto take = read_take_bytes(bytes, file_name.as<std::string>(), companion);
   if (!take) return error_object(take.error());
   take->mapping_override = mapping_from_js(options);
-  if (const double needed = prepare_peak_bytes(*take, byte_length(bytes, companion));
-      needed > kHeapBudgetBytes)
+  const double file_bytes = byte_length(bytes, companion);
+  const bool moved = move_into_freed_bytes(*take, file_bytes);
+  if (const double needed = prepare_peak_bytes(*take, file_bytes, moved); needed > kHeapBudgetBytes)
     return error_object(too_large("a take of " + std::to_string(take->frame_count()) + " frames × " +
                                       std::to_string(take->marker_count()) + " markers",
                                   needed));

@@ -13,6 +13,9 @@ namespace keypose {
 
 // Frame-major storage so that one frame is contiguous (and copies straight into a JS Float32Array).
 using MatrixRX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// The same in float, for takes as read: half the memory, and float resolves 0.1 µm at a metre, far below any
+// capture's noise (the analysis itself runs in double).
+using MatrixRXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using ValidityRX = Eigen::Array<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Decoded mono audio.
@@ -42,7 +45,7 @@ struct MappingOverride {
 
 // One performer's motion as read from a file: markers (or virtual markers at joints).
 struct Take {
-  MatrixRX positions;               // #frames by 3·#markers (x, y, z per marker), metres, Z up
+  MatrixRXf positions;              // #frames by 3·#markers (x, y, z per marker), metres, Z up, float
   ValidityRX valid;                 // #frames by #markers, 1 where the sample was measured
   double fps = 0;                   // frames per second
   bool fps_assumed = false;         // the file gives no rate: fps is the reader's default

@@ -29,7 +29,7 @@ inline Eigen::Vector3d joint_at(const Take& take, const std::string& name, int f
   const int i = label_index(take, name);
   EXPECT_GE(i, 0) << name;
   if (i < 0) return Eigen::Vector3d::Constant(NAN);
-  return take.positions.block<1, 3>(frame, 3 * i).transpose();
+  return take.positions.block<1, 3>(frame, 3 * i).transpose().cast<double>();
 }
 
 }  // namespace keypose::testing

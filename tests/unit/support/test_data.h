@@ -32,11 +32,12 @@ bool data_required();
     GTEST_SKIP() << "test data absent: " << relative << " (set KEYPOSE_DATA)";            \
   }
 
-// Compares two Eigen expressions element-wise and prints both sides when they differ (after manif).
+// Compares two Eigen expressions element-wise (in double, so a float take compares with a double body) and
+// prints both sides when they differ (after manif).
 #define EXPECT_EIGEN_NEAR(a, b, tol)                                                                        \
   do {                                                                                                      \
-    const auto& keypose_a_ = (a);                                                                           \
-    const auto& keypose_b_ = (b);                                                                           \
+    const auto keypose_a_ = (a).template cast<double>().eval();                                             \
+    const auto keypose_b_ = (b).template cast<double>().eval();                                             \
     ASSERT_EQ(keypose_a_.rows(), keypose_b_.rows());                                                        \
     ASSERT_EQ(keypose_a_.cols(), keypose_b_.cols());                                                        \
     EXPECT_TRUE(((keypose_a_ - keypose_b_).array().abs() <= (tol)).all())                                   \

@@ -108,7 +108,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
     c.valid.assign(frames, 1);
     for (Eigen::Index t = 0; t < frames; ++t) {
       for (int m : c.markers) {
-        c.centre.row(t) += take.positions.block<1, 3>(t, 3 * m);
+        c.centre.row(t) += take.positions.block<1, 3>(t, 3 * m).cast<double>();
         if (have_valid && !take.valid(t, m)) c.valid[t] = 0;
       }
       c.centre.row(t) /= static_cast<double>(c.markers.size());
@@ -136,7 +136,8 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
     if (!pelvis.valid[t] || across.norm() < 1e-6) continue;
     for (std::size_t i = 0; i < pelvis.markers.size(); ++i)
       side_score[i] +=
-          (take.positions.block<1, 3>(t, 3 * pelvis.markers[i]).transpose() - centre(kPelvis, kNone, t))
+          (take.positions.block<1, 3>(t, 3 * pelvis.markers[i]).transpose().cast<double>() -
+           centre(kPelvis, kNone, t))
               .dot(across.normalized());
   }
   double widest = 0;
@@ -149,7 +150,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
   }
   auto mean_of = [&](const std::vector<int>& markers, Eigen::Index t) {
     Vec sum = Vec::Zero();
-    for (int m : markers) sum += take.positions.block<1, 3>(t, 3 * m).transpose();
+    for (int m : markers) sum += take.positions.block<1, 3>(t, 3 * m).transpose().cast<double>();
     return Vec(sum / static_cast<double>(markers.size()));
   };
 
@@ -331,7 +332,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
   for (std::size_t i = 0; i < landmarks.size(); ++i) {
     lt.labels.push_back(landmarks[i].name);
     out.sources.push_back(landmarks[i].source);
-    lt.positions.middleCols(3 * i, 3) = landmarks[i].position;
+    lt.positions.middleCols(3 * i, 3) = landmarks[i].position.cast<float>();
     for (Eigen::Index t = 0; t < frames; ++t) lt.valid(t, i) = landmarks[i].valid[t];
   }
   return out;

@@ -38,8 +38,8 @@ MatrixRX rest_pose(const Take& take) {
   double most = 0;
   for (Eigen::Index t = 0; t < frames; t += step) most = std::max(most, spread(t));
   for (Eigen::Index t = 0; t < frames; ++t)
-    if (spread(t) >= 0.5 * most) return MatrixRX(take.positions.row(t));
-  return MatrixRX(take.positions.topRows(1));
+    if (spread(t) >= 0.5 * most) return take.positions.row(t).cast<double>();
+  return take.positions.topRows(1).cast<double>();
 }
 
 Resolved resolve(const Take& take, std::vector<std::string>* warnings, JointMapping* mapping_out = nullptr) {
@@ -148,7 +148,7 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
       continue;
     }
     auto at = [&](Keypoint k) -> Eigen::Vector3d {
-      return take.positions.block<1, 3>(t, 3 * r.column[k]).transpose();
+      return take.positions.block<1, 3>(t, 3 * r.column[k]).transpose().cast<double>();
     };
     auto has = [&](Keypoint k) { return r.column[k] >= 0; };
     auto set = [&](const char* name, const Eigen::Vector3d& p) {

@@ -46,7 +46,7 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   for (int b = 0; b < kBodyMarkerCount; ++b) {
     if (source[b] < 0) continue;
     motion.found(0, b) = 1;
-    motion.positions.middleCols(3 * b, 3) = take.positions.middleCols(3 * source[b], 3);
+    motion.positions.middleCols(3 * b, 3) = take.positions.middleCols(3 * source[b], 3).cast<double>();
     if (take.valid.rows() == frames) out.valid.col(b) = take.valid.col(source[b]);
   }
   auto col = [&](const char* name) { return model.index_of(name); };
@@ -58,7 +58,7 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     if (marker_base_name(take.labels[m]) == "SACR") sacrum = m;
   if (sacrum >= 0 && !have("LBWT") && !have("RBWT") && have("LFWT") && have("RFWT")) {
     for (Eigen::Index t = 0; t < frames; ++t) {
-      const Eigen::Vector3d s = take.positions.block<1, 3>(t, 3 * sacrum).transpose();
+      const Eigen::Vector3d s = take.positions.block<1, 3>(t, 3 * sacrum).transpose().cast<double>();
       const Eigen::Vector3d across = (motion.positions.block<1, 3>(t, 3 * col("RFWT")) -
                                       motion.positions.block<1, 3>(t, 3 * col("LFWT")))
                                          .transpose()
@@ -84,9 +84,9 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   auto derive = [&](const char* name, int a, int b_label, int b_marker, const char* told) {
     if (col(name) < 0 || have(name) || a < 0 || (b_label < 0 && b_marker < 0)) return;
     for (Eigen::Index t = 0; t < frames; ++t) {
-      const Eigen::Vector3d pa = take.positions.block<1, 3>(t, 3 * a).transpose();
+      const Eigen::Vector3d pa = take.positions.block<1, 3>(t, 3 * a).transpose().cast<double>();
       const Eigen::Vector3d pb =
-          b_label >= 0 ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose())
+          b_label >= 0 ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose().cast<double>())
                        : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * b_marker).transpose());
       motion.positions.block<1, 3>(t, 3 * col(name)) = (0.5 * (pa + pb)).transpose();
       if (take.valid.rows() == frames)

@@ -21,7 +21,7 @@ Result<BodyMotion> prepare_markers(const Take& markers, const Take& facts, const
                                    Take* release, const ClusterLandmarks* clusters) {
   auto mapped = map_markers_to_body(markers);
   if (!mapped) return mapped.error();
-  if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
+  if (release) release->positions = MatrixRXf(), release->valid = ValidityRX();
   BodyMotion motion = std::move(mapped->motion);
   if (clusters) {
     motion.mapping.rig = clusters->set;
@@ -74,7 +74,7 @@ Result<BodyMotion> prepare(const Take& take, const PrepareOptions& options, Take
   auto joints = map_joints_to_body(take);
   if (!joints) return joints.error();
   BodyMotion motion = std::move(*joints);
-  if (release) release->positions = MatrixRX(), release->valid = ValidityRX();
+  if (release) release->positions = MatrixRXf(), release->valid = ValidityRX();
   fit_upright_and_scale(motion, take.source_unit, false, take.mapping_override.scale);
   motion.positions = gaussian_smooth(std::move(motion.positions), options.smooth_sigma_s * take.fps);
   for (const auto& w : take.warnings) motion.warnings.push_back(w);

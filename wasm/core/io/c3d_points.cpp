@@ -11,7 +11,7 @@ void read_points(const Parameters& params, const PointLayout& layout, std::uint6
   const Eigen::Matrix3d to_z_up = rotation_to_z_up(space.up, space.up_negative);
   const Eigen::Index nf = static_cast<Eigen::Index>(frames);
   const Eigen::Index nm = static_cast<Eigen::Index>(layout.used);
-  take.positions = MatrixRX::Zero(nf, 3 * nm);
+  take.positions = MatrixRXf::Zero(nf, 3 * nm);
   take.valid = ValidityRX::Zero(nf, nm);
   std::size_t non_finite = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
@@ -33,7 +33,7 @@ void read_points(const Parameters& params, const PointLayout& layout, std::uint6
         ++non_finite;
       }
       if (!ok) continue;
-      take.positions.block<1, 3>(f, 3 * m) = (to_z_up * p * space.metres).transpose();
+      take.positions.block<1, 3>(f, 3 * m) = (to_z_up * p * space.metres).transpose().cast<float>();
       take.valid(f, m) = 1;
     }
   }

@@ -412,7 +412,7 @@ Result<Take> read_asf_amc(ByteView asf_bytes, ByteView amc_bytes, const AsfAmcOp
   std::vector<Eigen::Matrix3d> rotation(asf.bones.size());
   std::vector<Eigen::Vector3d> tip(asf.bones.size());
   auto store = [&](Eigen::Index frame, Eigen::Index joint, const Eigen::Vector3d& p) {
-    take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose();
+    take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose().cast<float>();
   };
   for (int f = 0; f < frames; ++f) {
     const double* row = values.data() + static_cast<std::size_t>(f) * value_count;

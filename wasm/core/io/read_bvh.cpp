@@ -354,7 +354,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
         world_position[j] = world_position[joint.parent] + world_rotation[joint.parent] * translation;
       }
       take.positions.block<1, 3>(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * j)) =
-          world_position[j].transpose();
+          world_position[j].transpose().cast<float>();
     }
   }
 
@@ -403,7 +403,7 @@ Result<Take> read_bvh(ByteView bytes, const BvhOptions& options) {
   for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
     for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(joints.size()); ++j) {
       auto p = take.positions.block<1, 3>(f, 3 * j);
-      p = (to_z_up * p.transpose() * unit_metres).transpose();
+      p = (to_z_up * p.transpose().cast<double>() * unit_metres).transpose().cast<float>();
     }
   return take;
 }

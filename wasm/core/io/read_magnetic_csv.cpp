@@ -318,7 +318,7 @@ Result<Take> read_magnetic_csv(ByteView bytes) {
     }
   }
   MagneticMarkers markers = convert_sensors_to_markers(poses, model, *tpose * unit);
-  take.positions = std::move(markers.positions);
+  take.positions = markers.positions.cast<float>();
   take.valid = std::move(markers.valid);
   for (const BodyMarker& m : body_model().markers) take.labels.push_back(m.name);
   return take;

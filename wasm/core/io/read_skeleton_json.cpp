@@ -46,7 +46,7 @@ std::optional<Error> number_at(const json& v, const std::string& place, double& 
 
 void store_z_up(Take& take, Eigen::Index frame, Eigen::Index joint, const Eigen::Vector3d& p, double metres,
                 const Eigen::Matrix3d& to_z_up) {
-  take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose();
+  take.positions.block<1, 3>(frame, 3 * joint) = (to_z_up * p * metres).transpose().cast<float>();
 }
 
 Result<Take> read_dance_layout(const json& doc, double fps) {
@@ -172,7 +172,7 @@ Result<Take> read_keypose_layout(const json& doc, double fps_default) {
   const std::size_t n = frames.size(), joints = take.labels.size();
   if (n == 0) return make_error(ErrorCode::kEmptyInput, "keypose-joints: frames is empty");
   if (n * 3 * joints > kMaxValues) return make_error(ErrorCode::kTooLarge, "keypose-joints: too many frames");
-  take.positions = MatrixRX::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(3 * joints));
+  take.positions = MatrixRXf::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(3 * joints));
   take.valid = ValidityRX::Ones(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(joints));
   std::size_t invalid = 0;
   for (std::size_t f = 0; f < n; ++f) {

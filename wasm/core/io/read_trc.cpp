@@ -172,7 +172,7 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   const std::size_t expected = 3 * markers;
 
   // Data rows (from line 6; line 5 is the X1 Y1 Z1 row, a blank line often follows it).
-  std::vector<double> data;
+  std::vector<float> data;  // the take's positions, float as Take keeps them
   std::vector<std::uint8_t> valid;
   std::vector<double> times;
   std::size_t non_finite = 0;
@@ -218,7 +218,7 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
       } else {
         xyz[0] = xyz[1] = xyz[2] = 0;
       }
-      data.insert(data.end(), xyz, xyz + 3);
+      for (double v : xyz) data.push_back(static_cast<float>(v));
       valid.push_back(ok ? 1 : 0);
     }
   }
@@ -248,7 +248,7 @@ Result<Take> read_trc(ByteView bytes, const TrcOptions& options) {
   take.fps = rate;
 
   const Eigen::Index nf = static_cast<Eigen::Index>(frames), nm = static_cast<Eigen::Index>(markers);
-  take.positions = Eigen::Map<const MatrixRX>(data.data(), nf, 3 * nm);
+  take.positions = Eigen::Map<const MatrixRXf>(data.data(), nf, 3 * nm);
   take.valid = Eigen::Map<const ValidityRX>(valid.data(), nf, nm);
   take.labels = std::move(labels);
   return take;

@@ -193,9 +193,10 @@ Result<SynthDance> synthesize_dance(const SynthOptions& o) {
       }
       const double theta = start_angle + arc_m / radius;
       const BodyPlacement place{radius * std::cos(theta), radius * std::sin(theta), theta + facing};
-      take.positions.row(f) = pose_body(shape, angles, place);
+      Eigen::RowVectorXd pose = pose_body(shape, angles, place);
       if (o.marker_noise_m > 0)
-        for (int c = 0; c < 3 * kBodyMarkerCount; ++c) take.positions(f, c) += noise_sigma * noise.normal();
+        for (int c = 0; c < 3 * kBodyMarkerCount; ++c) pose(c) += noise_sigma * noise.normal();
+      take.positions.row(f) = pose.cast<float>();
     }
     dance.performers.push_back(std::move(take));
     dance.truth.performers.push_back(std::move(truth));
