@@ -14,6 +14,7 @@
 #include "core/body/prepare_body_motion.h"
 #include "core/body/read_mapping_json.h"
 #include "core/body/unlabelled_markers_message.h"
+#include "support/test_data.h"
 
 namespace keypose {
 namespace {
@@ -84,10 +85,10 @@ TEST(LandmarksFromMarkerClusters, ReadsOptiTrackSkeletonClustersWithTheirSidesWh
     };
     EXPECT_LT(local("LFWT").x(), local("RFWT").x()) << "frame " << frame;
     EXPECT_GT(local("LFWT").y(), local("LBWT").y()) << "frame " << frame;
-    EXPECT_NEAR(local("LKNE").z(), 0.5 * (0.75 + 0.30), 1e-9);          // midway thigh–shank
-    EXPECT_NEAR(local("LANK").z(), 0.30 + 0.75 * (0.05 - 0.30), 1e-9);  // 3/4 shank → foot
-    EXPECT_NEAR(local("RELB").z(), 1.26 + 0.25 * (0.83 - 1.26), 1e-9);  // 1/4 upper arm → hand
-    EXPECT_NEAR(local("RSHO").x(), 0.19, 1e-9);
+    EXPECT_NEAR(local("LKNE").z(), 0.5 * (0.75 + 0.30), kFloatTakeM);          // midway thigh–shank
+    EXPECT_NEAR(local("LANK").z(), 0.30 + 0.75 * (0.05 - 0.30), kFloatTakeM);  // 3/4 shank → foot
+    EXPECT_NEAR(local("RELB").z(), 1.26 + 0.25 * (0.83 - 1.26), kFloatTakeM);  // 1/4 upper arm → hand
+    EXPECT_NEAR(local("RSHO").x(), 0.19, kFloatTakeM);
     EXPECT_GT(local("CLAV").y(), local("C7").y());  // a back cluster still gives the chest marker in front
     EXPECT_GT(local("LFHD").z(), local("CLAV").z());
   }

@@ -76,21 +76,21 @@ TEST(MapJointsToBody, PlacesVirtualMarkersAtAndAroundTheJoints) {
   ASSERT_FALSE(body.warnings.empty());
   EXPECT_NE(body.warnings[0].find("virtual"), std::string::npos);
   // Joints carried over as they are.
-  EXPECT_EIGEN_NEAR(marker_at(body, "RKNE", 0), Eigen::Vector3d(0.09, 0, 0.50), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "LANK", 0), Eigen::Vector3d(-0.09, 0, 0.08), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "LELB", 0), Eigen::Vector3d(-0.18, 0, 1.12), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "RTOE", 0), Eigen::Vector3d(0.09, 0.14, 0.02), 1e-12);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RKNE", 0), Eigen::Vector3d(0.09, 0, 0.50), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "LANK", 0), Eigen::Vector3d(-0.09, 0, 0.08), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "LELB", 0), Eigen::Vector3d(-0.18, 0, 1.12), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RTOE", 0), Eigen::Vector3d(0.09, 0.14, 0.02), kFloatTakeM);
   // Offsets in the pelvis frame (hips at (0, 0, 0.92), x right, y forwards, z up).
-  EXPECT_EIGEN_NEAR(marker_at(body, "LFWT", 0), Eigen::Vector3d(-0.12, 0.07, 1.00), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "RBWT", 0), Eigen::Vector3d(0.08, -0.12, 1.02), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "RSHO", 0), Eigen::Vector3d(0.18, 0, 1.44), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "C7", 0), Eigen::Vector3d(0, -0.07, 1.47), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "CLAV", 0), Eigen::Vector3d(0, 0.07, 1.42), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "RFHD", 0), Eigen::Vector3d(0.06, 0.09, 1.66), 1e-12);
+  EXPECT_EIGEN_NEAR(marker_at(body, "LFWT", 0), Eigen::Vector3d(-0.12, 0.07, 1.00), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RBWT", 0), Eigen::Vector3d(0.08, -0.12, 1.02), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RSHO", 0), Eigen::Vector3d(0.18, 0, 1.44), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "C7", 0), Eigen::Vector3d(0, -0.07, 1.47), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "CLAV", 0), Eigen::Vector3d(0, 0.07, 1.42), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RFHD", 0), Eigen::Vector3d(0.06, 0.09, 1.66), kFloatTakeM);
   // Wrist markers either side across the forearm (the thumb forwards), the finger down the hand.
-  EXPECT_EIGEN_NEAR(marker_at(body, "RWRA", 0), Eigen::Vector3d(0.18, 0.03, 0.86), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "RWRB", 0), Eigen::Vector3d(0.18, -0.03, 0.86), 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(body, "LFIN", 0), Eigen::Vector3d(-0.18, 0, 0.78), 1e-12);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RWRA", 0), Eigen::Vector3d(0.18, 0.03, 0.86), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "RWRB", 0), Eigen::Vector3d(0.18, -0.03, 0.86), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(marker_at(body, "LFIN", 0), Eigen::Vector3d(-0.18, 0, 0.78), kFloatTakeM);
   // Heel behind the ankle, MT5 outside the toe line.
   EXPECT_LT(marker_at(body, "LHEE", 0).y(), -0.05);
   EXPECT_GT(marker_at(body, "RMT5", 0).x(), 0.09 + 0.04);
@@ -99,7 +99,7 @@ TEST(MapJointsToBody, PlacesVirtualMarkersAtAndAroundTheJoints) {
   // Translation moves every marker along.
   for (int m = 0; m < kBodyMarkerCount; ++m) {
     const Eigen::Vector3d shift = body.positions.block<1, 3>(1, 3 * m) - body.positions.block<1, 3>(0, 3 * m);
-    EXPECT_EIGEN_NEAR(shift, Eigen::Vector3d(1, 0, 0), 1e-12);
+    EXPECT_EIGEN_NEAR(shift, Eigen::Vector3d(1, 0, 0), kFloatTakeM);
   }
   // The body frame of these markers: RSHO to the right (+x), STRN in front of T10.
   const MatrixRX local = to_body_frame(body.positions, body_frames(body.positions));
@@ -143,7 +143,7 @@ TEST(MapJointsToBody, MissingToesAndHeadAreStoodInForAndNotMarkedFound) {
   for (const char* n : {"RTOE", "RANK", "C7", "LWRA"}) EXPECT_EQ(result->found(0, model.index_of(n)), 1) << n;
   EXPECT_TRUE((result->synthesized == 1).all());
   // The stand-in toe: 0.13 m ahead of and 0.05 m below the ankle.
-  EXPECT_EIGEN_NEAR(marker_at(*result, "LTOE", 0), Eigen::Vector3d(-0.09, 0.13, 0.03), 1e-12);
+  EXPECT_EIGEN_NEAR(marker_at(*result, "LTOE", 0), Eigen::Vector3d(-0.09, 0.13, 0.03), kFloatTakeM);
 }
 
 TEST(MapJointsToBody, FramesWithInvalidJointsAreInterpolated) {
@@ -162,7 +162,7 @@ TEST(MapJointsToBody, FramesWithInvalidJointsAreInterpolated) {
   ASSERT_TRUE(result.ok()) << result.error().message;
   EXPECT_TRUE(result->positions.allFinite());
   EXPECT_NEAR(result->filled_share, 1.0 / 3.0, 1e-12);
-  EXPECT_EIGEN_NEAR(marker_at(*result, "LKNE", 1), Eigen::Vector3d(0.91, 0, 0.50), 1e-12);
+  EXPECT_EIGEN_NEAR(marker_at(*result, "LKNE", 1), Eigen::Vector3d(0.91, 0, 0.50), kFloatTakeM);
   EXPECT_NE(result->warnings.back().find("1 frames have an invalid body joint"), std::string::npos);
   take.valid.setZero();
   EXPECT_EQ(map_joints_to_body(take).error().code, ErrorCode::kNotEnoughData);

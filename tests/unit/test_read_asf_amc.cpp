@@ -89,15 +89,15 @@ TEST(ReadAsfAmc, ForwardKinematicsTheCmuWay) {
   ASSERT_EQ(take.labels, (std::vector<std::string>{"root", "a", "b", "b_end"}));
   EXPECT_TRUE((take.valid == 1).all());
   // Frame 1, no rotation: a from the root (1,2,3) to (3,2,3); b from there to (3,3,3) (direction normalised).
-  EXPECT_EIGEN_NEAR(joint_at(take, "root", 0), converted(1, 2, 3), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "a", 0), converted(1, 2, 3), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "b", 0), converted(3, 2, 3), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "b_end", 0), converted(3, 3, 3), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "root", 0), converted(1, 2, 3), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "a", 0), converted(1, 2, 3), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "b", 0), converted(3, 2, 3), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "b_end", 0), converted(3, 3, 3), kFloatTakeM);
   // Frame 2: the root turns Ry(90). a's rx 90 acts about its axis frame's X, which C = Rz(90) makes world +Y:
   // C·Rx(90)·C⁻¹ = Ry(90), so a's world rotation is Ry(180) and a runs from (1,2,3) to (−1,2,3). b: rz 90
   // (axis identity) turns +Y to −X, Ry(180) turns that to +X: b_end at (0,2,3).
-  EXPECT_EIGEN_NEAR(joint_at(take, "b", 1), converted(-1, 2, 3), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "b_end", 1), converted(0, 2, 3), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "b", 1), converted(-1, 2, 3), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "b_end", 1), converted(0, 2, 3), kFloatTakeM);
 }
 
 TEST(ReadAsfAmc, RadiansAndTheFrameRateOption) {
@@ -110,7 +110,7 @@ TEST(ReadAsfAmc, RadiansAndTheFrameRateOption) {
   auto take = read_asf_amc(bytes_of(kTinyAsf), bytes_of(amc), options);
   ASSERT_TRUE(take.ok()) << take.error().message;
   EXPECT_DOUBLE_EQ(take->fps, 60.0);
-  EXPECT_EIGEN_NEAR(joint_at(*take, "b_end", 1), converted(0, 2, 3), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(*take, "b_end", 1), converted(0, 2, 3), kFloatTakeM);
   options.fps = 0;
   EXPECT_EQ(read_asf_amc(bytes_of(kTinyAsf), bytes_of(amc), options).error().code,
             ErrorCode::kInvalidArgument);
@@ -239,8 +239,8 @@ TEST(ReadAsfAmc, EveryCmuTakeReadsWithAPlausibleBodyOnTheFloor) {
     EXPECT_GT(shank, 0.35);
     EXPECT_LT(shank, 0.5);
     for (int f = 0; f < take.frame_count(); f += 7) {
-      ASSERT_NEAR(length("ltibia", "lfoot", f), shank, 1e-9) << f;
-      ASSERT_NEAR(length("rradius", "rwrist", f), forearm, 1e-9) << f;
+      ASSERT_NEAR(length("ltibia", "lfoot", f), shank, kFloatTakeM) << f;
+      ASSERT_NEAR(length("rradius", "rwrist", f), forearm, kFloatTakeM) << f;
     }
   }
 }
@@ -252,7 +252,7 @@ TEST(ReadAsfAmc, RootAndTipsMatchTheFileAndAnIndependentForwardKinematics) {
     auto take = read_asf_amc(read_bytes(asf), read_bytes(amc));
     ASSERT_TRUE(take.ok());
     // Frame 1 of the file: "root 4.32281 16.5929 -15.2362 ...".
-    EXPECT_EIGEN_NEAR(joint_at(*take, "root", 0), converted(4.32281, 16.5929, -15.2362), 1e-12);
+    EXPECT_EIGEN_NEAR(joint_at(*take, "root", 0), converted(4.32281, 16.5929, -15.2362), kFloatTakeM);
     // Tips from a separate Python FK over the raw ASF/AMC text (file units, Y up; it does not normalise
     // directions, hence the micrometre tolerance).
     EXPECT_EIGEN_NEAR(joint_at(*take, "lfingers_end", 0), converted(9.22159001, 14.0236527, -16.5533134),

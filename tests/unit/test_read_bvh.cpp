@@ -60,14 +60,14 @@ TEST(ReadBvh, ForwardKinematicsOfATinySkeletonInCentimetres) {
   EXPECT_EQ(take.source_up_axis, 'y');
   EXPECT_TRUE((take.valid == 1).all());
   // Frame 0, no rotation: file (1,2,3), (11,2,3), (16,2,3) cm.
-  EXPECT_EIGEN_NEAR(joint_at(take, "Hips", 0), y_up_to_z_up(1, 2, 3, 0.01), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "Arm", 0), y_up_to_z_up(11, 2, 3, 0.01), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "Arm_end", 0), y_up_to_z_up(16, 2, 3, 0.01), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "Hips", 0), y_up_to_z_up(1, 2, 3, 0.01), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "Arm", 0), y_up_to_z_up(11, 2, 3, 0.01), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "Arm_end", 0), y_up_to_z_up(16, 2, 3, 0.01), kFloatTakeM);
   // Frame 1: the root turns 90° about Z, so the arm points along +Y: Arm at (1, 12, 3). The arm's own 90°
   // about its Y turns its local X to −Z; in the root's frame (Rz 90) −Z stays −Z: the end site at (1, 12,
   // −2).
-  EXPECT_EIGEN_NEAR(joint_at(take, "Arm", 1), y_up_to_z_up(1, 12, 3, 0.01), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "Arm_end", 1), y_up_to_z_up(1, 12, -2, 0.01), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "Arm", 1), y_up_to_z_up(1, 12, 3, 0.01), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "Arm_end", 1), y_up_to_z_up(1, 12, -2, 0.01), kFloatTakeM);
 }
 
 TEST(ReadBvh, RotationOrderFollowsTheChannelOrderOfEachJoint) {
@@ -119,7 +119,7 @@ TEST(ReadBvh, BracesOnTheJointLineAndWindowsLineEndsAreRead) {
   auto take = read_bvh(bytes_of(crlf), options);
   ASSERT_TRUE(take.ok()) << take.error().message;
   EXPECT_EQ(take->labels, (std::vector<std::string>{"Hips", "Arm", "Arm_end"}));
-  EXPECT_EIGEN_NEAR(joint_at(*take, "Arm_end", 1), y_up_to_z_up(1, 12, -2, 0.01), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(*take, "Arm_end", 1), y_up_to_z_up(1, 12, -2, 0.01), kFloatTakeM);
 }
 
 TEST(ReadBvh, GuessesTheUnitFromTheSkeletonsHeight) {
@@ -294,7 +294,7 @@ TEST(ReadBvh, RootOfFrameZeroIsTheFilesRootChannelsConverted) {
     ASSERT_TRUE(take.ok());
     // First line of MOTION: -19.591942 16.333090 -0.452209 (Xposition Yposition Zposition), Acclaim units.
     EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0),
-                      y_up_to_z_up(-19.591942, 16.333090, -0.452209, 0.0254 / 0.45), 1e-9);
+                      y_up_to_z_up(-19.591942, 16.333090, -0.452209, 0.0254 / 0.45), kFloatTakeM);
   }
   {
     KEYPOSE_REQUIRE_FILE(path, "bvh/parser-tests/AV_8Walk_Meredith_HVHA_Rep1.bvh");
@@ -302,7 +302,7 @@ TEST(ReadBvh, RootOfFrameZeroIsTheFilesRootChannelsConverted) {
     ASSERT_TRUE(take.ok());
     // The root OFFSET (11.2666 35.4190 -54.3259) is replaced by the channels -6.5115 35.5548 -163.0160
     // (inches).
-    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-6.5115, 35.5548, -163.0160, 0.0254), 1e-9);
+    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-6.5115, 35.5548, -163.0160, 0.0254), kFloatTakeM);
   }
   {
     KEYPOSE_REQUIRE_FILE(path, "bvh/bandai-namco/dataset-1_walk_normal_001.bvh");
@@ -310,7 +310,7 @@ TEST(ReadBvh, RootOfFrameZeroIsTheFilesRootChannelsConverted) {
     ASSERT_TRUE(take.ok());
     // joint_Root is all zero; Hips carries the placement: -1.71443 90.2704 -407.123 cm.
     EXPECT_EIGEN_NEAR(joint_at(*take, "joint_Root", 0), Eigen::Vector3d::Zero(), 1e-12);
-    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-1.71443, 90.2704, -407.123, 0.01), 1e-9);
+    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-1.71443, 90.2704, -407.123, 0.01), kFloatTakeM);
   }
 }
 

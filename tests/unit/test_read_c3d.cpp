@@ -258,9 +258,9 @@ TEST(ReadC3d, IntelFloatValuesLabelsRateAndMetres) {
   EXPECT_EQ(t.source_unit, "mm");
   EXPECT_EQ(t.source_up_axis, 'z');
   // Frame 4, marker 2: 300 + 10·axis + 2 mm.
-  EXPECT_NEAR(t.positions(4, 6), 0.302, 1e-9);
-  EXPECT_NEAR(t.positions(4, 7), 0.312, 1e-9);
-  EXPECT_NEAR(t.positions(4, 8), 0.322, 1e-9);
+  EXPECT_NEAR(t.positions(4, 6), 0.302, kFloatTakeM);
+  EXPECT_NEAR(t.positions(4, 7), 0.312, kFloatTakeM);
+  EXPECT_NEAR(t.positions(4, 8), 0.322, kFloatTakeM);
   EXPECT_TRUE((t.valid == 1).all());
   EXPECT_TRUE(t.warnings.empty()) << warnings_of(t);
 }
@@ -337,9 +337,9 @@ TEST(ReadC3d, UnitsAndUpAxisConvertToMetresZUp) {
   EXPECT_EQ(r->source_unit, "cm");
   EXPECT_EQ(r->source_up_axis, 'y');
   // Y up (x, y, z) cm -> Z up (x, -z, y) m: +90° about X.
-  EXPECT_NEAR(r->positions(0, 0), 0.01, 1e-12);
-  EXPECT_NEAR(r->positions(0, 1), -0.03, 1e-12);
-  EXPECT_NEAR(r->positions(0, 2), 0.02, 1e-12);
+  EXPECT_NEAR(r->positions(0, 0), 0.01, kFloatTakeM);
+  EXPECT_NEAR(r->positions(0, 1), -0.03, kFloatTakeM);
+  EXPECT_NEAR(r->positions(0, 2), 0.02, kFloatTakeM);
 
   s.units = "m";
   s.y_screen = "+Z";
@@ -368,7 +368,7 @@ TEST(ReadC3d, MoreThan255MarkersUseLabels2) {
   EXPECT_EQ(r->labels[254], "mk254");
   EXPECT_EQ(r->labels[255], "mk255");
   EXPECT_EQ(r->labels[299], "mk299");
-  EXPECT_NEAR(r->positions(2, 3 * 299), (100.0 * 300 + 1.0) / 1000, 1e-9);
+  EXPECT_NEAR(r->positions(2, 3 * 299), (100.0 * 300 + 1.0) / 1000, 30 * kFloatTakeM);  // float rounding at 30 m
   EXPECT_TRUE(r->warnings.empty()) << warnings_of(*r);
 }
 
@@ -397,7 +397,7 @@ TEST(ReadC3d, ParameterWithoutDescriptionLengthByteIsRead) {
   auto r = read_c3d(build_c3d(s));
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->labels, (std::vector<std::string>{"Hip", "Knee", "Ankle"}));
-  EXPECT_NEAR(r->positions(9, 0), 0.1045, 1e-9);  // analog skip still right: ANALOG:USED was found
+  EXPECT_NEAR(r->positions(9, 0), 0.1045, kFloatTakeM);  // analog skip still right: ANALOG:USED was found
   EXPECT_TRUE(r->warnings.empty()) << warnings_of(*r);
 }
 
@@ -429,7 +429,7 @@ TEST(ReadC3d, DataStartZeroFallsBackToTheHeaderOrFails) {
   s.data_start_param = 0;
   auto r = read_c3d(build_c3d(s));
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_NEAR(r->positions(9, 0), 0.1045, 1e-9);
+  EXPECT_NEAR(r->positions(9, 0), 0.1045, kFloatTakeM);
   EXPECT_TRUE(has_warning(*r, "POINT:DATA_START is 0")) << warnings_of(*r);
 
   s.header_data_start = 0;
@@ -508,7 +508,7 @@ TEST(ReadC3d, TruncatedSyntheticFileReadsCompleteFramesWithAWarning) {
   auto r = read_c3d(bytes);
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->frame_count(), 70);
-  EXPECT_NEAR(r->positions(69, 0), (100 + 34.5) / 1000.0, 1e-9);
+  EXPECT_NEAR(r->positions(69, 0), (100 + 34.5) / 1000.0, kFloatTakeM);
   EXPECT_TRUE(has_warning(*r, "read the 70 complete frames")) << warnings_of(*r);
 
   bytes.resize(data_start + 10);  // not one frame

@@ -50,9 +50,9 @@ TEST(ReadSkeletonJson, DanceLayoutAddsTheCentreAndTurnsCentimetresYUpIntoMetresZ
   EXPECT_EQ(take.labels[11], "right_toe");
   EXPECT_EQ(take.labels[2], "spine");
   // right_toe = skeleton + center = (105, 2, 20 + 10 f) cm, Y up → (1.05, −(0.2 + 0.1 f), 0.02) m, Z up.
-  EXPECT_EIGEN_NEAR(joint_at(take, "right_toe", 0), Eigen::Vector3d(1.05, -0.2, 0.02), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "right_toe", 1), Eigen::Vector3d(1.05, -0.3, 0.02), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "spine", 1), Eigen::Vector3d(1.0, -0.1, 0.9), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "right_toe", 0), Eigen::Vector3d(1.05, -0.2, 0.02), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "right_toe", 1), Eigen::Vector3d(1.05, -0.3, 0.02), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "spine", 1), Eigen::Vector3d(1.0, -0.1, 0.9), kFloatTakeM);
   EXPECT_TRUE((take.valid == 1).all());
   EXPECT_DOUBLE_EQ(read_skeleton_json(bytes_of(dance_json(2)), 30)->fps, 30.0);
 }
@@ -71,8 +71,8 @@ TEST(ReadSkeletonJson, KeyposeLayoutWithUnitsUpAxisAndNulls) {
   EXPECT_EQ(take.labels, (std::vector<std::string>{"hips", "head"}));
   EXPECT_EQ(take.source_unit, "cm");
   EXPECT_EQ(take.source_up_axis, 'y');
-  EXPECT_EIGEN_NEAR(joint_at(take, "head", 0), Eigen::Vector3d(0, -0.1, 1.7), 1e-12);
-  EXPECT_EIGEN_NEAR(joint_at(take, "hips", 1), Eigen::Vector3d(0.01, 0, 1.0), 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(take, "head", 0), Eigen::Vector3d(0, -0.1, 1.7), kFloatTakeM);
+  EXPECT_EIGEN_NEAR(joint_at(take, "hips", 1), Eigen::Vector3d(0.01, 0, 1.0), kFloatTakeM);
   EXPECT_EQ(take.valid(0, 1), 1);
   EXPECT_EQ(take.valid(1, 1), 0);  // null → invalid, position 0
   EXPECT_EIGEN_NEAR(joint_at(take, "head", 1), Eigen::Vector3d::Zero(), 0);
@@ -190,7 +190,7 @@ TEST(ReadSkeletonJson, FrameZeroIsSkeletonPlusCenterConverted) {
   const Eigen::Vector3d file(-3.2464395662633194 + 114.51266881431019, 22.00888467183934 + 95.15298666605129,
                              -4.204083400819371 + 95.92872939691313);
   const Eigen::Vector3d expected = Eigen::Vector3d(file.x(), -file.z(), file.y()) * 0.01;
-  EXPECT_EIGEN_NEAR(joint_at(*take, "spine", 0), expected, 1e-12);
+  EXPECT_EIGEN_NEAR(joint_at(*take, "spine", 0), expected, kFloatTakeM);
 }
 
 }  // namespace

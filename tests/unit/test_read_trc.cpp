@@ -50,12 +50,12 @@ TEST(ReadTrc, SmallFileInMillimetresYUpBecomesMetresZUp) {
   EXPECT_EQ(t.source_up_axis, 'y');
   EXPECT_TRUE(t.subject.empty());
   // (x, y, z)_Yup = (10, 1000, -20) mm -> (x, -z, y) = (0.010, 0.020, 1.000) m.
-  EXPECT_NEAR(t.positions(0, 0), 0.010, 1e-12);
-  EXPECT_NEAR(t.positions(0, 1), 0.020, 1e-12);
+  EXPECT_NEAR(t.positions(0, 0), 0.010, kFloatTakeM);
+  EXPECT_NEAR(t.positions(0, 1), 0.020, kFloatTakeM);
   EXPECT_NEAR(t.positions(0, 2), 1.000, 1e-12);
-  EXPECT_NEAR(t.positions(1, 3), 0.031, 1e-12);
-  EXPECT_NEAR(t.positions(1, 4), -0.041, 1e-12);
-  EXPECT_NEAR(t.positions(1, 5), 0.901, 1e-12);
+  EXPECT_NEAR(t.positions(1, 3), 0.031, kFloatTakeM);
+  EXPECT_NEAR(t.positions(1, 4), -0.041, kFloatTakeM);
+  EXPECT_NEAR(t.positions(1, 5), 0.901, kFloatTakeM);
   EXPECT_TRUE((t.valid == 1).all());
   EXPECT_TRUE(t.warnings.empty());
 }
@@ -64,7 +64,7 @@ TEST(ReadTrc, UnitsCentimetresAndMetres) {
   auto cm = read_trc(view(small_trc("cm", {"1\t0\t1\t2\t3\t4\t5\t6", "2\t0.1\t1\t2\t3\t4\t5\t6"})));
   ASSERT_TRUE(cm.ok());
   EXPECT_EQ(cm->source_unit, "cm");
-  EXPECT_NEAR(cm->positions(0, 2), 0.02, 1e-12);
+  EXPECT_NEAR(cm->positions(0, 2), 0.02, kFloatTakeM);
   auto m = read_trc(view(small_trc("m", {"1\t0\t1\t2\t3\t4\t5\t6", "2\t0.1\t1\t2\t3\t4\t5\t6"})));
   ASSERT_TRUE(m.ok());
   EXPECT_EQ(m->source_unit, "m");
@@ -104,7 +104,7 @@ TEST(ReadTrc, EmptyFieldsAndNanAreInvalidSamplesAtZero) {
   EXPECT_FALSE(r->positions.array().isNaN().any());
   EXPECT_EQ(r->positions(1, 0), 0.0);
   EXPECT_EQ(r->positions(1, 2), 0.0);
-  EXPECT_NEAR(r->positions(2, 2), 0.002, 1e-12);
+  EXPECT_NEAR(r->positions(2, 2), 0.002, kFloatTakeM);
 }
 
 TEST(ReadTrc, WrongValueCountNamesTheLine) {
@@ -164,7 +164,7 @@ TEST(ReadTrc, CountsThatDisagreeWithTheHeaderWarn) {
   auto c = read_trc(view(out));
   ASSERT_TRUE(c.ok()) << c.error().message;
   EXPECT_EQ(c->frame_count(), 2);
-  EXPECT_NEAR(c->positions(1, 5), 0.005, 1e-12);
+  EXPECT_NEAR(c->positions(1, 5), 0.005, kFloatTakeM);
 }
 
 TEST(ReadTrc, LooksLikeTrc) {
@@ -190,13 +190,13 @@ TEST(ReadTrcConformance, BalletReducedHas100FramesOf41Markers) {
   EXPECT_TRUE((t.valid == 1).all());
   EXPECT_TRUE(t.warnings.empty());
   // Frame 1, RFHD: 93.08053 1542.35255 -121.98482 (Y up) -> (0.09308053, 0.12198482, 1.54235255) Z up.
-  EXPECT_NEAR(t.positions(0, 0), 0.09308053, 1e-9);
-  EXPECT_NEAR(t.positions(0, 1), 0.12198482, 1e-9);
-  EXPECT_NEAR(t.positions(0, 2), 1.54235255, 1e-9);
+  EXPECT_NEAR(t.positions(0, 0), 0.09308053, kFloatTakeM);
+  EXPECT_NEAR(t.positions(0, 1), 0.12198482, kFloatTakeM);
+  EXPECT_NEAR(t.positions(0, 2), 1.54235255, kFloatTakeM);
   // Frame 100, RFHD: -68.85837 1595.47900 -80.09546.
   EXPECT_NEAR(t.positions(99, 0), -0.06885837, 1e-9);
-  EXPECT_NEAR(t.positions(99, 1), 0.08009546, 1e-9);
-  EXPECT_NEAR(t.positions(99, 2), 1.59547900, 1e-9);
+  EXPECT_NEAR(t.positions(99, 1), 0.08009546, kFloatTakeM);
+  EXPECT_NEAR(t.positions(99, 2), 1.59547900, kFloatTakeM);
 }
 
 TEST(ReadTrcConformance, TPoseHas89FramesAndHeadAboveFeet) {
@@ -208,9 +208,9 @@ TEST(ReadTrcConformance, TPoseHas89FramesAndHeadAboveFeet) {
   EXPECT_EQ(t.marker_count(), 41);
   EXPECT_DOUBLE_EQ(t.fps, 30.0);
   // Frame 1, LFHD (the 41st marker): -272.17197 1614.91706 77.66334.
-  EXPECT_NEAR(t.positions(0, 120), -0.27217197, 1e-9);
+  EXPECT_NEAR(t.positions(0, 120), -0.27217197, kFloatTakeM);
   EXPECT_NEAR(t.positions(0, 121), -0.07766334, 1e-9);
-  EXPECT_NEAR(t.positions(0, 122), 1.61491706, 1e-9);
+  EXPECT_NEAR(t.positions(0, 122), 1.61491706, kFloatTakeM);
   int lank = -1;
   for (int m = 0; m < t.marker_count(); ++m)
     if (t.labels[m] == "LANK") lank = m;

@@ -9,6 +9,7 @@
 #include "core/body/body_frame.h"
 #include "core/body/body_model.h"
 #include "core/synth/truth_json.h"
+#include "support/test_data.h"
 
 namespace keypose {
 namespace {
@@ -125,8 +126,8 @@ TEST(SynthesizeDance, LimbLengthsStayThoseOfEachPerformersBody) {
         lo = std::min(lo, len);
         hi = std::max(hi, len);
       }
-      ASSERT_LT(hi - lo, 1e-9) << "performer " << p << " " << model.markers[m].name;
-      ASSERT_NEAR(lo, shape.limb_lengths[m], 1e-9) << "performer " << p << " " << model.markers[m].name;
+      ASSERT_LT(hi - lo, kFloatTakeM) << "performer " << p << " " << model.markers[m].name;
+      ASSERT_NEAR(lo, shape.limb_lengths[m], kFloatTakeM) << "performer " << p << " " << model.markers[m].name;
     }
   }
   // With the default ~1 mm noise (0.58 mm per coordinate), the link lengths scatter by about 0.8 mm (two

@@ -8,6 +8,7 @@
 
 #include "core/io/read_trc.h"
 #include "core/synth/synthesize_dance.h"
+#include "support/test_data.h"
 
 namespace keypose {
 namespace {
@@ -81,7 +82,7 @@ TEST(WriteTrc, ReadTrcGivesTheSynthesisedTakeBack) {
   ASSERT_EQ(back->frame_count(), take.frame_count());
   EXPECT_TRUE((back->valid == 1).all());
   // Five decimals of a millimetre: within 5e-9 m after the round trip through both axis mappings.
-  EXPECT_LT((back->positions - take.positions).cwiseAbs().maxCoeff(), 6e-9);
+  EXPECT_LT((back->positions - take.positions).cwiseAbs().maxCoeff(), kFloatTakeM);
 }
 
 }  // namespace

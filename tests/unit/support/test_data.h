@@ -32,6 +32,10 @@ bool data_required();
     GTEST_SKIP() << "test data absent: " << relative << " (set KEYPOSE_DATA)";            \
   }
 
+// Take positions are float (core/types.h): a coordinate read or mapped from a take carries float rounding,
+// 6e-8 of itself (0.1 µm at 2 m). Tests of what a reader or mapper computes allow this, in metres.
+inline constexpr double kFloatTakeM = 1e-6;
+
 // Compares two Eigen expressions element-wise (in double, so a float take compares with a double body) and
 // prints both sides when they differ (after manif).
 #define EXPECT_EIGEN_NEAR(a, b, tol)                                                                        \
