@@ -59,7 +59,8 @@ Take cluster_take(const std::vector<std::pair<std::string, Vec>>& markers, const
   for (std::size_t i = 0; i < markers.size(); ++i) {
     take.labels.push_back(prefix + markers[i].first);
     take.positions.block<1, 3>(0, 3 * i) = markers[i].second.transpose().cast<float>();
-    take.positions.block<1, 3>(1, 3 * i) = (turn * markers[i].second + Vec(2, 1, 0)).transpose().cast<float>();
+    take.positions.block<1, 3>(1, 3 * i) =
+        (turn * markers[i].second + Vec(2, 1, 0)).transpose().cast<float>();
   }
   take.valid = ValidityRX::Ones(2, markers.size());
   return take;
@@ -67,7 +68,8 @@ Take cluster_take(const std::vector<std::pair<std::string, Vec>>& markers, const
 
 Vec landmark(const ClusterLandmarks& c, const std::string& name, int frame) {
   for (std::size_t i = 0; i < c.take.labels.size(); ++i)
-    if (c.take.labels[i] == name) return c.take.positions.block<1, 3>(frame, 3 * i).transpose().cast<double>();
+    if (c.take.labels[i] == name)
+      return c.take.positions.block<1, 3>(frame, 3 * i).transpose().cast<double>();
   ADD_FAILURE() << "no landmark " << name;
   return Vec::Zero();
 }

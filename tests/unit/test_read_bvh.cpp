@@ -302,7 +302,8 @@ TEST(ReadBvh, RootOfFrameZeroIsTheFilesRootChannelsConverted) {
     ASSERT_TRUE(take.ok());
     // The root OFFSET (11.2666 35.4190 -54.3259) is replaced by the channels -6.5115 35.5548 -163.0160
     // (inches).
-    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-6.5115, 35.5548, -163.0160, 0.0254), kFloatTakeM);
+    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-6.5115, 35.5548, -163.0160, 0.0254),
+                      kFloatTakeM);
   }
   {
     KEYPOSE_REQUIRE_FILE(path, "bvh/bandai-namco/dataset-1_walk_normal_001.bvh");
@@ -310,7 +311,8 @@ TEST(ReadBvh, RootOfFrameZeroIsTheFilesRootChannelsConverted) {
     ASSERT_TRUE(take.ok());
     // joint_Root is all zero; Hips carries the placement: -1.71443 90.2704 -407.123 cm.
     EXPECT_EIGEN_NEAR(joint_at(*take, "joint_Root", 0), Eigen::Vector3d::Zero(), 1e-12);
-    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-1.71443, 90.2704, -407.123, 0.01), kFloatTakeM);
+    EXPECT_EIGEN_NEAR(joint_at(*take, "Hips", 0), y_up_to_z_up(-1.71443, 90.2704, -407.123, 0.01),
+                      kFloatTakeM);
   }
 }
 

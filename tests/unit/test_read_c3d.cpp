@@ -368,7 +368,8 @@ TEST(ReadC3d, MoreThan255MarkersUseLabels2) {
   EXPECT_EQ(r->labels[254], "mk254");
   EXPECT_EQ(r->labels[255], "mk255");
   EXPECT_EQ(r->labels[299], "mk299");
-  EXPECT_NEAR(r->positions(2, 3 * 299), (100.0 * 300 + 1.0) / 1000, 30 * kFloatTakeM);  // float rounding at 30 m
+  EXPECT_NEAR(r->positions(2, 3 * 299), (100.0 * 300 + 1.0) / 1000,
+              30 * kFloatTakeM);  // float rounding at 30 m
   EXPECT_TRUE(r->warnings.empty()) << warnings_of(*r);
 }
 

@@ -127,7 +127,8 @@ TEST(SynthesizeDance, LimbLengthsStayThoseOfEachPerformersBody) {
         hi = std::max(hi, len);
       }
       ASSERT_LT(hi - lo, kFloatTakeM) << "performer " << p << " " << model.markers[m].name;
-      ASSERT_NEAR(lo, shape.limb_lengths[m], kFloatTakeM) << "performer " << p << " " << model.markers[m].name;
+      ASSERT_NEAR(lo, shape.limb_lengths[m], kFloatTakeM)
+          << "performer " << p << " " << model.markers[m].name;
     }
   }
   // With the default ~1 mm noise (0.58 mm per coordinate), the link lengths scatter by about 0.8 mm (two

@@ -52,9 +52,10 @@ bool move_into_freed_bytes(Take& take, double file_bytes) {
 }
 
 // The heap's high-water mark while prepare_body_motion runs on a take read from file_bytes: the take (floats
-// and validity) above the file's bytes while it is read, then next to the mapped 33-marker positions in doubles
-// with their validity (gaps are filled and smoothed in place, and the take is freed once mapped), above the
-// file's bytes still unless the take moved into their place. Measured: see memory.test.mjs (30 minutes at 120 fps with 41 markers).
+// and validity) above the file's bytes while it is read, then next to the mapped 33-marker positions in
+// doubles with their validity (gaps are filled and smoothed in place, and the take is freed once mapped),
+// above the file's bytes still unless the take moved into their place. Measured: see memory.test.mjs (30
+// minutes at 120 fps with 41 markers).
 double prepare_peak_bytes(const Take& take, double file_bytes, bool moved) {
   const double frames = take.frame_count();
   const double body_bytes = frames * kBodyMarkerCount * (3 * sizeof(double) + 1);

@@ -135,10 +135,9 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
     const Vec across = lateral(t);
     if (!pelvis.valid[t] || across.norm() < 1e-6) continue;
     for (std::size_t i = 0; i < pelvis.markers.size(); ++i)
-      side_score[i] +=
-          (take.positions.block<1, 3>(t, 3 * pelvis.markers[i]).transpose().cast<double>() -
-           centre(kPelvis, kNone, t))
-              .dot(across.normalized());
+      side_score[i] += (take.positions.block<1, 3>(t, 3 * pelvis.markers[i]).transpose().cast<double>() -
+                        centre(kPelvis, kNone, t))
+                           .dot(across.normalized());
   }
   double widest = 0;
   for (double s : side_score) widest = std::max(widest, std::abs(s));

@@ -86,8 +86,9 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     for (Eigen::Index t = 0; t < frames; ++t) {
       const Eigen::Vector3d pa = take.positions.block<1, 3>(t, 3 * a).transpose().cast<double>();
       const Eigen::Vector3d pb =
-          b_label >= 0 ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose().cast<double>())
-                       : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * b_marker).transpose());
+          b_label >= 0
+              ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose().cast<double>())
+              : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * b_marker).transpose());
       motion.positions.block<1, 3>(t, 3 * col(name)) = (0.5 * (pa + pb)).transpose();
       if (take.valid.rows() == frames)
         out.valid(t, col(name)) =
