@@ -6,10 +6,11 @@ import { test } from 'node:test';
 import { FPS, FRAMES, MB, MINUTES, freshCore, mb, thirtyMinuteC3d } from './thirty-minute-take.mjs';
 
 // The heap's high-water mark over the decoded input, measured on this machine plus about 10 % (the heap grows
-// in steps of up to 96 MB). readTake's peak is the file's bytes (freed, but the body does not fit in their
-// place), the take in doubles and the mapped body motion in doubles (filled and smoothed in place);
+// in steps of up to 96 MB). readTake's peak is the take in floats next to the larger of the file's bytes
+// (freed once parsed; the take moves into their place) and the mapped body motion in doubles (filled and
+// smoothed in place), about 307 MB, plus the heap's last growth step;
 // extractKeyposes holds the Float32 input, its doubles and the energy stages' arrays. The target is 3x.
-const READ_RATIO_BOUND = 5.6;  // measured 5.08 (515 MB); the 3× target needs takes stored as float (README)
+const READ_RATIO_BOUND = 3.8;  // measured 3.43 (348 MB; 5.08 with the take in doubles); the target is 3x
 const KEYPOSE_RATIO_BOUND = 2.2;  // measured 1.99 (202 MB)
 
 test('a 30-minute 120 fps 41-marker C3D loads with its keyposes, within a measured heap budget', async (t) => {
