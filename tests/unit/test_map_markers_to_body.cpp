@@ -22,7 +22,7 @@ Take rest_take(const std::vector<std::string>& drop, const std::string& prefix) 
   points.push_back(Eigen::Vector3d(0.16, 0.03, 0.7));
   take.positions.resize(2, 3 * points.size());
   for (size_t i = 0; i < points.size(); ++i)
-    for (int t = 0; t < 2; ++t) take.positions.block<1, 3>(t, 3 * i) = points[i].transpose();
+    for (int t = 0; t < 2; ++t) take.positions.block<1, 3>(t, 3 * i) = points[i].transpose().cast<float>();
   take.valid = ValidityRX::Ones(2, points.size());
   return take;
 }
@@ -45,7 +45,7 @@ TEST(MapMarkersToBody, CopiesPresentMarkersAndSynthesisesMissingOnesFromTheRestP
   EXPECT_EQ(m.synthesized(0, model.index_of("RFIN")), 1);
   // The rest pose is the reference, so a synthesised marker lands where the rest pose has it.
   for (int b = 0; b < kBodyMarkerCount; ++b)
-    EXPECT_LT((m.positions.block<1, 3>(1, 3 * b).transpose() - model.markers[b].rest).norm(), 1e-9)
+    EXPECT_LT((m.positions.block<1, 3>(1, 3 * b).transpose() - model.markers[b].rest).norm(), kFloatTakeM)
         << model.markers[b].name;
   ASSERT_EQ(m.warnings.size(), 1u);
   EXPECT_NE(m.warnings[0].find("RFIN"), std::string::npos);

@@ -9,6 +9,7 @@
 #include "core/body/body_frame.h"
 #include "core/body/body_model.h"
 #include "core/synth/truth_json.h"
+#include "support/test_data.h"
 
 namespace keypose {
 namespace {
@@ -107,7 +108,7 @@ TEST(SynthesizeDance, LimbLengthsStayThoseOfEachPerformersBody) {
   const SynthDance d = noiseless();
   const BodyModel& model = body_model();
   for (size_t p = 0; p < d.performers.size(); ++p) {
-    const MatrixRX& x = d.performers[p].positions;
+    const MatrixRX x = d.performers[p].positions.cast<double>();
     const BodyShape shape = body_shape(d.truth.performers[p].style.body);
     for (int m = 0; m < kBodyMarkerCount; ++m) {
       const int parent = model.markers[m].parent;
@@ -125,8 +126,9 @@ TEST(SynthesizeDance, LimbLengthsStayThoseOfEachPerformersBody) {
         lo = std::min(lo, len);
         hi = std::max(hi, len);
       }
-      ASSERT_LT(hi - lo, 1e-9) << "performer " << p << " " << model.markers[m].name;
-      ASSERT_NEAR(lo, shape.limb_lengths[m], 1e-9) << "performer " << p << " " << model.markers[m].name;
+      ASSERT_LT(hi - lo, kFloatTakeM) << "performer " << p << " " << model.markers[m].name;
+      ASSERT_NEAR(lo, shape.limb_lengths[m], kFloatTakeM)
+          << "performer " << p << " " << model.markers[m].name;
     }
   }
   // With the default ~1 mm noise (0.58 mm per coordinate), the link lengths scatter by about 0.8 mm (two
@@ -154,9 +156,10 @@ void expect_keyposes_at_speed_minima(const SynthDance& d, int tolerance, int smo
   int worst = 0;
   for (size_t p = 0; p < d.performers.size(); ++p) {
     const Take& take = d.performers[p];
-    const auto speed = moving_average(body_speed(take.positions, take.fps), smooth_half);
+    const MatrixRX positions = take.positions.cast<double>();
+    const auto speed = moving_average(body_speed(positions, take.fps), smooth_half);
     const auto local_speed =
-        local ? body_speed(to_body_frame(take.positions, body_frames(take.positions)), take.fps) : speed;
+        local ? body_speed(to_body_frame(positions, body_frames(positions)), take.fps) : speed;
     const PerformerTruth& truth = d.truth.performers[p];
     const int half = static_cast<int>(0.3 * take.fps);
     for (size_t j = 0; j < truth.keypose_frames.size(); ++j) {
@@ -282,7 +285,7 @@ TEST(SynthesizeDance, PerformersDifferInBodyTimingAndPath) {
   // and differ from every other performer's by centimetres in total.
   std::vector<std::vector<double>> links(d.performers.size(), std::vector<double>(kBodyMarkerCount, 0.0));
   for (size_t p = 0; p < d.performers.size(); ++p) {
-    const MatrixRX& x = d.performers[p].positions;
+    const MatrixRX x = d.performers[p].positions.cast<double>();
     for (int m = 0; m < kBodyMarkerCount; ++m) {
       const int parent = model.markers[m].parent;
       if (parent == kBodyCenter) continue;
@@ -317,7 +320,7 @@ TEST(SynthesizeDance, PerformersDifferInBodyTimingAndPath) {
 
 TEST(SynthesizeDance, PerformersTravelAndTurnSoGlobalAndBodyFramesDiffer) {
   const Take& t = default_dance().performers[2];
-  const BodyFrames frames = body_frames(t.positions);
+  const BodyFrames frames = body_frames(t.positions.cast<double>());
   const int last = t.frame_count() - 1;
   const Eigen::Vector3d start = frames.origin.row(0).transpose(), end = frames.origin.row(last).transpose();
   EXPECT_GT((end - start).norm(), 2.0);  // about 4 m along a 2.5 m circle
