@@ -40,7 +40,7 @@ Shuffled shuffled_rest_pose(double yaw, double height_scale, unsigned seed) {
       const Eigen::Vector3d p = height_scale * (turn * model.markers[s.order[m]].rest) +
                                 Eigen::Vector3d(1.5 + 0.01 * t, -0.7, 0) +
                                 Eigen::Vector3d(jitter(random), jitter(random), 0);
-      s.take.positions.block<1, 3>(t, 3 * m) = p.transpose();
+      s.take.positions.block<1, 3>(t, 3 * m) = p.transpose().cast<float>();
     }
   }
   return s;

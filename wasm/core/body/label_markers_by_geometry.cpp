@@ -219,7 +219,7 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
   // Returns the mean cost of the frames' fits through `mean_cost`.
   auto label_turned = [&](const Eigen::Matrix3d& turn, double* mean_cost) -> std::optional<GeometricLabels> {
     auto at = [&](Eigen::Index t, int m) -> Eigen::Vector3d {
-      return turn * take.positions.block<1, 3>(t, 3 * m).transpose();
+      return turn * take.positions.block<1, 3>(t, 3 * m).transpose().cast<double>();
     };
     // Floor and height: the lowest marker over the chosen frames stands on the floor, the frames' median top
     // marker is the rest pose's top (the arms are mostly below the head).
@@ -286,7 +286,8 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (int m = 0; m < n; ++m)
         if (seen_at(t, m))
-          lo = std::min(lo, take.positions(t, 3 * m + k)), hi = std::max(hi, take.positions(t, 3 * m + k));
+          lo = std::min(lo, double(take.positions(t, 3 * m + k))),
+          hi = std::max(hi, double(take.positions(t, 3 * m + k)));
       spans.push_back(hi - lo);
     }
     extent(k) = median(spans);
