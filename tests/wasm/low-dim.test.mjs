@@ -1,19 +1,8 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { loadCore } from './load-core.mjs';
+import { demoTakes } from './demo-takes.mjs';
 
 const DIMS = [1, 2, 3, 4, 5, 6];
-
-async function demoTakes(performers = 3) {
-  const core = await loadCore();
-  const demo = core.synthesizeDemo({ performers, cycles: 3 });
-  assert.equal(demo.ok, true, JSON.stringify(demo.error));
-  const truth = JSON.parse(demo.truthJson).performers;
-  const takes = demo.performers.map((p, i) => ({
-    name: `performer ${i + 1}`, positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(truth[i].keyposes.frames),
-  }));
-  return { core, takes };
-}
 
 function assertRhoCurve(rho, label) {
   assert.equal(rho.constructor, Float64Array, label);
