@@ -13,8 +13,6 @@ import { fpsText } from './ui/fps-text.js';
 import { chooseFromList, mappingIsUnsure, openMappingDialog } from './ui/mapping-dialog.js';
 import { message } from './ui/message-text.js';
 
-export { fpsText };
-
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
 const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv|fbx|glb|gltf)$/i;

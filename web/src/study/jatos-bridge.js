@@ -19,30 +19,21 @@ export function letJatosLoadItsHelpers(jatos = globalThis.window?.jatos) {
  * loads ./jatos.js (relative to the page, where JATOS serves it).
  */
 export function loadJatos(timeoutMs = 15000) {
-  if (window.jatos) return startedJatos(window.jatos, timeoutMs);
   return new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(t('study:errors.jatosNotStarted'))), timeoutMs);
+    const started = (jatos) => jatos.onLoad(() => {
+      clearTimeout(timer);
+      resolve(jatos);
+    });
+    if (window.jatos) return started(window.jatos);
     const script = document.createElement('script');
     script.src = 'jatos.js';
-    const timer = setTimeout(() => reject(new Error(t('study:errors.jatosNotStarted'))), timeoutMs);
+    script.onload = () => started(window.jatos);
     script.onerror = () => {
       clearTimeout(timer);
       reject(new Error(t('study:errors.jatosMissing')));
     };
-    script.onload = () => window.jatos.onLoad(() => {
-      clearTimeout(timer);
-      resolve(window.jatos);
-    });
     document.head.append(script);
-  });
-}
-
-function startedJatos(jatos, timeoutMs) {
-  return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(t('study:errors.jatosNotStarted'))), timeoutMs);
-    jatos.onLoad(() => {
-      clearTimeout(timer);
-      resolve(jatos);
-    });
   });
 }
 
