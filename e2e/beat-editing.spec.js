@@ -10,6 +10,8 @@ const beats = (page) => page.evaluate(() => {
 
 test('a beat dragged on the timeline moves, is kept across a reload, and Reset brings the tracked grid back', async ({ page }) => {
   await openApp(page);
+  // The strip fills in when every performer's keyposes are made, which moves the timeline: measure after that.
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.keyposes.size)).toBe(8);
   const tracked = await beats(page);
   const index = 6;
   const box = await page.locator('#timeline').boundingBox();
