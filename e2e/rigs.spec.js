@@ -117,31 +117,41 @@ test('takes can be renamed in the list', async ({ page }) => {
   await expect(page.locator('#take-list .take-name').first()).toHaveText('Anna, trial 2');
 });
 
-test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-body cluster set saying what it lacks, rates as people say them', async ({ page }) => {
+test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-body cluster set saying what it lacks, unlabelled PhoeniX clusters as a guess, rates as people say them', async ({ page }) => {
   const optitrack = requireData(test, 'conformance/mocap36.c3d');
   const legs = requireData(test, 'conformance/Eb015pi.c3d');
+  const phoenix = requireData(test, 'conformance/Dance.c3d');
   await openApp(page);
   await dropFiles(page, [{ name: 'mocap36.c3d', bytes: fs.readFileSync(optitrack) }]);
   await waitForTake(page, 1);
   await dropFiles(page, [{ name: 'Eb015pi.c3d', bytes: fs.readFileSync(legs) }]);
   await waitForTake(page, 2);
+  // Unlabelled Channel101… markers in rigid segment clusters: opened as a guess, the mapping dialog open to confirm.
+  await dropFiles(page, [{ name: 'Dance.c3d', bytes: fs.readFileSync(phoenix) }]);
+  const dialog = page.locator('dialog[open]');
+  await expect(dialog).toBeVisible({ timeout: 60_000 });
+  // Each body marker says which of the file's markers it is made from (here a head cluster's centre).
+  await expect(dialog.getByRole('combobox', { name: 'LFHD', exact: true }).locator('option').first()).toHaveText(/^Channel\d+(, Channel\d+)+ \(head cluster\)$/);
+  await waitForTake(page, 3);
   const takes = await page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({
     rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), height: t.mapping.heightM, unavailable: t.mapping.analysesUnavailable.join('; '),
   })));
   expect(takes[0]).toMatchObject({ rig: 'OptiTrack Skeleton clusters', found: 27 });
-  expect(takes[1]).toMatchObject({ rig: 'segment marker clusters', found: 9 });
+  expect(takes[1]).toMatchObject({ rig: 'segment marker clusters', found: 15 });
+  expect(takes[2]).toMatchObject({ rig: 'unlabelled marker clusters (a guess)', found: 33 });
   expect(takes[1].unavailable).toContain('normalisation by the trunk');
   for (const t of takes) expect(t.height).toBeGreaterThan(1.0);
   const rows = await takeRows(page);
   expect(rows[0]).toContain('100 fps');
   expect(rows[1]).toContain('50 fps');
-  expect(rows.join(' ')).not.toMatch(/\d\.\d\d fps/);
+  expect(rows[2]).toContain('65.05 fps');  // PhoeniX's rate, as 29.97 fps is said
+  expect(rows.slice(0, 2).join(' ')).not.toMatch(/\d\.\d\d fps/);
   const messages = await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => window.keyposeStudio.messageText(m.text)));
   expect(messages.some((m) => /^mocap36\.c3d: C3D, rig recognised as OptiTrack Skeleton clusters, 27\/33 body markers, \d\.\d\d m tall/.test(m))).toBe(true);
   // One line per file: the partial set says what is missing and what cannot run in its summary.
   const eb = messages.filter((m) => m.startsWith('Eb015pi.c3d:'));
   expect(eb).toHaveLength(1);
-  expect(eb[0]).toMatch(/9\/33 body markers.*a partial marker set: missing .*not available: normalisation by the trunk/);
+  expect(eb[0]).toMatch(/15\/33 body markers.*a partial marker set: missing .*not available: normalisation by the trunk/);
 });
 
 /** A C3D of the body model's rest pose (mm) whose markers are only numbered: Channel101… */
@@ -183,6 +193,23 @@ test('markers too few to label by their places are refused with the reason and a
   await expect(dialog).toBeVisible({ timeout: 60_000 });
   await expect(page.locator('#status')).toContainText('markers are unlabelled');
   await expect(dialog.locator('.mapping-assign-intro')).toContainText('no names that say where they are on the body');
+});
+
+test('a refused unlabelled set opens the assignment dialog started from the core\'s unsure guess, which Apply takes as the fix', async ({ page }) => {
+  const upper = JSON.parse(fs.readFileSync(new URL('../shared/body-model.json', import.meta.url))).markers.slice(0, 24);
+  const labels = upper.map((_, i) => `Channel${101 + i}`);
+  const bytes = c3dFile({ labels, frames: 50, rate: 50, positions: (f, m) => upper[m].rest.map((v) => 1000 * v) });
+  await openApp(page);
+  await dropFiles(page, [{ name: 'upper.c3d', bytes }]);
+  const dialog = page.locator('dialog[open]');
+  await expect(dialog.locator('.mapping-assign-intro')).toBeVisible({ timeout: 60_000 });
+  await expect(page.locator('#status')).toContainText('too unsure');
+  // The guess fills the lists: the head's markers are where the rest pose has them, each shown as unsure.
+  for (const [i, m] of upper.slice(0, 4).entries()) await expect(dialog.getByRole('combobox', { name: m.name, exact: true })).toHaveValue(labels[i]);
+  expect(await dialog.locator('td.unsure').count()).toBeGreaterThanOrEqual(12);
+  await dialog.getByRole('button', { name: 'Apply' }).click();
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.filter((t) => t.fileName === 'upper.c3d').map((t) => t.mapping.rig)), { timeout: 60_000 })
+    .toEqual(['hand-assigned markers']);
 });
 
 test('the height found from the proportions is shown in the mapping dialog and can be typed over', async ({ page }) => {

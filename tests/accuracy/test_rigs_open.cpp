@@ -105,8 +105,8 @@ TEST(RigsOpen, EveryRigFileOpensUprightAndOfHumanHeightPin) {
 }
 
 // Every motion file opens with at least 30 of the 33 markers or as a stated partial mapping (what it lacks in
-// analyses_unavailable), upright and 1.0-2.2 m tall; the only files refused are those whose markers are
-// unlabelled (PhoeniX Channel101…), with the message that says so and how to assign them.
+// analyses_unavailable), upright and 1.0-2.2 m tall; unlabelled markers too (PhoeniX Channel101…, labelled
+// as segment clusters). A refusal would have to say the markers are unlabelled and how to assign them.
 TEST(RigsOpen, EveryMotionFileOfTheDataOpensWithThirtyMarkersOrAStatedPartialMappingPin) {
   const std::string dir = testing::data_dir();
   if (dir.empty()) {
@@ -148,7 +148,7 @@ TEST(RigsOpen, EveryMotionFileOfTheDataOpensWithThirtyMarkersOrAStatedPartialMap
       "unlabelled\n",
       opened, files, partial, unlabelled);
   EXPECT_GT(files, 0);
-  EXPECT_EQ(opened + unlabelled, files);
+  EXPECT_EQ(opened, files);
 }
 
 // The mapper's cost (recognising the rig, standing it upright at human size) against reading the file, on the

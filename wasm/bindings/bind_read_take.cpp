@@ -14,6 +14,7 @@
 
 #include "bindings/js_convert.h"
 #include "core/body/body_model.h"
+#include "core/body/label_markers_by_geometry.h"
 #include "core/body/prepare_body_motion.h"
 #include "core/io/read_take.h"
 
@@ -102,6 +103,19 @@ MappingOverride mapping_from_js(const val& options) {
   return out;
 }
 
+// {parts: {body marker: the take's label}, confidence: {body marker: as the mapping shows a guess}}.
+val guess_object(const GeometricLabels& guess, const Take& take) {
+  val parts = val::object(), confidence = val::object();
+  for (const auto& [marker, label] : geometric_label_parts(guess, take)) {
+    parts.set(marker, label);
+    confidence.set(marker, kGeometricGuessShown * guess.confidence[body_model().index_of(marker)]);
+  }
+  val out = val::object();
+  out.set("parts", parts);
+  out.set("confidence", confidence);
+  return out;
+}
+
 val mapping_object(const BodyMapping& m) {
   val out = val::object();
   out.set("rig", m.rig);
@@ -138,6 +152,10 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion, c
     // The file's labels travel with the refusal: unlabelled markers can then be assigned by hand.
     val refused = error_object(body.error());
     refused["error"].set("labels", string_array(take->labels));
+    // Unlabelled markers: the guess by their places, too unsure to open the take by, starts the assignment.
+    if (take->positions.rows() > 0)
+      if (auto guess = label_markers_by_geometry(*take))
+        refused["error"].set("guess", guess_object(*guess, *take));
     return refused;
   }
   // Only the take's facts are needed from here on: free its positions before the Float32 copy is made.

@@ -163,7 +163,7 @@ export class FileLoader {
       const assignable = error.code === ErrorCode.NOT_ENOUGH_DATA && error.labels?.length > 0 && mapping === undefined;
       const stored = assignable ? loadMapping(rigSignature(error.labels)) : null;
       if (!stored) this.state.report('error', message('studio:fileError', { file: file.name, error: errorMessage(error) }));
-      if (assignable) refused = { labels: error.labels, stored };
+      if (assignable) refused = { labels: error.labels, stored, guess: error.guess };
     } finally {
       this.state.setBusy(null);
     }
@@ -171,15 +171,20 @@ export class FileLoader {
       await this.openMotion(file, asfFiles, { withMusic, mapping: refused.stored, replace, ...extra });
       this.state.report('info', t('rigs:assignedApplied', { file: file.name, count: Object.keys(refused.stored.parts).length }));
     } else if (refused) {
-      await this.assignMarkers(file, refused.labels, { withMusic, asfFiles });
+      await this.assignMarkers(file, refused.labels, { withMusic, asfFiles, guess: refused.guess });
     }
   }
 
-  /** Markers without usable names: the dialog lists the 33 body markers, each to be given one of the file's. */
-  assignMarkers(file, labels, { withMusic, asfFiles }) {
+  /**
+   * Markers without usable names: the dialog lists the 33 body markers, each to be given one of the file's,
+   * starting from the core's guess by their places when it made one (each shown as unsure).
+   */
+  assignMarkers(file, labels, { withMusic, asfFiles, guess }) {
     const signature = rigSignature(labels);
     const parts = bodyModel.markers.map((m) => m.name);
-    const take = { name: file.name.replace(/\.[^.]+$/, ''), fileName: file.name, labels, mapping: { rig: '', parts, sources: [], confidence: [] } };
+    const sources = parts.map((p) => guess?.parts[p] ?? '');
+    const confidence = parts.map((p) => (guess?.parts[p] ? guess.confidence[p] ?? 0 : 0));
+    const take = { name: file.name.replace(/\.[^.]+$/, ''), fileName: file.name, labels, mapping: { rig: '', parts, sources, confidence } };
     const exportDocument = (chosen) => mappingDocument(signature, chosen);
     return openMappingDialog({
       take,

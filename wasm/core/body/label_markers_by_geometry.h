@@ -24,6 +24,9 @@ namespace keypose {
 // trusted files' markers 87 %.
 constexpr double kGeometricAgreed = 0.6;
 constexpr int kGeometricTrusted = 28;
+// A guessed marker's confidence as shown is its agreement times this: below the app's "unsure" line, so the
+// mapping dialog opens to confirm it.
+constexpr double kGeometricGuessShown = 0.75;
 
 struct GeometricLabels {
   std::vector<int> marker;         // kBodyMarkerCount: the take's marker index for each body marker, or -1

@@ -2,11 +2,14 @@
 
 #include <array>
 #include <cctype>
+#include <limits>
 #include <map>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "core/body/body_model.h"
+#include "core/body/foot_forward.h"
 #include "core/body/marker_set_aliases.h"
 
 namespace keypose {
@@ -73,6 +76,10 @@ struct Cluster {
 };
 
 using Vec = Eigen::Vector3d;
+
+// Without a shank cluster the knee is this share of the way from the thigh cluster's centre to the foot's
+// (the rest pose's thigh marker, knee and mid-foot heights: (0.76 − 0.52) / (0.76 − 0.045)).
+constexpr double kKneeWithoutShank = 0.34;
 
 }  // namespace
 
@@ -281,9 +288,90 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
       if (l.name == name) return &l;
     return nullptr;
   };
+  // A foot cluster of three or more markers carries the heel, toe and fifth metatarsal (and the ankle when no
+  // shank cluster gives it): placed by their rest offsets in the frame where the foot is farthest below the
+  // pelvis (standing on it, flat: front by foot_forward from under the shank or thigh cluster, up the
+  // pelvis's),
+  // then moved rigidly with the cluster (the rotation that best carries its markers there, Kabsch).
+  auto add_foot_landmarks = [&](int side, bool ankle) {
+    if (!has(kFoot, side)) return;
+    const Cluster& foot = clusters.at(3 * kFoot + side);
+    if (foot.markers.size() < 3) return;
+    auto marker = [&](int m, Eigen::Index t) {
+      return Vec(take.positions.block<1, 3>(t, 3 * m).transpose().cast<double>());
+    };
+    const int leg = has(kShank, side) ? kShank : kThigh;
+    if (!has(leg, side)) return;
+    const Cluster& above = clusters.at(3 * leg + side);
+    // Standing on the foot: within 3 cm of its lowest below the pelvis; of those frames, the one whose foot
+    // points most along the pelvis's front (a dancer's foot turns out, and back, on the way).
+    auto below = [&](Eigen::Index t) {
+      return (pelvis.centre.row(t) - foot.centre.row(t)).dot(pelvis_axes[t].col(2).transpose());
+    };
+    auto usable = [&](Eigen::Index t) { return foot.valid[t] && above.valid[t] && pelvis_ok[t]; };
+    double lowest = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index t = 0; t < frames; ++t)
+      if (usable(t)) lowest = std::max(lowest, below(t));
+    Eigen::Index t0 = -1;
+    Vec forward = Vec::Zero();
+    double along_pelvis = -2;
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      if (!usable(t) || below(t) < lowest - 0.03) continue;
+      std::vector<Vec> markers;
+      for (int m : foot.markers) markers.push_back(marker(m, t));
+      const Vec f = foot_forward(markers, centre(leg, side, t), pelvis_axes[t].col(2));
+      if (f.norm() < 0.05) continue;
+      if (const double d = f.normalized().dot(pelvis_axes[t].col(1)); d > along_pelvis)
+        along_pelvis = d, forward = f, t0 = t;
+    }
+    if (t0 < 0) return;
+    if (along_pelvis < 0) forward = -forward;  // the leg's cluster stands off the ankle: the pelvis tells
+    const Vec up = pelvis_axes[t0].col(2), c0 = foot.centre.row(t0).transpose();
+    const Eigen::Matrix3d axes = frame_of(forward.normalized().cross(up), up);
+    const auto names = {"ANK", "HEE", "TOE", "MT5"};
+    const std::string s = side_letter[side];
+    const Vec foot_rest = rest_mean({side == kLeft ? "LANK" : "RANK", side == kLeft ? "LHEE" : "RHEE",
+                                     side == kLeft ? "LTOE" : "RTOE", side == kLeft ? "LMT5" : "RMT5"});
+    Eigen::Matrix3Xd reference(3, static_cast<Eigen::Index>(foot.markers.size()));
+    for (std::size_t i = 0; i < foot.markers.size(); ++i)
+      reference.col(static_cast<Eigen::Index>(i)) = marker(foot.markers[i], t0) - c0;
+    for (const char* n : names) {
+      if (std::string(n) == "ANK" && !ankle) continue;
+      const std::string name = s + n;
+      const Vec offset = axes * (rest(name.c_str()) - foot_rest);
+      Landmark& l = add(name, foot.labels + " (foot cluster)");
+      for (Eigen::Index t = 0; t < frames; ++t) {
+        if (!foot.valid[t]) continue;
+        const Vec c = foot.centre.row(t).transpose();
+        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+        for (std::size_t i = 0; i < foot.markers.size(); ++i)
+          h += reference.col(static_cast<Eigen::Index>(i)) * (marker(foot.markers[i], t) - c).transpose();
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+        d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+        const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+        l.position.row(t) = (c + r * offset).transpose();
+        l.valid[t] = 1;
+      }
+    }
+  };
+  // Without a shoulder cluster the shoulders ride on the thorax cluster, by their rest offsets in its frame.
+  auto shoulder_on_thorax = [&](int side) {
+    const std::string name = std::string(side_letter[side]) + "SHO";
+    const Vec trunk_rest = rest_mean({"C7", "CLAV", "STRN", "T10"});
+    Landmark& l = add(name, clusters.at(3 * kThorax).labels + " (thorax cluster)");
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      if (!trunk_ok[t]) continue;
+      l.position.row(t) = (trunk_origin[t] + trunk_axes[t] * (rest(name.c_str()) - trunk_rest)).transpose();
+      l.valid[t] = 1;
+    }
+  };
   for (int side : {kLeft, kRight}) {
     const std::string s = side_letter[side];
-    between("SHO", side, kShoulder, kShoulder, 0);
+    if (has(kShoulder, side))
+      between("SHO", side, kShoulder, kShoulder, 0);
+    else if (has(kThorax) && (has(kUpperArm, side) || has(kHand, side)))
+      shoulder_on_thorax(side);
     if (has(kForearm, side))
       between("ELB", side, kUpperArm, kForearm, 0.5);
     else
@@ -310,16 +398,23 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
       }
     }
     if (side == kLeft) between("THI", side, kThigh, kThigh, 0);
-    between("KNE", side, kThigh, kShank, 0.5);
-    between("ANK", side, kShank, kFoot, 0.75);
+    if (has(kShank, side)) {
+      between("KNE", side, kThigh, kShank, 0.5);
+      between("ANK", side, kShank, kFoot, 0.75);
+    } else {
+      between("KNE", side, kThigh, kFoot, kKneeWithoutShank);
+    }
+    add_foot_landmarks(side, !has(kShank, side));
   }
 
   ClusterLandmarks out;
   out.set = optitrack ? "OptiTrack Skeleton clusters" : "segment marker clusters";
-  out.note = "marker clusters (" + std::to_string(clusters.size()) +
-             " segments): each landmark from its segment cluster's centre, the mean of the cluster's markers "
-             "(rigid on the segment); joints between clusters are estimated (knee midway thigh–shank, ankle "
-             "3/4 shank→foot, elbow 1/4 upper arm→hand), not measured";
+  out.note =
+      "marker clusters (" + std::to_string(clusters.size()) +
+      " segments): each landmark from its segment cluster's centre, the mean of the cluster's markers "
+      "(rigid on the segment); joints between clusters are estimated (knee midway thigh–shank, or a third "
+      "of the way thigh→foot; ankle 3/4 shank→foot, or on the foot cluster with heel and toes; elbow 1/4 "
+      "upper arm→hand; shoulders on the thorax cluster when none of their own), not measured";
   Take& lt = out.take;
   lt.fps = take.fps;
   lt.format = take.format;

@@ -21,10 +21,15 @@
 //   LWRA = LWRB              midway between forearm and hand centres, else the hand's centre
 //   LFIN                     0.08 m beyond the wrist, along elbow → wrist
 //   LTHI                     the left thigh cluster's centre
-//   LKNE                     midway between thigh and shank centres
+//   LSHO (no shoulder cluster) on the thorax cluster, by its rest offset in the trunk frame
+//   LKNE                     midway between thigh and shank centres; without a shank cluster 0.34 of the
+//                            way from the thigh centre to the foot's
 //   LANK                     3/4 of the way from the shank centre to the foot's
-// and the same for R. Heels, toes and whatever the set has no cluster for are left to map_markers_to_body
-// (placed from the body model, said there).
+//   LHEE, LTOE, LMT5 (and LANK without a shank cluster)  on a foot cluster of three or more markers, by
+//                            their rest offsets in the foot's frame where it stands farthest below the
+//                            pelvis, carried rigidly with the cluster
+// and the same for R. Whatever the set has no cluster for is left to map_markers_to_body (placed from the
+// body model, said there).
 #pragma once
 
 #include <string>

@@ -1,13 +1,16 @@
 #include "core/body/prepare_body_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/body/body_model.h"
 #include "core/body/fit_upright_and_scale.h"
+#include "core/body/group_rigid_clusters.h"
 #include "core/body/label_markers_by_geometry.h"
 #include "core/body/landmarks_from_marker_clusters.h"
 #include "core/body/map_joints_to_body.h"
 #include "core/body/map_markers_to_body.h"
+#include "core/body/name_marker_clusters.h"
 #include "core/body/unlabelled_markers_message.h"
 #include "core/signal/fill_gaps.h"
 #include "core/signal/gaussian_smooth.h"
@@ -53,19 +56,53 @@ int assigned_markers(const Take& take) {
   return n;
 }
 
+// A mapping source written with the clusters' names (HEAD1, HEAD2 (head cluster)) in the file's own labels.
+std::string with_file_labels(const std::string& source, const Take& named, const Take& file) {
+  std::string out, word;
+  auto flush = [&]() {
+    const auto it = std::find(named.labels.begin(), named.labels.end(), word);
+    out += it != named.labels.end() && !word.empty() ? file.labels[it - named.labels.begin()] : word;
+    word.clear();
+  };
+  for (char c : source) {
+    if (c == ',' || c == ' ' || c == '(' || c == ')') {
+      flush();
+      out += c;
+    } else {
+      word += c;
+    }
+  }
+  flush();
+  return out;
+}
+
 // Unlabelled markers: labelled by their places on the body as a first guess, shown as unsure (confidence
-// below 1, at most kGuessConfidence) for the user to confirm or fix. A guess that too few frames agree on is
-// not used: the take is refused with `unlabelled`, the way out by hand.
+// below 1, at most kGeometricGuessShown) for the user to confirm or fix. A guess that too few frames agree on
+// is not used: the take is refused with `unlabelled`, the way out by hand.
 Result<BodyMotion> prepare_unlabelled(const Take& take, const PrepareOptions& options, Take* release,
                                       const std::string& unlabelled) {
-  constexpr double kGuessConfidence = 0.75;  // below the app's "unsure" line: the mapping dialog opens
   auto guess = label_markers_by_geometry(take);
-  if (!guess) return make_error(ErrorCode::kNotEnoughData, unlabelled);
-  const int agreed = guess->agreed;
-  if (agreed < kGeometricTrusted)
-    return make_error(ErrorCode::kNotEnoughData,
-                      unlabelled + " (labelling them by their places on the body was too unsure: " +
-                          std::to_string(agreed) + " of 33 body markers agreed)");
+  const int agreed = guess ? guess->agreed : 0;
+  if (agreed < kGeometricTrusted) {
+    // Not at the body markers' places: perhaps rigid clusters, one per segment (active-marker systems).
+    auto named = name_marker_clusters(take, group_rigid_clusters(take));
+    auto clusters =
+        named ? landmarks_from_marker_clusters(named->take) : Result<ClusterLandmarks>(named.error());
+    if (!clusters)
+      return make_error(
+          ErrorCode::kNotEnoughData,
+          unlabelled +
+              " (labelling them by their places on the body was too unsure: " + std::to_string(agreed) +
+              " of 33 body markers agreed; as segment clusters: " + clusters.error().message + ")");
+    clusters->take.mapping_override = take.mapping_override;
+    clusters->set = "unlabelled marker clusters (a guess)";
+    for (std::string& source : clusters->sources) source = with_file_labels(source, named->take, take);
+    auto motion = prepare_markers(clusters->take, take, options, release, &*clusters);
+    if (!motion) return motion;
+    for (double& c : motion->mapping.confidence) c = std::min(c, kGeometricGuessShown);
+    motion->warnings.insert(motion->warnings.begin(), named->note);
+    return motion;
+  }
   Take labelled = take;
   labelled.mapping_override.parts = geometric_label_parts(*guess, take);
   auto motion = prepare_markers(labelled, take, options, release, nullptr);
@@ -73,7 +110,7 @@ Result<BodyMotion> prepare_unlabelled(const Take& take, const PrepareOptions& op
   BodyMapping& mapping = motion->mapping;
   mapping.rig = "markers labelled by their places (a guess)";
   for (int b = 0; b < kBodyMarkerCount && b < static_cast<int>(mapping.confidence.size()); ++b)
-    if (guess->marker[b] >= 0) mapping.confidence[b] = kGuessConfidence * guess->confidence[b];
+    if (guess->marker[b] >= 0) mapping.confidence[b] = kGeometricGuessShown * guess->confidence[b];
   motion->warnings.insert(motion->warnings.begin(),
                           "the markers are unlabelled: " + std::to_string(agreed) +
                               " of 33 body markers were labelled by their places on the body (a guess over " +

@@ -8,7 +8,10 @@
 /** A failure: the code is one of error-codes.js, the message says what and where. */
 export interface CoreFailure {
   ok: false;
-  error: { code: string; message: string; labels?: string[] };  // labels: the file's, when a take was refused
+  // labels: the file's, when a take was refused; guess: for unlabelled markers, body marker → label by their
+  // places with each one's confidence as the mapping shows a guess (below the unsure line), too unsure to open
+  // the take by
+  error: { code: string; message: string; labels?: string[]; guess?: MarkerGuess };
 }
 /** A binding's answer: its result with ok: true, or a failure. */
 export type Outcome<T> = ({ ok: true } & T) | CoreFailure;
@@ -401,3 +404,9 @@ export interface CoreRequest<T extends CoreMessageType = CoreMessageType> {
 export type CoreReply<T extends CoreMessageType = CoreMessageType> =
   | { id: number; ok: true; result: { ok: true } & CoreCalls[T]['result'] }
   | ({ id: number } & CoreFailure);
+
+/** A first guess of unlabelled markers' body markers, to start assigning them by hand. */
+export interface MarkerGuess {
+  parts: Record<string, string>;
+  confidence: Record<string, number>;
+}

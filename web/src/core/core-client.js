@@ -34,7 +34,7 @@ export class CoreClient {
     const call = this.pending.get(message.id);
     if (!call) return;
     this.pending.delete(message.id);
-    if ('error' in message) call.reject(new CoreError(message.error.code, message.error.message, message.error.labels));
+    if ('error' in message) call.reject(new CoreError(message.error.code, message.error.message, message.error.labels, message.error.guess));
     else call.resolve(message.result);
   }
 

@@ -12,12 +12,16 @@ export const ErrorCode = Object.freeze({
   ABORTED: 'aborted',
 });
 
-/** An Error carrying the core's {code, message} (and the file's labels when a take was refused). */
+/**
+ * An Error carrying the core's {code, message} (and, when a take was refused, the file's labels and for
+ * unlabelled markers the core's guess of their body markers).
+ */
 export class CoreError extends Error {
-  constructor(code, message, labels = undefined) {
+  constructor(code, message, labels = undefined, guess = undefined) {
     super(message);
     this.name = 'CoreError';
     this.code = code;
     this.labels = labels;
+    this.guess = guess;
   }
 }

@@ -41,7 +41,11 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
     const select = el('select', { name: part });
     const partName = t(`studio:bodyPart.${part.replaceAll(' ', '_')}`, { defaultValue: part });
     select.setAttribute('aria-label', partName);
-    select.append(el('option', { value: '', textContent: t('studio:mapping.none') }));
+    // A part made from several of the file's markers (a segment cluster's centre) has no one label: the empty
+    // choice keeps it and says what it is made from.
+    const source = mapping.sources[i] ?? '';
+    const derived = source !== '' && !take.labels.includes(source);
+    select.append(el('option', { value: '', textContent: derived ? source : t('studio:mapping.none'), translate: !derived }));
     for (const label of take.labels) select.append(el('option', { value: label, textContent: label, translate: false }));
     select.value = mapping.sources[i] ?? '';
     selects.set(part, select);
