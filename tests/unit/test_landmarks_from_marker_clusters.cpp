@@ -3,6 +3,7 @@
 // from the clusters' geometry whatever way the performer faces, and partial sets say what they lack.
 #include "core/body/landmarks_from_marker_clusters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -128,6 +129,34 @@ TEST(LandmarksFromMarkerClusters, ALowerBodyGaitClusterSetMapsItsLegsAndCannotBe
   for (const auto& a : body->mapping.analyses_unavailable) unavailable += a + "; ";
   EXPECT_NE(unavailable.find("normalisation by the trunk"), std::string::npos) << unavailable;
   EXPECT_NE(unavailable.find("arm energy"), std::string::npos) << unavailable;
+}
+
+TEST(LandmarksFromMarkerClusters, AThreeMarkerFootClusterCarriesHeelAndToeAheadOfItWhicheverWayTheBodyFaces) {
+  // A triangle on the shoe whose highest marker is at its front (as Eb015's RFT2): the heel-to-toe way comes
+  // from under the shank, signed by the pelvis's front.
+  std::vector<std::pair<std::string, Vec>> m = optitrack_markers();
+  for (int side : {-1, 1}) {
+    const std::string s = side < 0 ? "L" : "R";
+    m.erase(
+        std::remove_if(m.begin(), m.end(), [&](const auto& p) { return p.first.rfind(s + "Foot", 0) == 0; }),
+        m.end());
+    m.push_back({s + "Foot1", Vec(side * 0.13, 0.10, 0.04)});
+    m.push_back({s + "Foot2", Vec(side * 0.11, 0.09, 0.09)});
+    m.push_back({s + "Foot3", Vec(side * 0.10, 0.03, 0.04)});
+  }
+  auto c = landmarks_from_marker_clusters(cluster_take(m, "Skeleton_"));
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 2, Vec::UnitZ()).toRotationMatrix();
+  for (int frame : {0, 1}) {
+    auto local = [&](const std::string& n) {
+      const Vec p = landmark(*c, n, frame);
+      return frame == 0 ? p : Vec(turn.transpose() * (p - Vec(2, 1, 0)));
+    };
+    for (const std::string s : {"L", "R"}) {
+      EXPECT_GT(local(s + "TOE").y(), local(s + "HEE").y() + 0.15) << s << " frame " << frame;
+      EXPECT_LT(local(s + "HEE").z(), 0.15) << s << " frame " << frame;
+    }
+  }
 }
 
 TEST(LandmarksFromMarkerClusters, RefusesLabelsThatAreNoClusterSetAndClustersWithoutAPelvis) {
