@@ -136,7 +136,7 @@ test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-bod
   const takes = await page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({
     rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), height: t.mapping.heightM, unavailable: t.mapping.analysesUnavailable.join('; '),
   })));
-  expect(takes[0]).toMatchObject({ rig: 'OptiTrack Skeleton clusters', found: 27 });
+  expect(takes[0]).toMatchObject({ rig: 'OptiTrack Skeleton clusters', found: 33 });
   expect(takes[1]).toMatchObject({ rig: 'segment marker clusters', found: 15 });
   expect(takes[2]).toMatchObject({ rig: 'unlabelled marker clusters (a guess)', found: 33 });
   expect(takes[1].unavailable).toContain('normalisation by the trunk');
@@ -147,7 +147,7 @@ test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-bod
   expect(rows[2]).toContain('65.05 fps');  // PhoeniX's rate, as 29.97 fps is said
   expect(rows.slice(0, 2).join(' ')).not.toMatch(/\d\.\d\d fps/);
   const messages = await page.evaluate(() => window.keyposeStudio.state.messages.map((m) => window.keyposeStudio.messageText(m.text)));
-  expect(messages.some((m) => /^mocap36\.c3d: C3D, rig recognised as OptiTrack Skeleton clusters, 27\/33 body markers, \d\.\d\d m tall/.test(m))).toBe(true);
+  expect(messages.some((m) => /^mocap36\.c3d: C3D, rig recognised as OptiTrack Skeleton clusters, 33\/33 body markers, \d\.\d\d m tall/.test(m))).toBe(true);
   // One line per file: the partial set says what is missing and what cannot run in its summary.
   const eb = messages.filter((m) => m.startsWith('Eb015pi.c3d:'));
   expect(eb).toHaveLength(1);

@@ -97,13 +97,22 @@ TEST(LandmarksFromMarkerClusters, ReadsOptiTrackSkeletonClustersWithTheirSidesWh
   }
 }
 
-TEST(LandmarksFromMarkerClusters, AFullClusterSetOpensUprightAndSaysTheFeetAreNotMeasured) {
+TEST(LandmarksFromMarkerClusters, AFullClusterSetOpensUprightWithHeelsAndToesFromItsTwoMarkerFootClusters) {
   auto body = prepare_body_motion(cluster_take(optitrack_markers(), "Skeleton_"));
   ASSERT_TRUE(body.ok()) << body.error().message;
   EXPECT_EQ(body->mapping.rig, "OptiTrack Skeleton clusters");
-  EXPECT_EQ(static_cast<int>(body->found.sum()), 27);  // all but the heels and toes
-  ASSERT_EQ(body->mapping.analyses_unavailable.size(), 1u);
-  EXPECT_NE(body->mapping.analyses_unavailable[0].find("foot direction"), std::string::npos);
+  EXPECT_EQ(static_cast<int>(body->found.sum()), 33);  // heels, toes and MT5 from the foot clusters too
+  EXPECT_TRUE(body->mapping.analyses_unavailable.empty());
+  const int ltoe = body_model().index_of("LTOE"), lhee = body_model().index_of("LHEE");
+  EXPECT_NE(body->mapping.sources[ltoe].find("foot cluster"), std::string::npos)
+      << body->mapping.sources[ltoe];
+  for (int f = 0; f < body->positions.rows();
+       ++f)  // the toe ahead of the heel as the body faces (+y, then −x)
+    EXPECT_GT((body->positions.block<1, 3>(f, 3 * ltoe) - body->positions.block<1, 3>(f, 3 * lhee))
+                  .cast<double>()
+                  .dot(f == 0 ? Eigen::RowVector3d(0, 1, 0) : Eigen::RowVector3d(-1, 0, 0)),
+              0.1)
+        << "frame " << f;
   EXPECT_NE(body->warnings[0].find("marker clusters"), std::string::npos);
   const int lknee = body_model().index_of("LKNE");
   EXPECT_NE(body->mapping.sources[lknee].find("thigh"), std::string::npos) << body->mapping.sources[lknee];
@@ -124,7 +133,7 @@ TEST(LandmarksFromMarkerClusters, ALowerBodyGaitClusterSetMapsItsLegsAndCannotBe
   auto body = prepare_body_motion(cluster_take(legs, ""));
   ASSERT_TRUE(body.ok()) << body.error().message;
   EXPECT_EQ(body->mapping.rig, "segment marker clusters");
-  EXPECT_EQ(static_cast<int>(body->found.sum()), 9);  // 4 waist, LTHI, knees, ankles
+  EXPECT_EQ(static_cast<int>(body->found.sum()), 15);  // 4 waist, LTHI, knees, ankles, heels, toes, MT5
   std::string unavailable;
   for (const auto& a : body->mapping.analyses_unavailable) unavailable += a + "; ";
   EXPECT_NE(unavailable.find("normalisation by the trunk"), std::string::npos) << unavailable;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -288,7 +289,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
       if (l.name == name) return &l;
     return nullptr;
   };
-  // A foot cluster of three or more markers carries the heel, toe and fifth metatarsal (and the ankle when no
+  // A foot cluster of two or more markers carries the heel, toe and fifth metatarsal (and the ankle when no
   // shank cluster gives it): placed by their rest offsets in the frame where the foot is farthest below the
   // pelvis (standing on it, flat: front by foot_forward from under the shank or thigh cluster, up the
   // pelvis's),
@@ -296,7 +297,7 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
   auto add_foot_landmarks = [&](int side, bool ankle) {
     if (!has(kFoot, side)) return;
     const Cluster& foot = clusters.at(3 * kFoot + side);
-    if (foot.markers.size() < 3) return;
+    if (foot.markers.size() < 2) return;
     auto marker = [&](int m, Eigen::Index t) {
       return Vec(take.positions.block<1, 3>(t, 3 * m).transpose().cast<double>());
     };
@@ -335,22 +336,40 @@ Result<ClusterLandmarks> landmarks_from_marker_clusters(const Take& take) {
     Eigen::Matrix3Xd reference(3, static_cast<Eigen::Index>(foot.markers.size()));
     for (std::size_t i = 0; i < foot.markers.size(); ++i)
       reference.col(static_cast<Eigen::Index>(i)) = marker(foot.markers[i], t0) - c0;
+    // Two markers fix the foot's long axis only: about it, the foot turns with the pelvis's up.
+    auto two_marker_frame = [&](Eigen::Index t) {
+      const Vec along = marker(foot.markers[1], t) - marker(foot.markers[0], t);
+      return frame_of(along.cross(pelvis_axes[t].col(2)), pelvis_axes[t].col(2));
+    };
+    const Eigen::Matrix3d frame0 = two_marker_frame(t0);
+    // The foot's turn from t0 to t: the rotation that best carries its markers there (Kabsch), or with two
+    // markers the turn of their frame.
+    auto turn_at = [&](Eigen::Index t) -> std::optional<Eigen::Matrix3d> {
+      if (!foot.valid[t]) return std::nullopt;
+      if (foot.markers.size() == 2) {
+        if (!pelvis_ok[t]) return std::nullopt;
+        const Eigen::Matrix3d r = two_marker_frame(t) * frame0.transpose();
+        return r.allFinite() ? std::optional<Eigen::Matrix3d>(r) : std::nullopt;
+      }
+      const Vec c = foot.centre.row(t).transpose();
+      Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+      for (std::size_t i = 0; i < foot.markers.size(); ++i)
+        h += reference.col(static_cast<Eigen::Index>(i)) * (marker(foot.markers[i], t) - c).transpose();
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+      d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
+      return Eigen::Matrix3d(svd.matrixV() * d * svd.matrixU().transpose());
+    };
+    std::vector<std::optional<Eigen::Matrix3d>> turns(frames);
+    for (Eigen::Index t = 0; t < frames; ++t) turns[t] = turn_at(t);
     for (const char* n : names) {
       if (std::string(n) == "ANK" && !ankle) continue;
       const std::string name = s + n;
       const Vec offset = axes * (rest(name.c_str()) - foot_rest);
       Landmark& l = add(name, foot.labels + " (foot cluster)");
       for (Eigen::Index t = 0; t < frames; ++t) {
-        if (!foot.valid[t]) continue;
-        const Vec c = foot.centre.row(t).transpose();
-        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-        for (std::size_t i = 0; i < foot.markers.size(); ++i)
-          h += reference.col(static_cast<Eigen::Index>(i)) * (marker(foot.markers[i], t) - c).transpose();
-        Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-        d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-        const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
-        l.position.row(t) = (c + r * offset).transpose();
+        if (!turns[t]) continue;
+        l.position.row(t) = (foot.centre.row(t).transpose() + *turns[t] * offset).transpose();
         l.valid[t] = 1;
       }
     }

@@ -25,9 +25,10 @@
 //   LKNE                     midway between thigh and shank centres; without a shank cluster 0.34 of the
 //                            way from the thigh centre to the foot's
 //   LANK                     3/4 of the way from the shank centre to the foot's
-//   LHEE, LTOE, LMT5 (and LANK without a shank cluster)  on a foot cluster of three or more markers, by
-//                            their rest offsets in the foot's frame where it stands farthest below the
-//                            pelvis, carried rigidly with the cluster
+//   LHEE, LTOE, LMT5 (and LANK without a shank cluster)  on a foot cluster of two or more markers, by
+//                            their rest offsets in the foot's frame where it stands under the pelvis, carried
+//                            rigidly with the cluster (two markers: about their axis the foot turns with the
+//                            pelvis's up)
 // and the same for R. Whatever the set has no cluster for is left to map_markers_to_body (placed from the
 // body model, said there).
 #pragma once
