@@ -5,7 +5,8 @@
 // what it shows (bind_low_dim_model.cpp).
 //
 // args = {takes: [{positions: Float32Array #frames·99, fps, keyposeFrames: Int32Array ascending,
-//                  cycle?: {start, end}, name?}], dims: Int32Array, approach: 1|2}
+//                  cycle?: {start, end}, excerptKeyposes?: N (no cycle: keypose_excerpt), name?}],
+//         dims: Int32Array, approach: 1|2}
 // result = {ok, dims: Int32Array (as used: each clipped to maxDims), maxDims, variance: {keypose, uniform},
 //   takes: [{cycle: {start, end, period, score}, fps, keyposeFrames, uniformFrames, original,
 //            keypose: [Float32Array per dims], uniform: [...], endEffectorError: {keypose, uniform},

@@ -48,6 +48,12 @@ std::string read_take(const val& t, const std::string& function_name, int index,
       return named + ".cycle must be {start, end} in whole frames";
     out.cycle = CycleRange{cycle["start"].as<int>(), cycle["end"].as<int>()};
   }
+  const val excerpt = t["excerptKeyposes"];
+  if (!excerpt.isUndefined() && !excerpt.isNull()) {
+    if (!is_integer(excerpt) || excerpt.as<int>() < 2)
+      return named + ".excerptKeyposes must be a whole number >= 2";
+    out.excerpt_keyposes = excerpt.as<int>();
+  }
   return "";
 }
 

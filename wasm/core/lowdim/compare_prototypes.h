@@ -22,6 +22,7 @@ struct LowDimTake {
   MatrixRX positions;               // #frames by 3·33, body-model order, metres, Z up
   std::vector<int> keypose_frames;  // increasing
   std::optional<CycleRange> cycle;  // a user-marked cycle; otherwise find_cycle picks one
+  int excerpt_keyposes = 0;         // > 0 without a cycle: keypose_excerpt of this many keyposes instead
 };
 
 struct LowDimOptions {

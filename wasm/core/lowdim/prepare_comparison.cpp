@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/body/body_model.h"
+#include "core/lowdim/keypose_excerpt.h"
 #include "core/lowdim/sample_poses.h"
 
 namespace keypose {
@@ -40,6 +41,9 @@ Result<TakeComparison> prepare_take(const LowDimTake& take, const LowDimOptions&
                                                          std::to_string(out.cycle.end_frame) +
                                                          " is not within the take's " +
                                                          std::to_string(take.positions.rows()) + " frames");
+  } else if (take.excerpt_keyposes > 0) {
+    out.cycle =
+        keypose_excerpt(take.keypose_frames, static_cast<int>(take.positions.rows()), take.excerpt_keyposes);
   } else {
     auto cycles = find_cycle(take.positions, take.keypose_frames, options.cycle);
     if (!cycles) return cycles.error();

@@ -179,6 +179,7 @@ export interface LowDimTakeArgs {
   fps: number;
   keyposeFrames: Int32Array;  // ascending
   cycle?: { start: number; end: number };
+  excerptKeyposes?: number;  // without a cycle: from the first keypose to this many-th (the core's keypose_excerpt)
   name?: string;
 }
 

@@ -11,7 +11,7 @@ import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
 import { openStudyTake } from './study-take-loader.js';
-import { stimulusCycle } from './study-stimuli.js';
+import { STIMULUS_KEYPOSES } from './study-stimuli.js';
 
 const el = (tag, props = {}, children = []) => {
   const e = document.createElement(tag);
@@ -88,7 +88,7 @@ async function stimuliOfTakes(core, study, takes) {
   if (!chosen.every((t) => t.positions)) return null;
   const lowDim = await core.call(CoreMessage.LOW_DIM, {
     takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames),
-      cycle: stimulusCycle(t.positions, t.keyposeFrames) })),
+      excerptKeyposes: STIMULUS_KEYPOSES })),
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);

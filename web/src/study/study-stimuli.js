@@ -16,22 +16,13 @@ async function fetchBytes(url) {
 
 const baseName = (path) => path.split('/').pop();
 
-/** How many keyposes a file take's stimulus spans (the demo's cycles have 8; a trial should stay short). */
-export const STIMULUS_KEYPOSES = 5;
-
 /**
- * The excerpt a file take is shown as: from its first keypose to its STIMULUS_KEYPOSES-th (the whole take when it
- * has fewer than two). A researcher's take need not repeat (find_cycle refuses a "cycle" that does not), so the
- * study names its excerpt instead of searching for one; the designer and every participant's browser use this
- * same rule, so the stimuli they rebuild agree.
- * @param {Float32Array} positions body positions (#frames·33·3)
- * @param {ArrayLike<number>} keyposeFrames
+ * How many keyposes a file take's stimulus spans (the demo's cycles have 8; a trial should stay short): the
+ * core's keypose_excerpt, from the first keypose to this many-th. A researcher's take need not repeat (find_cycle
+ * refuses a "cycle" that does not), so the study names its excerpt instead of searching for one; the designer and
+ * every participant's browser ask the core for the same excerpt, so the stimuli they rebuild agree.
  */
-export function stimulusCycle(positions, keyposeFrames) {
-  const frames = Array.from(keyposeFrames).sort((a, b) => a - b);
-  if (frames.length < 2) return { start: 0, end: positions.length / 99 - 1 };
-  return { start: frames[0], end: frames[Math.min(STIMULUS_KEYPOSES, frames.length) - 1] };
-}
+export const STIMULUS_KEYPOSES = 5;
 
 /** The demo's performers with keyposes found on its beats. */
 async function demoTakes(core, config, chosen, onProgress) {
@@ -72,7 +63,7 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
     const last = Math.max(...frames);
     if (last >= take.frameCount) throw new Error(t('study:errors.keyposeBeyondTake', { file: entry.file, last, frames: take.frameCount }));
     takes.push({ positions: take.positions, fps: take.fps, keyposeFrames: Int32Array.from(frames), name: entry.name,
-      cycle: stimulusCycle(take.positions, frames) });
+      excerptKeyposes: STIMULUS_KEYPOSES });
   }
   return { performers, list, takes };
 }
