@@ -75,6 +75,25 @@ test('a take without music shows keyposes from its own motion, labelled so', asy
   });
   expect(shown).toEqual({ source: 'motion', music: null, curve: 'studio:timeline.motionEnergy' });  // the lane's legend, by key
   await expect(page.locator('#beat-info')).toContainText('from the motion (no music)');
+  // A dance that seldom stops gets few energy keyposes: the user is told once, and pointed to the optimal selection.
+  const counts = await page.evaluate(() => {
+    const s = window.keyposeStudio.state, take = s.takes[0];
+    return { keyposes: s.keyposes.get(take.id).keyposes.length, beats: s.beatsFor(take).times.filter((t) => t <= take.durationS).length };
+  });
+  const hint = page.locator('#status').getByText('seldom comes to a stop');
+  if (counts.beats >= 8 && counts.keyposes * 4 < counts.beats) {
+    await expect(hint).toHaveCount(1);
+    await page.locator('#keypose-method-select').selectOption('optimal');
+    await page.locator('#keypose-count').fill(String(Math.round(counts.beats / 4)));
+    await page.locator('#keypose-count').dispatchEvent('change');
+    await expect.poll(() => page.evaluate(() => {
+      const s = window.keyposeStudio.state;
+      return s.keyposes.get(s.takes[0].id)?.keyposes.length ?? 0;
+    }), { timeout: 60_000 }).toBeGreaterThan(counts.keyposes);
+  } else {
+    await expect(hint).toHaveCount(0);
+  }
+  console.log(`gangnam: ${counts.keyposes} energy keyposes over ${counts.beats} beats`);
 });
 
 test('a rig with a joint renamed beyond recognition is fixed by hand, and a reload remembers the fix', async ({ page }) => {

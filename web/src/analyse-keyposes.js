@@ -7,6 +7,10 @@ import { errorMessage } from './ui/error-message.js';
 import { message } from './ui/message-text.js';
 
 const SETTLE_MS = 60;  // slider moves closer together than this are one request
+// Fewer energy keyposes than one per this many beats: the dance seldom stops (a flowing dance, a walk), which is
+// what the energy method looks for; the user is told once per take that the optimal selection summarises it.
+const BEATS_PER_KEYPOSE_HINT = 4;
+const MIN_BEATS_FOR_HINT = 8;
 
 /**
  * @param {import('./app-state.js').AppState} state
@@ -15,6 +19,15 @@ const SETTLE_MS = 60;  // slider moves closer together than this are one request
 export function keepKeyposesCurrent(state, core) {
   let generation = 0;
   let timer = null;
+  const hinted = new Set();  // take ids told about the optimal selection
+  const hintIfFew = (take, beatTimes, keyposes) => {
+    if (state.keyposeOptions.method !== 'energy' || hinted.has(take.id)) return;
+    const beats = beatTimes.filter((t) => t <= take.durationS).length;
+    if (beats < MIN_BEATS_FOR_HINT || keyposes.length * BEATS_PER_KEYPOSE_HINT >= beats) return;
+    hinted.add(take.id);
+    const perFourBeats = Math.max(2, Math.round(beats / BEATS_PER_KEYPOSE_HINT));
+    state.report('info', message('keyposes:fewKeyposes', { take: take.name, count: keyposes.length, beats, perFourBeats }));
+  };
   const run = async () => {
     const mine = ++generation;
     const takes = [...state.takes].sort((p, q) => Number(q.id === state.selectedTakeId) - Number(p.id === state.selectedTakeId));
@@ -33,6 +46,7 @@ export function keepKeyposesCurrent(state, core) {
           { transfer: [positions.buffer, beatTimes.buffer] });
         if (mine !== generation) return;
         state.setKeyposes(take.id, result);
+        hintIfFew(take, beats.times, result.keyposes);
       } catch (error) {
         if (mine !== generation) return;
         state.report('error', message('keyposes:extractFailed', { take: take.name, error: errorMessage(error) }));
