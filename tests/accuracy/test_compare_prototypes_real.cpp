@@ -115,7 +115,8 @@ std::vector<LowDimTake> dance_with_melody(char type, const std::vector<int>& ids
       cycle = CycleRange{static_cast<int>(std::lround(cycle->start_frame * frames_per_beat)),
                          static_cast<int>(std::lround(cycle->end_frame * frames_per_beat))};
     const BeatGrid grid = even_beats(0, frames_per_beat / kMelodyFps, beats);
-    takes.push_back({name, motion->positions, keypose_frames_of(*motion, grid, method), cycle});
+    takes.push_back(
+        {name, motion->positions.cast<double>(), keypose_frames_of(*motion, grid, method), cycle});
   }
   return takes;
 }
@@ -185,7 +186,7 @@ std::vector<LowDimTake> choreonet_figure(const std::string& figure,
                   start, end);
       continue;
     }
-    takes.push_back({clip.file + ":" + clip.tag, motion.positions, keyposes, cycle});
+    takes.push_back({clip.file + ":" + clip.tag, motion.positions.cast<double>(), keyposes, cycle});
   }
   return takes;
 }
@@ -213,7 +214,7 @@ std::vector<LowDimTake> cmu_salsa(KeyposeMethod method = KeyposeMethod::kEnergy)
       lead_beats = *beats;
     }
     // The whole take as the cycle: find_cycle finds no repeat in it (its best period scores near 1).
-    takes.push_back({std::string(subject) + "_12", motion->positions,
+    takes.push_back({std::string(subject) + "_12", motion->positions.cast<double>(),
                      keypose_frames_of(*motion, *lead_beats, method),
                      CycleRange{0, static_cast<int>(motion->positions.rows())}});
   }

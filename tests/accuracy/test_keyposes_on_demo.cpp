@@ -122,7 +122,7 @@ TEST(KeyposesOnDemo, StillPosesAreOneKeypose) {
       unmerged_min = std::min(unmerged_min, count);
       unmerged_max = std::max(unmerged_max, count);
       const auto& truth = dance->truth.performers[p].keypose_times_s;
-      const MatrixRX& x = motion->positions;
+      const MatrixRX x = motion->positions.cast<double>();
       auto motion_between = [&](int a, int b) {
         double largest = 0;
         for (int t = a; t <= b; ++t) largest = std::max(largest, (x.row(t) - x.row(a)).squaredNorm() / 33);

@@ -55,7 +55,7 @@ TEST(RecognizeOnChoreoNet, RepeatedFigureTaskAccuracyPin) {
       EXPECT_TRUE(take.ok()) << i.file;
       auto motion = prepare_body_motion(*take);
       EXPECT_TRUE(motion.ok()) << i.file;
-      found = motions.emplace(i.file, motion->positions).first;
+      found = motions.emplace(i.file, motion->positions.cast<double>()).first;
     }
     auto v = style_vector(found->second, i.start, i.end - 1);
     EXPECT_TRUE(v.ok()) << i.file << " " << v.error().message;

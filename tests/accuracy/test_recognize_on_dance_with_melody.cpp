@@ -58,7 +58,7 @@ std::map<std::string, Sequence> read_sequences(char type) {
     auto motion = prepare_body_motion(*take);
     EXPECT_TRUE(motion.ok()) << name << ": " << motion.error().message;
     if (!motion.ok()) continue;
-    Sequence sequence{motion->positions, {}};
+    Sequence sequence{motion->positions.cast<double>(), {}};
     const auto& movements = dance.at("movements");
     const auto& durations = dance.at("durations");
     int total_beats = 0;

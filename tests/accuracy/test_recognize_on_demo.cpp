@@ -211,7 +211,7 @@ TEST(RecognizeOnDemo, KnownComponentsFromExtractedKeyposesPin) {
     ASSERT_FALSE(frames.empty());
     // The first extracted keypose should be the dance's first (truth frame within 6 frames, 0.1 s).
     EXPECT_NEAR(frames.front(), truth.front(), 6) << "performer " << p;
-    takes.push_back({motion->positions, frames, testing::demo_person(static_cast<int>(p))});
+    takes.push_back({motion->positions.cast<double>(), frames, testing::demo_person(static_cast<int>(p))});
   }
   auto r = recognize_takes(takes);
   ASSERT_TRUE(r.ok()) << r.error().message;

@@ -311,7 +311,7 @@ std::vector<LowDimTake> demo_low_dim_takes(benchmark::State& state, double fps) 
       return {};
     }
     takes.push_back({dance->performers[p].subject,
-                     std::move(motion->positions),
+                     motion->positions.cast<double>(),
                      dance->truth.performers[p].keypose_frames,
                      {}});
   }

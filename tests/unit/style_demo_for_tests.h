@@ -28,8 +28,8 @@ inline std::vector<StyleTake> demo_style_takes(const SynthOptions& synth = {}) {
     auto motion = prepare_body_motion(dance->performers[p]);
     EXPECT_TRUE(motion.ok());
     if (!motion) continue;
-    out.push_back(
-        {motion->positions, dance->truth.performers[p].keypose_frames, demo_person(static_cast<int>(p))});
+    out.push_back({motion->positions.cast<double>(), dance->truth.performers[p].keypose_frames,
+                   demo_person(static_cast<int>(p))});
   }
   return out;
 }

@@ -19,9 +19,15 @@ BodyMotion make_motion(int frames, double fps, Move move) {
   motion.positions.resize(frames, 3 * kBodyMarkerCount);
   for (int f = 0; f < frames; ++f)
     for (int m = 0; m < kBodyMarkerCount; ++m)
-      motion.positions.block<1, 3>(f, 3 * m) = move(f / fps, m).transpose();
+      motion.positions.block<1, 3>(f, 3 * m) = move(f / fps, m).transpose().template cast<float>();
   return motion;
 }
+
+// The positions are a body motion's floats: a coordinate near 1 m rounds by up to 6e-8 m, so a central
+// difference at 100–120 fps is off by up to ~7e-6 m/s per coordinate. Summed over 33 markers (and through the
+// body frame, made of the same rounded markers), an energy that is exact in double stays within this of its
+// value (measured: at most 2.5e-5 m/s, in the body frame of the turn).
+constexpr double kFloatEnergy = 1e-4;  // m/s
 
 Eigen::Vector3d rest(int m) {
   return body_model().markers[static_cast<size_t>(m)].rest;
@@ -51,11 +57,11 @@ TEST(ComputeEnergy, TranslationShowsInGlobalNotLocal) {
   ASSERT_TRUE(uniform.ok() && sum.ok() && mass.ok());
   for (size_t t = 0; t < 60; ++t) {
     // Every marker moves at |v|: 33·|v| with unit weights either way; the mass weights add up to 1.
-    EXPECT_NEAR(uniform->global[t], 33 * v.norm(), 1e-9);
-    EXPECT_NEAR(sum->global[t], 33 * v.norm(), 1e-9);
-    EXPECT_NEAR(mass->global[t], v.norm(), 1e-9);
-    EXPECT_NEAR(uniform->local[t], 0, 1e-9);
-    EXPECT_NEAR(sum->local[t], 0, 1e-9);
+    EXPECT_NEAR(uniform->global[t], 33 * v.norm(), kFloatEnergy);
+    EXPECT_NEAR(sum->global[t], 33 * v.norm(), kFloatEnergy);
+    EXPECT_NEAR(mass->global[t], v.norm(), kFloatEnergy);
+    EXPECT_NEAR(uniform->local[t], 0, kFloatEnergy);
+    EXPECT_NEAR(sum->local[t], 0, kFloatEnergy);
   }
 }
 
@@ -71,7 +77,8 @@ TEST(ComputeEnergy, RotationInPlaceShowsInGlobalNotLocal) {
   ASSERT_TRUE(e.ok());
   auto smoothed = compute_energy(motion);
   ASSERT_TRUE(smoothed.ok());
-  EXPECT_NEAR(smoothed->global[40], e->global[40], 1e-9);  // far from the ends a constant stays constant
+  // Far from the ends a constant stays constant.
+  EXPECT_NEAR(smoothed->global[40], e->global[40], kFloatEnergy);
   // Expected: Σ ω · (horizontal distance of the marker from the axis); central differences of a circle
   // shorten the chord by sin(ωΔt)/(ωΔt).
   double expected = 0;
@@ -79,8 +86,8 @@ TEST(ComputeEnergy, RotationInPlaceShowsInGlobalNotLocal) {
   const double dt = 1.0 / 120;
   expected *= std::sin(omega * dt) / (omega * dt);
   for (size_t t = 1; t + 1 < 80; ++t) {
-    EXPECT_NEAR(e->global[t], expected, 1e-6);
-    EXPECT_NEAR(e->local[t], 0, 1e-9);
+    EXPECT_NEAR(e->global[t], expected, kFloatEnergy);
+    EXPECT_NEAR(e->local[t], 0, kFloatEnergy);
   }
   EXPECT_GT(expected, 1.0);
 }
@@ -99,8 +106,8 @@ TEST(ComputeEnergy, NormOfSumCancelsOppositeLimbsButSumOfNormsDoesNot) {
   auto sum = compute_energy(motion, {EnergyWeights::kUniform, EnergyFormula::kNormOfSum});
   auto norms = compute_energy(motion, {EnergyWeights::kUniform, EnergyFormula::kSumOfNorms});
   ASSERT_TRUE(sum.ok() && norms.ok());
-  EXPECT_NEAR(sum->global[20], 0, 1e-9);
-  EXPECT_NEAR(norms->global[20], 0.8, 1e-9);
+  EXPECT_NEAR(sum->global[20], 0, kFloatEnergy);
+  EXPECT_NEAR(norms->global[20], 0.8, kFloatEnergy);
   EXPECT_NEAR(norms->local[20], 0.8, 1e-6);  // the waist and trunk do not move: the body frame stays put
 }
 
@@ -120,18 +127,18 @@ TEST(ComputeEnergy, MassWeightsFollowTheBodyModel) {
 TEST(ComputeEnergy, RejectsBadInput) {
   BodyMotion motion;
   motion.fps = 120;
-  motion.positions = MatrixRX::Zero(10, 12);
+  motion.positions = MatrixRXf::Zero(10, 12);
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kInvalidArgument);
-  motion.positions = MatrixRX::Zero(1, 99);
+  motion.positions = MatrixRXf::Zero(1, 99);
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kEmptyInput);
-  motion.positions = MatrixRX::Zero(10, 99);
+  motion.positions = MatrixRXf::Zero(10, 99);
   motion.fps = 0;
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kInvalidArgument);
   motion.fps = 120;
   EnergyOptions negative;
   negative.smooth_sigma_s = -0.1;
   EXPECT_EQ(compute_energy(motion, negative).error().code, ErrorCode::kInvalidArgument);
-  motion.positions(3, 7) = std::nan("");
+  motion.positions(3, 7) = std::nanf("");
   EXPECT_EQ(compute_energy(motion).error().code, ErrorCode::kInvalidArgument);
 }
 

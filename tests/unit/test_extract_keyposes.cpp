@@ -63,7 +63,7 @@ BodyMotion dance(double seconds, bool spin, double freeze_s = 1e9) {
       } else {
         p.x() += 0.4 * s;
       }
-      motion.positions.block<1, 3>(f, 3 * m) = p.transpose();
+      motion.positions.block<1, 3>(f, 3 * m) = p.transpose().cast<float>();
     }
   }
   return motion;
@@ -97,9 +97,12 @@ TEST(ExtractKeyposes, StepsThatStopOnTheBeatAreGlobalKeyposes) {
     EXPECT_NEAR(k->keyposes[j].time_s, beats.times_s[j], 1.5 / kFps);
     EXPECT_EQ(k->keyposes[j].source, KeyposeSource::kGlobal);
   }
-  // A pure translation: nothing moves in the body frame, which is one long hold (scaled energy ~0).
-  for (const Candidate& c : k->local_candidates) EXPECT_LT(c.energy, 1e-6);
-  EXPECT_LT(*std::max_element(k->energy.local.begin(), k->energy.local.end()), 1e-9);
+  // A pure translation: nothing moves in the body frame beyond the float rounding of the positions (a few
+  // metres from the origin a coordinate rounds by ~1e-7 m, ~1e-5 m/s per marker at 120 fps), below what the
+  // candidates treat as motionless: the local curve is one long hold, scaled by that floor, not by its noise.
+  const CandidateOptions local = KeyposeOptions{}.local;
+  EXPECT_LT(*std::max_element(k->energy.local.begin(), k->energy.local.end()), local.still_below);
+  EXPECT_EQ(k->local_unit, local.still_below / local.scale_level);
   EXPECT_EQ(k->energy.global.size(), k->energy.local.size());
 }
 
@@ -177,7 +180,7 @@ TEST(ExtractKeyposes, NoBeatsNoKeyposesAndErrorsPassOn) {
   EXPECT_EQ(k->energy.global.size(), 240u);
   BodyMotion bad;
   bad.fps = 120;
-  bad.positions = MatrixRX::Zero(10, 6);
+  bad.positions = MatrixRXf::Zero(10, 6);
   EXPECT_EQ(extract_keyposes(bad, beats_every_period(2)).error().code, ErrorCode::kInvalidArgument);
 }
 

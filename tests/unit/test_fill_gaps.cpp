@@ -8,8 +8,8 @@ namespace keypose {
 namespace {
 
 TEST(FillGaps, InterpolatesLinearlyInsideAndHoldsAtTheEnds) {
-  MatrixRX p(6, 3);
-  for (int t = 0; t < 6; ++t) p.row(t) << t, 2.0 * t, -t;
+  MatrixRXf p(6, 3);
+  for (int t = 0; t < 6; ++t) p.row(t) << t, 2.0f * t, -t;
   ValidityRX valid(6, 1);
   valid << 0, 1, 0, 0, 1, 0;
   p.row(0).setConstant(99);  // invalid samples hold garbage
@@ -17,7 +17,7 @@ TEST(FillGaps, InterpolatesLinearlyInsideAndHoldsAtTheEnds) {
   p.row(3).setConstant(99);
   p.row(5).setConstant(99);
   const FilledPositions f = fill_gaps(p, valid);
-  MatrixRX expected(6, 3);
+  MatrixRXf expected(6, 3);
   expected << 1, 2, -1, 1, 2, -1, 2, 4, -2, 3, 6, -3, 4, 8, -4, 4, 8, -4;
   EXPECT_EIGEN_NEAR(f.positions, expected, 1e-12);
   EXPECT_NEAR(f.filled_share, 4.0 / 6.0, 1e-12);
@@ -25,7 +25,7 @@ TEST(FillGaps, InterpolatesLinearlyInsideAndHoldsAtTheEnds) {
 }
 
 TEST(FillGaps, MarkerNeverSeenIsReportedAndLeftAlone) {
-  MatrixRX p = MatrixRX::Constant(3, 6, 5.0);
+  MatrixRXf p = MatrixRXf::Constant(3, 6, 5.0f);
   ValidityRX valid(3, 2);
   valid << 1, 0, 1, 0, 1, 0;
   const FilledPositions f = fill_gaps(p, valid);

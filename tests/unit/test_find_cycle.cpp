@@ -20,7 +20,8 @@ Demo demo(const SynthOptions& o) {
   auto dance = synthesize_dance(o);
   EXPECT_TRUE(dance.ok());
   Demo d{{}, dance->truth};
-  for (const Take& take : dance->performers) d.positions.push_back(prepare_body_motion(take)->positions);
+  for (const Take& take : dance->performers)
+    d.positions.push_back(prepare_body_motion(take)->positions.cast<double>());
   return d;
 }
 

@@ -37,7 +37,8 @@ TEST(InterpolationError, KnownValueInMillimetres) {
 TEST(InterpolationError, RejectsUnusableInput) {
   EXPECT_EQ(interpolation_error(one_marker_x({0}), {0}).error().code, ErrorCode::kEmptyInput);
   EXPECT_EQ(interpolation_error(one_marker_x({0, 1, 2}), {0, 2}).error().code, ErrorCode::kNotEnoughData);
-  EXPECT_EQ(interpolation_error(MatrixRX::Zero(4, 4), {1}).error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(interpolation_error(MatrixRX(MatrixRX::Zero(4, 4)), {1}).error().code,
+            ErrorCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ using testing::read_bytes;
 Eigen::Vector3d marker_at(const BodyMotion& motion, const char* name, Eigen::Index frame) {
   const int m = body_model().index_of(name);
   EXPECT_GE(m, 0) << name;
-  return motion.positions.block<1, 3>(frame, 3 * m).transpose();
+  return motion.positions.block<1, 3>(frame, 3 * m).transpose().cast<double>();
 }
 
 // A standing skeleton in metres, Z up, facing +Y (so the performer's right is +X), in BVH-style names.
@@ -98,7 +98,8 @@ TEST(MapJointsToBody, PlacesVirtualMarkersAtAndAroundTheJoints) {
   EXPECT_LT(marker_at(body, "LTHI", 0).x(), -0.09 - 0.05);
   // Translation moves every marker along.
   for (int m = 0; m < kBodyMarkerCount; ++m) {
-    const Eigen::Vector3d shift = body.positions.block<1, 3>(1, 3 * m) - body.positions.block<1, 3>(0, 3 * m);
+    const Eigen::Vector3d shift =
+        (body.positions.block<1, 3>(1, 3 * m) - body.positions.block<1, 3>(0, 3 * m)).cast<double>();
     EXPECT_EIGEN_NEAR(shift, Eigen::Vector3d(1, 0, 0), kFloatTakeM);
   }
   // The body frame of these markers: RSHO to the right (+x), STRN in front of T10.
@@ -203,9 +204,9 @@ void check_real_body(const BodyMotion& body, const std::string& family_hint, boo
   for (Eigen::Index t = 0; t < body.positions.rows(); ++t) {
     double head = -INFINITY, feet = INFINITY;
     for (const char* n : {"LFHD", "RFHD", "LBHD", "RBHD"})
-      head = std::max(head, body.positions(t, 3 * idx(n) + 2));
+      head = std::max(head, double{body.positions(t, 3 * idx(n) + 2)});
     for (const char* n : {"LHEE", "RHEE", "LTOE", "RTOE", "LMT5", "RMT5", "LANK", "RANK"})
-      feet = std::min(feet, body.positions(t, 3 * idx(n) + 2));
+      feet = std::min(feet, double{body.positions(t, 3 * idx(n) + 2)});
     heights.push_back(head - feet);
     lowest = std::min(lowest, feet);
     rsho_x.push_back(local(t, 3 * idx("RSHO")));

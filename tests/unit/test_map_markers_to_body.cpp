@@ -45,7 +45,8 @@ TEST(MapMarkersToBody, CopiesPresentMarkersAndSynthesisesMissingOnesFromTheRestP
   EXPECT_EQ(m.synthesized(0, model.index_of("RFIN")), 1);
   // The rest pose is the reference, so a synthesised marker lands where the rest pose has it.
   for (int b = 0; b < kBodyMarkerCount; ++b)
-    EXPECT_LT((m.positions.block<1, 3>(1, 3 * b).transpose() - model.markers[b].rest).norm(), kFloatTakeM)
+    EXPECT_LT((m.positions.block<1, 3>(1, 3 * b).transpose().cast<double>() - model.markers[b].rest).norm(),
+              kFloatTakeM)
         << model.markers[b].name;
   ASSERT_EQ(m.warnings.size(), 1u);
   EXPECT_NE(m.warnings[0].find("RFIN"), std::string::npos);

@@ -9,7 +9,8 @@ namespace {
 
 // Four markers; the hand (marker 0) moves between held poses: still 0..99, up 100..149, held 150..299 (a
 // freeze), down 300..349, still 350..449, sideways 450..499, still to the end (599).
-MatrixRX holds_and_moves(double jitter_m = 0) {
+// As a body motion's floats.
+MatrixRXf holds_and_moves(double jitter_m = 0) {
   MatrixRX p = MatrixRX::Zero(600, 12);
   for (int t = 0; t < 600; ++t) {
     double z = 0, x = 0;
@@ -22,7 +23,7 @@ MatrixRX holds_and_moves(double jitter_m = 0) {
     for (int m = 1; m < 4; ++m) p(t, 3 * m) = m;
     if (jitter_m > 0) p(t, 4) += jitter_m * ((t * 7919) % 13 - 6) / 6.0;  // one marker's jitter
   }
-  return p;
+  return p.cast<float>();
 }
 
 Keypose at(int frame, int beat) {

@@ -28,15 +28,16 @@ BeatGrid beats_every(double period_s, int count, double first_s = 0) {
 BodyMotion piecewise_linear(int frames, const std::vector<std::pair<int, double>>& corners) {
   BodyMotion m;
   m.fps = kFps;
-  m.positions = MatrixRX::Zero(frames, 6);
+  MatrixRX p = MatrixRX::Zero(frames, 6);
   for (int t = 0; t < frames; ++t) {
     size_t k = 0;
     while (k + 2 < corners.size() && corners[k + 1].first <= t) ++k;
     const auto [a, xa] = corners[k];
     const auto [b, xb] = corners[k + 1];
     const double x = xa + (xb - xa) * (t - a) / static_cast<double>(b - a);
-    m.positions.row(t) << x, 0, 1, 0, -0.5 * x, 1;
+    p.row(t) << x, 0, 1, 0, -0.5 * x, 1;
   }
+  m.positions = p.cast<float>();
   return m;
 }
 
@@ -83,8 +84,9 @@ TEST(OptimalKeyposes, MatchesExhaustiveSearchOverEveryPairOfBeatFrames) {
   std::srand(11);
   BodyMotion m;
   m.fps = kFps;
-  m.positions = MatrixRX::Random(240, 9);
-  for (int t = 1; t < 240; ++t) m.positions.row(t) = 0.9 * m.positions.row(t - 1) + 0.1 * m.positions.row(t);
+  MatrixRX p = MatrixRX::Random(240, 9);
+  for (int t = 1; t < 240; ++t) p.row(t) = 0.9 * p.row(t - 1) + 0.1 * p.row(t);
+  m.positions = p.cast<float>();
   const BeatGrid beats = beats_every(0.4, 6, 0.2);  // frames 20, 60, ..., 220
   OptimalKeyposeOptions o;
   o.count = 2;
@@ -124,7 +126,7 @@ TEST(OptimalKeyposes, RmsAgreesWithTheRebuildThroughTheChosenFrames) {
   std::srand(2);
   BodyMotion m;
   m.fps = kFps;
-  m.positions = MatrixRX::Random(300, 6) * 0.1;
+  m.positions = (MatrixRX::Random(300, 6) * 0.1).cast<float>();
   OptimalKeyposeOptions o;
   o.count = 4;
   auto k = optimal_keyposes(m, beats_every(0.5, 6, 0.25), o);
@@ -136,9 +138,9 @@ TEST(OptimalKeyposes, RmsAgreesWithTheRebuildThroughTheChosenFrames) {
   for (size_t s = 0; s + 1 < anchors.size(); ++s)
     for (int t = anchors[s]; t < anchors[s + 1]; ++t) {
       const double u = static_cast<double>(t - anchors[s]) / (anchors[s + 1] - anchors[s]);
-      squared +=
-          (m.positions.row(t) - ((1 - u) * m.positions.row(anchors[s]) + u * m.positions.row(anchors[s + 1])))
-              .squaredNorm();
+      squared += (m.positions.row(t).cast<double>() - ((1 - u) * m.positions.row(anchors[s]).cast<double>() +
+                                                       u * m.positions.row(anchors[s + 1]).cast<double>()))
+                     .squaredNorm();
     }
   EXPECT_NEAR(k->rms_mm, 1000 * std::sqrt(squared / (300 * 2)), 1e-6);
 }
@@ -157,7 +159,7 @@ TEST(OptimalKeyposes, RejectsWhatItCannotDo) {
   o.budget_mm = 1e-9;  // the corner at 100 is on beat 2, but a budget of nothing with noise is unreachable
   BodyMotion noisy = m;
   std::srand(4);
-  noisy.positions += MatrixRX::Random(301, 6) * 0.01;
+  noisy.positions += (MatrixRX::Random(301, 6) * 0.01).cast<float>();
   auto unreachable = optimal_keyposes(noisy, beats_every(0.5, 6), o);
   ASSERT_FALSE(unreachable.ok());
   EXPECT_EQ(unreachable.error().code, ErrorCode::kNotEnoughData);
@@ -178,9 +180,9 @@ TEST(OptimalKeyposes, ThreeMinutesAt120FpsInUnderASecondOfCpu) {
   BodyMotion m;
   m.fps = 120;
   const int frames = 3 * 60 * 120;
-  m.positions = MatrixRX::Random(frames, 99);
-  for (int t = 1; t < frames; ++t)
-    m.positions.row(t) = 0.97 * m.positions.row(t - 1) + 0.03 * m.positions.row(t);
+  MatrixRX p = MatrixRX::Random(frames, 99);
+  for (int t = 1; t < frames; ++t) p.row(t) = 0.97 * p.row(t - 1) + 0.03 * p.row(t);
+  m.positions = p.cast<float>();
   const BeatGrid beats = beats_every(0.5, 360, 0.25);
   auto timed = [&](const OptimalKeyposeOptions& o, const char* what) {
     const std::clock_t start = std::clock();

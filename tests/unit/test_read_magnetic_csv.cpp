@@ -223,16 +223,17 @@ RoundTrip round_trip(const std::string& path, bool one_frame_offsets) {
   EXPECT_TRUE(body.ok()) << body.error().message;
   if (!body.ok()) return out;
   out.body = *body;
-  const SensorPoses poses = derive_sensor_poses(out.body.positions);
+  const MatrixRX positions = out.body.positions.cast<double>();  // the block model's stages take doubles
+  const SensorPoses poses = derive_sensor_poses(positions);
   EXPECT_EQ(poses.valid.cast<int>().sum(), poses.valid.size());
-  out.height = head_height(out.body.positions, 0);
+  out.height = head_height(positions, 0);
   SensorPoses first;
   first.positions = poses.positions.topRows(1);
   first.euler_deg = poses.euler_deg.topRows(1);
   first.valid = poses.valid.topRows(1);
   const MagneticBlockModel model = one_frame_offsets
-                                       ? measure_block_model(out.body.positions.topRows(1), first, out.height)
-                                       : measure_block_model(out.body.positions, poses, out.height);
+                                       ? measure_block_model(positions.topRows(1), first, out.height)
+                                       : measure_block_model(positions, poses, out.height);
   MagneticCsvWriteOptions o;
   o.tpose_height_m = out.height;
   o.offsets = &model;
@@ -256,9 +257,9 @@ MarkerErrors errors_per_marker(const RoundTrip& rt) {
   for (int f = 0; f < rt.back.frame_count(); ++f)
     for (int b = 0; b < kBodyMarkerCount; ++b) {
       if (!rt.back.valid(f, b)) continue;
-      const double d =
-          (rt.back.positions.block<1, 3>(f, 3 * b).cast<double>() - rt.body.positions.block<1, 3>(f, 3 * b))
-              .norm();
+      const double d = (rt.back.positions.block<1, 3>(f, 3 * b).cast<double>() -
+                        rt.body.positions.block<1, 3>(f, 3 * b).cast<double>())
+                           .norm();
       e.max[b] = std::max(e.max[b], d);
       e.rms[b] += d * d;
       count[b] += 1;

@@ -24,8 +24,10 @@ std::vector<LowDimTake> demo_takes(int performers) {
   for (size_t p = 0; p < dance->performers.size(); ++p) {
     auto motion = prepare_body_motion(dance->performers[p]);
     EXPECT_TRUE(motion.ok());
-    takes.push_back(
-        {dance->performers[p].subject, motion->positions, dance->truth.performers[p].keypose_frames, {}});
+    takes.push_back({dance->performers[p].subject,
+                     motion->positions.cast<double>(),
+                     dance->truth.performers[p].keypose_frames,
+                     {}});
   }
   return takes;
 }

@@ -22,7 +22,7 @@ TEST(SegmentTasks, FindsTheDemoCycleAndMatchesTheTruthsTasks) {
     auto motion = prepare_body_motion(dance->performers[p]);
     ASSERT_TRUE(motion.ok());
     const PerformerTruth& truth = dance->truth.performers[p];
-    auto segments = segment_tasks(motion->positions, truth.keypose_frames);
+    auto segments = segment_tasks(motion->positions.cast<double>(), truth.keypose_frames);
     ASSERT_TRUE(segments.ok()) << segments.error().message;
     ASSERT_EQ(segments->size(), truth.segments.size());
     for (size_t s = 0; s < segments->size(); ++s) {

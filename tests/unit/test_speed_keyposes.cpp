@@ -56,7 +56,7 @@ BodyMotion sway(bool hands) {
           p.z() += 0.2 * std::sin(7 * t);
         }
       }
-      motion.positions.block<1, 3>(f, 3 * m) = p.transpose();
+      motion.positions.block<1, 3>(f, 3 * m) = p.transpose().cast<float>();
     }
   }
   return motion;
@@ -102,7 +102,7 @@ TEST(SpeedKeyposes, TheCentreOfMassStoppingAloneIsNoKeypose) {
 TEST(SpeedKeyposes, RejectsBadInput) {
   BodyMotion m;
   m.fps = 100;
-  m.positions = MatrixRX::Zero(2, 99);
+  m.positions = MatrixRXf::Zero(2, 99);
   EXPECT_EQ(speed_keyposes(m, beats()).error().code, ErrorCode::kEmptyInput);
   SpeedKeyposeOptions o;
   o.min_speed = 0;

@@ -31,6 +31,10 @@ bool all_finite(const MatrixRX& m) {
   return m.allFinite();
 }
 
+bool all_finite(const MatrixRXf& m) {
+  return m.allFinite();
+}
+
 // A clear error has a message; a result is checked by the caller.
 template <typename T>
 void expect_clear_error_or(const Result<T>& r, const char* what) {
@@ -39,7 +43,7 @@ void expect_clear_error_or(const Result<T>& r, const char* what) {
 
 BodyMotion motion_of(const MatrixRX& positions, double fps = 120) {
   BodyMotion m;
-  m.positions = positions;
+  m.positions = positions.cast<float>();
   m.fps = fps;
   m.found.setOnes(1, kBodyMarkerCount);
   m.synthesized.setZero(1, kBodyMarkerCount);
@@ -89,7 +93,7 @@ TEST(StageProperties, RandomFiniteMotionGivesFiniteEnergyKeyposesBeatsAndNormali
       EXPECT_TRUE(all_finite(beats->times_s));
       EXPECT_TRUE(std::isfinite(beats->tempo_bpm));
     }
-    auto normalized = normalize_motion(m.positions);
+    auto normalized = normalize_motion(m.positions.cast<double>());
     ASSERT_TRUE(normalized.ok()) << normalized.error().message;
     EXPECT_TRUE(all_finite(*normalized));
   }
@@ -105,7 +109,7 @@ TEST(StageProperties, EmptyAndOneFrameMotionGiveAClearErrorOrAFiniteResult) {
     expect_clear_error_or(keyposes, "extract_keyposes");
     auto speed = speed_keyposes(m, beats_every(0.5, 2));
     expect_clear_error_or(speed, "speed_keyposes");
-    auto normalized = normalize_motion(m.positions);
+    auto normalized = normalize_motion(m.positions.cast<double>());
     expect_clear_error_or(normalized, "normalize_motion");
     if (normalized) EXPECT_TRUE(all_finite(*normalized));
   }

@@ -22,7 +22,7 @@ MatrixRX demo_positions() {
   EXPECT_TRUE(dance.ok());
   auto motion = prepare_body_motion(dance->performers[0]);
   EXPECT_TRUE(motion.ok());
-  return motion->positions;
+  return motion->positions.cast<double>();
 }
 
 TEST(StyleVector, EndsAreTheNormalisedEndFramesAndMiddleInterpolates) {

@@ -320,7 +320,7 @@ TEST(SynthesizeDance, PerformersDifferInBodyTimingAndPath) {
 
 TEST(SynthesizeDance, PerformersTravelAndTurnSoGlobalAndBodyFramesDiffer) {
   const Take& t = default_dance().performers[2];
-  const BodyFrames frames = body_frames(t.positions.cast<double>());
+  const BodyFrames frames = body_frames(t.positions);
   const int last = t.frame_count() - 1;
   const Eigen::Vector3d start = frames.origin.row(0).transpose(), end = frames.origin.row(last).transpose();
   EXPECT_GT((end - start).norm(), 2.0);  // about 4 m along a 2.5 m circle

@@ -25,9 +25,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
 BodyMotion two_frames() {
   BodyMotion m;
   m.fps = 50;
-  m.positions = MatrixRX::Zero(2, 3 * kBodyMarkerCount);
-  for (int c = 0; c < 3 * kBodyMarkerCount; ++c) m.positions(1, c) = 0.001 * c;
-  m.positions(0, 5) = -1.25;  // RFHD z in frame 0
+  m.positions = MatrixRXf::Zero(2, 3 * kBodyMarkerCount);
+  for (int c = 0; c < 3 * kBodyMarkerCount; ++c) m.positions(1, c) = 0.001f * c;
+  m.positions(0, 5) = -1.25f;  // RFHD z in frame 0
   m.positions(1, 3 * kBodyMarkerCount - 1) = NAN;
   return m;
 }

@@ -111,9 +111,9 @@ Result<std::vector<StyleTake>> takes_from_js(const val& takes) {
     if (present(take["person"]) && !take["person"].isString())
       return make_error(ErrorCode::kInvalidArgument, where + ".person must be a string");
     if (present(take["person"])) s.person = take["person"].as<std::string>();
-    auto motion = body_motion_from_js(take["positions"], take["fps"], where);
-    if (!motion) return motion.error();
-    s.positions = std::move(motion->positions);
+    auto positions = body_positions_from_js(take["positions"], take["fps"], where);
+    if (!positions) return positions.error();
+    s.positions = std::move(*positions);
     const val frames = take["keyposeFrames"];
     if (!is_typed_array(frames, "Int32Array") && !val::global("Array").call<bool>("isArray", frames))
       return make_error(ErrorCode::kInvalidArgument,

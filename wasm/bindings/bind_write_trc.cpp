@@ -14,7 +14,7 @@ val write_trc_js(const val& positions, const val& fps) {
   if (!motion) return error_object(motion.error());
   Take take;
   take.fps = motion->fps;
-  take.positions = motion->positions.cast<float>();  // from a Float32Array: exact
+  take.positions = std::move(motion->positions);  // floats from the Float32Array
   for (const BodyMarker& m : body_model().markers) take.labels.push_back(m.name);
   take.format = "trc";
   take.subject = "low-dimensional-motion";

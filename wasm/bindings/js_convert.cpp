@@ -197,8 +197,11 @@ OptionReader& OptionReader::numbers(const char* name, std::vector<double>& targe
   return *this;
 }
 
-Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
-                                       const std::string& function_name) {
+namespace {
+
+// The number of frames in body positions from JS (#frames·99 floats), or what is wrong with them.
+Result<Eigen::Index> body_frame_count(const val& positions, const val& fps,
+                                      const std::string& function_name) {
   if (!is_typed_array(positions, "Float32Array"))
     return make_error(ErrorCode::kInvalidArgument,
                       function_name + ": positions must be a Float32Array (#frames·33·3)");
@@ -210,20 +213,40 @@ Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
     return make_error(
         ErrorCode::kInvalidArgument,
         function_name + ": positions must hold whole frames of 33 markers (a multiple of 99 values)");
+  return static_cast<Eigen::Index>(count / kColumns);
+}
+
+}  // namespace
+
+Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
+                                       const std::string& function_name) {
+  const auto frames = body_frame_count(positions, fps, function_name);
+  if (!frames) return frames.error();
   BodyMotion motion;
   motion.fps = fps.as<double>();
-  // Converted in blocks: the heap never holds a Float32 copy of the whole take next to its doubles.
-  motion.positions.resize(static_cast<Eigen::Index>(count / kColumns), kColumns);
+  motion.positions.resize(*frames, 3 * kBodyMarkerCount);
+  val(emscripten::typed_memory_view(static_cast<std::size_t>(motion.positions.size()),
+                                    motion.positions.data()))
+      .call<void>("set", positions);
+  motion.found.setOnes(1, kBodyMarkerCount);
+  motion.synthesized.setZero(1, kBodyMarkerCount);
+  return motion;
+}
+
+Result<MatrixRX> body_positions_from_js(const val& positions, const val& fps,
+                                        const std::string& function_name) {
+  const auto frames = body_frame_count(positions, fps, function_name);
+  if (!frames) return frames.error();
+  MatrixRX out(*frames, 3 * kBodyMarkerCount);
+  const std::size_t count = static_cast<std::size_t>(out.size());
   std::vector<float> block(std::min(count, kCopyBlock));
   for (std::size_t at = 0; at < count; at += kCopyBlock) {
     const std::size_t n = std::min(kCopyBlock, count - at);
     val(emscripten::typed_memory_view(n, block.data()))
         .call<void>("set", positions.call<val>("subarray", at, at + n));
-    std::copy(block.begin(), block.begin() + n, motion.positions.data() + at);
+    std::copy(block.begin(), block.begin() + n, out.data() + at);
   }
-  motion.found.setOnes(1, kBodyMarkerCount);
-  motion.synthesized.setZero(1, kBodyMarkerCount);
-  return motion;
+  return out;
 }
 
 val beat_grid_object(const BeatGrid& beats) {
@@ -254,7 +277,8 @@ val meter_object(const Meter& meter) {
 
 val body_motion_object(const BodyMotion& motion) {
   val out = val::object();
-  out.set("positions", float32_from(motion.positions));
+  out.set("positions",
+          copy_to_js(motion.positions.data(), static_cast<std::size_t>(motion.positions.size())));
   out.set("frameCount", static_cast<int>(motion.positions.rows()));
   out.set("fps", motion.fps);
   out.set("found", copy_to_js(motion.found.data(), static_cast<std::size_t>(motion.found.size())));

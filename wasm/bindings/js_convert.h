@@ -168,10 +168,15 @@ OptionReader& OptionReader::choice(const char* name, E& target,
   return *this;
 }
 
-// Body positions (Float32Array, #frames·99, metres) and a frame rate as a BodyMotion (all markers found), or
-// an invalid_argument error that names `function_name` and what is wrong.
+// Body positions (Float32Array, #frames·99, metres) and a frame rate as a BodyMotion (all markers found;
+// its positions are floats, copied in one piece), or an invalid_argument error that names `function_name`
+// and what is wrong.
 Result<BodyMotion> body_motion_from_js(const val& positions, const val& fps,
                                        const std::string& function_name);
+// The same positions in double for the stages that keep them so (low-dimensional model, style segments),
+// converted in blocks: the heap never holds a float copy of the whole take next to its doubles.
+Result<MatrixRX> body_positions_from_js(const val& positions, const val& fps,
+                                        const std::string& function_name);
 
 val beat_grid_object(const BeatGrid& beats);
 // {beatsPerBar, downbeatPhase, confidence, candidates: [{beatsPerBar, downbeatPhase, contrast}]}

@@ -27,9 +27,9 @@ std::string read_take(const val& t, const std::string& function_name, int index,
   read.text("name", out.name);
   if (!read.ok()) return read.error().message;
   const std::string named = where + " ('" + out.name + "')";
-  auto motion = body_motion_from_js(t["positions"], t["fps"], named);
-  if (!motion) return motion.error().message;
-  out.positions = std::move(motion->positions);
+  auto positions = body_positions_from_js(t["positions"], t["fps"], named);
+  if (!positions) return positions.error().message;
+  out.positions = std::move(*positions);
   if (!out.positions.allFinite()) return named + ".positions contains non-finite values";
   if (!read_ints(t["keyposeFrames"], out.keypose_frames))
     return named + ".keyposeFrames must be an Int32Array of frames";

@@ -37,7 +37,7 @@ std::string base_name(const std::string& path) {
 // The body motion as a Take of the body model's markers, for write_trc.
 Take body_take(const BodyMotion& motion, const std::string& subject) {
   Take take;
-  take.positions = motion.positions.cast<float>();
+  take.positions = motion.positions;
   take.valid = ValidityRX::Ones(motion.positions.rows(), kBodyMarkerCount);
   take.fps = motion.fps;
   for (const BodyMarker& m : body_model().markers) take.labels.push_back(m.name);

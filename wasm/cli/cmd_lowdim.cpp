@@ -77,7 +77,7 @@ Result<LowDimTake> take_from_file(const std::string& path, const std::optional<s
     return make_error(extracted.error().code, path + ": keyposes: " + extracted.error().message);
   LowDimTake out;
   out.name = path;
-  out.positions = std::move(motion->positions);
+  out.positions = motion->positions.cast<double>();  // the model's arithmetic in double
   for (const Keypose& k : extracted->keyposes) out.keypose_frames.push_back(k.frame);
   std::sort(out.keypose_frames.begin(), out.keypose_frames.end());
   out.keypose_frames.erase(std::unique(out.keypose_frames.begin(), out.keypose_frames.end()),
@@ -95,7 +95,7 @@ Result<std::vector<LowDimTake>> synth_takes(int performers) {
   for (size_t p = 0; p < dance->performers.size(); ++p) {
     auto motion = prepare_body_motion(dance->performers[p]);
     if (!motion) return motion.error();
-    takes.push_back({dance->performers[p].subject, std::move(motion->positions),
+    takes.push_back({dance->performers[p].subject, motion->positions.cast<double>(),
                      dance->truth.performers[p].keypose_frames, std::nullopt});
   }
   return takes;

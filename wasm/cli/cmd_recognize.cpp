@@ -82,7 +82,7 @@ Result<std::vector<StyleSegment>> read_spec(const std::string& spec_path,
       if (!take) return take.error();
       auto motion = prepare_body_motion(*take);
       if (!motion) return make_error(motion.error().code, path + ": " + motion.error().message);
-      found = motions.emplace(path, std::move(motion->positions)).first;
+      found = motions.emplace(path, motion->positions.cast<double>()).first;
     }
     auto vector =
         style_vector(found->second, e["start_frame"].get<int>(), e["end_frame"].get<int>(), vector_options);

@@ -13,8 +13,9 @@ namespace keypose {
 
 // Frame-major storage so that one frame is contiguous (and copies straight into a JS Float32Array).
 using MatrixRX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-// The same in float, for takes as read: half the memory, and float resolves 0.1 µm at a metre, far below any
-// capture's noise (the analysis itself runs in double).
+// The same in float, for takes as read and body motions: half the memory, and float resolves 0.1 µm at a
+// metre, far below any capture's noise (the analysis itself runs in double: stages cast a frame or a block at
+// a time, never the whole take).
 using MatrixRXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using ValidityRX = Eigen::Array<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -78,7 +79,7 @@ struct BodyMapping {
 
 // A take mapped onto the 33-marker body model: columns in body-model order.
 struct BodyMotion {
-  MatrixRX positions;      // #frames by 3·33, metres, Z up
+  MatrixRXf positions;     // #frames by 3·33, metres, Z up, float (as a take's)
   ValidityRX found;        // 1 by 33: 1 where the source had (or derived) this marker
   ValidityRX synthesized;  // 1 by 33: 1 where the marker was synthesised from others
   double fps = 0;

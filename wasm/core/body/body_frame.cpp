@@ -8,15 +8,15 @@ namespace keypose {
 
 namespace {
 
-Eigen::Vector3d mean_of(const MatrixRX& p, Eigen::Index frame, const std::vector<int>& markers) {
+template <typename Positions>
+Eigen::Vector3d mean_of(const Positions& p, Eigen::Index frame, const std::vector<int>& markers) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int m : markers) sum += p.block<1, 3>(frame, 3 * m).transpose();
+  for (int m : markers) sum += p.template block<1, 3>(frame, 3 * m).transpose().template cast<double>();
   return sum / static_cast<double>(markers.size());
 }
 
-}  // namespace
-
-BodyFrames body_frames(const MatrixRX& p) {
+template <typename Positions>
+BodyFrames frames_of(const Positions& p) {
   const BodyModel& model = body_model();
   const Eigen::Index n = p.rows();
   BodyFrames out{MatrixRX(n, 3), MatrixRX(n, 9)};
@@ -43,7 +43,8 @@ BodyFrames body_frames(const MatrixRX& p) {
   return out;
 }
 
-MatrixRX to_body_frame(const MatrixRX& p, const BodyFrames& frames) {
+template <typename Positions>
+MatrixRX to_body_frame_of(const Positions& p, const BodyFrames& frames) {
   MatrixRX out(p.rows(), p.cols());
   const Eigen::Index markers = p.cols() / 3;
   for (Eigen::Index t = 0; t < p.rows(); ++t) {
@@ -52,9 +53,26 @@ MatrixRX to_body_frame(const MatrixRX& p, const BodyFrames& frames) {
     const Eigen::Vector3d origin = frames.origin.row(t).transpose();
     for (Eigen::Index m = 0; m < markers; ++m)
       out.block<1, 3>(t, 3 * m) =
-          (axes.transpose() * (p.block<1, 3>(t, 3 * m).transpose() - origin)).transpose();
+          (axes.transpose() * (p.template block<1, 3>(t, 3 * m).transpose().template cast<double>() - origin))
+              .transpose();
   }
   return out;
+}
+
+}  // namespace
+
+BodyFrames body_frames(const MatrixRXf& p) {
+  return frames_of(p);
+}
+BodyFrames body_frames(const MatrixRX& p) {
+  return frames_of(p);
+}
+
+MatrixRX to_body_frame(const MatrixRXf& p, const BodyFrames& frames) {
+  return to_body_frame_of(p, frames);
+}
+MatrixRX to_body_frame(const MatrixRX& p, const BodyFrames& frames) {
+  return to_body_frame_of(p, frames);
 }
 
 }  // namespace keypose

@@ -12,11 +12,14 @@ struct BodyFrames {
                       // coordinates
 };
 
-// body_positions: #frames by 3·33 in body-model order. Degenerate frames (coincident markers) keep the
-// previous frame's axes (the global axes for the first frame).
+// body_positions: #frames by 3·33 in body-model order (a body motion's floats, or doubles). Degenerate frames
+// (coincident markers) keep the previous frame's axes (the global axes for the first frame). The frames are
+// computed in double either way.
+BodyFrames body_frames(const MatrixRXf& body_positions);
 BodyFrames body_frames(const MatrixRX& body_positions);
 
-// Positions expressed in each frame's body-centred system: #frames by 3·#markers.
+// Positions expressed in each frame's body-centred system: #frames by 3·#markers, in double.
+MatrixRX to_body_frame(const MatrixRXf& body_positions, const BodyFrames& frames);
 MatrixRX to_body_frame(const MatrixRX& body_positions, const BodyFrames& frames);
 
 }  // namespace keypose

@@ -50,7 +50,7 @@ void fit_upright_and_scale(BodyMotion& motion, const std::string& source_unit, b
   if (frames == 0 || motion.positions.cols() != 3 * kBodyMarkerCount) return;
   const Eigen::Index step = std::max<Eigen::Index>(1, frames / 500);
   auto at = [&](Eigen::Index t, const char* name) -> Vec {
-    return motion.positions.block<1, 3>(t, 3 * model.index_of(name)).transpose();
+    return motion.positions.block<1, 3>(t, 3 * model.index_of(name)).transpose().cast<double>();
   };
   auto waist = [&](Eigen::Index t) {
     return Vec(0.25 * (at(t, "LFWT") + at(t, "RFWT") + at(t, "LBWT") + at(t, "RBWT")));
@@ -78,7 +78,9 @@ void fit_upright_and_scale(BodyMotion& motion, const std::string& source_unit, b
       for (Eigen::Index t = 0; t < frames; ++t)
         for (int m = 0; m < kBodyMarkerCount; ++m)
           motion.positions.block<1, 3>(t, 3 * m) =
-              (turn * motion.positions.block<1, 3>(t, 3 * m).transpose()).transpose();
+              (turn * motion.positions.block<1, 3>(t, 3 * m).transpose().cast<double>())
+                  .transpose()
+                  .cast<float>();
       motion.mapping.turned_upright = true;
       const char* names[] = {"X", "Y", "Z"};
       motion.warnings.push_back(std::string("the body's up direction is the file's ") +
@@ -140,7 +142,7 @@ void fit_upright_and_scale(BodyMotion& motion, const std::string& source_unit, b
     }
   }
   if (scale != 1) {
-    motion.positions *= scale;
+    motion.positions = (motion.positions.cast<double>() * scale).cast<float>();  // per sample, no copy
     motion.warnings.push_back("size from " + basis + ": " + metres_text(height) + " became " +
                               metres_text(height * scale) + " tall");
   }

@@ -119,7 +119,7 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
 
   BodyMotion out;
   out.fps = take.fps;
-  out.positions = MatrixRX::Zero(frames, 3 * kBodyMarkerCount);
+  out.positions = MatrixRXf::Zero(frames, 3 * kBodyMarkerCount);
   out.found = ValidityRX::Ones(1, kBodyMarkerCount);
   out.synthesized = ValidityRX::Ones(1, kBodyMarkerCount);
   auto mark_not_found = [&](std::initializer_list<const char*> names) {
@@ -152,7 +152,7 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
     };
     auto has = [&](Keypoint k) { return r.column[k] >= 0; };
     auto set = [&](const char* name, const Eigen::Vector3d& p) {
-      out.positions.block<1, 3>(t, 3 * column_of(name)) = p.transpose();
+      out.positions.block<1, 3>(t, 3 * column_of(name)) = p.transpose().cast<float>();
     };
 
     // Pelvis.
@@ -259,8 +259,10 @@ Result<BodyMotion> map_joints_to_body(const Take& take) {
           out.positions.row(g) = out.positions.row(previous);
         else
           out.positions.row(g) =
-              out.positions.row(previous) + (out.positions.row(t) - out.positions.row(previous)) *
-                                                (static_cast<double>(g - previous) / (t - previous));
+              (out.positions.row(previous).cast<double>() +
+               (out.positions.row(t).cast<double>() - out.positions.row(previous).cast<double>()) *
+                   (static_cast<double>(g - previous) / (t - previous)))
+                  .cast<float>();
       }
       previous = t;
     }

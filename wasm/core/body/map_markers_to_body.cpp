@@ -39,16 +39,23 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   MappedMarkers out;
   BodyMotion& motion = out.motion;
   motion.fps = take.fps;
-  motion.positions = MatrixRX::Zero(frames, 3 * kBodyMarkerCount);
+  motion.positions = MatrixRXf::Zero(frames, 3 * kBodyMarkerCount);
   motion.found = ValidityRX::Zero(1, kBodyMarkerCount);
   motion.synthesized = ValidityRX::Zero(1, kBodyMarkerCount);
   out.valid = ValidityRX::Ones(frames, kBodyMarkerCount);
   for (int b = 0; b < kBodyMarkerCount; ++b) {
     if (source[b] < 0) continue;
     motion.found(0, b) = 1;
-    motion.positions.middleCols(3 * b, 3) = take.positions.middleCols(3 * source[b], 3).cast<double>();
+    motion.positions.middleCols(3 * b, 3) = take.positions.middleCols(3 * source[b], 3);
     if (take.valid.rows() == frames) out.valid.col(b) = take.valid.col(source[b]);
   }
+  // Body marker b at frame t, read and written in double (the positions are floats).
+  auto point = [&](Eigen::Index t, int b) -> Eigen::Vector3d {
+    return motion.positions.block<1, 3>(t, 3 * b).transpose().cast<double>();
+  };
+  auto place = [&](Eigen::Index t, int b, const Eigen::Vector3d& p) {
+    motion.positions.block<1, 3>(t, 3 * b) = p.transpose().cast<float>();
+  };
   auto col = [&](const char* name) { return model.index_of(name); };
   auto have = [&](const char* name) { return motion.found(0, col(name)) != 0; };
 
@@ -59,12 +66,9 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
   if (sacrum >= 0 && !have("LBWT") && !have("RBWT") && have("LFWT") && have("RFWT")) {
     for (Eigen::Index t = 0; t < frames; ++t) {
       const Eigen::Vector3d s = take.positions.block<1, 3>(t, 3 * sacrum).transpose().cast<double>();
-      const Eigen::Vector3d across = (motion.positions.block<1, 3>(t, 3 * col("RFWT")) -
-                                      motion.positions.block<1, 3>(t, 3 * col("LFWT")))
-                                         .transpose()
-                                         .normalized();
-      motion.positions.block<1, 3>(t, 3 * col("LBWT")) = (s - 0.045 * across).transpose();
-      motion.positions.block<1, 3>(t, 3 * col("RBWT")) = (s + 0.045 * across).transpose();
+      const Eigen::Vector3d across = (point(t, col("RFWT")) - point(t, col("LFWT"))).normalized();
+      place(t, col("LBWT"), s - 0.045 * across);
+      place(t, col("RBWT"), s + 0.045 * across);
     }
     for (const char* n : {"LBWT", "RBWT"}) {
       motion.found(0, col(n)) = 1;
@@ -88,8 +92,8 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
       const Eigen::Vector3d pb =
           b_label >= 0
               ? Eigen::Vector3d(take.positions.block<1, 3>(t, 3 * b_label).transpose().cast<double>())
-              : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * b_marker).transpose());
-      motion.positions.block<1, 3>(t, 3 * col(name)) = (0.5 * (pa + pb)).transpose();
+              : point(t, b_marker);
+      place(t, col(name), 0.5 * (pa + pb));
       if (take.valid.rows() == frames)
         out.valid(t, col(name)) =
             take.valid(t, a) && (b_label >= 0 ? take.valid(t, b_label) : out.valid(t, b_marker));
@@ -119,9 +123,7 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
     const bool trunk_less = !have("C7") && !have("CLAV");
     const Eigen::Vector3d rest_center = model.rest_center();
     for (Eigen::Index t = 0; t < frames; ++t) {
-      auto p = [&](const char* n) -> Eigen::Vector3d {
-        return motion.positions.block<1, 3>(t, 3 * col(n)).transpose();
-      };
+      auto p = [&](const char* n) { return point(t, col(n)); };
       const Eigen::Vector3d centre = 0.25 * (p("LFWT") + p("RFWT") + p("LBWT") + p("RBWT"));
       const Eigen::Vector3d x = (p("RFWT") - p("LFWT")).normalized();
       Eigen::Vector3d y = 0.5 * (p("LFWT") + p("RFWT") - p("LBWT") - p("RBWT"));
@@ -132,10 +134,9 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
         if (have(n)) continue;
         const char* other = n[0] == 'C' && n[1] == '7' ? "CLAV" : "C7";
         const Eigen::Vector3d& rest = model.markers[col(n)].rest;
-        motion.positions.block<1, 3>(t, 3 * col(n)) =
-            (trunk_less ? centre + axes * (rest - rest_center)
-                        : p(other) + axes * (rest - model.markers[col(other)].rest))
-                .transpose();
+        place(t, col(n),
+              trunk_less ? centre + axes * (rest - rest_center)
+                         : p(other) + axes * (rest - model.markers[col(other)].rest));
       }
     }
     for (const char* n : {"C7", "CLAV"})
@@ -169,11 +170,10 @@ Result<MappedMarkers> map_markers_to_body(const Take& take) {
       for (Eigen::Index t = 0; t < frames; ++t) {
         const Eigen::Matrix3d axes = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
             frames_of_body.rotation.row(t).data());
-        const Eigen::Vector3d parent =
-            marker.parent == kBodyCenter
-                ? Eigen::Vector3d(frames_of_body.origin.row(t).transpose())
-                : Eigen::Vector3d(motion.positions.block<1, 3>(t, 3 * marker.parent).transpose());
-        motion.positions.block<1, 3>(t, 3 * b) = (parent + axes * offset).transpose();
+        const Eigen::Vector3d parent = marker.parent == kBodyCenter
+                                           ? Eigen::Vector3d(frames_of_body.origin.row(t).transpose())
+                                           : point(t, marker.parent);
+        place(t, b, parent + axes * offset);
         out.valid(t, b) = marker.parent == kBodyCenter ? 1 : out.valid(t, marker.parent);
       }
       motion.synthesized(0, b) = 1;

@@ -12,8 +12,9 @@ namespace keypose {
 
 namespace {
 
-// Frames are rows of contiguous doubles (MatrixRX is row-major). row(k) returns frame k's 3·#markers
-// coordinates; raw loops and no whole-take temporaries keep 3 minutes of 120 fps motion within milliseconds.
+// Frames are rows of contiguous coordinates (row-major). row(k) returns frame k's 3·#markers coordinates
+// (the body motion's floats, or body-frame doubles); the differences are taken in double. Raw loops and no
+// whole-take temporaries keep 3 minutes of 120 fps motion within milliseconds.
 template <typename RowFn>
 std::vector<double> energy_of(Eigen::Index n, Eigen::Index markers, double fps, const Eigen::VectorXd& w,
                               EnergyFormula formula, RowFn row) {
@@ -22,12 +23,12 @@ std::vector<double> energy_of(Eigen::Index n, Eigen::Index markers, double fps, 
     const Eigen::Index before = t > 0 ? t - 1 : 0;
     const Eigen::Index after = t + 1 < n ? t + 1 : n - 1;
     const double rate = fps / static_cast<double>(after - before);
-    const double* b = row(after);
-    const double* a = row(before);
+    const auto* b = row(after);
+    const auto* a = row(before);
+    auto d = [&](Eigen::Index c) { return (static_cast<double>(b[c]) - static_cast<double>(a[c])) * rate; };
     double sx = 0, sy = 0, sz = 0, total = 0;
     for (Eigen::Index m = 0; m < markers; ++m) {
-      const double vx = (b[3 * m] - a[3 * m]) * rate, vy = (b[3 * m + 1] - a[3 * m + 1]) * rate,
-                   vz = (b[3 * m + 2] - a[3 * m + 2]) * rate;
+      const double vx = d(3 * m), vy = d(3 * m + 1), vz = d(3 * m + 2);
       if (formula == EnergyFormula::kNormOfSum) {
         sx += w[m] * vx;
         sy += w[m] * vy;
@@ -46,7 +47,7 @@ std::vector<double> energy_of(Eigen::Index n, Eigen::Index markers, double fps, 
 // three transformed frames, which is all the central differences need.
 class BodyFrameRows {
  public:
-  BodyFrameRows(const MatrixRX& p, const BodyFrames& frames) : p_(p), frames_(frames), ring_(3, p.cols()) {}
+  BodyFrameRows(const MatrixRXf& p, const BodyFrames& frames) : p_(p), frames_(frames), ring_(3, p.cols()) {}
 
   const double* operator()(Eigen::Index k) {
     double* q = ring_.data() + (k % 3) * p_.cols();
@@ -54,7 +55,7 @@ class BodyFrameRows {
     held_[k % 3] = k;
     const double* r = frames_.rotation.data() + 9 * k;  // row-major 3x3, columns are the body axes
     const double* o = frames_.origin.data() + 3 * k;
-    const double* in = p_.data() + k * p_.cols();
+    const float* in = p_.data() + k * p_.cols();
     for (Eigen::Index m = 0; m < p_.cols() / 3; ++m) {
       const double dx = in[3 * m] - o[0], dy = in[3 * m + 1] - o[1], dz = in[3 * m + 2] - o[2];
       for (int j = 0; j < 3; ++j) q[3 * m + j] = r[j] * dx + r[3 + j] * dy + r[6 + j] * dz;
@@ -63,7 +64,7 @@ class BodyFrameRows {
   }
 
  private:
-  const MatrixRX& p_;
+  const MatrixRXf& p_;
   const BodyFrames& frames_;
   MatrixRX ring_;
   Eigen::Index held_[3] = {-1, -1, -1};
@@ -80,7 +81,7 @@ std::vector<double> smoothed(std::vector<double> e, double sigma_frames) {
 }  // namespace
 
 Result<EnergyCurves> compute_energy(const BodyMotion& motion, const EnergyOptions& options) {
-  const MatrixRX& p = motion.positions;
+  const MatrixRXf& p = motion.positions;
   if (p.cols() != 3 * kBodyMarkerCount)
     return make_error(
         ErrorCode::kInvalidArgument,
@@ -90,7 +91,7 @@ Result<EnergyCurves> compute_energy(const BodyMotion& motion, const EnergyOption
                       "compute_energy: " + std::to_string(p.rows()) + " frames, need at least 2");
   if (!(motion.fps > 0) || !std::isfinite(motion.fps))
     return make_error(ErrorCode::kInvalidArgument, "compute_energy: the motion has no valid frame rate");
-  if (!std::all_of(p.data(), p.data() + p.size(), [](double v) { return std::isfinite(v); }))
+  if (!std::all_of(p.data(), p.data() + p.size(), [](float v) { return std::isfinite(v); }))
     return make_error(ErrorCode::kInvalidArgument, "compute_energy: positions contain NaN or infinity");
 
   if (!(options.smooth_sigma_s >= 0) || !std::isfinite(options.smooth_sigma_s))

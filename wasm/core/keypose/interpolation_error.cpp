@@ -9,7 +9,9 @@ namespace keypose {
 namespace {
 
 // Mean per-marker distance (metres) between the motion and its piecewise-linear rebuild through anchors.
-double rebuild_error(const MatrixRX& p, const std::vector<int>& anchors) {
+// p: floats (a body motion's) or doubles; the arithmetic in double.
+template <typename Positions>
+double rebuild_error(const Positions& p, const std::vector<int>& anchors) {
   const Eigen::Index markers = p.cols() / 3;
   double total = 0;
   for (size_t k = 0; k + 1 < anchors.size(); ++k) {
@@ -18,19 +20,18 @@ double rebuild_error(const MatrixRX& p, const std::vector<int>& anchors) {
     for (int t = a; t < b; ++t) {
       const double u = static_cast<double>(t - a) / (b - a);
       for (Eigen::Index m = 0; m < markers; ++m) {
-        const Eigen::Vector3d rebuilt =
-            ((1 - u) * p.block<1, 3>(a, 3 * m) + u * p.block<1, 3>(b, 3 * m)).transpose();
-        total += (p.block<1, 3>(t, 3 * m).transpose() - rebuilt).norm();
+        const Eigen::Vector3d rebuilt = ((1 - u) * p.template block<1, 3>(a, 3 * m).template cast<double>() +
+                                         u * p.template block<1, 3>(b, 3 * m).template cast<double>())
+                                            .transpose();
+        total += (p.template block<1, 3>(t, 3 * m).transpose().template cast<double>() - rebuilt).norm();
       }
     }
   }
   return total / static_cast<double>(p.rows() * markers);
 }
 
-}  // namespace
-
-Result<InterpolationError> interpolation_error(const MatrixRX& positions,
-                                               const std::vector<int>& keypose_frames) {
+template <typename Positions>
+Result<InterpolationError> error_of(const Positions& positions, const std::vector<int>& keypose_frames) {
   const int n = static_cast<int>(positions.rows());
   if (n < 2) return make_error(ErrorCode::kEmptyInput, "interpolation_error: fewer than 2 frames");
   if (positions.cols() == 0 || positions.cols() % 3 != 0)
@@ -61,6 +62,18 @@ Result<InterpolationError> interpolation_error(const MatrixRX& positions,
   out.keypose_mm = 1000 * rebuild_error(positions, anchors);
   out.uniform_mm = 1000 * rebuild_error(positions, uniform);
   return out;
+}
+
+}  // namespace
+
+Result<InterpolationError> interpolation_error(const MatrixRX& positions,
+                                               const std::vector<int>& keypose_frames) {
+  return error_of(positions, keypose_frames);
+}
+
+Result<InterpolationError> interpolation_error(const MatrixRXf& positions,
+                                               const std::vector<int>& keypose_frames) {
+  return error_of(positions, keypose_frames);
 }
 
 }  // namespace keypose

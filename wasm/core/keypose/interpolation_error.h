@@ -14,11 +14,14 @@ struct InterpolationError {
   double uniform_mm = 0;  // the same for evenly spaced poses
 };
 
-// positions: #frames by 3·#markers, metres. The motion is rebuilt by linear interpolation between the poses
-// at keypose_frames, and separately between pose_count evenly spaced frames; both rebuilds also keep the
-// first and last frame (so the ends are not extrapolated) and are scored over every frame. Frames outside
-// the take, or repeated, are ignored. kEmptyInput for fewer than 2 frames, kNotEnoughData for no keyposes.
+// positions: #frames by 3·#markers, metres (a body motion's floats, or doubles; the errors in double). The
+// motion is rebuilt by linear interpolation between the poses at keypose_frames, and separately between
+// pose_count evenly spaced frames; both rebuilds also keep the first and last frame (so the ends are not
+// extrapolated) and are scored over every frame. Frames outside the take, or repeated, are ignored.
+// kEmptyInput for fewer than 2 frames, kNotEnoughData for no keyposes.
 Result<InterpolationError> interpolation_error(const MatrixRX& positions,
+                                               const std::vector<int>& keypose_frames);
+Result<InterpolationError> interpolation_error(const MatrixRXf& positions,
                                                const std::vector<int>& keypose_frames);
 
 }  // namespace keypose

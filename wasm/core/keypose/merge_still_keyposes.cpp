@@ -7,18 +7,19 @@ namespace keypose {
 namespace {
 
 // The largest RMS-over-markers distance from frame `from`'s pose over the frames between from and to.
-double largest_motion(const MatrixRX& p, int from, int to) {
+double largest_motion(const MatrixRXf& p, int from, int to) {
   const int step = to >= from ? 1 : -1;
   const double markers = static_cast<double>(p.cols() / 3);
   double largest = 0;
   for (int t = from; t != to + step; t += step)
-    largest = std::max(largest, (p.row(t) - p.row(from)).squaredNorm() / markers);
+    largest =
+        std::max(largest, (p.row(t).cast<double>() - p.row(from).cast<double>()).squaredNorm() / markers);
   return std::sqrt(largest);
 }
 
 }  // namespace
 
-std::vector<Keypose> merge_still_keyposes(const MatrixRX& positions, const std::vector<Keypose>& keyposes,
+std::vector<Keypose> merge_still_keyposes(const MatrixRXf& positions, const std::vector<Keypose>& keyposes,
                                           double still_m) {
   if (!(still_m > 0) || keyposes.empty() || positions.rows() == 0) return keyposes;
   const int last = static_cast<int>(positions.rows()) - 1;

@@ -177,7 +177,7 @@ std::string mm(double v) {
 
 Result<OptimalKeyposes> optimal_keyposes(const BodyMotion& motion, const BeatGrid& beats,
                                          const OptimalKeyposeOptions& options) {
-  const MatrixRX& p = motion.positions;
+  const MatrixRXf& p = motion.positions;
   const int n = static_cast<int>(p.rows());
   if (p.cols() == 0 || p.cols() % 3 != 0)
     return make_error(

@@ -4,11 +4,20 @@
 
 namespace keypose {
 
-SegmentErrorTable::SegmentErrorTable(const MatrixRX& positions)
-    : centred_(positions.rowwise() - positions.colwise().mean()),
-      sum_(MatrixRX::Zero(positions.rows() + 1, positions.cols())),
-      index_sum_(MatrixRX::Zero(positions.rows() + 1, positions.cols())),
-      square_(static_cast<size_t>(positions.rows() + 1), 0.0) {
+SegmentErrorTable::SegmentErrorTable(const MatrixRX& positions) : centred_(positions) {
+  accumulate();
+}
+
+SegmentErrorTable::SegmentErrorTable(const MatrixRXf& positions) : centred_(positions.cast<double>()) {
+  accumulate();
+}
+
+void SegmentErrorTable::accumulate() {
+  const Eigen::RowVectorXd mean = centred_.colwise().mean();
+  centred_.rowwise() -= mean;
+  sum_ = MatrixRX::Zero(centred_.rows() + 1, centred_.cols());
+  index_sum_ = MatrixRX::Zero(centred_.rows() + 1, centred_.cols());
+  square_.assign(static_cast<size_t>(centred_.rows() + 1), 0.0);
   for (Eigen::Index t = 0; t < centred_.rows(); ++t) {
     sum_.row(t + 1) = sum_.row(t) + centred_.row(t);
     index_sum_.row(t + 1) = index_sum_.row(t) + static_cast<double>(t) * centred_.row(t);

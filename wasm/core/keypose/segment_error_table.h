@@ -14,6 +14,8 @@ class SegmentErrorTable {
   // positions: #frames by #columns (any coordinates; metres for optimal_keyposes). The columns are centred
   // on their mean first (interpolation is affine, so the error does not change) to keep the sums small.
   explicit SegmentErrorTable(const MatrixRX& positions);
+  // A body motion's floats: centred in double (the tables are doubles either way).
+  explicit SegmentErrorTable(const MatrixRXf& positions);
 
   // Σ_{t=a..b} ‖p_t − ((1 − u) p_a + u p_b)‖², u = (t − a)/(b − a): the squared distance summed over the
   // frames a..b and every column, for 0 ≤ a < b < #frames (0 for b ≤ a). The end frames are rebuilt
@@ -23,6 +25,8 @@ class SegmentErrorTable {
   int frames() const { return static_cast<int>(centred_.rows()); }
 
  private:
+  void accumulate();  // centres centred_ (the positions as given) and fills the prefix sums
+
   MatrixRX centred_;            // #frames by #columns
   MatrixRX sum_;                // (#frames + 1) by #columns: row t = Σ_{s<t} p_s
   MatrixRX index_sum_;          // row t = Σ_{s<t} s·p_s

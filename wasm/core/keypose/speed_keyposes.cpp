@@ -23,12 +23,14 @@ std::vector<double> speed_of(const Eigen::MatrixX3d& track, double fps) {
   return s;
 }
 
-Eigen::MatrixX3d mean_track(const MatrixRX& p, const std::vector<int>& markers,
+// p: the body motion's floats or body-frame doubles; the track in double.
+template <typename Positions>
+Eigen::MatrixX3d mean_track(const Positions& p, const std::vector<int>& markers,
                             const std::vector<double>& w) {
   Eigen::MatrixX3d track = Eigen::MatrixX3d::Zero(p.rows(), 3);
   double total = 0;
   for (size_t k = 0; k < markers.size(); ++k) {
-    track += w[k] * p.middleCols<3>(3 * markers[k]);
+    track += w[k] * p.template middleCols<3>(3 * markers[k]).template cast<double>();
     total += w[k];
   }
   return track / total;
@@ -97,7 +99,7 @@ int nearest(const std::vector<int>& frames, double beat_frame, double distance) 
 
 Result<SpeedKeyposes> speed_keyposes(const BodyMotion& motion, const BeatGrid& beats,
                                      const SpeedKeyposeOptions& options) {
-  const MatrixRX& p = motion.positions;
+  const MatrixRXf& p = motion.positions;
   if (p.cols() != 3 * kBodyMarkerCount)
     return make_error(
         ErrorCode::kInvalidArgument,

@@ -5,12 +5,12 @@
 
 namespace keypose {
 
-FilledPositions fill_gaps(MatrixRX positions, const ValidityRX& valid) {
+FilledPositions fill_gaps(MatrixRXf positions, const ValidityRX& valid) {
   assert(valid.rows() == positions.rows() && 3 * valid.cols() == positions.cols());
   const Eigen::Index frames = positions.rows();
   FilledPositions out{std::move(positions), 0.0, {}};
   // Only gap samples are written, and only valid samples are read: filling in place is safe.
-  const MatrixRX& source = out.positions;
+  const MatrixRXf& source = out.positions;
   Eigen::Index filled = 0;
   for (Eigen::Index m = 0; m < valid.cols(); ++m) {
     Eigen::Index previous = -1;  // last valid frame seen
@@ -26,14 +26,15 @@ FilledPositions fill_gaps(MatrixRX positions, const ValidityRX& valid) {
         for (Eigen::Index g = gap_start; g < t; ++g) {
           Eigen::RowVector3d value;
           if (previous < 0) {
-            value = source.block<1, 3>(t, 3 * m);
+            value = source.block<1, 3>(t, 3 * m).cast<double>();
           } else if (t == frames) {
-            value = source.block<1, 3>(previous, 3 * m);
+            value = source.block<1, 3>(previous, 3 * m).cast<double>();
           } else {
             const double a = double(g - previous) / double(t - previous);
-            value = (1 - a) * source.block<1, 3>(previous, 3 * m) + a * source.block<1, 3>(t, 3 * m);
+            value = (1 - a) * source.block<1, 3>(previous, 3 * m).cast<double>() +
+                    a * source.block<1, 3>(t, 3 * m).cast<double>();
           }
-          out.positions.block<1, 3>(g, 3 * m) = value;
+          out.positions.block<1, 3>(g, 3 * m) = value.cast<float>();
           ++filled;
         }
       }

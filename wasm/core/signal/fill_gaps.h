@@ -7,13 +7,14 @@
 namespace keypose {
 
 struct FilledPositions {
-  MatrixRX positions;            // #frames by 3·#markers
+  MatrixRXf positions;           // #frames by 3·#markers
   double filled_share = 0;       // filled samples / all samples
   std::vector<int> never_valid;  // markers with no valid sample at all (left as they were)
 };
 
 // positions: #frames by 3·#markers; valid: #frames by #markers (1 = measured).
 // positions is taken by value: move it in and the gaps are filled in place (no second copy of the take).
-FilledPositions fill_gaps(MatrixRX positions, const ValidityRX& valid);
+// Floats, as a body motion's; the interpolation is computed in double and rounded once.
+FilledPositions fill_gaps(MatrixRXf positions, const ValidityRX& valid);
 
 }  // namespace keypose
