@@ -1,11 +1,11 @@
 // readTake(bytes, fileName, companion) → {ok, take: body motion + file facts}; companion: the ASF's bytes for
 // an AMC (a Uint8Array), else undefined or empty
 //
-// Memory: the file's bytes are released as soon as the take is parsed, the take (floats) moves into the
-// place they left, and a take whose preparation would need more heap than kHeapBudgetBytes is refused with
-// too_large (naming its size) before prepare_body_motion allocates it, so a long take never ends in an
-// out-of-memory abort (tests/wasm/memory.test.mjs measures the peak).
-#include <algorithm>
+// Memory: the file's bytes are released as soon as the take is parsed, the body motion (floats, smaller than
+// the file for any marker take) is then made in the place they left, and a take whose preparation would need
+// more heap than kHeapBudgetBytes is refused with too_large (naming its size) before prepare_body_motion
+// allocates it, so a long take never ends in an out-of-memory abort (tests/wasm/memory.test.mjs measures the
+// peak).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -23,10 +23,10 @@ namespace {
 // Half of the module's 4 GB maximum: the later stages (keyposes, low-dimensional model) need heap too, and a
 // browser tab may fail to grow its memory well before 4 GB.
 constexpr double kHeapBudgetBytes = 2.0 * 1024 * 1024 * 1024;
-// Files above this are refused unread: the bytes and the take's floats are held together, an integer C3D's
-// take is 1.6 times its file (8 bytes a sample become 13) and its body motion twice more, so preparing it
-// could not stay within the budget. A float C3D this big (about 110 minutes of 41 markers at 120 fps) would
-// be refused after reading anyway.
+// Files above this are refused unread: the bytes and the take's floats are held together, and an integer
+// C3D's take is 1.6 times its file (8 bytes a sample become 13) with its body motion (floats) as big again
+// above them, so preparing it could not stay within the budget. (A float C3D this big, about 110 minutes of
+// 41 markers at 120 fps, would need about 1.8 times its size: the limit is kept at a round quarter.)
 constexpr double kMaxFileBytes = kHeapBudgetBytes / 4;
 
 std::string megabytes(double bytes) {
@@ -39,28 +39,15 @@ double take_bytes(const Take& take) {
   return static_cast<double>(take.positions.size()) * sizeof(float) + static_cast<double>(take.valid.size());
 }
 
-// The file's bytes, freed, leave a hole at the bottom of the heap that the body motion (bigger) cannot use,
-// and wasm memory never shrinks: the take's arrays are copied down into that hole when they fit, so that the
-// body grows from where they end instead of above them. True when they moved.
-bool move_into_freed_bytes(Take& take, double file_bytes) {
-  if (take_bytes(take) > file_bytes) return false;  // a copy above the take would only add to the peak
-  MatrixRXf positions = take.positions;
-  take.positions.swap(positions);
-  ValidityRX valid = take.valid;
-  take.valid.swap(valid);
-  return true;
-}
-
-// The heap's high-water mark while prepare_body_motion runs on a take read from file_bytes: the take (floats
-// and validity) above the file's bytes while it is read, then next to the mapped 33-marker positions in
-// doubles with their validity (gaps are filled and smoothed in place, and the take is freed once mapped),
-// above the file's bytes still unless the take moved into their place. Measured: see memory.test.mjs (30
-// minutes at 120 fps with 41 markers).
-double prepare_peak_bytes(const Take& take, double file_bytes, bool moved) {
+// The heap's high-water mark while a take read from file_bytes is prepared: the take (floats and validity)
+// above the file's bytes while it is read; the file's bytes are then freed (wasm memory never shrinks, so
+// they stay a hole in the heap), and the mapped 33-marker positions in floats with their validity (gaps are
+// filled and smoothed in place, and the take is freed once mapped) fill that hole when they fit in it, else
+// grow above the take. Measured: see memory.test.mjs (30 minutes at 120 fps with 41 markers).
+double prepare_peak_bytes(const Take& take, double file_bytes) {
   const double frames = take.frame_count();
-  const double body_bytes = frames * kBodyMarkerCount * (3 * sizeof(double) + 1);
-  if (moved) return take_bytes(take) + std::max(file_bytes, body_bytes);
-  return file_bytes + take_bytes(take) + body_bytes;
+  const double body_bytes = frames * kBodyMarkerCount * (3 * sizeof(float) + 1);
+  return file_bytes + take_bytes(take) + (body_bytes > file_bytes ? body_bytes : 0);
 }
 
 Error too_large(const std::string& what, double needed) {
@@ -127,9 +114,8 @@ val read_take_js(const val& bytes, const val& file_name, const val& companion, c
   auto take = read_take_bytes(bytes, file_name.as<std::string>(), companion);
   if (!take) return error_object(take.error());
   take->mapping_override = mapping_from_js(options);
-  const double file_bytes = byte_length(bytes, companion);
-  const bool moved = move_into_freed_bytes(*take, file_bytes);
-  if (const double needed = prepare_peak_bytes(*take, file_bytes, moved); needed > kHeapBudgetBytes)
+  if (const double needed = prepare_peak_bytes(*take, byte_length(bytes, companion));
+      needed > kHeapBudgetBytes)
     return error_object(too_large("a take of " + std::to_string(take->frame_count()) + " frames × " +
                                       std::to_string(take->marker_count()) + " markers",
                                   needed));
