@@ -5,15 +5,17 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { FPS, FRAMES, MB, MINUTES, freshCore, mb, thirtyMinuteC3d } from './thirty-minute-take.mjs';
 
-// The heap's high-water mark over the decoded input, measured on this machine plus about 10 % (the heap grows
-// in steps of up to 96 MB). readTake's peak is the take in floats next to the larger of the file's bytes
-// (freed once parsed; the take moves into their place) and the mapped body motion in doubles (filled and
-// smoothed in place), about 307 MB, plus the heap's last growth step;
-// extractKeyposes holds the Float32 input, its doubles and the energy stages' arrays. The target is 3x.
-const READ_RATIO_BOUND = 3.8;  // measured 3.43 (348 MB; 5.08 with the take in doubles); the target is 3x
-const KEYPOSE_RATIO_BOUND = 2.2;  // measured 1.99 (202 MB)
+// The heap's high-water mark over the decoded input. readTake's peak is the file's bytes (135 MB) and the take
+// in floats (110 MB with validity), held together while the file is parsed (250 MB, 2.47x, with a 1 % heap
+// growth step); the file's bytes are then freed and the mapped body motion, floats too (88 MB with validity,
+// filled and smoothed in place), is made in their place; the heap's last growth step (emscripten grows it by a
+// fifth) makes 290 MB, 2.86x. Issue 17's target is at most 3x. extractKeyposes holds the Float32 input as the body motion's floats,
+// the body frames in doubles and the energy stages' arrays: measured 1.23x (125 MB), pinned with a margin for
+// the heap's growth steps, so that the pin fails when a change adds a copy of the take.
+const READ_RATIO_TARGET = 3;  // issue 17; measured 2.86 (290 MB; 3.43 with the body motion in doubles, 5.08 with the take too)
+const KEYPOSE_RATIO_PIN = 1.4;  // measured 1.23 (125 MB; 1.99 with the body motion in doubles)
 
-test('a 30-minute 120 fps 41-marker C3D loads with its keyposes, within a measured heap budget', async (t) => {
+test('a 30-minute 120 fps 41-marker C3D is read within 3x its decoded size in wasm heap, and its keyposes extracted within a pinned 1.4x', async (t) => {
   const { file, decodedBytes } = await thirtyMinuteC3d();
   t.diagnostic(`C3D ${mb(file.length)}, decoded input ${mb(decodedBytes)} (${FRAMES} frames x 41 markers)`);
 
@@ -45,11 +47,13 @@ test('a 30-minute 120 fps 41-marker C3D loads with its keyposes, within a measur
 
   const readRatio = readHeap / decodedBytes;
   const keyposeRatio = keyposeHeap / decodedBytes;
-  t.diagnostic(`heap: start ${mb(startHeap)}, readTake peak ${mb(readHeap)} = ${readRatio.toFixed(2)}x decoded, ` +
-    `extractKeyposes peak ${mb(keyposeHeap)} = ${keyposeRatio.toFixed(2)}x decoded (target 3x)`);
-  // Measured ratios with a margin for the heap's growth steps: they fail when a change adds a copy.
-  assert.ok(readRatio < READ_RATIO_BOUND, `readTake heap ${readRatio.toFixed(2)}x the decoded input`);
-  assert.ok(keyposeRatio < KEYPOSE_RATIO_BOUND, `extractKeyposes heap ${keyposeRatio.toFixed(2)}x the decoded input`);
+  t.diagnostic(`heap: start ${mb(startHeap)}, readTake peak ${mb(readHeap)} = ${readRatio.toFixed(2)}x decoded ` +
+    `(target ${READ_RATIO_TARGET}x), extractKeyposes peak ${mb(keyposeHeap)} = ${keyposeRatio.toFixed(2)}x decoded ` +
+    `(pin ${KEYPOSE_RATIO_PIN}x)`);
+  assert.ok(readRatio <= READ_RATIO_TARGET,
+    `readTake heap ${readRatio.toFixed(2)}x the decoded input, above the ${READ_RATIO_TARGET}x target`);
+  assert.ok(keyposeRatio < KEYPOSE_RATIO_PIN,
+    `extractKeyposes heap ${keyposeRatio.toFixed(2)}x the decoded input, above its ${KEYPOSE_RATIO_PIN}x pin`);
 });
 
 test('a motion file too big to read within the heap budget is refused as too_large before it is copied', async () => {
