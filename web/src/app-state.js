@@ -1,5 +1,6 @@
 // The one mutable state of the app. Views subscribe to named change events and never call the worker.
 import defaults from '@shared/defaults.json';
+import { distinctName } from './distinct-name.js';
 
 /** @typedef {{times: Float64Array, confidence: Float64Array, tempoBpm: number, source: string}} BeatGrid */
 
@@ -118,7 +119,9 @@ export class AppState {
     this.emit(StateEvent.BEATS);
   }
 
+  /** Adds a take, its name told apart from the takes' already open (see distinctName). */
   addTake(take) {
+    take.name = distinctName(take.name, this.takes.map((t) => t.name));
     this.setTakes([...this.takes, take]);
   }
 
