@@ -73,7 +73,8 @@ export async function renderOwnerView(container, { config, performers, store, co
   // Redrawn on a language switch (the texts with values); the designer redraws itself.
   const retell = () => {
     heading.firstChild.textContent = `${t('study:owner.label')} · `;
-    summary.replaceChildren(`${t(config.stimuli.source === 'file' ? 'study:owner.takes' : 'study:owner.demoPerformers')}: `, namesShown,
+    // The study this page runs now (what Results and Data are about), not the one being designed.
+    summary.replaceChildren(`${t('study:owner.runningNow')} ${t(config.stimuli.source === 'file' ? 'study:owner.takes' : 'study:owner.demoPerformers')}: `, namesShown,
       ` · ${t('study:owner.summary', { dims: config.dimensions.join(', '), approach: config.approach, source: t(`study:owner.from.${source}`) })}`);
     close.textContent = t('study:owner.back');
   };
