@@ -1,13 +1,17 @@
 // Beat trackers side by side in Debian's Chromium: our wasm trackBeats against essentia.js's
 // BeatTrackerDegara and BeatTrackerMultiFeature on the same annotated audio, in one run. The page decodes each
-// file with Web Audio at 44.1 kHz mono and times every tracker on its main thread; beats are scored here with
-// our mir_eval implementation (scoreBeats from the node build of the same wasm core).
+// file with Web Audio at 44.1 kHz mono once and times every tracker on its main thread on that signal, in
+// interleaved rounds; beats are scored here with our mir_eval implementation (scoreBeats from the node build
+// of the same wasm core). The speed-up per file is essentia's fastest median / ours (median over the rounds);
+// the table gives it for every file, their mean and their minimum against the target (TARGET_SPEEDUP).
 //
 //   node tests/bench/bench-beats-browser.mjs
 //   KEYPOSE_WASM_DIR=build/h2-wasm KEYPOSE_BENCH_PORT=8091 KEYPOSE_DATA=../shared/data node tests/...
+//   KEYPOSE_BENCH_ROUNDS=15 node tests/bench/bench-beats-browser.mjs   (default 9 rounds)
 //
 // Writes build/bench/beats-browser.md and .json and prints the table.
 import fs from 'node:fs';
+import os from 'node:os';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -32,8 +36,12 @@ const FILES = [
   { audio: 'beats/more/tbd_easy_example.flac', beats: 'beats/more/tbd_easy_example.beats' },
   { audio: 'beats/more/fmp_chopin.wav', beats: 'beats/more/fmp_chopin.beats' },
 ];
-// Ours is quick: more runs give a steadier median. MultiFeature takes seconds per file.
-const RUNS = { ours: 7, 'essentia BeatTrackerDegara': 5, 'essentia BeatTrackerMultiFeature': 3 };
+const TRACKERS = ['ours', 'essentia BeatTrackerDegara', 'essentia BeatTrackerMultiFeature'];
+// Interleaved rounds per file (every tracker once per round, after one untimed warm-up call each). Nine keep a
+// run of the six files near two minutes (MultiFeature takes 1-2 s a call).
+const ROUNDS = Number(process.env.KEYPOSE_BENCH_ROUNDS || 9);
+// Issue 17: ours at least this many times faster than essentia's fastest tracker, on every file.
+const TARGET_SPEEDUP = 10;
 
 const LAUNCH_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic', '--mute-audio'];
@@ -70,25 +78,26 @@ function referenceBpm(file, beats) {
 
 const fixed = (x, digits) => (Number.isFinite(x) ? x.toFixed(digits) : '–');
 
-function markdown(rows, meta) {
+function markdown(rows, speeds, meta) {
   const lines = [
     '# Beat trackers in Chromium: ours (wasm) vs essentia.js',
     '',
     `Chromium ${meta.browser}, essentia.js ${meta.essentiaVersion} (npm 0.1.3), keypose core ${meta.coreVersion}, ` +
-      `wasm from \`${path.relative(repo, wasmDir)}\`. Every tracker runs on the page's main thread on the same ` +
-      'mono 44.1 kHz signal (Web Audio decodeAudioData at 44.1 kHz, channels averaged), the trackers taking ' +
-      `turns; times are medians of ${Object.entries(RUNS).map(([k, v]) => `${v} (${k})`).join(', ')} runs, ` +
-      'input conversion and output copy included, scaled to 30 s of audio. ' +
-      'Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo within 4 % (acc1; acc2 also ' +
-      '×2, ×3, ½, ⅓) of 60 / median beat interval. Ratio = this tracker\'s time / essentia\'s fastest on the file.',
+      `wasm from \`${path.relative(repo, wasmDir)}\`, ${meta.cpus} CPUs (load average ${meta.loadBefore} before, ` +
+      `${meta.loadAfter} after). Every tracker runs on the page's main thread on the same ` +
+      'mono 44.1 kHz signal (Web Audio decodeAudioData at 44.1 kHz, channels averaged, once per file), ' +
+      `input conversion and output copy included: per file one untimed warm-up call of each, then ${meta.rounds} ` +
+      'rounds in which each runs once, the order rotating; times are the medians over the rounds, scaled to 30 s ' +
+      'of audio. Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo within 4 % (acc1; acc2 ' +
+      'also ×2, ×3, ½, ⅓) of 60 / median beat interval.',
     '',
-    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s | ratio vs essentia\'s fastest |',
+    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s (median) | min–max ms |',
     '|---|---|---|---|---|---|---|---|---|',
   ];
   for (const r of rows) {
     lines.push(`| ${r.file} | ${r.tracker} | ${fixed(r.fMeasure, 3)} | ${fixed(r.cmlt, 3)} | ${fixed(r.amlt, 3)} | ` +
       `${fixed(r.tempoBpm, 1)} (${fixed(r.referenceBpm, 1)}) | ${r.acc1 ? 'yes' : r.acc2 ? 'multiple' : 'no'} | ` +
-      `${fixed(r.msPer30s, 1)} | ${fixed(r.ratio, 3)} |`);
+      `${fixed(r.msPer30s, 1)} | ${fixed(r.minMs, 1)}–${fixed(r.maxMs, 1)} |`);
   }
   lines.push('');
   const mean = (tracker, key) => {
@@ -96,11 +105,19 @@ function markdown(rows, meta) {
     return v.reduce((a, b) => a + b, 0) / v.length;
   };
   lines.push('| tracker | mean F | mean CMLt | mean AMLt | mean ms for 30 s |', '|---|---|---|---|---|');
-  for (const tracker of Object.keys(RUNS))
+  for (const tracker of TRACKERS)
     lines.push(`| ${tracker} | ${fixed(mean(tracker, 'fMeasure'), 3)} | ${fixed(mean(tracker, 'cmlt'), 3)} | ` +
       `${fixed(mean(tracker, 'amlt'), 3)} | ${fixed(mean(tracker, 'msPer30s'), 1)} |`);
-  lines.push('', `essentia's fastest / ours (mean over files): ${fixed(meta.speedup, 1)}× — ours takes ` +
-    `${fixed(100 / meta.speedup, 1)} % of its time.`, '');
+  lines.push('', `Speed-up per file: essentia's fastest tracker's median time / ours (target ≥ ${TARGET_SPEEDUP}× on ` +
+    'every file).', '', '| file | ours, ms for 30 s | essentia\'s fastest | its ms for 30 s | speed-up |', '|---|---|---|---|---|');
+  for (const s of speeds)
+    lines.push(`| ${s.file} | ${fixed(s.oursMs, 1)} | ${s.fastest.replace('essentia ', '')} | ${fixed(s.fastestMs, 1)} | ` +
+      `${fixed(s.speedup, 1)}× |`);
+  const worst = speeds.reduce((a, b) => (b.speedup < a.speedup ? b : a));
+  const verdict = worst.speedup >= TARGET_SPEEDUP ? `every file meets the ${TARGET_SPEEDUP}× target`
+    : `BELOW the ${TARGET_SPEEDUP}× target`;
+  lines.push('', `Mean speed-up over the ${speeds.length} files: ${fixed(meta.meanSpeedup, 1)}×; minimum ` +
+    `${fixed(worst.speedup, 1)}× (${worst.file}): ${verdict}.`, '');
   return lines.join('\n');
 }
 
@@ -115,7 +132,9 @@ async function main() {
   const server = await startStaticServer(mounts, port);
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: LAUNCH_ARGS });
   const rows = [];
-  const meta = { browser: browser.version() };
+  const speeds = [];
+  const load = () => os.loadavg().map((x) => x.toFixed(2)).join(' ');
+  const meta = { browser: browser.version(), rounds: ROUNDS, cpus: os.cpus().length, loadBefore: load() };
   try {
     const page = await browser.newPage();
     page.on('pageerror', (e) => console.error(`page error: ${e.message}`));
@@ -130,7 +149,6 @@ async function main() {
     Object.assign(meta, await page.evaluate(() => ({
       essentiaVersion: window.bench.essentiaVersion, coreVersion: window.bench.coreVersion })));
 
-    const speedups = [];
     for (const file of FILES) {
       if (!fs.existsSync(path.join(dataDir, file.audio))) {
         console.error(`skipped (absent): ${file.audio}`);
@@ -138,8 +156,8 @@ async function main() {
       }
       const reference = readBeats(path.join(dataDir, file.beats));
       const refBpm = referenceBpm(file, reference);
-      const result = await page.evaluate(([url, runs]) => window.bench.runFile(url, runs),
-        [`/data/${file.audio}`, RUNS]);
+      const result = await page.evaluate(([url, rounds]) => window.bench.runFile(url, rounds),
+        [`/data/${file.audio}`, ROUNDS]);
       const perFile = [];
       for (const [tracker, t] of Object.entries(result.trackers)) {
         const estimated = Float64Array.from(t.beats);
@@ -149,23 +167,29 @@ async function main() {
         const tempo = Number.isFinite(tempoBpm) ? scorer.scoreTempo(tempoBpm, refBpm) : { acc1: false, acc2: false };
         perFile.push({ file: path.basename(file.audio), tracker, fMeasure: s.fMeasure, cmlt: s.cmlt, amlt: s.amlt,
           tempoBpm, referenceBpm: refBpm, acc1: tempo.acc1, acc2: tempo.acc2, beats: t.beats.length,
-          medianMs: t.medianMs, minMs: t.minMs, runsMs: t.ms, durationS: result.durationS, msPer30s: t.medianMs * 30 / result.durationS });
+          medianMs: t.medianMs, minMs: t.minMs, maxMs: t.maxMs, runsMs: t.ms, durationS: result.durationS,
+          msPer30s: t.medianMs * 30 / result.durationS });
       }
-      const fastest = Math.min(...perFile.filter((r) => r.tracker.startsWith('essentia')).map((r) => r.medianMs));
-      for (const r of perFile) r.ratio = r.medianMs / fastest;
-      speedups.push(fastest / perFile.find((r) => r.tracker === 'ours').medianMs);
+      const ours = perFile.find((r) => r.tracker === 'ours');
+      const fastest = perFile.filter((r) => r.tracker.startsWith('essentia'))
+        .reduce((a, b) => (b.medianMs < a.medianMs ? b : a));
+      speeds.push({ file: ours.file, oursMs: ours.msPer30s, fastest: fastest.tracker, fastestMs: fastest.msPer30s,
+        speedup: fastest.medianMs / ours.medianMs });
       rows.push(...perFile);
     }
     if (outside.length) throw new Error(`the bench page asked outside the machine: ${outside.join(', ')}`);
-    meta.speedup = speedups.reduce((a, b) => a + b, 0) / speedups.length;
+    meta.loadAfter = load();
+    meta.meanSpeedup = speeds.reduce((a, s) => a + s.speedup, 0) / speeds.length;
+    meta.minSpeedup = Math.min(...speeds.map((s) => s.speedup));
   } finally {
     await browser.close();
     server.close();
   }
-  const table = markdown(rows, meta);
+  const table = markdown(rows, speeds, meta);
   fs.mkdirSync(outDir, { recursive: true });
   fs.writeFileSync(path.join(outDir, 'beats-browser.md'), table);
-  fs.writeFileSync(path.join(outDir, 'beats-browser.json'), JSON.stringify({ meta, runs: RUNS, rows }, null, 2));
+  fs.writeFileSync(path.join(outDir, 'beats-browser.json'), JSON.stringify({ meta, targetSpeedup: TARGET_SPEEDUP, speeds, rows },
+    null, 2));
   console.log(table);
 }
 

@@ -28,18 +28,24 @@ function median(values) {
 }
 
 /**
- * Runs every tracker `runs[name]` times, taking turns (ours, Degara, MultiFeature, ours, ...) so that a
- * change of load on a shared machine falls on all of them alike. Beats from the last run, median time.
+ * Times every tracker on one signal in interleaved rounds: first one untimed call of each (the wasm tiers up
+ * and each heap grows to the file's size; discarded for all alike), then `rounds` rounds in which every tracker
+ * runs once, the order rotating from round to round (ours, Degara, MultiFeature; Degara, MultiFeature, ours;
+ * ...) so that a change of load on a shared machine, or a collection after a long call, falls on all of them
+ * alike. Every call gets the same decoded Float32Array. Beats from the last round; each time, their median.
  */
-function timeInTurns(trackers, runs, audio) {
+function timeInRounds(trackers, rounds, audio) {
+  const names = Object.keys(trackers);
   const out = {};
-  for (const name of Object.keys(trackers)) out[name] = { beats: null, ms: [] };
-  const rounds = Math.max(...Object.keys(trackers).map((name) => runs[name] ?? 3));
+  for (const name of names) {
+    trackers[name](audio.samples, audio.sampleRate); // warm-up, not timed
+    out[name] = { beats: null, ms: [] };
+  }
   for (let round = 0; round < rounds; round++) {
-    for (const [name, track] of Object.entries(trackers)) {
-      if (round >= (runs[name] ?? 3)) continue;
+    for (let k = 0; k < names.length; k++) {
+      const name = names[(round + k) % names.length];
       const start = performance.now();
-      const beats = track(audio.samples, audio.sampleRate);
+      const beats = trackers[name](audio.samples, audio.sampleRate);
       out[name].ms.push(performance.now() - start);
       out[name].beats = Array.from(beats);
     }
@@ -47,6 +53,7 @@ function timeInTurns(trackers, runs, audio) {
   for (const result of Object.values(out)) {
     result.medianMs = median(result.ms);
     result.minMs = Math.min(...result.ms);
+    result.maxMs = Math.max(...result.ms);
   }
   return out;
 }
@@ -75,14 +82,14 @@ async function setUp() {
   window.bench = {
     essentiaVersion: essentia.version,
     coreVersion: core.version(),
-    /** Decodes `url`, runs every tracker, returns beats and timings. runs: {name: count}. */
-    async runFile(url, runs) {
+    /** Decodes `url` once, runs every tracker in `rounds` interleaved rounds, returns beats and timings. */
+    async runFile(url, rounds) {
       status.textContent = `decoding ${url}`;
       const audio = await decodeMono(url);
       const out = { durationS: audio.samples.length / audio.sampleRate, sampleRate: audio.sampleRate,
         channels: audio.channels, trackers: {} };
       status.textContent = `tracking ${url}`;
-      out.trackers = timeInTurns(trackers, runs, audio);
+      out.trackers = timeInRounds(trackers, rounds, audio);
       status.textContent = `done ${url}`;
       return out;
     },
