@@ -58,11 +58,13 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
         c = std::min(c, options.change_weight * l * l + e.extra);
       }
 
-  // cumulative[t][i]: the best score of a beat sequence whose last beat is at t, reached by interval i.
-  // Only the last (longest interval + 1) rows are needed: a ring buffer; the back pointers are kept whole.
+  // cumulative[i][t]: the best score of a beat sequence whose last beat is at t, reached by interval i. A
+  // beat at t looks back at least the shortest interval, so the frames of a block shorter than that do not
+  // depend on one another: they are computed together, frame by frame in the innermost loop, which vectorises
+  // (each frame still compares the same candidates in the same order as a scan of its own, so the scores and
+  // back pointers are those of frame-by-frame recursion exactly).
   constexpr uint16_t kStart = 0xFFFF;  // a chain starts here
-  const int rows = interval.back() + 1;
-  std::vector<double> cumulative(static_cast<size_t>(rows) * states);
+  std::vector<double> cumulative(static_cast<size_t>(states) * n);
   std::vector<uint16_t> back(static_cast<size_t>(n) * states, kStart);
   std::vector<double> best_at(n);  // max over states, for the choice of the last beat
   std::vector<uint16_t> best_state(n, 0);
@@ -70,35 +72,52 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
   double mean_local = 0;
   for (double v : local) mean_local += v;
   const double cost_per_beat = options.beat_cost * mean_local / n;
-  bool started = false;  // as in the steady DP: no chain in the leading silence
-  for (int t = 0; t < n; ++t) {
-    double* row = &cumulative[static_cast<size_t>(t % rows) * states];
-    double top = -1e300;
+  // As in the steady DP, no chain in the leading silence: frame t continues one only after the first frame
+  // above 1 % of the maximum.
+  int first_onset = 0;
+  while (first_onset < n && !(local[first_onset] > 0.01 * max_local)) ++first_onset;
+  constexpr int kMaxBlock = 64;
+  const int block = std::clamp(interval.front(), 1, kMaxBlock);
+  double best[kMaxBlock];
+  uint16_t arg[kMaxBlock];
+  for (int t0 = 0; t0 < n; t0 += block) {
+    const int count = std::min(block, n - t0);
     for (int i = 0; i < states; ++i) {
-      const int p = t - interval[i];
-      double value = local[t] - cost_per_beat;
-      if (started && p >= 0) {
-        const double* previous = &cumulative[static_cast<size_t>(p % rows) * states];
-        const double* cost = &change_cost[static_cast<size_t>(i) * states];
-        double best = -1e300;
-        int arg = -1;
-        for (const Edges& e : edges[i])
-          for (int j = e.first; j <= e.last; ++j) {
-            const double v = previous[j] - cost[j];
-            if (v > best) best = v, arg = j;
+      double* row = &cumulative[static_cast<size_t>(i) * n + t0];
+      for (int k = 0; k < count; ++k) row[k] = local[t0 + k] - cost_per_beat;
+      // Frames t0 + k with a previous beat to continue from: t − interval ≥ 0 and after the first onset.
+      const int k0 = std::max({0, interval[i] - t0, first_onset + 1 - t0});
+      if (k0 >= count) continue;
+      for (int k = k0; k < count; ++k) best[k] = -1e300, arg[k] = kStart;
+      const double* cost = &change_cost[static_cast<size_t>(i) * states];
+      for (const Edges& e : edges[i])
+        for (int j = e.first; j <= e.last; ++j) {
+          const double* __restrict previous = &cumulative[static_cast<size_t>(j) * n + t0 - interval[i]];
+          const double c = cost[j];
+          const uint16_t jj = static_cast<uint16_t>(j);
+          for (int k = k0; k < count; ++k) {
+            const double v = previous[k] - c;
+            const bool better = v > best[k];
+            best[k] = better ? v : best[k];
+            arg[k] = better ? jj : arg[k];
           }
-        // A chain that has collected less than it cost (a beat in the silence before the music) is not worth
-        // continuing: this beat starts a new one.
-        if (best - anchor[i] > 0) {
-          value += best - anchor[i];
-          back[static_cast<size_t>(t) * states + i] = static_cast<uint16_t>(arg);
         }
-      }
-      row[i] = value;
-      if (value > top) top = value, best_state[t] = static_cast<uint16_t>(i);
+      // A chain that has collected less than it cost (a beat in the silence before the music) is not worth
+      // continuing: this beat starts a new one.
+      for (int k = k0; k < count; ++k)
+        if (best[k] - anchor[i] > 0) {
+          row[k] += best[k] - anchor[i];
+          back[static_cast<size_t>(t0 + k) * states + i] = arg[k];
+        }
     }
-    best_at[t] = top;
-    if (!started && local[t] > 0.01 * max_local) started = true;
+    for (int k = 0; k < count; ++k) {
+      double top = -1e300;
+      for (int i = 0; i < states; ++i) {
+        const double value = cumulative[static_cast<size_t>(i) * n + t0 + k];
+        if (value > top) top = value, best_state[t0 + k] = static_cast<uint16_t>(i);
+      }
+      best_at[t0 + k] = top;
+    }
   }
 
   // The last beat: the best end among the last longest-interval frames (every chain could have reached them;
