@@ -17,7 +17,10 @@ std::vector<double> autocorrelation(const std::vector<double>& x, int max_lag) {
   while (nfft < 2 * n) nfft *= 2;
   std::vector<double> padded(nfft, 0.0);
   std::copy(x.begin(), x.end(), padded.begin());
-  Eigen::FFT<double> fft;
+  // Eigen's FFT keeps a plan (twiddles, factors) per size; the steadiness check asks for the same size a
+  // dozen times per song, and making the plan (sines and cosines) cost about a quarter of each transform. The
+  // plans are the same whoever made them, so one FFT object per thread serves every call.
+  thread_local Eigen::FFT<double> fft;
   std::vector<std::complex<double>> spectrum;
   fft.fwd(spectrum, padded);
   for (auto& c : spectrum) c = std::norm(c);
