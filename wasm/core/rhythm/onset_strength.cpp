@@ -53,22 +53,51 @@ std::vector<double> onset_component(const MatrixRXf& power, int first_bin, int l
   // Bins with both neighbours go through the vectorised rises(); the sum stays in double and in bin order,
   // and adding the zeros of the bins that did not rise changes nothing.
   const int inner_first = std::max(first_bin, 1), inner_last = std::min(last_bin, bins - 2);
-  std::vector<float> row(std::max(0, inner_last - inner_first + 1));
-  for (int t = 1; t + 1 < frames; ++t) {
-    const float* prev = power.row(t - 1).data();
-    const float* cur = power.row(t).data();
-    const float* next = power.row(t + 1).data();
-    double sum = 0;
-    if (inner_first > inner_last) {
-      for (int f = first_bin; f <= last_bin; ++f) sum += rise(prev, cur, next, f, bins);
+  if (inner_first > inner_last) {
+    for (int t = 1; t + 1 < frames; ++t) {
+      double sum = 0;
+      for (int f = first_bin; f <= last_bin; ++f)
+        sum += rise(power.row(t - 1).data(), power.row(t).data(), power.row(t + 1).data(), f, bins);
       d[t] = sum;
-      continue;
     }
-    for (int f = first_bin; f < inner_first; ++f) sum += rise(prev, cur, next, f, bins);
-    rises(prev, cur, next, inner_first, inner_last, row.data());
-    for (float v : row) sum += v;
-    for (int f = inner_last + 1; f <= last_bin; ++f) sum += rise(prev, cur, next, f, bins);
-    d[t] = sum;
+    return d;
+  }
+  // Four frames at a time: each frame's sum is one chain of dependent additions (the bin order is kept), so
+  // four chains side by side do not wait on one another.
+  constexpr int kFrames = 4;
+  const int width = inner_last - inner_first + 1;
+  std::vector<float> rows(static_cast<size_t>(kFrames) * width);
+  for (int t0 = 1; t0 + 1 < frames; t0 += kFrames) {
+    const int count = std::min(kFrames, frames - 1 - t0);
+    double sums[kFrames] = {0, 0, 0, 0};
+    for (int c = 0; c < count; ++c) {
+      const int t = t0 + c;
+      const float* prev = power.row(t - 1).data();
+      const float* cur = power.row(t).data();
+      const float* next = power.row(t + 1).data();
+      for (int f = first_bin; f < inner_first; ++f) sums[c] += rise(prev, cur, next, f, bins);
+      rises(prev, cur, next, inner_first, inner_last, rows.data() + static_cast<size_t>(c) * width);
+    }
+    const float* r = rows.data();
+    if (count == kFrames) {
+      double s0 = sums[0], s1 = sums[1], s2 = sums[2], s3 = sums[3];
+      for (int f = 0; f < width; ++f) {
+        s0 += r[f];
+        s1 += r[width + f];
+        s2 += r[2 * width + f];
+        s3 += r[3 * width + f];
+      }
+      sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3;
+    } else {
+      for (int c = 0; c < count; ++c)
+        for (int f = 0; f < width; ++f) sums[c] += r[static_cast<size_t>(c) * width + f];
+    }
+    for (int c = 0; c < count; ++c) {
+      const int t = t0 + c;
+      for (int f = inner_last + 1; f <= last_bin; ++f)
+        sums[c] += rise(power.row(t - 1).data(), power.row(t).data(), power.row(t + 1).data(), f, bins);
+      d[t] = sums[c];
+    }
   }
   return d;
 }
