@@ -3,8 +3,77 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace keypose {
+namespace {
+
+// Two doubles (GCC's and clang's vector extension: SSE2 natively, SIMD128 in wasm), lane-wise the same
+// arithmetic as two scalars.
+using D2 = double __attribute__((vector_size(16)));
+using I2 = long long __attribute__((vector_size(16)));
+inline D2 load2(const double* p) {
+  D2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, D2 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+inline D2 select(I2 mask, D2 yes, D2 no) {
+  return (D2)(((I2)yes & mask) | ((I2)no & ~mask));
+}
+
+struct Range {
+  int first, last;
+};
+
+// For each frame k in [k0, count): best[k] = the largest previous_j[k] − cost[j] over j in the ranges (in
+// their order), arg[k] = the first j that attains it (a strict >, as one frame's own scan keeps), where
+// previous_j[k] is table[j · stride + shift + k] (shift + k0 >= 0). Eight frames at a time in four vector
+// registers, so no comparison waits on the one before.
+void best_transitions(const double* table, long stride, long shift, const double* cost,
+                      const std::vector<Range>& ranges, int k0, int count, double* best, double* arg) {
+  int k = k0;
+  for (; k + 8 <= count; k += 8) {
+    const D2 none = {-1e300, -1e300}, start = {65535.0, 65535.0};
+    D2 b0 = none, b1 = none, b2 = none, b3 = none, a0 = start, a1 = start, a2 = start, a3 = start;
+    for (const Range& r : ranges)
+      for (int j = r.first; j <= r.last; ++j) {
+        const double* p = table + (j * stride + shift + k);
+        const D2 c = {cost[j], cost[j]}, from = {double(j), double(j)};
+        const D2 v0 = load2(p) - c, v1 = load2(p + 2) - c, v2 = load2(p + 4) - c, v3 = load2(p + 6) - c;
+        const I2 m0 = (I2)(v0 > b0), m1 = (I2)(v1 > b1), m2 = (I2)(v2 > b2), m3 = (I2)(v3 > b3);
+        b0 = select(m0, v0, b0), b1 = select(m1, v1, b1), b2 = select(m2, v2, b2), b3 = select(m3, v3, b3);
+        a0 = select(m0, from, a0), a1 = select(m1, from, a1), a2 = select(m2, from, a2),
+        a3 = select(m3, from, a3);
+      }
+    store2(best + k, b0), store2(best + k + 2, b1), store2(best + k + 4, b2), store2(best + k + 6, b3);
+    store2(arg + k, a0), store2(arg + k + 2, a1), store2(arg + k + 4, a2), store2(arg + k + 6, a3);
+  }
+  for (; k + 2 <= count; k += 2) {
+    D2 b = {-1e300, -1e300}, a = {65535.0, 65535.0};
+    for (const Range& r : ranges)
+      for (int j = r.first; j <= r.last; ++j) {
+        const D2 c = {cost[j], cost[j]}, from = {double(j), double(j)};
+        const D2 v = load2(table + (j * stride + shift + k)) - c;
+        const I2 m = (I2)(v > b);
+        b = select(m, v, b), a = select(m, from, a);
+      }
+    store2(best + k, b), store2(arg + k, a);
+  }
+  for (; k < count; ++k) {
+    double b = -1e300, a = 65535.0;
+    for (const Range& r : ranges)
+      for (int j = r.first; j <= r.last; ++j) {
+        const double v = table[j * stride + shift + k] - cost[j];
+        if (v > b) b = v, a = j;
+      }
+    best[k] = b, arg[k] = a;
+  }
+}
+
+}  // namespace
 
 VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, double period_frames,
                                            const VaryingTempoOptions& options, double shortest_frames,
@@ -38,6 +107,7 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
     double centre, extra;  // the change costs change_weight · (ln(d_i / d_j) − centre)² + extra
   };
   std::vector<std::vector<Edges>> edges(states);
+  std::vector<std::vector<Range>> ranges(states);
   std::vector<double> centres = {0.0};
   if (options.level_jump_cost >= 0) centres = {0.0, std::log(2.0), -std::log(2.0)};
   for (int i = 0; i < states; ++i)
@@ -47,7 +117,7 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
         if (std::abs(std::log(double(interval[i]) / interval[j]) - centre) <=
             (centre == 0 ? options.max_change : options.level_jump_window) + 1e-9)
           e.first = std::min(e.first, j), e.last = std::max(e.last, j);
-      if (e.first <= e.last) edges[i].push_back(e);
+      if (e.first <= e.last) edges[i].push_back(e), ranges[i].push_back({e.first, e.last});
     }
   std::vector<double> change_cost(static_cast<size_t>(states) * states, 1e300);
   for (int i = 0; i < states; ++i)
@@ -60,9 +130,10 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
 
   // cumulative[i][t]: the best score of a beat sequence whose last beat is at t, reached by interval i. A
   // beat at t looks back at least the shortest interval, so the frames of a block shorter than that do not
-  // depend on one another: they are computed together, frame by frame in the innermost loop, which vectorises
-  // (each frame still compares the same candidates in the same order as a scan of its own, so the scores and
-  // back pointers are those of frame-by-frame recursion exactly).
+  // depend on one another: they are computed side by side (best_transitions). Each frame still compares the
+  // same candidates in the same order as a scan of its own, so the scores and back pointers are those of the
+  // frame-by-frame recursion exactly. (Frame by frame, each comparison waited on the one before: in wasm the
+  // DP was 38 % of the Chopin piano's trackBeats.)
   constexpr uint16_t kStart = 0xFFFF;  // a chain starts here
   std::vector<double> cumulative(static_cast<size_t>(states) * n);
   std::vector<uint16_t> back(static_cast<size_t>(n) * states, kStart);
@@ -79,7 +150,7 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
   constexpr int kMaxBlock = 64;
   const int block = std::clamp(interval.front(), 1, kMaxBlock);
   double best[kMaxBlock];
-  uint16_t arg[kMaxBlock];
+  double arg[kMaxBlock];
   for (int t0 = 0; t0 < n; t0 += block) {
     const int count = std::min(block, n - t0);
     for (int i = 0; i < states; ++i) {
@@ -88,26 +159,14 @@ VaryingTempoPath track_beats_varying_tempo(const std::vector<double>& local, dou
       // Frames t0 + k with a previous beat to continue from: t − interval ≥ 0 and after the first onset.
       const int k0 = std::max({0, interval[i] - t0, first_onset + 1 - t0});
       if (k0 >= count) continue;
-      for (int k = k0; k < count; ++k) best[k] = -1e300, arg[k] = kStart;
-      const double* cost = &change_cost[static_cast<size_t>(i) * states];
-      for (const Edges& e : edges[i])
-        for (int j = e.first; j <= e.last; ++j) {
-          const double* __restrict previous = &cumulative[static_cast<size_t>(j) * n + t0 - interval[i]];
-          const double c = cost[j];
-          const uint16_t jj = static_cast<uint16_t>(j);
-          for (int k = k0; k < count; ++k) {
-            const double v = previous[k] - c;
-            const bool better = v > best[k];
-            best[k] = better ? v : best[k];
-            arg[k] = better ? jj : arg[k];
-          }
-        }
+      best_transitions(cumulative.data(), n, static_cast<long>(t0) - interval[i],
+                       &change_cost[static_cast<size_t>(i) * states], ranges[i], k0, count, best, arg);
       // A chain that has collected less than it cost (a beat in the silence before the music) is not worth
       // continuing: this beat starts a new one.
       for (int k = k0; k < count; ++k)
         if (best[k] - anchor[i] > 0) {
           row[k] += best[k] - anchor[i];
-          back[static_cast<size_t>(t0 + k) * states + i] = arg[k];
+          back[static_cast<size_t>(t0 + k) * states + i] = static_cast<uint16_t>(arg[k]);
         }
     }
     for (int k = 0; k < count; ++k) {
