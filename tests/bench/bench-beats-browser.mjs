@@ -76,6 +76,49 @@ function referenceBpm(file, beats) {
   return 60 / medianInterval(beats);
 }
 
+function median(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = Math.floor(sorted.length / 2);
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
+
+/**
+ * Times every tracker on the loaded file in interleaved rounds: each round calls every tracker once, the order
+ * rotating (ours, Degara, MultiFeature; Degara, MultiFeature, ours; ...), so that a change of load on the shared
+ * machine, or a collection after a long call, falls on all of them alike. Two clocks per call: the page's wall
+ * clock, and the CPU time of the page's main thread (Chromium's ThreadTime metric, read before and after),
+ * which leaves out the time other processes took the core; less the median of an empty call's (the round
+ * trip's own CPU). Beats from the last round.
+ */
+async function timeInRounds(page, threadTime, names, rounds) {
+  const out = Object.fromEntries(names.map((n) => [n, { beats: null, ms: [], cpuMs: [] }]));
+  const idle = [];
+  const call = async (name) => {
+    const before = await threadTime();
+    const r = await page.evaluate((n) => (n ? window.bench.run(n) : window.bench.idle()), name);
+    return { ...r, cpuMs: 1000 * (await threadTime() - before) };
+  };
+  for (let round = 0; round < rounds; round++) {
+    idle.push((await call(null)).cpuMs);
+    for (let k = 0; k < names.length; k++) {
+      const name = names[(round + k) % names.length];
+      const r = await call(name);
+      out[name].ms.push(r.ms);
+      out[name].cpuMs.push(r.cpuMs);
+      out[name].beats = r.beats;
+    }
+  }
+  const idleMs = median(idle);
+  for (const t of Object.values(out)) {
+    t.cpuMs = t.cpuMs.map((x) => Math.max(0, x - idleMs));
+    t.medianMs = median(t.ms);
+    t.minMs = Math.min(...t.ms);
+    t.maxMs = Math.max(...t.ms);
+    t.medianCpuMs = median(t.cpuMs);
+  }
+  return { trackers: out, idleCpuMs: idleMs };
+}
+
 const fixed = (x, digits) => (Number.isFinite(x) ? x.toFixed(digits) : '–');
 
 function markdown(rows, speeds, meta) {
@@ -87,37 +130,46 @@ function markdown(rows, speeds, meta) {
       `${meta.loadAfter} after). Every tracker runs on the page's main thread on the same ` +
       'mono 44.1 kHz signal (Web Audio decodeAudioData at 44.1 kHz, channels averaged, once per file), ' +
       `input conversion and output copy included: per file one untimed warm-up call of each, then ${meta.rounds} ` +
-      'rounds in which each runs once, the order rotating; times are the medians over the rounds, scaled to 30 s ' +
-      'of audio. Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo within 4 % (acc1; acc2 ' +
-      'also ×2, ×3, ½, ⅓) of 60 / median beat interval.',
+      'rounds in which each runs once, the order rotating. Times are the medians over the rounds, scaled to 30 s ' +
+      'of audio: wall clock, and CPU time of the main thread (ThreadTime, less an empty call\'s), which leaves ' +
+      'out the time other processes took. Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo ' +
+      'within 4 % (acc1; acc2 also ×2, ×3, ½, ⅓) of 60 / median beat interval.',
     '',
-    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s (median) | min–max ms |',
-    '|---|---|---|---|---|---|---|---|---|',
+    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s (wall) | min–max ms | CPU ms for 30 s |',
+    '|---|---|---|---|---|---|---|---|---|---|',
   ];
   for (const r of rows) {
     lines.push(`| ${r.file} | ${r.tracker} | ${fixed(r.fMeasure, 3)} | ${fixed(r.cmlt, 3)} | ${fixed(r.amlt, 3)} | ` +
       `${fixed(r.tempoBpm, 1)} (${fixed(r.referenceBpm, 1)}) | ${r.acc1 ? 'yes' : r.acc2 ? 'multiple' : 'no'} | ` +
-      `${fixed(r.msPer30s, 1)} | ${fixed(r.minMs, 1)}–${fixed(r.maxMs, 1)} |`);
+      `${fixed(r.msPer30s, 1)} | ${fixed(r.minMs, 1)}–${fixed(r.maxMs, 1)} | ${fixed(r.cpuMsPer30s, 1)} |`);
   }
   lines.push('');
   const mean = (tracker, key) => {
     const v = rows.filter((r) => r.tracker === tracker).map((r) => r[key]);
     return v.reduce((a, b) => a + b, 0) / v.length;
   };
-  lines.push('| tracker | mean F | mean CMLt | mean AMLt | mean ms for 30 s |', '|---|---|---|---|---|');
+  lines.push('| tracker | mean F | mean CMLt | mean AMLt | mean ms for 30 s (wall) | mean CPU ms for 30 s |',
+    '|---|---|---|---|---|---|');
   for (const tracker of TRACKERS)
     lines.push(`| ${tracker} | ${fixed(mean(tracker, 'fMeasure'), 3)} | ${fixed(mean(tracker, 'cmlt'), 3)} | ` +
-      `${fixed(mean(tracker, 'amlt'), 3)} | ${fixed(mean(tracker, 'msPer30s'), 1)} |`);
+      `${fixed(mean(tracker, 'amlt'), 3)} | ${fixed(mean(tracker, 'msPer30s'), 1)} | ` +
+      `${fixed(mean(tracker, 'cpuMsPer30s'), 1)} |`);
   lines.push('', `Speed-up per file: essentia's fastest tracker's median time / ours (target ≥ ${TARGET_SPEEDUP}× on ` +
-    'every file).', '', '| file | ours, ms for 30 s | essentia\'s fastest | its ms for 30 s | speed-up |', '|---|---|---|---|---|');
+    'every file), in wall-clock and in CPU time.', '',
+  '| file | ours, ms for 30 s | essentia\'s fastest, ms | speed-up (wall) | ours, CPU ms | essentia\'s fastest, CPU ms | ' +
+    'speed-up (CPU) |', '|---|---|---|---|---|---|---|');
   for (const s of speeds)
-    lines.push(`| ${s.file} | ${fixed(s.oursMs, 1)} | ${s.fastest.replace('essentia ', '')} | ${fixed(s.fastestMs, 1)} | ` +
-      `${fixed(s.speedup, 1)}× |`);
-  const worst = speeds.reduce((a, b) => (b.speedup < a.speedup ? b : a));
-  const verdict = worst.speedup >= TARGET_SPEEDUP ? `every file meets the ${TARGET_SPEEDUP}× target`
-    : `BELOW the ${TARGET_SPEEDUP}× target`;
-  lines.push('', `Mean speed-up over the ${speeds.length} files: ${fixed(meta.meanSpeedup, 1)}×; minimum ` +
-    `${fixed(worst.speedup, 1)}× (${worst.file}): ${verdict}.`, '');
+    lines.push(`| ${s.file} | ${fixed(s.oursMs, 1)} | ${fixed(s.fastestMs, 1)} (${s.fastest.replace('essentia ', '')}) | ` +
+      `${fixed(s.speedup, 1)}× | ${fixed(s.oursCpuMs, 1)} | ${fixed(s.fastestCpuMs, 1)} | ${fixed(s.cpuSpeedup, 1)}× |`);
+  const summary = (key, label) => {
+    const worst = speeds.reduce((a, b) => (b[key] < a[key] ? b : a));
+    const verdict = worst[key] >= TARGET_SPEEDUP ? `every file meets the ${TARGET_SPEEDUP}× target`
+      : `BELOW the ${TARGET_SPEEDUP}× target`;
+    const m = speeds.reduce((a, s) => a + s[key], 0) / speeds.length;
+    return `${label}: mean speed-up over the ${speeds.length} files ${fixed(m, 1)}×, minimum ` +
+      `${fixed(worst[key], 1)}× (${worst.file}): ${verdict}.`;
+  };
+  lines.push('', summary('speedup', 'Wall clock'), '', summary('cpuSpeedup', 'CPU time'), '');
   return lines.join('\n');
 }
 
@@ -148,6 +200,12 @@ async function main() {
     if (failed) throw new Error(`bench page: ${failed}`);
     Object.assign(meta, await page.evaluate(() => ({
       essentiaVersion: window.bench.essentiaVersion, coreVersion: window.bench.coreVersion })));
+    const pageTrackers = await page.evaluate(() => window.bench.trackers);
+    if (pageTrackers.join() !== TRACKERS.join()) throw new Error(`bench page has trackers ${pageTrackers.join(', ')}`);
+    const session = await page.context().newCDPSession(page);
+    await session.send('Performance.enable');
+    const threadTime = async () => (await session.send('Performance.getMetrics')).metrics
+      .find((m) => m.name === 'ThreadTime').value;
 
     for (const file of FILES) {
       if (!fs.existsSync(path.join(dataDir, file.audio))) {
@@ -156,8 +214,8 @@ async function main() {
       }
       const reference = readBeats(path.join(dataDir, file.beats));
       const refBpm = referenceBpm(file, reference);
-      const result = await page.evaluate(([url, rounds]) => window.bench.runFile(url, rounds),
-        [`/data/${file.audio}`, ROUNDS]);
+      const result = await page.evaluate((url) => window.bench.load(url), `/data/${file.audio}`);
+      Object.assign(result, await timeInRounds(page, threadTime, TRACKERS, ROUNDS));
       const perFile = [];
       for (const [tracker, t] of Object.entries(result.trackers)) {
         const estimated = Float64Array.from(t.beats);
@@ -167,20 +225,26 @@ async function main() {
         const tempo = Number.isFinite(tempoBpm) ? scorer.scoreTempo(tempoBpm, refBpm) : { acc1: false, acc2: false };
         perFile.push({ file: path.basename(file.audio), tracker, fMeasure: s.fMeasure, cmlt: s.cmlt, amlt: s.amlt,
           tempoBpm, referenceBpm: refBpm, acc1: tempo.acc1, acc2: tempo.acc2, beats: t.beats.length,
-          medianMs: t.medianMs, minMs: t.minMs, maxMs: t.maxMs, runsMs: t.ms, durationS: result.durationS,
-          msPer30s: t.medianMs * 30 / result.durationS });
+          medianMs: t.medianMs, minMs: t.minMs, maxMs: t.maxMs, runsMs: t.ms, medianCpuMs: t.medianCpuMs,
+          runsCpuMs: t.cpuMs, durationS: result.durationS, msPer30s: t.medianMs * 30 / result.durationS,
+          cpuMsPer30s: t.medianCpuMs * 30 / result.durationS });
       }
       const ours = perFile.find((r) => r.tracker === 'ours');
-      const fastest = perFile.filter((r) => r.tracker.startsWith('essentia'))
-        .reduce((a, b) => (b.medianMs < a.medianMs ? b : a));
+      const essentia = perFile.filter((r) => r.tracker.startsWith('essentia'));
+      const fastest = essentia.reduce((a, b) => (b.medianMs < a.medianMs ? b : a));
+      const fastestCpu = essentia.reduce((a, b) => (b.medianCpuMs < a.medianCpuMs ? b : a));
       speeds.push({ file: ours.file, oursMs: ours.msPer30s, fastest: fastest.tracker, fastestMs: fastest.msPer30s,
-        speedup: fastest.medianMs / ours.medianMs });
+        speedup: fastest.medianMs / ours.medianMs, oursCpuMs: ours.cpuMsPer30s, fastestCpu: fastestCpu.tracker,
+        fastestCpuMs: fastestCpu.cpuMsPer30s, cpuSpeedup: fastestCpu.medianCpuMs / ours.medianCpuMs,
+        idleCpuMs: result.idleCpuMs });
       rows.push(...perFile);
     }
     if (outside.length) throw new Error(`the bench page asked outside the machine: ${outside.join(', ')}`);
     meta.loadAfter = load();
     meta.meanSpeedup = speeds.reduce((a, s) => a + s.speedup, 0) / speeds.length;
     meta.minSpeedup = Math.min(...speeds.map((s) => s.speedup));
+    meta.meanCpuSpeedup = speeds.reduce((a, s) => a + s.cpuSpeedup, 0) / speeds.length;
+    meta.minCpuSpeedup = Math.min(...speeds.map((s) => s.cpuSpeedup));
   } finally {
     await browser.close();
     server.close();

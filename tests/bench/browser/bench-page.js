@@ -1,6 +1,8 @@
 // The benchmark page: decodes audio with Web Audio, runs our wasm trackBeats and essentia.js's
 // BeatTrackerDegara and BeatTrackerMultiFeature on the same mono 44.1 kHz signal, all on this page's main
-// thread, and times each call (input conversion and output copy included). The driver calls window.bench.
+// thread, and times each call (input conversion and output copy included). The driver
+// (tests/bench/bench-beats-browser.mjs) calls window.bench: load a file, then one call at a time in the order it
+// chooses, reading the main thread's CPU time around each.
 import Essentia from '/essentia/essentia.js-core.es.js';
 import createCore from '/wasm/keypose_core.mjs';
 
@@ -19,43 +21,6 @@ async function decodeMono(url) {
     for (let i = 0; i < mono.length; i++) mono[i] += channel[i] / buffer.numberOfChannels;
   }
   return { samples: mono, sampleRate: buffer.sampleRate, channels: buffer.numberOfChannels };
-}
-
-function median(values) {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = Math.floor(sorted.length / 2);
-  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
-}
-
-/**
- * Times every tracker on one signal in interleaved rounds: first one untimed call of each (the wasm tiers up
- * and each heap grows to the file's size; discarded for all alike), then `rounds` rounds in which every tracker
- * runs once, the order rotating from round to round (ours, Degara, MultiFeature; Degara, MultiFeature, ours;
- * ...) so that a change of load on a shared machine, or a collection after a long call, falls on all of them
- * alike. Every call gets the same decoded Float32Array. Beats from the last round; each time, their median.
- */
-function timeInRounds(trackers, rounds, audio) {
-  const names = Object.keys(trackers);
-  const out = {};
-  for (const name of names) {
-    trackers[name](audio.samples, audio.sampleRate); // warm-up, not timed
-    out[name] = { beats: null, ms: [] };
-  }
-  for (let round = 0; round < rounds; round++) {
-    for (let k = 0; k < names.length; k++) {
-      const name = names[(round + k) % names.length];
-      const start = performance.now();
-      const beats = trackers[name](audio.samples, audio.sampleRate);
-      out[name].ms.push(performance.now() - start);
-      out[name].beats = Array.from(beats);
-    }
-  }
-  for (const result of Object.values(out)) {
-    result.medianMs = median(result.ms);
-    result.minMs = Math.min(...result.ms);
-    result.maxMs = Math.max(...result.ms);
-  }
-  return out;
 }
 
 async function setUp() {
@@ -79,19 +44,32 @@ async function setUp() {
     'essentia BeatTrackerMultiFeature': essentiaTracker('BeatTrackerMultiFeature'),
   };
 
+  let audio = null;
   window.bench = {
     essentiaVersion: essentia.version,
     coreVersion: core.version(),
-    /** Decodes `url` once, runs every tracker in `rounds` interleaved rounds, returns beats and timings. */
-    async runFile(url, rounds) {
+    trackers: Object.keys(trackers),
+    /**
+     * Decodes `url` once (every tracker gets this same Float32Array) and calls each tracker once, untimed: the
+     * wasm tiers up and each heap grows to the file's size, for all alike.
+     */
+    async load(url) {
       status.textContent = `decoding ${url}`;
-      const audio = await decodeMono(url);
-      const out = { durationS: audio.samples.length / audio.sampleRate, sampleRate: audio.sampleRate,
-        channels: audio.channels, trackers: {} };
+      audio = await decodeMono(url);
+      for (const track of Object.values(trackers)) track(audio.samples, audio.sampleRate);
       status.textContent = `tracking ${url}`;
-      out.trackers = timeInRounds(trackers, rounds, audio);
-      status.textContent = `done ${url}`;
-      return out;
+      return { durationS: audio.samples.length / audio.sampleRate, sampleRate: audio.sampleRate,
+        channels: audio.channels };
+    },
+    /** One timed call of tracker `name` on the loaded signal: its wall-clock ms and its beats. */
+    run(name) {
+      const start = performance.now();
+      const beats = trackers[name](audio.samples, audio.sampleRate);
+      return { ms: performance.now() - start, beats: Array.from(beats) };
+    },
+    /** Nothing: the driver's round trip alone, to take out of the CPU times. */
+    idle() {
+      return { ms: 0, beats: [] };
     },
   };
   status.textContent = 'ready';
