@@ -25,6 +25,18 @@ test('trackBeats finds the tempo and phase of a click track, with its onset curv
   }
   assert.ok(r.onset.values.length > 100);
   assert.ok(r.onset.rate > 50);
+  // The curve's time origin is its lead (OnsetStrengthOptions::lead_s, 10 ms): value i stands for start + i / rate,
+  // the beats' time base, so each beat sits on its curve peak there (10 ms late if the start were left out).
+  assert.equal(r.onset.start, 0.01);
+  const offsets = [];
+  for (const t of r.beats.times.filter((x) => x > 1 && x < 19)) {
+    const near = Math.round((t - r.onset.start) * r.onset.rate);
+    let peak = near;
+    for (let i = near - 3; i <= near + 3; i++) if (r.onset.values[i] > r.onset.values[peak]) peak = i;
+    offsets.push(t - (r.onset.start + peak / r.onset.rate));
+  }
+  const meanOffset = offsets.reduce((a, b) => a + b, 0) / offsets.length;
+  assert.ok(Math.abs(meanOffset) < 0.004, `beats ${(1e3 * meanOffset).toFixed(1)} ms from the curve's peaks`);
 });
 
 test('trackBeats errors arrive as {ok:false, error:{code, message}}', async () => {

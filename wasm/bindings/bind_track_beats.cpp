@@ -1,6 +1,6 @@
 // trackBeats(samples, sampleRate, options: {minBpm, maxBpm, priorBpm, priorOctaves}) → {ok, beats, onset:
-// {values, rate}, meter: {beatsPerBar, downbeatPhase, confidence, candidates}} (the meter from the beats'
-// accents, core/rhythm/estimate_meter.h)
+// {values, rate, start}, meter: {beatsPerBar, downbeatPhase, confidence, candidates}} (onset value i at start
+// + i / rate seconds, the beats' time base; the meter from the beats' accents, core/rhythm/estimate_meter.h)
 #include <cmath>
 
 #include <emscripten/bind.h>
@@ -32,6 +32,7 @@ val track_beats_js(const val& samples, const val& sample_rate, const val& option
   val curve = val::object();
   curve.set("values", float32_from(onset->values));
   curve.set("rate", onset->frame_rate);
+  curve.set("start", onset->start_s);
   val out = ok_object();
   out.set("beats", beat_grid_object(*beats));
   out.set("onset", curve);

@@ -127,7 +127,7 @@ async function analyseMusic(samples, sampleRate, name) {
     const { beats, onset, meter } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
     state.musicMeter = meter;  // before the grid, so that its counts use it
     beatKeeper.tracked(beats);
-    musicCurve = { values: onset.values, rate: onset.rate, label: 'studio:timeline.onset' };
+    musicCurve = { values: onset.values, rate: onset.rate, start: onset.start, label: 'studio:timeline.onset' };
     showCurve();
   } catch (error) {
     state.report('error', message('studio:beatsFailed', { name, error: errorMessage(error) }));

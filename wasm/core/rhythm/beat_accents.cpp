@@ -40,7 +40,7 @@ Result<std::vector<double>> beat_accents(const OnsetCurve& onset, const std::vec
   const int frames = static_cast<int>(onset.values.size());
   std::vector<double> low(n, 0.0), upper(n, 0.0), all(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
-    const double at = beat_times[i] - onset.lead_s;  // where the curve's peak for this beat is
+    const double at = beat_times[i] - onset.start_s;  // the beat's time from the curve's frame 0
     const double before = i > 0 ? beat_times[i] - beat_times[i - 1] : beat_times[i + 1] - beat_times[i];
     const double after = i + 1 < n ? beat_times[i + 1] - beat_times[i] : before;
     const int a =

@@ -21,9 +21,9 @@ struct BeatAccentOptions {
   double upper_weight = 0;
 };
 
-// onset: #frames at onset.frame_rate; beat_times: #beats in seconds, increasing.
-// Returns #beats accents (zero mean over the beats). kInvalidArgument for a bad rate, window or times;
-// kNotEnoughData for fewer than two beats.
+// onset: #frames at onset.frame_rate, frame t at onset.start_s + t / frame_rate; beat_times: #beats in
+// seconds, increasing. Returns #beats accents (zero mean over the beats). kInvalidArgument for a bad rate,
+// window or times; kNotEnoughData for fewer than two beats.
 Result<std::vector<double>> beat_accents(const OnsetCurve& onset, const std::vector<double>& beat_times,
                                          const BeatAccentOptions& options = {});
 

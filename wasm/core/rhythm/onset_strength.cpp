@@ -141,7 +141,7 @@ Result<OnsetCurve> onset_strength(const AudioSignal& audio, const OnsetStrengthO
       std::min(last_bin, static_cast<int>(std::floor(options.low_band_max_hz / spec->bin_hz)));
   curve.low_band = onset_component(p, first_bin, low_last);
   curve.frame_rate = spec->frame_rate;
-  curve.lead_s = options.lead_s;
+  curve.start_s = options.lead_s;
   return curve;
 }
 

@@ -32,15 +32,19 @@ struct OnsetStrengthOptions {
   // How much earlier than the onset itself D(t) peaks: in log power the rise is steepest as the onset enters
   // the window's leading half, before it reaches the frame's centre. Measured with these defaults on onsets
   // of known time (clicks, kicks, tones, a 10 ms attack; background noise from -70 to -15 dB against them):
-  // the beats came 5.1-13.1 ms early, median 10.4 ms (tests/unit/test_track_beats.cpp checks it).
+  // the beats came 5.1-13.1 ms early, median 10.4 ms (tests/unit/test_track_beats.cpp checks it). The curve
+  // carries it as its time origin (OnsetCurve::start_s).
   double lead_s = 0.010;
 };
 
 struct OnsetCurve {
   std::vector<double> values;    // #frames, D(t) >= 0 over [min_hz, max_hz]
   std::vector<double> low_band;  // #frames, D(t) over [min_hz, low_band_max_hz]
-  double frame_rate = 0;         // frames per second; frame t is at t / frame_rate seconds
-  double lead_s = 0;             // a peak at frame t stands for an onset at t / frame_rate + lead_s seconds
+  double frame_rate = 0;         // frames per second
+  // Frame t stands for the time start_s + t / frame_rate seconds: every reader (track_beats, beat_accents,
+  // the timeline's curve) takes the curve's times from here. onset_strength sets it to options.lead_s: D(t)
+  // peaks that long before the onset that makes it, so frame t is labelled with the onset's time.
+  double start_s = 0;
 };
 
 // D(t) = Σ_f d(t,f), d(t,f) = max(p(t,f), p(t+1,f)) − PrevPow if min(p(t,f), p(t+1,f)) ≥ PrevPow else 0,

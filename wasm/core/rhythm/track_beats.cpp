@@ -204,9 +204,9 @@ void lock_to_bass(std::vector<int>& beats, const std::vector<double>& low, doubl
   beats = std::move(moved);
 }
 
-// lead_s: the curve's peaks come this long before what they mark (OnsetCurve::lead_s), added to every beat.
+// start_s: the time of the curve's frame 0 (OnsetCurve::start_s); frame t is at start_s + t / curve_rate.
 Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<double>* low_band,
-                       double curve_rate, double lead_s, const BeatTrackOptions& options) {
+                       double curve_rate, double start_s, const BeatTrackOptions& options) {
   if (!(curve_rate > 0))
     return make_error(ErrorCode::kInvalidArgument,
                       "track_beats: curve rate must be positive (got " + std::to_string(curve_rate) + ")");
@@ -288,7 +288,7 @@ Result<BeatGrid> track(const std::vector<double>& curve, const std::vector<doubl
       const double denom = a - 2 * b + c;
       if (denom < 0) pos += std::clamp(0.5 * (a - c) / denom, -0.5, 0.5);
     }
-    const double time = pos / curve_rate + lead_s + options.latency_s;
+    const double time = pos / curve_rate + start_s + options.latency_s;
     if (!grid.times_s.empty() && time <= grid.times_s.back()) continue;
     grid.times_s.push_back(std::max(0.0, time));
     strength.push_back(smoothed[k]);
@@ -353,7 +353,7 @@ Result<BeatGrid> track_beats(const AudioSignal& audio, const BeatTrackOptions& o
 }
 
 Result<BeatGrid> track_beats(const OnsetCurve& onset, const BeatTrackOptions& options) {
-  return track(onset.values, &onset.low_band, onset.frame_rate, onset.lead_s, options);
+  return track(onset.values, &onset.low_band, onset.frame_rate, onset.start_s, options);
 }
 
 }  // namespace keypose

@@ -41,7 +41,8 @@ struct BeatTrackOptions {
   double refine_share = 0.0;
   double pulse_search_share = 0.1;  // kPulseTrain: the local maximum is searched within ± this · period
   double detrend_s = 1.0;  // the curve's moving mean over this window is removed (slow loudness changes)
-  double latency_s = 0.0;  // added to every beat time (on top of an onset curve's own lead_s)
+  double latency_s =
+      0.0;  // added to every beat time (the curve's own time origin, OnsetCurve::start_s, aside)
   // track_beats only: when the bass-band onsets (onset.low_band_max_hz) between the beats are this many times
   // stronger than on them, the grid is moved by half a period: loud off-beat hi-hats or strums must not take
   // the beat from the kick drum and the bass. 0 switches the check off.
@@ -59,8 +60,8 @@ Result<BeatGrid> track_beats_in_curve(const std::vector<double>& curve, double c
                                       const BeatTrackOptions& options = {});
 
 // As track_beats_in_curve on onset.values, plus the off-beat check on onset.low_band (when it has as many
-// frames), with onset.lead_s added to every beat: for callers that keep the onset curve (the wasm binding
-// shows it on the timeline).
+// frames), in the curve's time base (frame t at onset.start_s + t / onset.frame_rate): for callers that keep
+// the onset curve (the wasm binding shows it on the timeline).
 Result<BeatGrid> track_beats(const OnsetCurve& onset, const BeatTrackOptions& options = {});
 
 // onset_strength(audio, options.onset), then track_beats(onset, options).

@@ -133,7 +133,7 @@ export interface BeatsFromMotionResult {
 
 export interface TrackBeatsResult {
   beats: BeatGrid;
-  onset: { values: Float32Array; rate: number };
+  onset: { values: Float32Array; rate: number; start: number };  // value i at start + i / rate s (the beats' time base)
   meter: Meter;
 }
 

@@ -21,7 +21,7 @@ export class TimelineView {
     this.state = state;
     this.onSeek = onSeek;
     this.onEditBeats = onEditBeats;
-    this.curve = null;     // {values: Float32Array, rate: Hz, label: the key of its name in the legend}
+    this.curve = null;     // {values: Float32Array, rate: Hz, start: s of value 0 (default 0), label: its legend key}
     this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
     this.dragBeat = null;  // {index, grid} while a beat is dragged
     this.drawnCounts = [];  // [{index, time, bar, count, text}]: the bar and count labels last drawn (for tests)
@@ -160,26 +160,30 @@ export class TimelineView {
     this.draw();
   }
 
-  /** A high percentile (not the maximum, so one loud onset does not flatten the rest) of the visible values. */
-  static scaleOf(values, rate, [a, b]) {
-    const i0 = Math.max(0, Math.floor(a * rate));
-    const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
+  /**
+   * A high percentile (not the maximum, so one loud onset does not flatten the rest) of the visible values.
+   * Value i is at start + i / rate seconds.
+   */
+  static scaleOf(values, rate, [a, b], start = 0) {
+    const i0 = Math.max(0, Math.floor((a - start) * rate));
+    const i1 = Math.min(values.length - 1, Math.ceil((b - start) * rate));
     if (i1 <= i0) return 1;
     const sorted = Array.from(values.subarray(i0, i1 + 1)).sort((p, q) => p - q);
     return Math.max(1e-12, sorted[Math.floor(0.98 * (sorted.length - 1))]);
   }
 
-  /** A curve in the lane [top, top + height], `max` at the lane's top. */
-  drawCurve(g, values, rate, x, [a, b], top, height, max, color) {
-    const i0 = Math.max(0, Math.floor(a * rate));
-    const i1 = Math.min(values.length - 1, Math.ceil(b * rate));
+  /** A curve in the lane [top, top + height], `max` at the lane's top; value i at start + i / rate seconds. */
+  drawCurve(g, values, rate, x, [a, b], top, height, max, color, start = 0) {
+    const i0 = Math.max(0, Math.floor((a - start) * rate));
+    const i1 = Math.min(values.length - 1, Math.ceil((b - start) * rate));
     if (i1 <= i0) return;
     const y = this.laneY(top, height, max);
     g.strokeStyle = color;
     g.lineWidth = window.devicePixelRatio || 1;
     g.beginPath();
     for (let i = i0; i <= i1; i++) {
-      if (i === i0) g.moveTo(x(i / rate), y(values[i])); else g.lineTo(x(i / rate), y(values[i]));
+      const at = x(start + i / rate);
+      if (i === i0) g.moveTo(at, y(values[i])); else g.lineTo(at, y(values[i]));
     }
     g.stroke();
   }
@@ -215,8 +219,9 @@ export class TimelineView {
     const axis = 14 * dpr;  // room for the seconds labels
     const lane = (h - axis) / 2;
     if (this.curve) {
-      const max = TimelineView.scaleOf(this.curve.values, this.curve.rate, range);
-      this.drawCurve(g, this.curve.values, this.curve.rate, x, range, 0, lane, max, COLORS.curve);
+      const { values, rate, start = 0 } = this.curve;
+      const max = TimelineView.scaleOf(values, rate, range, start);
+      this.drawCurve(g, values, rate, x, range, 0, lane, max, COLORS.curve, start);
     }
     const analysis = this.state.selectedKeyposes;
     if (analysis) this.drawEnergy(g, analysis, x, range, lane, dpr);
