@@ -135,13 +135,14 @@ function markdown(rows, speeds, meta) {
       'out the time other processes took. Scores: mir_eval definitions (beats before 5 s ignored, ±70 ms), tempo ' +
       'within 4 % (acc1; acc2 also ×2, ×3, ½, ⅓) of 60 / median beat interval.',
     '',
-    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s (wall) | min–max ms | CPU ms for 30 s |',
+    '| file | tracker | F | CMLt | AMLt | tempo (ref) | tempo ok | ms for 30 s (wall) | its min–max | CPU ms for 30 s |',
     '|---|---|---|---|---|---|---|---|---|---|',
   ];
   for (const r of rows) {
     lines.push(`| ${r.file} | ${r.tracker} | ${fixed(r.fMeasure, 3)} | ${fixed(r.cmlt, 3)} | ${fixed(r.amlt, 3)} | ` +
       `${fixed(r.tempoBpm, 1)} (${fixed(r.referenceBpm, 1)}) | ${r.acc1 ? 'yes' : r.acc2 ? 'multiple' : 'no'} | ` +
-      `${fixed(r.msPer30s, 1)} | ${fixed(r.minMs, 1)}–${fixed(r.maxMs, 1)} | ${fixed(r.cpuMsPer30s, 1)} |`);
+      `${fixed(r.msPer30s, 1)} | ${fixed(r.minMs * 30 / r.durationS, 1)}–${fixed(r.maxMs * 30 / r.durationS, 1)} | ` +
+      `${fixed(r.cpuMsPer30s, 1)} |`);
   }
   lines.push('');
   const mean = (tracker, key) => {
