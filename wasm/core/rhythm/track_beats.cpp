@@ -61,40 +61,24 @@ std::vector<int> dynamic_programming_beats(const std::vector<double>& local, dou
   std::vector<double> cumulative(n);
   std::vector<int> back(n, -1);
   const double max_local = *std::max_element(local.begin(), local.end());
-  // Before the first real onset, chains are not started (no beats in leading silence): frame t continues one
-  // only after the first frame above 1 % of the maximum.
-  int first_onset = 0;
-  while (first_onset < n && !(local[first_onset] > 0.01 * max_local)) ++first_onset;
-  // A beat looks back at least min_step frames, so the frames of a block that short do not depend on one
-  // another: they are computed together, the frame loop innermost (it vectorises). Each frame compares the
-  // same predecessors in the same order (the nearest first) with a strict >, so it keeps the same one.
-  constexpr int kMaxBlock = 64;
-  const int block = std::min(min_step, kMaxBlock);
-  double best[kMaxBlock];
-  int step[kMaxBlock];
-  for (int t0 = 0; t0 < n; t0 += block) {
-    const int count = std::min(block, n - t0);
-    for (int k = 0; k < count; ++k) best[k] = -1e300, step[k] = 0;
-    for (int d = min_step; d <= max_step && t0 + count - 1 - d >= 0; ++d) {
-      const int k0 = std::max(0, d - t0);  // frames with t − d >= 0
-      const double* __restrict previous = cumulative.data() + t0 - d;
-      const double pen = penalty[d];
-      for (int k = k0; k < count; ++k) {
-        const double v = previous[k] - pen;
-        const bool better = v > best[k];
-        best[k] = better ? v : best[k];
-        step[k] = better ? d : step[k];
+  bool started = false;  // before the first real onset, chains are not started (no beats in leading silence)
+  for (int t = 0; t < n; ++t) {
+    double best = -1e300;
+    int arg = -1;
+    for (int d = min_step; d <= max_step && t - d >= 0; ++d) {
+      const double v = cumulative[t - d] - penalty[d];
+      if (v > best) {
+        best = v;
+        arg = t - d;
       }
     }
-    for (int k = 0; k < count; ++k) {
-      const int t = t0 + k;
-      if (t > first_onset && t - min_step >= 0) {
-        cumulative[t] = local[t] + best[k];
-        back[t] = t - step[k];
-      } else {
-        cumulative[t] = local[t];
-      }
+    if (started && arg >= 0) {
+      cumulative[t] = local[t] + best;
+      back[t] = arg;
+    } else {
+      cumulative[t] = local[t];
     }
+    if (!started && local[t] > 0.01 * max_local) started = true;
   }
   // The last beat: the best end among the last max_step frames, which every chain could have reached (as in
   // track_beats_varying_tempo). librosa's rule, the latest local maximum of C above half the median maximum,
