@@ -14,6 +14,11 @@ namespace keypose {
 namespace {
 
 constexpr int kMaxFrames = 2000;  // frames sampled evenly: the layout's medians are stable
+// A cluster on the shoulder keeps its distance to the thorax within this (SD); one on the upper arm, turning
+// about the shoulder, does not.
+constexpr double kShoulderSpreadM = 0.015;
+// The thorax's cluster lies within this of the pelvis's mid-plane (left to right); a shoulder's is farther.
+constexpr double kMidlineM = 0.08;
 
 using Vec = Eigen::Vector3d;
 
@@ -163,19 +168,6 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
   }
   if (pelvis < 0) return make_error(ErrorCode::kNotEnoughData, "no marker cluster at the pelvis");
   taken[pelvis] = 1;
-  // The thorax: between pelvis and head, moving with both clearly more than any other cluster there does.
-  int thorax = -1;
-  double best = std::numeric_limits<double>::infinity(), second = best;
-  for (int c = 0; c < g; ++c) {
-    if (taken[c] || !(level[c] > level[pelvis] && level[c] < level[head])) continue;
-    const double s = spread(distances(c, head)) + spread(distances(c, pelvis));
-    if (s < best)
-      second = best, best = s, thorax = c;
-    else
-      second = std::min(second, s);
-  }
-  if (thorax >= 0 && !(best < 0.5 * second)) thorax = -1;
-  if (thorax >= 0) taken[thorax] = 1;
 
   // Front from the feet on the floor (foot_forward_from_heights: the ankle is the highest, the toe the
   // farthest from it); sides across the front.
@@ -186,7 +178,7 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
     int feet = 0;
     for (int k = 0; k < 2; ++k) {
       const int foot = k == 0 ? foot_a : foot_b;
-      if (groups[foot].size() < 3 || !known(centre[foot][f]) || (centre[foot][f].z() - floor) > 0.1 * height)
+      if (groups[foot].size() < 2 || !known(centre[foot][f]) || (centre[foot][f].z() - floor) > 0.1 * height)
         continue;
       std::vector<Vec> markers;
       for (int m : groups[foot]) markers.push_back(at(frames[f], m));
@@ -205,6 +197,18 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
   if ((side_sum[foot_a] > 0) == (side_sum[foot_b] > 0))
     return make_error(ErrorCode::kNotEnoughData,
                       "the two feet clusters are not on either side of the pelvis");
+
+  // The thorax: between pelvis and head and not off to a side (shoulder clusters, which move with the trunk
+  // nearly as well, are), the one moving with both the most.
+  int thorax = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < g; ++c) {
+    if (taken[c] || !(level[c] > level[pelvis] && level[c] < level[head])) continue;
+    if (!(std::abs(side_sum[c]) / facing_frames < kMidlineM)) continue;
+    if (const double s = spread(distances(c, head)) + spread(distances(c, pelvis)); s < best)
+      best = s, thorax = c;
+  }
+  if (thorax >= 0) taken[thorax] = 1;
 
   // Limbs: nearer the feet than the thorax are legs; ordered along the limb from the trunk.
   std::vector<std::string> names(g);
@@ -238,6 +242,13 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
     std::sort(legs.begin(), legs.end());
     std::sort(arms.begin(), arms.end());
     const std::string s = side_letter[side];
+    // A shoulder cluster (OptiTrack's LShoulder) keeps its distance to the trunk; an upper arm turns about
+    // it.
+    if (arms.size() >= 2 &&
+        spread(distances(arms.front().second, thorax >= 0 ? thorax : head)) < kShoulderSpreadM) {
+      names[arms.front().second] = s + "SHOULDER";
+      arms.erase(arms.begin());
+    }
     if (legs.size() == 1)
       names[legs[0].second] = s + (level[legs[0].second] > 0.33 ? "THIGH" : "SHANK");
     else if (legs.size() >= 2)
