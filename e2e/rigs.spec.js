@@ -267,4 +267,12 @@ test('in Japanese, the height field and the marker assignment have no English le
   await dropFiles(page, [{ name: 'few.c3d', bytes: fewBytes }]);
   await expect(page.locator('dialog[open] .mapping-assign-intro')).toBeVisible({ timeout: 60_000 });
   expect(await englishLeft(page, { rootSelector: 'dialog[open] .mapping-assign-intro', allowed: ['LFWT', 'RFWT', 'LBWT', 'RBWT'] })).toEqual([]);
+  await page.locator('dialog[open]').evaluate((d) => d.close());
+  // The core's generic rig name (unlabelled marker clusters) is the app's words, in Japanese too.
+  const phoenix = dataFile('conformance/Dance.c3d');
+  if (phoenix) {
+    await dropFiles(page, [{ name: 'Dance.c3d', bytes: fs.readFileSync(phoenix) }]);
+    await expect(page.locator('dialog[open] > p').first()).toContainText('ラベルのないマーカーのクラスター', { timeout: 60_000 });
+    expect(await englishLeft(page, { rootSelector: 'dialog[open] > p' })).toEqual([]);
+  }
 });

@@ -12,6 +12,7 @@ import { errorMessage } from './ui/error-message.js';
 import { fpsText } from './ui/fps-text.js';
 import { chooseFromList, mappingIsUnsure, openMappingDialog } from './ui/mapping-dialog.js';
 import { message } from './ui/message-text.js';
+import { rigName } from './ui/rig-name.js';
 
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
 const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
@@ -25,8 +26,8 @@ export function openedSummary(fileName, take, format) {
   const m = take.mapping ?? {};
   const found = take.found.reduce((a, b) => a + b, 0);
   const parts = [format];
-  // The rig's name comes from the core (a name, like a file's): it stays as it is.
-  if (m.rig) parts.push(/markers$/.test(m.rig) ? m.rig : message('studio:opened.rig', { rig: m.rig }));
+  // The rig's name comes from the core: a rig's or set's name stays as it is, the generic ones are translated.
+  if (m.rig) parts.push(/markers$/.test(m.rig) ? rigName(m.rig) : message('studio:opened.rig', { rig: rigName(m.rig) }));
   parts.push(message('studio:opened.markers', { found }));
   if (m.heightM > 0) parts.push(message(m.scale && m.scale !== 1 ? 'studio:opened.heightScaled' : 'studio:opened.height', { height: m.heightM.toFixed(2) }));
   if (m.turnedUpright) parts.push(message('studio:opened.upright'));

@@ -8,6 +8,7 @@ import { t } from '../i18n/i18n.js';
 import { parseMappingDocument } from '../io/mapping-store.js';
 import { errorMessage } from './error-message.js';
 import { message, messageNodes, messageText, showMessage } from './message-text.js';
+import { rigName } from './rig-name.js';
 
 export const UNSURE_BELOW = 0.8;  // a part placed with less confidence than this makes the dialog open
 
@@ -101,7 +102,7 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
     assign ? el('h2', { textContent: t('rigs:assignTitle', { file: take.fileName || take.name }) })
       : el('h2', {}, messageNodes(message('studio:mapping.title', { name: take.fileName || take.name }))),
     assign ? el('p', { className: 'mapping-assign-intro', textContent: t('rigs:assignIntro') })
-      : el('p', {}, messageNodes(message('studio:mapping.explain', { rig: mapping.rig || message('studio:mapping.rigUnknown') }))),
+      : el('p', {}, messageNodes(message('studio:mapping.explain', { rig: mapping.rig ? rigName(mapping.rig) : message('studio:mapping.rigUnknown') }))),
     heightRow,
     el('table', {}, [el('thead', {}, [el('tr', {}, [el('th', { textContent: t('studio:mapping.part') }), el('th', { textContent: assign ? t('rigs:markerColumn') : t('studio:mapping.joint') }),
       el('th', { textContent: t('studio:mapping.sure') })])]), el('tbody', {}, rows)]),

@@ -4,7 +4,8 @@ import { StateEvent } from '../app-state.js';
 import { onLanguageChanged, t } from '../i18n/i18n.js';
 import { fpsText } from './fps-text.js';
 import { performerColor } from '../view/performer-colors.js';
-import { message, showMessage } from './message-text.js';
+import { message, messageText, showMessage } from './message-text.js';
+import { rigName } from './rig-name.js';
 
 function renameInPlace(nameElement, take, state) {
   const input = document.createElement('input');
@@ -76,7 +77,7 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
         edit.type = 'button';
         edit.className = 'mapping-button';
         edit.textContent = t('studio:takes.mapping');
-        edit.title = t('studio:takes.mappingTitle', { name: take.name, rig: take.mapping.rig || t('studio:takes.rigUnknown') });
+        edit.title = t('studio:takes.mappingTitle', { name: take.name, rig: take.mapping.rig ? messageText(rigName(take.mapping.rig)) : t('studio:takes.rigUnknown') });
         edit.addEventListener('click', (e) => {
           e.stopPropagation();
           onEditMapping(take);
