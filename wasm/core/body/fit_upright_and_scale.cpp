@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/body/body_model.h"
+#include "core/signal/median.h"
 
 namespace keypose {
 
@@ -19,12 +20,6 @@ using Vec = Eigen::Vector3d;
 constexpr double kRestHeight = 1.75;
 constexpr double kTypicalHeight = 1.7;
 constexpr double kMinHeight = 1.0, kMaxHeight = 2.2;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 double unit_metres(const std::string& unit) {
   if (unit == "cm") return 0.01;

@@ -8,6 +8,8 @@
 
 #include "core/body/assign_by_least_cost.h"
 #include "core/body/body_model.h"
+#include "core/body/largest_extent_axis.h"
+#include "core/signal/median.h"
 
 namespace keypose {
 
@@ -174,12 +176,6 @@ FrameFit fit_frame(const Eigen::Matrix3Xd& seen, const Eigen::Matrix3Xd& rest, c
   return best;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
@@ -279,21 +275,7 @@ Result<GeometricLabels> label_markers_by_geometry(const Take& take) {
 
   // Up: the readers turn a file Z up when it says which axis is up; one that does not (a PhoeniX C3D) stands
   // along the axis of the markers' largest extent, up either way along it: the way whose fits cost less.
-  Eigen::Vector3d extent = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> spans;
-    for (Eigen::Index t : chosen) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int m = 0; m < n; ++m)
-        if (seen_at(t, m))
-          lo = std::min(lo, double(take.positions(t, 3 * m + k))),
-          hi = std::max(hi, double(take.positions(t, 3 * m + k)));
-      spans.push_back(hi - lo);
-    }
-    extent(k) = median(spans);
-  }
-  Eigen::Index axis = 2;
-  if (extent(2) < 1.2 * extent.head<2>().maxCoeff()) extent.maxCoeff(&axis);
+  const Eigen::Index axis = largest_extent_axis(take, chosen);
   std::optional<GeometricLabels> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (double sign : {1.0, -1.0}) {

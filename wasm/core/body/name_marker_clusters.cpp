@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 
 #include "core/body/foot_forward.h"
+#include "core/body/largest_extent_axis.h"
+#include "core/signal/median.h"
 
 namespace keypose {
 
@@ -22,10 +24,9 @@ constexpr double kMidlineM = 0.08;
 
 using Vec = Eigen::Vector3d;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
+// NaN when there is nothing to take the median of (a cluster never seen whole).
+double median_or_nan(std::vector<double> v) {
+  return median(std::move(v), std::numeric_limits<double>::quiet_NaN());
 }
 
 double spread(const std::vector<double>& v) {
@@ -39,30 +40,19 @@ double spread(const std::vector<double>& v) {
 // The turn that stands the take up: Z as read when the reader knew the up axis (Z far the largest extent),
 // else the axis of the largest extent, pointing to where most markers are.
 Eigen::Matrix3d up_turn(const Take& take, const std::vector<Eigen::Index>& frames) {
+  const Eigen::Index axis = largest_extent_axis(take, frames);
   const bool have_valid = take.valid.rows() == take.positions.rows();
-  Vec extent;
-  std::vector<std::vector<double>> values(3);
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> spans;
-    for (Eigen::Index t : frames) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int m = 0; m < take.marker_count(); ++m) {
-        if (have_valid && !take.valid(t, m)) continue;
-        const double v = take.positions(t, 3 * m + k);
-        if (!std::isfinite(v)) continue;
-        lo = std::min(lo, v), hi = std::max(hi, v);
-        values[k].push_back(v);
-      }
-      if (hi >= lo) spans.push_back(hi - lo);
-    }
-    extent(k) = median(spans);
-  }
-  Eigen::Index axis = 2;
-  if (!(extent(2) >= 1.2 * extent.head<2>().maxCoeff())) extent.maxCoeff(&axis);
   double sign = 1;
-  if (axis != 2 && !values[axis].empty()) {
-    const auto [lo, hi] = std::minmax_element(values[axis].begin(), values[axis].end());
-    sign = median(values[axis]) >= 0.5 * (*lo + *hi) ? 1.0 : -1.0;
+  if (axis != 2) {
+    std::vector<double> values;
+    for (Eigen::Index t : frames)
+      for (int m = 0; m < take.marker_count(); ++m)
+        if ((!have_valid || take.valid(t, m)) && take.positions.block<1, 3>(t, 3 * m).allFinite())
+          values.push_back(take.positions(t, 3 * m + axis));
+    if (!values.empty()) {
+      const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+      sign = median_or_nan(values) >= 0.5 * (*lo + *hi) ? 1.0 : -1.0;
+    }
   }
   return Eigen::Quaterniond::FromTwoVectors(sign * Vec::Unit(axis), Vec::UnitZ()).toRotationMatrix();
 }
@@ -119,7 +109,7 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
         lo = std::min(lo, at(frames[f], m).z()), hi = std::max(hi, at(frames[f], m).z());
     if (hi >= lo) lows.push_back(lo), tops.push_back(hi);
   }
-  const double floor = median(lows), height = median(tops) - floor;
+  const double floor = median_or_nan(lows), height = median_or_nan(tops) - floor;
   if (!(height >= 1.0 && height <= 2.5)) {
     char text[96];
     std::snprintf(text, sizeof text, "the markers stand %.2f m tall, not a standing body (1.0–2.5 m)",
@@ -131,7 +121,7 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
     std::vector<double> z;
     for (const Vec& p : centre[c])
       if (known(p)) z.push_back((p.z() - floor) / height);
-    level[c] = z.empty() ? std::numeric_limits<double>::quiet_NaN() : median(z);
+    level[c] = z.empty() ? std::numeric_limits<double>::quiet_NaN() : median_or_nan(z);
   }
   auto distances = [&](int a, int b) {
     std::vector<double> d;
@@ -163,7 +153,7 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
     std::vector<double> uneven;
     for (std::size_t i = 0; i < std::min(to_a.size(), to_b.size()); ++i)
       uneven.push_back(std::abs(to_a[i] - to_b[i]));
-    const double score = spread(distances(c, head)) + median(uneven);
+    const double score = spread(distances(c, head)) + median_or_nan(uneven);
     if (score < pelvis_score) pelvis = c, pelvis_score = score;
   }
   if (pelvis < 0) return make_error(ErrorCode::kNotEnoughData, "no marker cluster at the pelvis");
@@ -222,7 +212,7 @@ Result<NamedClusters> name_marker_clusters(const Take& take, const std::vector<s
       const Vec target = to(f);
       if (known(centre[c][f]) && known(target)) d.push_back((centre[c][f] - target).norm());
     }
-    return median(d);
+    return median_or_nan(d);
   };
   auto trunk_top = [&](std::size_t f) -> Vec {
     return thorax >= 0 ? centre[thorax][f] : Vec(0.5 * (centre[pelvis][f] + centre[head][f]));
