@@ -6,10 +6,11 @@ cd "$(dirname "$0")/.."
 # emscripten: the wasm build; node-acorn: emscripten's JS optimiser needs it; eigen/nlohmann: the core;
 # libsndfile: the CLI's audio decoding; chromium: the e2e tests; sox: audio checks; clang runtime: fuzzers;
 # googletest/benchmark/cmake/clang-format: native tests, benchmarks and the format check; ccache: compile once;
-# fonts-ipafont-gothic: Japanese glyphs in the headless browser's screenshots.
+# fonts-ipafont-gothic: Japanese glyphs in the headless browser's screenshots; libsqlite3-dev: the archive index
+# (`keypose index`), sqlite3: its tests query it as anyone would.
 packages=(emscripten node-acorn libeigen3-dev nlohmann-json3-dev libsndfile1-dev chromium sox
           libclang-rt-14-dev clang-14 clang-format cmake g++ libgtest-dev libgmock-dev libbenchmark-dev pkg-config ccache
-          fonts-ipafont-gothic)
+          fonts-ipafont-gothic libsqlite3-dev sqlite3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -68,4 +68,21 @@ if(TARGET keypose)
            COMMAND sh -c "\"$<TARGET_FILE:keypose>\" synth --performers 2; echo exit=$?")
   set_tests_properties(Cli.MissingRequiredOptionExitsTwo PROPERTIES PASS_REGULAR_EXPRESSION
                        "\"keypose synth: --out is required\".*exit=2")
+  # The archive index (issue 23): tests/cli/test_index_archive.sh, one case each, on small synthetic archives and
+  # one real take per format.
+  set(index_cases second-run:SecondRunSkipsEveryTakeAndRedoesAChangedOne
+                  killed-run:KilledAndResumedRunEndsWithTheWholeRunsRows
+                  shards:ThreeShardsMergedGiveOneShardsRows
+                  broken-file:BrokenFileIsOneErrorRowAndTheRestIndexed
+                  manifest:ManifestKeepsMetadataAndMusic
+                  real-data:OneRealTakePerFormatIndexedWithMusicWhereItHasSome)
+  foreach(entry ${index_cases})
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 index_case)
+    list(GET parts 1 index_claim)
+    add_test(NAME Cli.Index${index_claim}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_index_archive.sh ${index_case} $<TARGET_FILE:keypose>
+                     ${CMAKE_CURRENT_BINARY_DIR}/index-tests)
+    set_tests_properties(Cli.Index${index_claim} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+  endforeach()
 endif()

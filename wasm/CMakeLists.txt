@@ -38,7 +38,11 @@ else()
   pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
   file(GLOB KEYPOSE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_executable(keypose ${KEYPOSE_CLI_SOURCES})
-  target_link_libraries(keypose PRIVATE keypose_core PkgConfig::SNDFILE)
+  # SQLite (Debian's libsqlite3) for `keypose index`: the archive is a database anyone can query. The CLI
+  # only: the wasm core never links it (the browser reads the file with @sqlite.org/sqlite-wasm).
+  find_package(SQLite3 REQUIRED)
+  find_package(Threads REQUIRED)
+  target_link_libraries(keypose PRIVATE keypose_core PkgConfig::SNDFILE SQLite::SQLite3 Threads::Threads)
   # build/native/keypose, as the README promises.
   set_target_properties(keypose PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

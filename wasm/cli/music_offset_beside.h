@@ -5,14 +5,11 @@
 
 #include <string>
 
-#include "core/types.h"
+#include "core/rhythm/beats_on_motion_clock.h"  // beats_on_motion_clock, which moves the beats by it
 
 namespace keypose::cli {
 
 // Seconds into the music at which the take's frame 0 plays; 0 when nothing beside the take says otherwise.
 double music_offset_beside(const std::string& mocap_path);
-
-// The beats on the motion's clock: each time minus offset_s, those before the motion's start dropped.
-BeatGrid beats_on_motion_clock(const BeatGrid& beats, double offset_s);
 
 }  // namespace keypose::cli

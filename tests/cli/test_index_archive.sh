@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# The archive index end to end (`keypose synth-archive`, `keypose index build`/`merge`), queried with the
+# sqlite3 shell as anyone would. Usage: test_index_archive.sh CASE KEYPOSE WORKDIR (ctest runs each case).
+# Exit 0 pass, 1 fail, 77 skipped (real data absent and not required).
+set -euo pipefail
+case_name=$1
+keypose=$2
+work=$3/$case_name
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# Every row of the archive, ids included (they are hashes of the paths, so they must agree too), in a fixed order.
+rows() {
+  sqlite3 "$1" <<'SQL'
+SELECT * FROM takes ORDER BY path;
+SELECT take_id, ordinal, time_s, frame, beat, bar, count, method, source, confidence, hex(descriptor), hex(mirrored)
+  FROM keyposes ORDER BY take_id, ordinal;
+SELECT * FROM errors ORDER BY path;
+SELECT * FROM meta ORDER BY key;
+SQL
+}
+count() { sqlite3 "$1" "SELECT count(*) FROM $2"; }
+field() { sed -n "s/.*\"$2\": *\([^,}]*\).*/\1/p" <<<"$1"; }
+# A small synthetic archive: short takes at a low rate keep each case to seconds.
+synth() { "$keypose" synth-archive --takes "$1" --out "$2" --seconds 12 --fps 60 --seed 7 >/dev/null; }
+
+case "$case_name" in
+  second-run)
+    synth 4 takes
+    first=$("$keypose" index build takes --out a.sqlite --jobs 2)
+    [ "$(field "$first" indexed)" = 4 ] || fail "first run: $first"
+    before=$(rows a.sqlite)
+    second=$("$keypose" index build takes --out a.sqlite --jobs 2)
+    echo "$second"
+    [ "$(field "$second" indexed)" = 0 ] && [ "$(field "$second" skipped)" = 4 ] &&
+      [ "$(field "$second" failed)" = 0 ] || fail "second run did work: $second"
+    [ "$before" = "$(rows a.sqlite)" ] || fail "the second run changed rows"
+    # A changed take is indexed again, the others skipped.
+    cp takes/dance-0003.trc takes/dance-0001.trc
+    third=$("$keypose" index build takes --out a.sqlite)
+    [ "$(field "$third" indexed)" = 1 ] && [ "$(field "$third" skipped)" = 3 ] || fail "after a change: $third"
+    ;;
+  killed-run)
+    synth 10 takes
+    "$keypose" index build takes --out whole.sqlite --jobs 2 >/dev/null
+    "$keypose" index build takes --out resumed.sqlite --jobs 1 >/dev/null &
+    pid=$!
+    for _ in $(seq 1 600); do
+      n=$(sqlite3 resumed.sqlite "SELECT count(*) FROM takes" 2>/dev/null || echo 0)
+      [ "${n:-0}" -ge 2 ] && break
+      sleep 0.05
+    done
+    kill -9 "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    kept=$(count resumed.sqlite takes)
+    echo "killed after $kept of 10 takes"
+    [ "$kept" -ge 2 ] && [ "$kept" -lt 10 ] || fail "the run was not killed in the middle ($kept takes kept)"
+    again=$("$keypose" index build takes --out resumed.sqlite --jobs 2)
+    echo "$again"
+    [ "$(field "$again" skipped)" = "$kept" ] || fail "the rerun did not skip the $kept takes kept: $again"
+    [ "$(rows whole.sqlite)" = "$(rows resumed.sqlite)" ] || fail "killed and resumed rows differ from a whole run"
+    ;;
+  shards)
+    synth 9 takes
+    "$keypose" index build takes --out one.sqlite --shard 0/1 --jobs 2 >/dev/null
+    "$keypose" index build takes --out s0.sqlite --shard 0/3 --jobs 1 >/dev/null
+    # Shard 1 as a Slurm job array's task 2 of 3 (--array=1-3) would run it.
+    SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=3 \
+      "$keypose" index build takes --out s1.sqlite --jobs 2 >s1.json
+    grep -q '"shard": *"1/3"' s1.json || fail "the Slurm variables did not pick shard 1/3: $(cat s1.json)"
+    "$keypose" index build takes --out s2.sqlite --shard 2/3 --jobs 2 >/dev/null
+    total=$(($(count s0.sqlite takes) + $(count s1.sqlite takes) + $(count s2.sqlite takes)))
+    [ "$total" = 9 ] || fail "the shards hold $total takes, not 9"
+    merged=$("$keypose" index merge s2.sqlite s0.sqlite s1.sqlite --out merged.sqlite)
+    echo "$merged"
+    [ "$(rows one.sqlite)" = "$(rows merged.sqlite)" ] || fail "3 shards merged differ from 1 shard"
+    ;;
+  broken-file)
+    synth 3 takes
+    printf 'PathFileType\t4\t(X/Y/Z)\tbroken.trc\nthis is not a TRC header\n1\t2\n' >takes/broken.trc
+    out=$("$keypose" index build takes --out a.sqlite)
+    echo "$out"
+    [ "$(field "$out" indexed)" = 3 ] && [ "$(field "$out" failed)" = 1 ] || fail "$out"
+    [ "$(count a.sqlite errors)" = 1 ] && [ "$(count a.sqlite takes)" = 3 ] || fail "rows: $(rows a.sqlite)"
+    message=$(sqlite3 a.sqlite "SELECT code || ': ' || message FROM errors WHERE path = 'takes/broken.trc'")
+    echo "$message"
+    [[ "$message" == *"takes/broken.trc"* ]] || fail "the error does not name the file: $message"
+    ;;
+  manifest)
+    synth 2 takes
+    printf 'path,music,title,performer,year,room\ntakes/dance-0001.trc,takes/dance-0002.wav,"Bon odori, first",A. Dancer,2026,studio 2\n' >m.csv
+    out=$("$keypose" index build m.csv --out a.sqlite)
+    [ "$(field "$out" indexed)" = 1 ] || fail "$out"
+    meta=$(sqlite3 a.sqlite "SELECT metadata, music FROM takes")
+    echo "$meta"
+    [ "$meta" = '{"performer":"A. Dancer","room":"studio 2","title":"Bon odori, first","year":"2026"}|takes/dance-0002.wav' ] ||
+      fail "metadata or music not kept: $meta"
+    ;;
+  real-data)
+    data=${KEYPOSE_DATA:-$(cd "$(dirname "$0")/../.." && pwd)/../shared/data}
+    if [ ! -d "$data" ]; then
+      [ "${KEYPOSE_REQUIRE_DATA:-0}" = 1 ] && fail "test data absent: $data"
+      echo "SKIP: test data absent ($data; set KEYPOSE_DATA)"
+      exit 77
+    fi
+    # One take per format (C3D, TRC, BVH, ASF/AMC, skeleton JSON with its music and offset), the folder
+    # layout kept so the companions are found; the whole folder is indexed by hand (README).
+    mkdir -p subset/hdm05-cmu subset/conformance subset/bvh subset/cmu-amc subset/dance-with-melody/DANCE_W_1
+    ln -s "$data/hdm05-cmu/85_02.c3d" subset/hdm05-cmu/
+    ln -s "$data/conformance/ballet_reduced.trc" subset/conformance/
+    ln -s "$data/bvh/xia-style/angry_13_000.bvh" subset/bvh/
+    ln -s "$data/cmu-amc/05_03.amc" "$data/cmu-amc/05.asf" subset/cmu-amc/
+    for f in skeletons.json audio.mp3 config.json; do ln -s "$data/dance-with-melody/DANCE_W_1/$f" subset/dance-with-melody/DANCE_W_1/; done
+    out=$("$keypose" index build subset --out a.sqlite)
+    echo "$out"
+    sqlite3 a.sqlite "SELECT path, format, beats_source, beat_count, (SELECT count(*) FROM keyposes WHERE take_id = id) FROM takes ORDER BY path; SELECT * FROM errors"
+    [ "$(field "$out" indexed)" = 5 ] && [ "$(field "$out" failed)" = 0 ] || fail "$out"
+    [ "$(sqlite3 a.sqlite "SELECT beats_source FROM takes WHERE path LIKE '%DANCE_W_1/skeletons.json'")" = music ] ||
+      fail "the dance-with-melody take was not indexed on its music"
+    [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes t WHERE (SELECT count(*) FROM keyposes WHERE take_id = t.id) = 0")" = 0 ] ||
+      fail "a take has no keypose"
+    ;;
+  *) fail "unknown case $case_name" ;;
+esac
+echo "PASS $case_name"
