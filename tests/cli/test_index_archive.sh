@@ -113,14 +113,20 @@ case "$case_name" in
     ln -s "$data/bvh/xia-style/angry_13_000.bvh" subset/bvh/
     ln -s "$data/cmu-amc/05_03.amc" "$data/cmu-amc/05.asf" subset/cmu-amc/
     for f in skeletons.json audio.mp3 config.json; do ln -s "$data/dance-with-melody/DANCE_W_1/$f" subset/dance-with-melody/DANCE_W_1/; done
+    echo '[{"figure": 1}]' >subset/choreography.json  # a dataset's table, not a take: passed over
     out=$("$keypose" index build subset --out a.sqlite)
     echo "$out"
+    [ "$(field "$out" not_takes)" = 1 ] || fail "the choreography table was not passed over: $out"
     sqlite3 a.sqlite "SELECT path, format, beats_source, beat_count, (SELECT count(*) FROM keyposes WHERE take_id = id) FROM takes ORDER BY path; SELECT * FROM errors"
     [ "$(field "$out" indexed)" = 5 ] && [ "$(field "$out" failed)" = 0 ] || fail "$out"
     [ "$(sqlite3 a.sqlite "SELECT beats_source FROM takes WHERE path LIKE '%DANCE_W_1/skeletons.json'")" = music ] ||
       fail "the dance-with-melody take was not indexed on its music"
-    [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes t WHERE (SELECT count(*) FROM keyposes WHERE take_id = t.id) = 0")" = 0 ] ||
-      fail "a take has no keypose"
+    # A take without keyposes is one whose motion gives no beat, and says so.
+    [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes t WHERE (SELECT count(*) FROM keyposes WHERE take_id = t.id) = 0
+                            AND NOT (beats_source = 'none' AND warnings LIKE '%no beat found in the motion%')")" = 0 ] ||
+      fail "a take has no keypose and no reason"
+    [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes WHERE beats_source != 'none'")" -ge 3 ] ||
+      fail "fewer than 3 of the 5 takes have beats"
     ;;
   *) fail "unknown case $case_name" ;;
 esac

@@ -76,6 +76,16 @@ TEST(IndexTake, WithoutMusicTheBeatsComeFromTheMotion) {
   EXPECT_FALSE(index->keyposes.empty());
 }
 
+TEST(IndexTake, AStillTakeWithoutMusicIsIndexedWithoutKeyposesSayingWhy) {
+  BodyMotion still = demo().motion;
+  for (int f = 1; f < still.positions.rows(); ++f) still.positions.row(f) = still.positions.row(0);
+  auto index = index_take(still, nullptr, 0);
+  ASSERT_TRUE(index.ok()) << index.error().message;
+  EXPECT_TRUE(index->keyposes.empty());
+  EXPECT_TRUE(index->beats.times_s.empty());
+  EXPECT_EQ(index->no_beats.rfind("no beat found in the motion", 0), 0u) << index->no_beats;
+}
+
 TEST(IndexTake, OptimalMethodGivesTheCountAsked) {
   const Demo d = demo();
   TakeIndexOptions options;

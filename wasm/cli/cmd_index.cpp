@@ -169,6 +169,7 @@ int run_build(const Args& args) {
   print_line({{"indexed", counts->indexed},
               {"skipped", counts->skipped},
               {"failed", counts->failed},
+              {"not_takes", counts->not_takes},
               {"keyposes", counts->keyposes},
               {"seconds", seconds_since(start)},
               {"takes", mine.size()},

@@ -14,9 +14,16 @@
 #include "core/body/prepare_body_motion.h"
 #include "core/body/rig_signature.h"
 #include "core/io/read_take.h"
+#include "core/io/text.h"
 
 namespace keypose::cli {
 namespace {
+
+bool is_json_or_csv(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  const std::string ext = dot == std::string::npos ? "" : to_lower(path.substr(dot + 1));
+  return ext == "json" || ext == "csv";
+}
 
 std::string view(const std::vector<std::uint8_t>& bytes) {
   return std::string(bytes.begin(), bytes.end());
@@ -68,6 +75,11 @@ IndexOutcome index_take_file(const ArchiveInput& input, const IndexRunOptions& o
   // Everything the rows depend on, hashed: the motion, an AMC's skeleton, the music and where it starts.
   auto bytes = read_file_bytes(input.path);
   if (!bytes) return fail(bytes.error());
+  if (input.found_in_folder && is_json_or_csv(input.path) &&
+      detect_motion_format(*bytes, "") == MotionFormat::kUnknown) {
+    out.kind = IndexOutcome::Kind::kNotATake;  // by content; the name alone made it a candidate
+    return out;
+  }
   std::uint64_t hash = fnv1a_64(view(*bytes));
   std::vector<std::uint8_t> companion;
   if (detect_motion_format(*bytes, input.path) == MotionFormat::kAmc) {
@@ -136,12 +148,14 @@ IndexOutcome index_take_file(const ArchiveInput& input, const IndexRunOptions& o
   mapping["file_markers"] = marker_count;
   row.mapping = mapping.dump();
   row.height_m = index->body_height_m;
-  row.beats_source = beat_source_name(index->beats.source);
+  row.beats_source = index->no_beats.empty() ? beat_source_name(index->beats.source) : "none";
   row.beat_count = static_cast<int>(index->beats.times_s.size());
   row.tempo_bpm = index->beats.tempo_bpm;
   row.beats_per_bar = index->meter.beats_per_bar;
   row.meter_confidence = index->meter.confidence;
-  row.warnings = nlohmann::json(motion->warnings).dump();
+  std::vector<std::string> warnings = motion->warnings;
+  if (!index->no_beats.empty()) warnings.push_back(index->no_beats);
+  row.warnings = nlohmann::json(warnings).dump();
   for (std::size_t i = 0; i < index->keyposes.size(); ++i)
     row.keyposes.push_back(
         keypose_row(index->keyposes[i], static_cast<int>(i), options.core.keyposes.method));

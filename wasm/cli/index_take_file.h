@@ -28,14 +28,15 @@ struct IndexRunOptions {
 };
 
 struct IndexOutcome {
-  enum class Kind { kIndexed, kSkipped, kFailed } kind = Kind::kFailed;
+  enum class Kind { kIndexed, kSkipped, kFailed, kNotATake } kind = Kind::kFailed;
   TakeRow take;    // kIndexed
   ErrorRow error;  // kFailed
 };
 
-// stored: what the archive holds already (ArchiveDb::stored_states). Never throws and never stops a run:
-// every failure (unreadable file or music, a reader's or a stage's error) is an ErrorRow whose message names
-// the file.
+// kNotATake: a .json or .csv found in a folder whose content is no motion format (ArchiveInput::
+// found_in_folder). stored: what the archive holds already (ArchiveDb::stored_states). Never throws and never
+// stops a run: every failure (unreadable file or music, a reader's or a stage's error) is an ErrorRow whose
+// message names the file.
 IndexOutcome index_take_file(const ArchiveInput& input, const IndexRunOptions& options,
                              const std::map<std::string, StoredState>& stored);
 

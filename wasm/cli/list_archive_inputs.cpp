@@ -45,6 +45,7 @@ Result<bool> add_folder(const fs::path& root, std::vector<ArchiveInput>& out) {
     ArchiveInput input;
     input.path = it->path().generic_string();
     input.key = it->path().lexically_relative(root).generic_string();
+    input.found_in_folder = true;
     out.push_back(std::move(input));
   }
   return true;

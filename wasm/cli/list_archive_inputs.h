@@ -19,6 +19,9 @@ struct ArchiveInput {
                      // the shard's hash is taken of it, so shards agree wherever the archive is mounted
   std::optional<std::string> music;  // the manifest's music (resolved like path); else the audio beside it
   nlohmann::json metadata = nlohmann::json::object();
+  // Found by a folder scan: a .json or .csv there whose content no reader recognises (a choreography file, a
+  // table of intervals) is not a take and is passed over, where a file named explicitly would be an error.
+  bool found_in_folder = false;
 };
 
 // In a folder, the motion files by extension (c3d, trc, bvh, amc, json, csv; any case), except the

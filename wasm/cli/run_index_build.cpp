@@ -60,6 +60,8 @@ Result<BuildCounts> run_index_build(ArchiveDb& db, const std::vector<ArchiveInpu
     } else if (outcome.kind == IndexOutcome::Kind::kFailed) {
       written = db.write_error(outcome.error);
       ++counts.failed;
+    } else if (outcome.kind == IndexOutcome::Kind::kNotATake) {
+      ++counts.not_takes;
     } else {
       ++counts.skipped;
     }
@@ -68,16 +70,16 @@ Result<BuildCounts> run_index_build(ArchiveDb& db, const std::vector<ArchiveInpu
       abort = true;
       room.notify_all();
     }
-    progress.update(counts.indexed + counts.skipped + counts.failed,
+    progress.update(counts.indexed + counts.skipped + counts.failed + counts.not_takes,
                     std::to_string(counts.indexed) + " indexed, " + std::to_string(counts.skipped) +
                         " skipped, " + std::to_string(counts.failed) + " failed");
   }
   for (auto& w : workers) w.join();
-  progress.finish(counts.indexed + counts.skipped + counts.failed,
+  progress.finish(counts.indexed + counts.skipped + counts.failed + counts.not_takes,
                   std::to_string(counts.indexed) + " indexed, " + std::to_string(counts.skipped) +
                       " skipped, " + std::to_string(counts.failed) + " failed");
   if (write_error) return *write_error;
-  counts.interrupted = stop && counts.indexed + counts.skipped + counts.failed < total;
+  counts.interrupted = stop && counts.indexed + counts.skipped + counts.failed + counts.not_takes < total;
   return counts;
 }
 

@@ -17,6 +17,7 @@ struct BuildCounts {
   int indexed = 0;
   int skipped = 0;         // already in the archive with the same content and options
   int failed = 0;          // a row in errors
+  int not_takes = 0;       // files a folder scan passed over (not a motion format by their content)
   long long keyposes = 0;  // written by this run
   bool interrupted = false;
 };

@@ -54,6 +54,14 @@ Result<CountedBeats> beats_of_motion(const BodyMotion& motion) {
 Result<TakeIndex> index_take(const BodyMotion& motion, const AudioSignal* music, double music_offset_s,
                              const TakeIndexOptions& options) {
   auto counted = music ? beats_of_music(*music, music_offset_s, options.beats) : beats_of_motion(motion);
+  if (!counted && !music && counted.error().code == ErrorCode::kNotEnoughData) {
+    TakeIndex out;
+    out.body_height_m = pose_descriptor_body_height(motion);
+    out.beats.source = BeatSource::kMotion;
+    out.no_beats = "no beat found in the motion, so no keyposes (give the take its music to find them): " +
+                   counted.error().message;
+    return out;
+  }
   if (!counted) return counted.error();
   auto extraction = extract_keyposes(motion, counted->beats, options.keyposes);
   if (!extraction) return extraction.error();

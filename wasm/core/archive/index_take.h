@@ -8,6 +8,7 @@
 //   archive/pose_descriptor (and its mirror) at every keypose's frame.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/archive/pose_descriptor.h"
@@ -36,16 +37,21 @@ struct IndexedKeypose {
 };
 
 struct TakeIndex {
-  BeatGrid beats;  // on the motion's clock
+  BeatGrid beats;  // on the motion's clock (empty when no_beats is set)
   Meter meter;
   double body_height_m = 0;  // what the descriptors are divided by (pose_descriptor_body_height)
   std::vector<IndexedKeypose> keyposes;
+  // A take without music whose motion gives no beat (too short, or without a periodic pulse: a T-pose, a
+  // walk of two steps) is still a take of the archive, without keyposes (they are sought near beats): why, in
+  // words a person reads, with the beat tracker's own message after it. Empty otherwise.
+  std::string no_beats;
 };
 
 // motion: a prepared take (#frames by 3·33, body/prepare_body_motion). music: the take's music, or nullptr
 // for beats from the motion; music_offset_s: where the motion's frame 0 plays in the music (0: together).
 // The meter and counts are found on the whole music before the beats before the dance are dropped, so a bar
-// keeps its counts. Errors of the stages are passed on (kNotEnoughData for a take with no beat, say).
+// keeps its counts. Errors of the stages are passed on, but for a take without music whose motion has no
+// beat (see TakeIndex::no_beats).
 Result<TakeIndex> index_take(const BodyMotion& motion, const AudioSignal* music, double music_offset_s,
                              const TakeIndexOptions& options = {});
 
