@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -52,8 +53,15 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 }
 
 // Locale-independent enough for C locale (the core never sets one); false when not a whole number.
+// std::from_chars first (a few times faster than strtod, and TRC bodies are hundreds of thousands of
+// numbers: measured, strtod was a third of indexing a one-minute 120 fps take); strtod for what it does not
+// take (a leading '+', hex, inf/nan, out of range), so the same texts parse to the same values.
 bool parse_number(std::string_view field, double& value) {
   if (field.empty() || field.size() > 64) return false;
+#if defined(__cpp_lib_to_chars)  // libstdc++ 11+; emscripten 3.1.6's libc++ has no floating-point from_chars
+  const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (ec == std::errc() && ptr == field.data() + field.size()) return true;
+#endif
   char buffer[80];
   std::copy(field.begin(), field.end(), buffer);
   buffer[field.size()] = '\0';
@@ -64,6 +72,8 @@ bool parse_number(std::string_view field, double& value) {
 
 bool is_missing(std::string_view field) {
   if (field.empty()) return true;
+  // Every spelling below has an n: a field without one (any number) is not missing, and needs no copy.
+  if (field.find_first_of("nN") == std::string_view::npos) return false;
   const std::string s = to_lower(field);
   return s == "nan" || s == "-nan" || s == "+nan" || s == "-1.#ind" || s == "1.#qnan";
 }
