@@ -75,6 +75,7 @@ if(TARGET keypose)
                   shards:ThreeShardsMergedGiveOneShardsRows
                   broken-file:BrokenFileIsOneErrorRowAndTheRestIndexed
                   manifest:ManifestKeepsMetadataAndMusic
+                  mapping:MappingFixAppliesToItsRigOnly
                   real-data:OneRealTakePerFormatIndexedWithMusicWhereItHasSome)
   foreach(entry ${index_cases})
     string(REPLACE ":" ";" parts ${entry})

@@ -43,7 +43,7 @@ case "$case_name" in
     [ "$(field "$third" indexed)" = 1 ] && [ "$(field "$third" skipped)" = 3 ] || fail "after a change: $third"
     ;;
   killed-run)
-    synth 10 takes
+    synth 16 takes  # enough that the poll below sees the run in its middle on a fast machine
     "$keypose" index build takes --out whole.sqlite --jobs 2 >/dev/null
     "$keypose" index build takes --out resumed.sqlite --jobs 1 >/dev/null &
     pid=$!
@@ -55,8 +55,8 @@ case "$case_name" in
     kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
     kept=$(count resumed.sqlite takes)
-    echo "killed after $kept of 10 takes"
-    [ "$kept" -ge 2 ] && [ "$kept" -lt 10 ] || fail "the run was not killed in the middle ($kept takes kept)"
+    echo "killed after $kept of 16 takes"
+    [ "$kept" -ge 2 ] && [ "$kept" -lt 16 ] || fail "the run was not killed in the middle ($kept takes kept)"
     again=$("$keypose" index build takes --out resumed.sqlite --jobs 2)
     echo "$again"
     [ "$(field "$again" skipped)" = "$kept" ] || fail "the rerun did not skip the $kept takes kept: $again"
@@ -97,6 +97,23 @@ case "$case_name" in
     echo "$meta"
     [ "$meta" = '{"performer":"A. Dancer","room":"studio 2","title":"Bon odori, first","year":"2026"}|takes/dance-0002.wav' ] ||
       fail "metadata or music not kept: $meta"
+    ;;
+  mapping)
+    synth 2 takes
+    "$keypose" index build takes --out a.sqlite >/dev/null
+    sig=$(sqlite3 a.sqlite "SELECT json_extract(mapping, '$.signature') FROM takes LIMIT 1")
+    before=$(sqlite3 a.sqlite "SELECT height_m FROM takes ORDER BY path")
+    printf '{"format":"keypose-mapping","signature":"%s","parts":{},"scale":0.5}' "$sig" >fix.json
+    printf '{"format":"keypose-mapping","signature":"1-00000000","parts":{},"scale":0.5}' >other-rig.json
+    # A fix for another rig changes nothing but the options, so both takes are indexed again, as before.
+    out=$("$keypose" index build takes --out a.sqlite --mapping other-rig.json)
+    [ "$(field "$out" indexed)" = 2 ] || fail "new options did not index the takes again: $out"
+    [ "$(sqlite3 a.sqlite "SELECT height_m FROM takes ORDER BY path")" = "$before" ] ||
+      fail "a fix for another rig was applied"
+    "$keypose" index build takes --out a.sqlite --mapping fix.json >/dev/null
+    sqlite3 a.sqlite "SELECT height_m, json_extract(mapping, '$.scale_basis') FROM takes ORDER BY path"
+    [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes WHERE json_extract(mapping, '$.scale_basis') = 'the scale given with the mapping'")" = 2 ] ||
+      fail "the fix for the takes' rig was not applied"
     ;;
   real-data)
     data=${KEYPOSE_DATA:-$(cd "$(dirname "$0")/../.." && pwd)/../shared/data}
