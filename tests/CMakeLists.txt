@@ -69,14 +69,14 @@ if(TARGET keypose)
   set_tests_properties(Cli.MissingRequiredOptionExitsTwo PROPERTIES PASS_REGULAR_EXPRESSION
                        "\"keypose synth: --out is required\".*exit=2")
   # The archive index (issue 23): tests/cli/test_index_archive.sh, one case each, on small synthetic archives and
-  # one real take per format.
+  # on the whole real data folder.
   set(index_cases second-run:SecondRunSkipsEveryTakeAndRedoesAChangedOne
                   killed-run:KilledAndResumedRunEndsWithTheWholeRunsRows
                   shards:ThreeShardsMergedGiveOneShardsRows
                   broken-file:BrokenFileIsOneErrorRowAndTheRestIndexed
                   manifest:ManifestKeepsMetadataAndMusic
                   mapping:MappingFixAppliesToItsRigOnly
-                  real-data:OneRealTakePerFormatIndexedWithMusicWhereItHasSome)
+                  real-data:WholeDataFolderIndexedWithMusicWhereItHasSome)
   foreach(entry ${index_cases})
     string(REPLACE ":" ";" parts ${entry})
     list(GET parts 0 index_case)
