@@ -180,6 +180,25 @@ Result<ArchiveDb> ArchiveDb::open(const std::string& path) {
   return db;
 }
 
+Result<ArchiveDb> ArchiveDb::open_to_read(const std::string& path) {
+  sqlite3* handle = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string message = handle ? sqlite3_errmsg(handle) : "out of memory";
+    sqlite3_close(handle);
+    return make_error(ErrorCode::kIoError, path + ": cannot open the archive (SQLite: " + message + ")");
+  }
+  ArchiveDb db(handle, path);
+  Statement version(handle, "PRAGMA user_version");
+  if (!version.step()) return make_error(ErrorCode::kUnsupportedFormat, path + ": not an SQLite database");
+  const int user_version = sqlite3_column_int(version.get(), 0);
+  if (user_version != kArchiveSchemaVersion)
+    return make_error(ErrorCode::kUnsupportedFormat, path + ": not a keypose archive of schema version " +
+                                                         std::to_string(kArchiveSchemaVersion) +
+                                                         " (PRAGMA user_version is " +
+                                                         std::to_string(user_version) + ")");
+  return db;
+}
+
 Result<bool> ArchiveDb::set_meta(const std::map<std::string, std::string>& values) {
   if (auto ok = exec("BEGIN"); !ok) return ok;
   Statement insert(db_, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");

@@ -78,6 +78,9 @@ class ArchiveDb {
   // Opens (creating it and its schema when new) the archive. kIoError when SQLite cannot open it,
   // kUnsupportedFormat when it is not a keypose archive or has another schema version.
   static Result<ArchiveDb> open(const std::string& path);
+  // An existing archive, to read (a shard to merge): kIoError when it is missing, kUnsupportedFormat as open.
+  // Nothing about the file changes.
+  static Result<ArchiveDb> open_to_read(const std::string& path);
   ArchiveDb(ArchiveDb&&) noexcept;
   ArchiveDb& operator=(ArchiveDb&&) noexcept;
   ~ArchiveDb();

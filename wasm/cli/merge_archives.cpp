@@ -21,7 +21,7 @@ Result<MergeCounts> merge_archives(const std::vector<std::string>& shards, Archi
   for (const std::string& shard : shards) {
     std::map<std::string, std::string> shard_meta;
     {
-      auto db = ArchiveDb::open(shard);  // checks the schema version; an empty new file is refused below
+      auto db = ArchiveDb::open_to_read(shard);  // checks the schema version
       if (!db) return db.error();
       auto m = db->meta();
       if (!m) return m.error();
