@@ -76,6 +76,7 @@ if(TARGET keypose)
                   broken-file:BrokenFileIsOneErrorRowAndTheRestIndexed
                   manifest:ManifestKeepsMetadataAndMusic
                   mapping:MappingFixAppliesToItsRigOnly
+                  joint-take:VideoStyleJointTakeIndexedOnItsMusic
                   real-data:WholeDataFolderIndexedWithMusicWhereItHasSome)
   foreach(entry ${index_cases})
     string(REPLACE ":" ";" parts ${entry})

@@ -115,6 +115,42 @@ case "$case_name" in
     [ "$(sqlite3 a.sqlite "SELECT count(*) FROM takes WHERE json_extract(mapping, '$.scale_basis') = 'the scale given with the mapping'")" = 2 ] ||
       fail "the fix for the takes' rig was not applied"
     ;;
+  joint-take)
+    # A take as the app writes a video's poses: keypose-joints JSON with MediaPipe's joints as the mapper
+    # knows them (web/src/video/landmarks-to-joints.js), here made from a synthetic take's markers.
+    synth 1 takes
+    node - takes/dance-0001.trc takes/dance-0001.json <<'JS'
+const fs = require('fs');
+const [trc, out] = process.argv.slice(2);
+const lines = fs.readFileSync(trc, 'utf8').split('\n');
+const names = lines[3].split('\t').slice(2).filter((n) => n);
+const joints = { head_left: ['LFHD', 'LBHD'], head_right: ['RFHD', 'RBHD'] };
+for (const [side, s] of [['left', 'L'], ['right', 'R']]) {
+  Object.assign(joints, { [`${side}_shoulder`]: [`${s}SHO`], [`${side}_elbow`]: [`${s}ELB`],
+    [`${side}_wrist`]: [`${s}WRA`, `${s}WRB`], [`${side}_hand`]: [`${s}FIN`], [`${side}_hip`]: [`${s}FWT`, `${s}BWT`],
+    [`${side}_knee`]: [`${s}KNE`], [`${side}_ankle`]: [`${s}ANK`], [`${side}_heel`]: [`${s}HEE`], [`${side}_toe`]: [`${s}TOE`] });
+}
+const frames = [];
+for (const line of lines.slice(5)) {
+  const v = line.split('\t');
+  if (v.length < 2 + 3 * names.length) continue;
+  const xyz = v.slice(2, 2 + 3 * names.length).map(Number);
+  const frame = [];
+  for (const markers of Object.values(joints))
+    for (let a = 0; a < 3; ++a)
+      frame.push(Math.round(100 * markers.reduce((sum, m) => sum + xyz[3 * names.indexOf(m) + a], 0) / markers.length) / 100);
+  frames.push(frame);
+}
+fs.writeFileSync(out, JSON.stringify({ format: 'keypose-joints', fps: 60, unit: 'mm', up: 'y', subject: 'video',
+  names: Object.keys(joints), frames }));
+JS
+    rm takes/dance-0001.trc
+    out=$("$keypose" index build takes --out a.sqlite)
+    echo "$out"
+    row=$(sqlite3 a.sqlite "SELECT format, beats_source, (SELECT count(*) FROM keyposes WHERE take_id = id) > 0 FROM takes")
+    echo "$row"
+    [ "$row" = "keypose-joints|music|1" ] || fail "the joint take was not indexed on its music with keyposes: $row"
+    ;;
   real-data)
     data=${KEYPOSE_DATA:-$(cd "$(dirname "$0")/../.." && pwd)/../shared/data}
     if [ ! -d "$data" ]; then
