@@ -131,3 +131,26 @@ test('the messages follow the page\'s language and still name the field as the f
   }
   assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 1, id: 'a', repetitions: 0 })), ['repetitions must be a whole number from 1 to 10, got 0']);
 });
+
+test('the design, the question and the answer buttons are carried by the study file; a file without them is the reference design', async () => {
+  const older = parseStudyConfig({ schemaVersion: 1, id: 'older' });
+  assert.equal(older.config.design, 'reference');
+  assert.equal(older.config.question, undefined);
+  const r = parseStudyConfig({ schemaVersion: 1, id: 'natural', design: 'no-reference', question: { en: 'Which one dances more naturally?', ja: 'どちらが自然？' },
+    answerLabels: { left: 'Left one', right: { ja: '右' } }, studyUrl: 'https://lab.example.org/natural/' });
+  assert.ok(r.ok, JSON.stringify(r.errors));
+  assert.equal(r.config.design, 'no-reference');
+  assert.deepEqual(r.config.answerLabels, { left: 'Left one', right: { ja: '右' } });
+  const back = parseStudyJson(JSON.stringify(compactStudyConfig(r.config)));
+  assert.deepEqual(back.config, r.config);
+  const wrong = parseStudyConfig({ schemaVersion: 1, id: 'w', design: 'middle', answerLabels: { up: 'x', left: { fr: 'gauche' } }, question: 5, studyUrl: 'lab.example.org' });
+  assert.deepEqual(wrong.errors.map((e) => e.path).sort(), ['answerLabels.left.fr', 'answerLabels.up', 'design', 'question']);
+  assert.ok(messages(wrong).includes('design must be one of "reference", "no-reference", got "middle"'), messages(wrong).join('\n'));
+  // studyUrl is checked once the schema's checks pass (like completionUrl).
+  assert.deepEqual(messages(parseStudyConfig({ schemaVersion: 1, id: 'w', studyUrl: 'lab.example.org' })), ['studyUrl must be an http(s) address, got "lab.example.org"']);
+  const { freshStudyId, defaultStudyConfig } = await import('../../web/src/study/study-config.js');
+  const id = freshStudyId(new Date('2026-12-25T12:00:00Z'), new Uint8Array([1, 2, 255]));
+  assert.equal(id, 'study-20261225-0102ff');
+  assert.ok(parseStudyConfig({ schemaVersion: 1, id: freshStudyId() }).ok);
+  assert.notEqual(freshStudyId(), defaultStudyConfig.id);
+});

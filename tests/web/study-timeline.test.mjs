@@ -132,3 +132,34 @@ test('in Japanese the built-in texts are Japanese and the study\'s texts are its
     await setLanguage('en');
   }
 });
+
+test('the no-reference design shows no original, asks which looks more natural, and records its design on every trial', () => {
+  const { session, timeline } = setup({ design: 'no-reference' });
+  const trials = timeline.filter((t) => t.type === AbMotionPlugin);
+  assert.equal(trials.length, session.plan.length);
+  for (const t of trials) {
+    assert.equal(t.original, null);
+    assert.equal(t.data.design, 'no-reference');
+    assert.equal(t.left_answer, null);
+  }
+  assert.equal(trials.find((t) => t.data.trial_kind === 'test').prompt, 'Which one looks more natural?');
+  assert.equal(trials.find((t) => t.data.trial_kind === 'practice').prompt, 'Practice: which one looks more natural?');
+  const instructions = timeline.find((t) => t.data.trial_id === 'instructions');
+  assert.match(instructions.stimulus, /two dancers/);
+  assert.equal(setup().timeline.find((t) => t.type === AbMotionPlugin).data.design, 'reference');
+});
+
+test("the study's own question and answer buttons are shown in the participant's language", () => {
+  const fields = { question: { en: 'Which is smoother?', ja: 'どちらが滑らか？' }, answerLabels: { left: { en: 'Left is smoother', ja: '左' }, right: 'Right is smoother' } };
+  const english = setup(fields).timeline.filter((t) => t.type === AbMotionPlugin);
+  assert.deepEqual([english[0].prompt, english[1].prompt], ['Practice: Which is smoother?', 'Which is smoother?']);
+  assert.deepEqual([english[1].left_answer, english[1].right_answer], ['Left is smoother', 'Right is smoother']);
+  setLanguage('ja');
+  try {
+    const japanese = setup(fields).timeline.filter((t) => t.type === AbMotionPlugin);
+    assert.equal(japanese[1].prompt, 'どちらが滑らか？');
+    assert.deepEqual([japanese[1].left_answer, japanese[1].right_answer], ['左', 'Right is smoother']);
+  } finally {
+    setLanguage('en');
+  }
+});

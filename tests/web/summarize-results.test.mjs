@@ -53,3 +53,16 @@ test('results pool per condition (approach × dimensions) over performers, each 
   assert.ok(Math.abs(conditions[1].pValue - 0.25) < 1e-12);  // 3 of 3 against 0.5, two-sided
   assert.equal(conditions[0].label, 'approach 1 · 1 dims');
 });
+
+test('rows of the no-reference design are a condition of their own, beside the reference design and older rows without a design', () => {
+  const rows = [];
+  for (let p = 0; p < 4; p++) {
+    rows.push(row(`p${p}`, { trial_kind: 'test', sequence_id: '0-k2', stimulus_take: 'W', left_dimensions: 2, dimensions: 2, approach: 1, chose_keypose: true }));
+    rows.push(row(`q${p}`, { trial_kind: 'test', sequence_id: '0-k2', stimulus_take: 'W', left_dimensions: 2, dimensions: 2, approach: 1, chose_keypose: p < 1, design: 'no-reference' }));
+    rows.push(row(`r${p}`, { trial_kind: 'test', sequence_id: '0-k2', stimulus_take: 'W', left_dimensions: 2, dimensions: 2, approach: 1, chose_keypose: false, design: 'reference' }));
+  }
+  const s = summarizeResults(rows);
+  assert.deepEqual(s.conditions.map((c) => [c.id, c.design, c.keypose, c.n]), [['1/2', 'reference', 4, 8], ['no-reference/1/2', 'no-reference', 1, 4]]);
+  assert.equal(s.conditions[1].label, 'approach 1 · 2 dims · no original');
+  assert.deepEqual(s.sequences.map((x) => [x.id, x.n]), [['0-k2', 8], ['no-reference/0-k2', 4]]);
+});

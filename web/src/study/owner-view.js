@@ -1,5 +1,6 @@
 // The study owner's view on the study page: results, the designer, and the stored data (export as CSV or JSON
 // Lines, delete). Participants never see it; in kiosk mode it sits behind the owner PIN.
+import { readCollectedFiles } from './collected-files.js';
 import { toCsv, toJsonLines } from './data-writers.js';
 import { downloadText } from '../export/download.js';
 import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
@@ -84,15 +85,42 @@ export async function renderOwnerView(container, { config, performers, store, co
     retell();
     refresh();
   });
+  // The collected files the owner loaded (readCollectedFiles), counted instead of this browser's answers.
+  let collected = null;
+  const collectedInput = el('input', undefined, 'results-load-input');
+  Object.assign(collectedInput, { type: 'file', multiple: true, hidden: true, name: 'collected-files', accept: '.jsonl,.ndjson,.csv,.json,.txt,.zip,.jrzip' });
+  collectedInput.addEventListener('change', async () => {
+    const files = await Promise.all([...collectedInput.files].map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
+    collectedInput.value = '';
+    if (!files.length) return;
+    collected = readCollectedFiles(files);
+    await refresh();
+  });
+  const resultsActions = (rows) => {
+    const button = (text, onClick, className) => {
+      const b = el('button', text, className);
+      b.type = 'button';
+      b.addEventListener('click', onClick);
+      return b;
+    };
+    const actions = el('div', undefined, 'owner-actions');
+    actions.append(
+      button(t('study:results.loadFiles'), () => collectedInput.click(), collected ? '' : 'study-primary'),
+      ...(collected ? [button(t('study:results.showLocal'), async () => {
+        collected = null;
+        await refresh();
+      })] : []),
+      button(t('study:owner.exportConditions'), () => downloadText(toCsv(conditionRows(summarizeResults(rows)), CONDITION_COLUMNS), exportName(`${config.id}-conditions`, 'csv'), 'text/csv')),
+      collectedInput,
+    );
+    return [actions, el('p', t('study:results.loadHint'), 'muted results-load-hint')];
+  };
   const refresh = async () => {
     const rows = await store.trials(config.id);
     const sessions = await store.sessions(config.id);
-    renderResults(panels.results, firstPerRowId(rows));
-    const byCondition = el('button', t('study:owner.exportConditions'));
-    byCondition.type = 'button';
-    byCondition.addEventListener('click', () => downloadText(toCsv(conditionRows(summarizeResults(firstPerRowId(rows))), CONDITION_COLUMNS), exportName(`${config.id}-conditions`, 'csv'), 'text/csv'));
-    panels.results.append(el('div', undefined, 'owner-actions'));
-    panels.results.lastChild.append(byCondition);
+    const counted = collected ? collected.rows : firstPerRowId(rows);
+    renderResults(panels.results, counted, collected ? { kind: 'files', ...collected } : { kind: 'local' });
+    panels.results.querySelector('.results-counting').append(...resultsActions(counted));
     renderData(panels.data, rows, sessions);
   };
   const renderData = (panel, rows, sessions) => {

@@ -1,6 +1,7 @@
-// jsPsych plugin "ab-motion": the original motion in the middle, two candidate motions left and right; the
-// participant picks the side that moves most like the original, by click/touch on a large button or by key
-// (f / ← for left, j / → for right). The three loop together, `plays` times, and can be replayed at will.
+// jsPsych plugin "ab-motion": the original motion in the middle (or none: the two alone), two candidate motions
+// left and right; the participant picks a side (the one that moves most like the original, or looks more
+// natural), by click/touch on a large button or by key (f / ← for left, j / → for right). They loop together,
+// `plays` times, and can be replayed at will.
 // Usable in any jsPsych 8 timeline: the motions are plain Float32Arrays of body positions (#frames·99).
 // Its own words (replay, status, the buttons) come from the study catalogue, in the page's language.
 import { ParameterType } from 'jspsych';
@@ -11,8 +12,8 @@ const info = {
   name: 'ab-motion',
   version: '1.0.0',
   parameters: {
-    /** The original motion (middle): body positions, #frames·99, metres, Z up. */
-    original: { type: ParameterType.OBJECT, default: undefined },
+    /** The original motion (middle): body positions, #frames·99, metres, Z up; null: no middle figure. */
+    original: { type: ParameterType.OBJECT, default: null },
     /** The motion shown on the left (#frames·99; one frame shows a still pose). */
     left: { type: ParameterType.OBJECT, default: undefined },
     /** The motion shown on the right. */
@@ -31,6 +32,9 @@ const info = {
     left_label: { type: ParameterType.STRING, default: 'A' },
     right_label: { type: ParameterType.STRING, default: 'B' },
     original_label: { type: ParameterType.STRING, default: 'Original' },
+    /** The answer buttons' texts; null: "A matches best" (with an original) or "A looks more natural" (without). */
+    left_answer: { type: ParameterType.STRING, default: null },
+    right_answer: { type: ParameterType.STRING, default: null },
     /** Whether the buttons name their keys; false on touch screens, where they say "tap" instead. */
     key_hints: { type: ParameterType.BOOL, default: true },
     /** Keys (KeyboardEvent.key, lower case) that choose each side. */
@@ -78,7 +82,8 @@ export class AbMotionPlugin {
   }
 
   trial(displayElement, trial) {
-    for (const side of ['original', 'left', 'right']) {
+    const withOriginal = trial.original !== null && trial.original !== undefined;
+    for (const side of withOriginal ? ['original', 'left', 'right'] : ['left', 'right']) {
       if (!(trial[side] instanceof Float32Array) || trial[side].length < 99 || trial[side].length % 99) {
         throw new Error(`ab-motion: '${side}' must be a Float32Array of body positions (#frames·99), got ${trial[side]?.length ?? trial[side]} values`);
       }
@@ -87,8 +92,9 @@ export class AbMotionPlugin {
     root.append(element('p', 'ab-prompt', trial.prompt));
     const stageBox = element('div', 'ab-stage');
     const labels = element('div', 'ab-labels');
-    labels.append(element('span', 'ab-label', trial.left_label), element('span', 'ab-label ab-label-original', trial.original_label),
+    labels.append(element('span', 'ab-label', trial.left_label), ...(withOriginal ? [element('span', 'ab-label ab-label-original', trial.original_label)] : []),
       element('span', 'ab-label', trial.right_label));
+    root.classList.toggle('ab-no-original', !withOriginal);
     stageBox.append(labels);
     const controls = element('div', 'ab-controls');
     const replay = element('button', 'ab-replay', t('study:trial.replay'));
@@ -104,15 +110,16 @@ export class AbMotionPlugin {
       b.append(element('span', 'ab-choice-label', label), element('span', 'ab-choice-keys', keyHint));
       return b;
     };
-    const leftButton = button('left', t('study:trial.matchesBest', { side: trial.left_label }), trial.key_hints ? t('study:trial.keyLeft') : t('study:trial.tapHere'));
-    const rightButton = button('right', t('study:trial.matchesBest', { side: trial.right_label }), trial.key_hints ? t('study:trial.keyRight') : t('study:trial.tapHere'));
+    const answer = (side) => trial[`${side}_answer`] ?? t(withOriginal ? 'study:trial.matchesBest' : 'study:trial.looksMoreNatural', { side: trial[`${side}_label`] });
+    const leftButton = button('left', answer('left'), trial.key_hints ? t('study:trial.keyLeft') : t('study:trial.tapHere'));
+    const rightButton = button('right', answer('right'), trial.key_hints ? t('study:trial.keyRight') : t('study:trial.tapHere'));
     choices.append(leftButton, rightButton);
     root.append(stageBox, controls, choices);
     displayElement.append(root);
 
     const stage = new MotionStage(stageBox, [
       { positions: trial.left, color: trial.candidate_color },
-      { positions: trial.original, color: trial.original_color },
+      ...(withOriginal ? [{ positions: trial.original, color: trial.original_color }] : []),
       { positions: trial.right, color: trial.candidate_color },
     ]);
     const frames = stage.frameCount;

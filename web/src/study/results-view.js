@@ -1,6 +1,8 @@
-// The owner's view of a study's results: per sequence and in total, how often the keypose-based motion was
-// chosen, the exact two-sided binomial test against chance, response times, and who was excluded.
+// The owner's view of a study's results: which answers are counted (this browser's, or the collected files
+// loaded), then per condition and per sequence how often the keypose-based motion was chosen, the exact two-sided
+// binomial test against chance, response times, and who was excluded.
 import { t } from '../i18n/i18n.js';
+import { describeRows } from './collected-files.js';
 import { conditionPlot } from './condition-plot.js';
 import { summarizeResults } from './summarize-results.js';
 
@@ -42,17 +44,63 @@ export function conditionRows(summary) {
   return [...summary.conditions, { ...summary.total, id: 'total', approach: '', dimensions: '' }].map((c) => ({
     condition: c.id, approach: c.approach, dimensions: c.dimensions, chose_keypose: c.keypose, n: c.n,
     percent: c.percent === null ? '' : c.percent.toFixed(1), p_value_two_sided: c.pValue ?? '',
-    median_rt_ms: c.medianRtMs ?? '', mean_rt_ms: c.meanRtMs === null ? '' : Math.round(c.meanRtMs),
+    median_rt_ms: c.medianRtMs ?? '', mean_rt_ms: c.meanRtMs === null ? '' : Math.round(c.meanRtMs), design: c.design ?? '',
   }));
 }
 
-export const CONDITION_COLUMNS = Object.freeze(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms']);
+// design last: the columns before it are those of older exports.
+export const CONDITION_COLUMNS = Object.freeze(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms', 'design']);
 
-/** Fills `container` with the results of `rows` (stored trial rows of one study). */
-export function renderResults(container, rows) {
+/** One sentence on the rows counted: participants, A/B trials, rows (each number in its plural). */
+function countsText(rows) {
+  const d = describeRows(rows);
+  return t('study:results.counts', { participants: t('study:results.participantsN', { count: d.participants }),
+    trials: t('study:results.trialsN', { count: d.trials }), rows: t('study:results.rowsN', { count: rows.length }) });
+}
+
+/** What the problem with a loaded file is, in the page's language. */
+export function problemText(p) {
+  return t(`study:results.problem.${p.what}`, { file: p.file, line: p.line, detail: p.detail ?? '' });
+}
+
+/**
+ * Which answers are counted: only this browser's (said plainly), or the loaded files, each with its rows, and
+ * what in them could not be read.
+ * @param {{kind: 'local'} | {kind: 'files', files: {name, format, rows}[], problems: object[], duplicates: number}} counting
+ */
+function countingBlock(rows, counting) {
+  const block = el('div', undefined, 'results-counting');
+  block.dataset.counting = counting.kind;
+  if (counting.kind === 'local') {
+    block.append(el('p', t('study:results.localOnly', { counts: countsText(rows) }), 'results-counted'));
+    return block;
+  }
+  block.append(el('p', t('study:results.fromFiles', { counts: countsText(rows), files: t('study:results.filesN', { count: counting.files.length }) }), 'results-counted'));
+  const list = el('ul', undefined, 'results-files');
+  for (const f of counting.files) {
+    const item = el('li');
+    const name = el('span', f.name);
+    name.translate = false;  // the owner's file name
+    item.append(name, ` — ${t('study:results.fileRows', { rows: t('study:results.rowsN', { count: f.rows }), format: t(`study:results.formats.${f.format}`) })}`);
+    list.append(item);
+  }
+  block.append(list);
+  const studies = describeRows(rows).studies;
+  if (studies.length) block.append(el('p', t('study:results.studies', { ids: studies.join(', ') }), 'muted'));
+  if (counting.duplicates) block.append(el('p', t('study:results.duplicates', { count: counting.duplicates }), 'muted'));
+  if (counting.problems.length) block.append(el('pre', counting.problems.map(problemText).join('\n'), 'results-problems'));
+  return block;
+}
+
+/**
+ * Fills `container` with the results of `rows` (trial rows of one study, each row_id once).
+ * @param {Parameters<typeof countingBlock>[1]} [counting] where the rows come from (default: this browser)
+ */
+export function renderResults(container, rows, counting = { kind: 'local' }) {
   const summary = summarizeResults(rows);
   container.replaceChildren();
-  container.append(el('p', t('study:results.counted', { participants: summary.participants, rows: rows.length }), 'muted'));
+  container.append(countingBlock(rows, counting));
+  container.append(el('p', t('study:results.counted', { participants: summary.participants, n: summary.total.n }), 'muted'));
   container.append(el('h3', t('study:results.perCondition')));
   container.append(conditionPlot(summary.conditions));
   container.append(resultsTable(t('study:results.condition'), summary.conditions, summary.total, 'condition'));

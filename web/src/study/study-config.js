@@ -8,7 +8,11 @@ import { studyTextIn } from './study-text.js';
 export const studySchema = schema;
 
 /** The study's texts, each a string or one per language (study-text.js); the designer edits each language. */
-export const STUDY_TEXT_FIELDS = Object.freeze(['title', 'consentText', 'instructionsText', 'finishedText', 'kiosk.consentText']);
+export const STUDY_TEXT_FIELDS = Object.freeze(['title', 'question', 'answerLabels.left', 'answerLabels.right', 'consentText', 'instructionsText',
+  'finishedText', 'kiosk.consentText']);
+
+/** The study's designs: the original in the middle (the dissertation's), or the two reconstructions alone. */
+export const Design = Object.freeze({ REFERENCE: 'reference', NO_REFERENCE: 'no-reference' });
 
 /** The value at a field path like "kiosk.consentText". */
 export const fieldAt = (config, path) => path.split('.').reduce((value, key) => value?.[key], config);
@@ -18,6 +22,12 @@ export const defaultStudyConfig = Object.freeze({
   schemaVersion: 1,
   id: 'keypose-demo-study',
 });
+
+/** A new study's id (not the demo's, so its answers are not mixed with the demo's): study-<date>-<random>. */
+export function freshStudyId(now = new Date(), random = crypto.getRandomValues(new Uint8Array(3))) {
+  const date = now.toISOString().slice(0, 10).replaceAll('-', '');
+  return `study-${date}-${[...random].map((b) => b.toString(16).padStart(2, '0')).join('')}`;
+}
 
 /**
  * @param {any} value a parsed study JSON
@@ -39,7 +49,7 @@ export function parseStudyConfig(value, known = {}) {
   if (config.sequences !== undefined && config.sequences > available) {
     errors.push({ path: 'sequences', message: t('study:schema.tooManySequences', { n: config.sequences, available }) });
   }
-  for (const field of ['completionUrl', 'postEndpoint']) {
+  for (const field of ['completionUrl', 'postEndpoint', 'studyUrl']) {
     if (config[field] && !isHttpUrl(config[field])) {
       errors.push({ path: field, message: t('study:schema.notHttp', { field, got: JSON.stringify(config[field]) }) });
     }

@@ -1,17 +1,22 @@
-// The study designer (owner view): the stimulus takes (the researcher's own files, or the demo), performers,
-// dimensions, approach, sequences, repetitions, seed, consent and instructions, where the answers go, the
-// completion URL, kiosk settings; every change checked against the schema with its messages shown. A study
-// is saved as a JSON file, carried in a link, or downloaded as a study folder (.zip) or JATOS archive (.jzip).
+// The study designer (owner view): the stimulus takes (the researcher's own files or folders, or the demo),
+// performers, the design (the original in the middle, or the two reconstructions alone), dimensions, approach,
+// sequences, repetitions, seed, the study's texts per language (title, question, answer buttons, consent,
+// instructions), where the answers go, the completion URL and the recruitment link, kiosk settings; every change
+// checked against the schema with its messages shown. A study is saved as a JSON file, carried in a link, or
+// downloaded as a study folder (.zip) or JATOS archive (.jzip).
 import { CoreMessage } from '../core/messages.js';
 import { download, downloadText } from '../export/download.js';
 import { LANGUAGE_NAMES } from '../i18n/catalogues.js';
 import { onLanguageChanged, t } from '../i18n/i18n.js';
 import { writeStimuli } from './precomputed-stimuli.js';
-import { collectionOf, compactStudyConfig, describeConfigErrors, encodeStudyHash, fieldAt, parseStudyConfig, parseStudyJson } from './study-config.js';
+import { prolificLink } from './platform-ids.js';
+import { collectionOf, compactStudyConfig, defaultStudyConfig, describeConfigErrors, Design, encodeStudyHash, fieldAt, freshStudyId, parseStudyConfig,
+  parseStudyJson } from './study-config.js';
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
 import { openStudyTake } from './study-take-loader.js';
 import { STIMULUS_KEYPOSES } from './study-stimuli.js';
+import { takeGroups, takeName } from './take-files.js';
 
 const el = (tag, props = {}, children = []) => {
   const e = document.createElement(tag);
@@ -30,9 +35,6 @@ const field = (label, input, hint) => el('label', { className: 'designer-field' 
 const check = (input, label) => el('label', { className: 'designer-check' }, [input, document.createTextNode(label)]);
 
 const numberList = (text) => text.split(/[\s,]+/).filter(Boolean).map(Number);
-
-// What Prolific fills in for each participant, written the way Prolific asks for it.
-const PROLIFIC_PARAMETERS = '?PROLIFIC_PID={{%PROLIFIC_PID%}}&STUDY_ID={{%STUDY_ID%}}&SESSION_ID={{%SESSION_ID%}}';
 
 // A study text as the designer edits it: one box per language. Only English given: a plain string (what older
 // studies have, shown in every language); otherwise one text per language.
@@ -100,25 +102,47 @@ async function stimuliOfTakes(core, study, takes) {
   return { stimuli };
 }
 
-/**
- * @param {HTMLElement} container
- * @param {{config: object, performers: {index: number, name: string}[], onUse: (config: object) => void, core,
- *   takes: object[]}} options takes: the designer's stimulus takes (kept across re-renders by the owner view)
- */
-export function renderStudyDesigner(container, options) {
-  const { config, performers: demoPerformers, onUse, core, takes } = options;
-  const rerender = (next) => renderStudyDesigner(container, { ...options, config: next });
-  let current = structuredClone(config);
-  const usesFiles = takes.length > 0;
-  // Takes of a loaded folder come as files only: their stimuli can be precomputed after opening them again.
-  const canPrecompute = usesFiles && takes.every((t) => t.positions);
-  const precomputeChecked = canPrecompute && (current.stimuli.source === 'file' ? Boolean(current.stimuli.precomputed) : PRECOMPUTE_BY_DEFAULT);
-  const performers = usesFiles ? takes.map((t, index) => ({ index, name: t.name })) : demoPerformers;
+// The study's texts the designer edits, each one box per language: [field path, the English box's name (older
+// e2e and habits), long text, the key of its placeholder].
+const EDITED_TEXTS = [
+  ['title', 'title', false, 'builtInTitle'],
+  ['question', 'question', false, 'builtInQuestion'],
+  ['answerLabels.left', 'answerLeft', false, 'builtInAnswer'],
+  ['answerLabels.right', 'answerRight', false, 'builtInAnswer'],
+  ['consentText', 'consentText', true, 'builtInText'],
+  ['instructionsText', 'instructionsText', true, 'builtInText'],
+  ['finishedText', 'finishedText', true, 'noText'],
+  ['kiosk.consentText', 'kioskConsentText', true, 'builtInVisitorConsent'],
+];
+
+function studyTextBoxes(current) {
+  const boxes = {};
+  for (const [path, name, long, builtIn] of EDITED_TEXTS) {
+    const given = textsOf(fieldAt(current, path));
+    boxes[path] = Object.fromEntries(EDITED_LANGUAGES.map((code) => [code, el(long ? 'textarea' : 'input', {
+      ...(long ? { rows: 4 } : { type: 'text' }), value: given[code] ?? '', name: code === 'en' ? name : `${name}-${code}`, lang: code,
+      placeholder: t(code === 'en' ? `study:designer.${builtIn}` : 'study:designer.englishShown'),
+    })]));
+  }
+  return boxes;
+}
+
+const textFieldset = (boxes, path, label, hint) => el('fieldset', { className: 'designer-field designer-texts' }, [
+  el('legend', { text: label }),
+  ...EDITED_LANGUAGES.map((code) => el('label', { className: 'designer-text' }, [el('span', { className: 'designer-hint', text: LANGUAGE_NAMES[code] }), boxes[path][code]])),
+  ...(hint ? [el('span', { className: 'designer-hint', text: hint })] : []),
+]);
+
+const option = (value, text) => el('option', { value, text });
+
+/** The form's controls for the study's settings (its texts are studyTextBoxes). */
+function settingInputs(current, precompute) {
   const collection = collectionOf(current);
   const inputs = {
     id: el('input', { type: 'text', value: current.id, name: 'id', spellcheck: false }),
+    design: el('select', { name: 'design' }, [option(Design.REFERENCE, t('study:designer.designReference')), option(Design.NO_REFERENCE, t('study:designer.designNoReference'))]),
     dimensions: el('input', { type: 'text', value: current.dimensions.join(', '), name: 'dimensions' }),
-    approach: el('select', { name: 'approach' }, [el('option', { value: '1', text: t('study:designer.approach1') }), el('option', { value: '2', text: t('study:designer.approach2') })]),
+    approach: el('select', { name: 'approach' }, [option('1', t('study:designer.approach1')), option('2', t('study:designer.approach2'))]),
     sequences: el('input', { type: 'number', min: 1, value: current.sequences ?? '', name: 'sequences', placeholder: t('study:designer.all') }),
     repetitions: el('input', { type: 'number', min: 1, max: 10, value: current.repetitions, name: 'repetitions' }),
     playsPerTrial: el('input', { type: 'number', min: 1, max: 10, value: current.playsPerTrial, name: 'playsPerTrial' }),
@@ -127,35 +151,197 @@ export function renderStudyDesigner(container, options) {
     attentionCheck: el('input', { type: 'checkbox', checked: current.attentionCheck, name: 'attentionCheck' }),
     askWhatLookedAt: el('input', { type: 'checkbox', checked: current.askWhatLookedAt, name: 'askWhatLookedAt' }),
     watchBeforeAnswer: el('input', { type: 'checkbox', checked: current.watchBeforeAnswer, name: 'watchBeforeAnswer' }),
-    precompute: el('input', { type: 'checkbox', checked: precomputeChecked, disabled: !canPrecompute, name: 'precompute' }),
+    precompute: el('input', { type: 'checkbox', checked: precompute.checked, disabled: !precompute.possible, name: 'precompute' }),
     completionUrl: el('input', { type: 'url', value: current.completionUrl, name: 'completionUrl', placeholder: 'https://app.prolific.com/submissions/complete?cc=…' }),
+    studyUrl: el('input', { type: 'url', value: current.studyUrl, name: 'studyUrl', placeholder: 'https://your.server/study/' }),
     target: el('select', { name: 'target' }, [
-      el('option', { value: 'browser', text: t('study:designer.targetBrowser') }), el('option', { value: 'post', text: t('study:designer.targetPost') }),
-      el('option', { value: 'jatos', text: 'JATOS' }), el('option', { value: 'datapipe', text: t('study:designer.targetDataPipe') })]),
+      option('browser', t('study:designer.targetBrowser')), option('post', t('study:designer.targetPost')),
+      option('jatos', 'JATOS'), option('datapipe', t('study:designer.targetDataPipe'))]),
     endpoint: el('input', { type: 'url', value: collection.endpoint, name: 'endpoint', placeholder: 'https://your.server/collect' }),
     experimentId: el('input', { type: 'text', value: collection.experimentId, name: 'experimentId', placeholder: t('study:designer.experimentIdPlaceholder'), spellcheck: false }),
     kioskEnabled: el('input', { type: 'checkbox', checked: current.kiosk.enabled, name: 'kioskEnabled' }),
     idleSeconds: el('input', { type: 'number', min: 10, value: current.kiosk.idleSeconds, name: 'idleSeconds' }),
     pin: el('input', { type: 'text', inputMode: 'numeric', value: current.kiosk.pin, name: 'pin' }),
   };
-  // Each study text, one box per language; the English box keeps the field's name (older e2e and habits).
-  const textBoxes = {};
-  for (const [path, name, long, builtIn] of [['title', 'title', false, 'builtInTitle'], ['consentText', 'consentText', true, 'builtInText'],
-    ['instructionsText', 'instructionsText', true, 'builtInText'], ['finishedText', 'finishedText', true, 'noText'],
-    ['kiosk.consentText', 'kioskConsentText', true, 'builtInVisitorConsent']]) {
-    const given = textsOf(fieldAt(current, path));
-    textBoxes[path] = Object.fromEntries(EDITED_LANGUAGES.map((code) => [code, el(long ? 'textarea' : 'input', {
-      ...(long ? { rows: 4 } : { type: 'text' }), value: given[code] ?? '', name: code === 'en' ? name : `${name}-${code}`, lang: code,
-      placeholder: t(code === 'en' ? `study:designer.${builtIn}` : 'study:designer.englishShown'),
-    })]));
-  }
-  const textField = (path, label, hint) => el('fieldset', { className: 'designer-field designer-texts' }, [
-    el('legend', { text: label }),
-    ...EDITED_LANGUAGES.map((code) => el('label', { className: 'designer-text' }, [el('span', { className: 'designer-hint', text: LANGUAGE_NAMES[code] }), textBoxes[path][code]])),
-    ...(hint ? [el('span', { className: 'designer-hint', text: hint })] : []),
-  ]);
+  inputs.design.value = current.design;
   inputs.approach.value = String(current.approach);
   inputs.target.value = collection.target;
+  return inputs;
+}
+
+const withoutUndefined = (object) => Object.fromEntries(Object.entries(object).filter(([, value]) => value !== undefined));
+
+/** The study as the form says it (unchecked: parseStudyConfig checks it). */
+function readForm({ current, inputs, boxes, performerBoxes, performers, takes }) {
+  const optionalInt = (input) => (input.value === '' ? undefined : Number(input.value));
+  const text = (path) => textFromBoxes(boxes[path]);
+  const selected = performerBoxes.filter((b) => b.box.checked).map((b) => b.p.index);
+  const subset = selected.length === performers.length ? undefined : selected;
+  const target = inputs.target.value;
+  const answerLabels = withoutUndefined({ left: text('answerLabels.left'), right: text('answerLabels.right') });
+  const stimuli = takes.length ? fileStimuli(takes, subset, inputs.precompute.checked) : withoutUndefined({ ...current.stimuli, performers: subset });
+  return withoutUndefined({
+    ...current,
+    id: inputs.id.value.trim(), title: text('title'), design: inputs.design.value, question: text('question'),
+    answerLabels: Object.keys(answerLabels).length ? answerLabels : undefined,
+    stimuli, dimensions: numberList(inputs.dimensions.value), approach: Number(inputs.approach.value),
+    sequences: optionalInt(inputs.sequences), repetitions: optionalInt(inputs.repetitions), playsPerTrial: optionalInt(inputs.playsPerTrial),
+    seed: optionalInt(inputs.seed), practice: inputs.practice.checked, attentionCheck: inputs.attentionCheck.checked,
+    askWhatLookedAt: inputs.askWhatLookedAt.checked, watchBeforeAnswer: inputs.watchBeforeAnswer.checked,
+    consentText: text('consentText'), instructionsText: text('instructionsText'), finishedText: text('finishedText'),
+    completionUrl: inputs.completionUrl.value.trim(), studyUrl: inputs.studyUrl.value.trim(), postEndpoint: '',
+    collection: { target, endpoint: target === 'post' ? inputs.endpoint.value.trim() : '', experimentId: target === 'datapipe' ? inputs.experimentId.value.trim() : '' },
+    kiosk: withoutUndefined({ enabled: inputs.kioskEnabled.checked, idleSeconds: optionalInt(inputs.idleSeconds), pin: inputs.pin.value.trim(),
+      consentText: text('kiosk.consentText') }),
+  });
+}
+
+// Why this page cannot run the study itself (from a link or "use on this device"), or null.
+function notRunnableHere(study) {
+  if (study.stimuli.source === 'file') return t('study:designer.runsFromFolder');
+  return targetBlockedBy(collectionOf(study), location.origin);
+}
+
+// Why the exported folder could not deliver, or null: its policy allows the target's origin, but an https page
+// may not send to plain http.
+function notExportable(study) {
+  const c = collectionOf(study);
+  if (c.target === 'post' && new URL(c.endpoint).protocol === 'http:' && !isLoopback(c.endpoint)) {
+    return t('study:designer.postMustBeHttps', { origin: new URL(c.endpoint).origin });
+  }
+  return null;
+}
+
+/** What the owner should know about a valid study: where its answers go, and why a button is off. */
+function studyWarnings(study, here, exportProblem) {
+  const c = collectionOf(study);
+  const told = [];
+  if (study.completionUrl && c.target === 'browser') told.push(t('study:designer.warnGoNowhere'));
+  if (here) told.push(t('study:designer.linkOff', { reason: here }));
+  if (exportProblem) told.push(t('study:designer.folderOff', { reason: exportProblem }));
+  if (targetOrigin(c)) told.push(t('study:designer.policyAllows', { origin: targetOrigin(c) }));
+  return told.join(' ');
+}
+
+/** The link carrying the study itself (a demo study this page can run), or '' when it cannot. */
+function studyLink(study, here) {
+  if (here) return '';
+  const url = new URL(location.href);
+  url.search = study.kiosk.enabled ? '?kiosk=1' : '';
+  url.hash = encodeStudyHash(study);
+  return url.href;
+}
+
+/**
+ * Opens the picked files as takes (one per folder of a picked folder, named by it; loose files as one take) and
+ * adds them to `takes`, each name told apart from those in use.
+ * @returns {Promise<string[]>} what to tell the owner (the loader's messages)
+ */
+async function openTakes(core, files, takes) {
+  const groups = takeGroups(files);
+  if (!groups.length) return [t('study:designer.noTakeInFolder')];
+  const told = [];
+  for (const group of groups) {
+    const { take, messages } = await openStudyTake(core, group.files);
+    told.push(...messages.map((m) => m.text));
+    if (!take) continue;
+    take.name = takeName(take.name, group.folder, takes.map((other) => other.name));
+    takes.push(take);
+  }
+  return told;
+}
+
+/** Makes the study folder (or the JATOS archive) and downloads it; says in `notes` how it went. */
+async function exportFolder(core, current, takes, jatos, notes) {
+  const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
+  notes.textContent = t('study:designer.checking');
+  try {
+    const made = takes.length ? await stimuliOfTakes(core, study, takes) : null;
+    if (made?.problem) {
+      notes.textContent = t('study:designer.notMade', { reason: made.problem });
+      return;
+    }
+    notes.textContent = t('study:designer.assembling');
+    if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
+    const stimuli = study.stimuli.precomputed ? writeStimuli(made.stimuli) : undefined;
+    const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
+    const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
+    download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
+    notes.textContent = t(jatos ? 'study:designer.madeJatos' : 'study:designer.madeFolder', { files: files.size, mb: (bytes.length / 1e6).toFixed(1) });
+  } catch (error) {
+    notes.textContent = t('study:designer.couldNotMake', { reason: error.message });
+  }
+}
+
+const button = (text, onClick, className = '') => {
+  const b = el('button', { type: 'button', text, className });
+  b.addEventListener('click', onClick);
+  return b;
+};
+
+/** The takes as a list: each name editable (recorded as stimulus_take), its files and keyposes, a remove button. */
+function takeListView(takes, { rename, remove }) {
+  return el('ol', { className: 'designer-takes' }, takes.map((take, i) => {
+    const name = el('input', { type: 'text', value: take.name, name: `take-name-${i}`, spellcheck: false, translate: false });
+    name.addEventListener('change', () => rename(i, name.value.trim()));
+    const files = el('span', { className: 'designer-hint', text: `${take.files.motion.name}${take.files.music ? ` + ${take.files.music.name}` : ''}`, translate: false });
+    const info = t('study:designer.takeInfo', { frames: take.frameCount ?? '?', fps: take.fps ?? '?', keyposes: take.keyposeFrames.length });
+    return el('li', { className: 'designer-take' }, [name, files, el('span', { className: 'designer-hint', text: info }), button(t('study:designer.remove'), () => remove(i))]);
+  }));
+}
+
+/** The settings' fields, in the order the owner meets them. */
+function settingsGrid(inputs, boxes, performerBoxes) {
+  return el('div', { className: 'designer-grid' }, [
+    field(t('study:designer.id'), inputs.id, t('study:designer.idHint')),
+    textFieldset(boxes, 'title', t('study:designer.titleField')),
+    field(t('study:designer.design'), inputs.design, t('study:designer.designHint')),
+    textFieldset(boxes, 'question', t('study:designer.question'), t('study:designer.questionHint')),
+    textFieldset(boxes, 'answerLabels.left', t('study:designer.answerLeft')),
+    textFieldset(boxes, 'answerLabels.right', t('study:designer.answerRight'), t('study:designer.answerHint')),
+    el('fieldset', { className: 'designer-field designer-performers' }, [el('legend', { text: t('study:designer.performers') }), ...performerBoxes.map((b) => b.label)]),
+    field(t('study:designer.dimensions'), inputs.dimensions, t('study:designer.dimensionsHint')),
+    field(t('study:designer.approach'), inputs.approach),
+    field(t('study:designer.sequences'), inputs.sequences, t('study:designer.sequencesHint')),
+    field(t('study:designer.repetitions'), inputs.repetitions, t('study:designer.repetitionsHint')),
+    field(t('study:designer.playsPerTrial'), inputs.playsPerTrial),
+    field(t('study:designer.seed'), inputs.seed),
+    el('div', { className: 'designer-field designer-checks' }, [
+      check(inputs.practice, t('study:designer.practice')), check(inputs.attentionCheck, t('study:designer.attentionCheck')),
+      check(inputs.askWhatLookedAt, t('study:designer.askWhatLookedAt')), check(inputs.watchBeforeAnswer, t('study:designer.watchBeforeAnswer')),
+    ]),
+    textFieldset(boxes, 'consentText', t('study:designer.consent'), t('study:designer.consentHint')),
+    textFieldset(boxes, 'instructionsText', t('study:designer.instructions'), t('study:designer.instructionsHint')),
+    textFieldset(boxes, 'finishedText', t('study:designer.finished'), t('study:designer.finishedHint')),
+    field(t('study:designer.target'), inputs.target, t('study:designer.targetHint')),
+    field(t('study:designer.endpoint'), inputs.endpoint, t('study:designer.endpointHint')),
+    field(t('study:designer.experimentId'), inputs.experimentId),
+    field(t('study:designer.completionUrl'), inputs.completionUrl, t('study:designer.completionUrlHint')),
+    field(t('study:designer.studyUrl'), inputs.studyUrl, t('study:designer.studyUrlHint')),
+    el('div', { className: 'designer-field designer-checks' }, [check(inputs.kioskEnabled, t('study:designer.kiosk'))]),
+    field(t('study:designer.idleSeconds'), inputs.idleSeconds),
+    field(t('study:designer.pin'), inputs.pin, t('study:designer.pinHint')),
+    textFieldset(boxes, 'kiosk.consentText', t('study:designer.kioskConsent'), t('study:designer.kioskConsentHint')),
+  ]);
+}
+
+/**
+ * @param {HTMLElement} container
+ * @param {{config: object, performers: {index: number, name: string}[], onUse: (config: object) => void, core,
+ *   takes: object[]}} options takes: the designer's stimulus takes (kept across re-renders by the owner view)
+ */
+export function renderStudyDesigner(container, options) {
+  const { config, performers: demoPerformers, onUse, core, takes } = options;
+  const rerender = (next) => renderStudyDesigner(container, { ...options, config: next });
+  // A new study gets an id of its own: its rows must not mix with the demo's.
+  let current = config.id === defaultStudyConfig.id ? { ...structuredClone(config), id: freshStudyId() } : structuredClone(config);
+  const usesFiles = takes.length > 0;
+  // Takes of a loaded folder come as files only: their stimuli can be precomputed after opening them again.
+  const canPrecompute = usesFiles && takes.every((take) => take.positions);
+  const precompute = { possible: canPrecompute, checked: canPrecompute && (current.stimuli.source === 'file' ? Boolean(current.stimuli.precomputed) : PRECOMPUTE_BY_DEFAULT) };
+  const performers = usesFiles ? takes.map((take, index) => ({ index, name: take.name })) : demoPerformers;
+  const inputs = settingInputs(current, precompute);
+  const boxes = studyTextBoxes(current);
   const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
   const performerBoxes = performers.map((p) => {
     const box = el('input', { type: 'checkbox', checked: chosen.has(p.index), value: String(p.index), name: 'performer' });
@@ -163,86 +349,54 @@ export function renderStudyDesigner(container, options) {
     label.translate = false;  // a performer's name, as the take or the demo gives it
     return { p, box, label };
   });
+  const form = { inputs, boxes, performerBoxes, performers, takes };
+  const read = () => readForm({ ...form, current });
 
   const errors = el('pre', { className: 'designer-errors', role: 'alert' });
   const warnings = el('p', { className: 'designer-warnings', role: 'status' });
   const notes = el('pre', { className: 'designer-notes', role: 'status' });
   const link = el('input', { type: 'text', readOnly: true, className: 'designer-link', name: 'link' });
-  const read = () => {
-    const optionalInt = (input) => (input.value === '' ? undefined : Number(input.value));
-    const selected = performerBoxes.filter((b) => b.box.checked).map((b) => b.p.index);
-    const subset = selected.length === performers.length ? undefined : selected;
-    const target = inputs.target.value;
-    const value = {
-      ...current,
-      id: inputs.id.value.trim(), title: textFromBoxes(textBoxes.title),
-      stimuli: usesFiles ? fileStimuli(takes, subset, inputs.precompute.checked) : { ...current.stimuli, performers: subset },
-      dimensions: numberList(inputs.dimensions.value), approach: Number(inputs.approach.value),
-      sequences: optionalInt(inputs.sequences), repetitions: optionalInt(inputs.repetitions), playsPerTrial: optionalInt(inputs.playsPerTrial),
-      seed: optionalInt(inputs.seed), practice: inputs.practice.checked, attentionCheck: inputs.attentionCheck.checked,
-      askWhatLookedAt: inputs.askWhatLookedAt.checked, watchBeforeAnswer: inputs.watchBeforeAnswer.checked,
-      consentText: textFromBoxes(textBoxes.consentText), instructionsText: textFromBoxes(textBoxes.instructionsText),
-      finishedText: textFromBoxes(textBoxes.finishedText),
-      completionUrl: inputs.completionUrl.value.trim(), postEndpoint: '',
-      collection: { target, endpoint: target === 'post' ? inputs.endpoint.value.trim() : '', experimentId: target === 'datapipe' ? inputs.experimentId.value.trim() : '' },
-      kiosk: { enabled: inputs.kioskEnabled.checked, idleSeconds: optionalInt(inputs.idleSeconds), pin: inputs.pin.value.trim(),
-        consentText: textFromBoxes(textBoxes['kiosk.consentText']) },
-    };
-    if (!value.stimuli.performers) delete value.stimuli.performers;
-    if (!value.kiosk.consentText) delete value.kiosk.consentText;
-    for (const k of Object.keys(value)) if (value[k] === undefined) delete value[k];
-    return value;
-  };
-  // Why this page cannot run the study itself (from a link or "use on this device"), or null.
-  const notRunnableHere = (study) => {
-    if (study.stimuli.source === 'file') return t('study:designer.runsFromFolder');
-    return targetBlockedBy(collectionOf(study), location.origin);
-  };
-  // Why the exported folder could not deliver, or null: its policy allows the target's origin, but an
-  // https page may not send to plain http.
-  const notExportable = (study) => {
-    const c = collectionOf(study);
-    if (c.target === 'post' && new URL(c.endpoint).protocol === 'http:' && !isLoopback(c.endpoint)) {
-      return t('study:designer.postMustBeHttps', { origin: new URL(c.endpoint).origin });
-    }
-    return null;
-  };
+  const recruitment = el('input', { type: 'text', readOnly: true, className: 'designer-link', name: 'prolific-link' });
+  const recruitmentHint = el('span', { className: 'designer-hint' });
+  const copyText = (input) => navigator.clipboard?.writeText(input.value).catch(() => input.select());
+  const save = button(t('study:designer.save'), () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
+  const copy = button(t('study:designer.copyLink'), () => validate() && copyText(link));
+  const use = button(t('study:designer.use'), () => validate() && onUse(current), 'study-primary');
+  const zip = button(t('study:designer.downloadFolder'), () => validate() && exportFolder(core, current, takes, false, notes), 'study-primary');
+  const jzip = button(t('study:designer.downloadJatos'), () => validate() && exportFolder(core, current, takes, true, notes));
+  const copyRecruitment = button(t('study:designer.copyProlific'), () => validate() && recruitment.value && copyText(recruitment));
+
+  // Checks the form; shows the errors, or sets which buttons work and the links. False when the study is wrong.
   const validate = () => {
     inputs.endpoint.closest('label').hidden = inputs.target.value !== 'post';
     inputs.experimentId.closest('label').hidden = inputs.target.value !== 'datapipe';
     const result = parseStudyConfig(read(), { performerCount: performers.length });
     errors.textContent = result.ok ? '' : describeConfigErrors(result.errors);
     if (!result.ok) {
-      for (const b of [...runButtons, ...saveButtons]) b.disabled = true;
+      for (const b of [copy, use, save, copyRecruitment]) b.disabled = true;
       link.value = '';
+      recruitment.value = '';
       warnings.textContent = '';
       return false;
     }
     current = result.config;
-    const c = collectionOf(current);
     const here = notRunnableHere(current);
     const exportProblem = notExportable(current);
-    for (const b of runButtons) {
+    for (const b of [copy, use]) {
       b.disabled = Boolean(here);
       b.title = here ?? '';
     }
-    for (const b of saveButtons) b.disabled = false;
-    for (const b of folderButtons) {
+    save.disabled = false;
+    for (const b of [zip, jzip]) {
       b.disabled = Boolean(exportProblem);
       b.title = exportProblem ?? '';
     }
-    const told = [];
-    if (current.completionUrl && c.target === 'browser') {
-      told.push(t('study:designer.warnGoNowhere'));
-    }
-    if (here) told.push(t('study:designer.linkOff', { reason: here }));
-    if (exportProblem) told.push(t('study:designer.folderOff', { reason: exportProblem }));
-    if (targetOrigin(c)) told.push(t('study:designer.policyAllows', { origin: targetOrigin(c) }));
-    warnings.textContent = told.join(' ');
-    const url = new URL(location.href);
-    url.search = current.kiosk.enabled ? '?kiosk=1' : '';
-    url.hash = encodeStudyHash(current);
-    link.value = here ? '' : url.href;
+    warnings.textContent = studyWarnings(current, here, exportProblem);
+    link.value = studyLink(current, here);
+    // Prolific's link: to where the folder will be served, else to this study's own link.
+    recruitment.value = prolificLink(current.studyUrl || link.value) ?? '';
+    copyRecruitment.disabled = !recruitment.value;
+    recruitmentHint.textContent = t(recruitment.value ? 'study:designer.prolificHint' : 'study:designer.prolificNeedsUrl');
     return true;
   };
   const load = (text, name) => {
@@ -259,73 +413,38 @@ export function renderStudyDesigner(container, options) {
     const file = fileInput.files[0];
     if (file) load(await file.text(), file.name);
   });
+  // Takes come as files picked together (one take) or as a folder (one take per folder in it, named by it).
   const takeInput = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-files' });
-  takeInput.addEventListener('change', async () => {
-    const files = [...takeInput.files];
+  const folderInput = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-folder', webkitdirectory: true });
+  const addTakes = async (input) => {
+    const files = [...input.files];
+    input.value = '';
     if (!files.length) return;
-    notes.textContent = t('study:designer.reading', { files: files.map((f) => f.name).join(', ') });
+    notes.textContent = t('study:designer.reading', { files: files.length > 4 ? t('study:designer.filesN', { count: files.length }) : files.map((f) => f.name).join(', ') });
+    const before = validate() ? current : config;
+    const count = takes.length;
     try {
-      const { take, messages } = await openStudyTake(core, files);
-      notes.textContent = messages.map((m) => m.text).join('\n');
-      if (!take) return;
-      const before = validate() ? current : config;
-      takes.push(take);
-      const precompute = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
-      rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precompute)) });
+      notes.textContent = (await openTakes(core, files, takes)).join('\n');
     } catch (error) {
       notes.textContent = `${files[0].name}: ${error.message}`;
     }
-  });
-  const button = (text, onClick, className = '') => {
-    const b = el('button', { type: 'button', text, className });
-    b.addEventListener('click', onClick);
-    return b;
+    if (takes.length === count) return;
+    const precomputed = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
+    rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precomputed)) });
   };
-  const save = button(t('study:designer.save'), () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
-  const open = button(t('study:designer.load'), () => fileInput.click());
-  const copy = button(t('study:designer.copyLink'), () => validate() && navigator.clipboard?.writeText(link.value).catch(() => link.select()));
-  const use = button(t('study:designer.use'), () => validate() && onUse(current), 'study-primary');
-  const exportFolder = async (jatos) => {
-    if (!validate()) return;
-    const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
-    notes.textContent = t('study:designer.checking');
-    try {
-      const made = takes.length ? await stimuliOfTakes(core, study, takes) : null;
-      if (made?.problem) {
-        notes.textContent = t('study:designer.notMade', { reason: made.problem });
-        return;
-      }
-      notes.textContent = t('study:designer.assembling');
-      if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
-      const stimuli = study.stimuli.precomputed ? writeStimuli(made.stimuli) : undefined;
-      const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
-      const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
-      download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
-      notes.textContent = t(jatos ? 'study:designer.madeJatos' : 'study:designer.madeFolder', { files: files.size, mb: (bytes.length / 1e6).toFixed(1) });
-    } catch (error) {
-      notes.textContent = t('study:designer.couldNotMake', { reason: error.message });
-    }
-  };
-  const zip = button(t('study:designer.downloadFolder'), () => exportFolder(false), 'study-primary');
-  const jzip = button(t('study:designer.downloadJatos'), () => exportFolder(true));
-  const runButtons = [copy, use];
-  const saveButtons = [save];
-  const folderButtons = [zip, jzip];
+  takeInput.addEventListener('change', () => addTakes(takeInput));
+  folderInput.addEventListener('change', () => addTakes(folderInput));
 
-  const takeList = el('ol', { className: 'designer-takes' }, takes.map((take, i) => {
-    const name = el('input', { type: 'text', value: take.name, name: `take-name-${i}`, spellcheck: false });
-    name.addEventListener('change', () => {
-      take.name = name.value.trim() || take.name;
+  const takeList = takeListView(takes, {
+    rename(i, name) {
+      if (name && name !== takes[i].name) takes[i].name = takeName(name, '', takes.filter((_, j) => j !== i).map((take) => take.name));
       rerender(current);
-    });
-    const remove = button(t('study:designer.remove'), () => {
+    },
+    remove(i) {
       takes.splice(i, 1);
       rerender({ ...current, stimuli: takes.length ? current.stimuli : { source: 'demo', demoOptions: {} } });
-    });
-    const files = el('span', { className: 'designer-hint', text: `${take.files.motion.name}${take.files.music ? ` + ${take.files.music.name}` : ''}`, translate: false });
-    const info = t('study:designer.takeInfo', { frames: take.frameCount ?? '?', fps: take.fps ?? '?', keyposes: take.keyposeFrames.length });
-    return el('li', { className: 'designer-take' }, [name, files, el('span', { className: 'designer-hint', text: info }), remove]);
-  }));
+    },
+  });
 
   const root = el('form', { className: 'designer' });
   root.addEventListener('submit', (event) => event.preventDefault());
@@ -334,40 +453,19 @@ export function renderStudyDesigner(container, options) {
       el('legend', { text: t('study:designer.stimuli') }),
       el('p', { className: 'designer-hint', text: t(usesFiles ? 'study:designer.yourTakes' : 'study:designer.demoTakes') }),
       takeList,
-      button(t('study:designer.openTake'), () => takeInput.click()), takeInput,
+      el('div', { className: 'designer-actions' }, [button(t('study:designer.openTake'), () => takeInput.click()), button(t('study:designer.openFolder'), () => folderInput.click()),
+        takeInput, folderInput]),
+      el('span', { className: 'designer-hint', text: t('study:designer.openFolderHint') }),
       ...(usesFiles ? [check(inputs.precompute, t('study:designer.precompute')), el('span', { className: 'designer-hint',
         text: t(canPrecompute ? 'study:designer.precomputeHint' : 'study:designer.precomputeReopen') })] : []),
     ]),
-    el('div', { className: 'designer-grid' }, [
-      field(t('study:designer.id'), inputs.id, t('study:designer.idHint')),
-      textField('title', t('study:designer.titleField')),
-      el('fieldset', { className: 'designer-field designer-performers' }, [el('legend', { text: t('study:designer.performers') }), ...performerBoxes.map((b) => b.label)]),
-      field(t('study:designer.dimensions'), inputs.dimensions, t('study:designer.dimensionsHint')),
-      field(t('study:designer.approach'), inputs.approach),
-      field(t('study:designer.sequences'), inputs.sequences, t('study:designer.sequencesHint')),
-      field(t('study:designer.repetitions'), inputs.repetitions, t('study:designer.repetitionsHint')),
-      field(t('study:designer.playsPerTrial'), inputs.playsPerTrial),
-      field(t('study:designer.seed'), inputs.seed),
-      el('div', { className: 'designer-field designer-checks' }, [
-        check(inputs.practice, t('study:designer.practice')), check(inputs.attentionCheck, t('study:designer.attentionCheck')),
-        check(inputs.askWhatLookedAt, t('study:designer.askWhatLookedAt')), check(inputs.watchBeforeAnswer, t('study:designer.watchBeforeAnswer')),
-      ]),
-      textField('consentText', t('study:designer.consent'), t('study:designer.consentHint')),
-      textField('instructionsText', t('study:designer.instructions'), t('study:designer.instructionsHint')),
-      textField('finishedText', t('study:designer.finished'), t('study:designer.finishedHint')),
-      field(t('study:designer.target'), inputs.target, t('study:designer.targetHint')),
-      field(t('study:designer.endpoint'), inputs.endpoint, t('study:designer.endpointHint')),
-      field(t('study:designer.experimentId'), inputs.experimentId),
-      field(t('study:designer.completionUrl'), inputs.completionUrl, t('study:designer.completionUrlHint')),
-      el('div', { className: 'designer-field designer-checks' }, [check(inputs.kioskEnabled, t('study:designer.kiosk'))]),
-      field(t('study:designer.idleSeconds'), inputs.idleSeconds),
-      field(t('study:designer.pin'), inputs.pin, t('study:designer.pinHint')),
-      textField('kiosk.consentText', t('study:designer.kioskConsent'), t('study:designer.kioskConsentHint')),
-    ]),
+    settingsGrid(inputs, boxes, performerBoxes),
     errors, warnings,
-    el('div', { className: 'designer-actions' }, [zip, jzip, save, open, copy, use, fileInput]),
+    el('div', { className: 'designer-actions' }, [zip, jzip, save, button(t('study:designer.load'), () => fileInput.click()), copy, use, fileInput]),
     notes,
-    field(t('study:designer.link'), link, t('study:designer.linkHint', { parameters: PROLIFIC_PARAMETERS })),
+    el('label', { className: 'designer-field' }, [el('span', { className: 'designer-label', text: t('study:designer.prolificLink') }),
+      el('div', { className: 'designer-copy' }, [recruitment, copyRecruitment]), recruitmentHint]),
+    field(t('study:designer.link'), link, t('study:designer.linkHint')),
   );
   root.addEventListener('input', validate);
   root.addEventListener('change', validate);

@@ -7,6 +7,7 @@ import { escapeHtml, paragraphsHtml } from './html-text.js';
 import { Method, TrialKind } from './plan-trials.js';
 import { AbMotionPlugin } from './plugin-ab-motion.js';
 import { ChoiceQuestionPlugin } from './plugin-choice-question.js';
+import { Design } from './study-config.js';
 import { studyText, studyTextIn } from './study-text.js';
 
 // Recorded as they are here (the export is the same in every language); shown in the participant's language.
@@ -42,6 +43,15 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
     return shown.language ? `<div lang="${escapeHtml(shown.language)}">${paragraphsHtml(shown.text)}</div>` : paragraphsHtml(shown.text);
   };
   const title = studyText(config.title, lang, t('study:defaultTitle'));
+  const withReference = config.design !== Design.NO_REFERENCE;
+  // The question above a trial: the study's own, else the design's built-in one (which names the touch screen).
+  const prompt = (practice) => {
+    const own = studyText(config.question, lang);
+    if (own) return practice ? t('study:trial.practiceOwn', { question: own }) : own;
+    const key = withReference ? (practice ? 'practicePrompt' : 'prompt') : (practice ? 'naturalPracticePrompt' : 'naturalPrompt');
+    return t(`study:trial.${key}${touch ? 'Touch' : ''}`);
+  };
+  const answerLabel = (side) => studyText(config.answerLabels?.[side], lang) || null;
   const timeline = [];
   const after = (step) => (data) => onStepDone(step, data);
 
@@ -66,8 +76,8 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
     const plays = config.playsPerTrial === 1 ? t('study:instructions.playsOnce') : t('study:instructions.playsTimes', { n: config.playsPerTrial });
     // The built-in instructions are ours (markup in the catalogue); a study's own are shown as text.
     const html = config.instructionsText ? `<h2>${escapeHtml(t('study:instructions.title'))}</h2>${textHtml(config.instructionsText)}${rounds}` : `<h2>${escapeHtml(t('study:instructions.title'))}</h2>
-      <p>${t('study:instructions.threeDancers')}</p>
-      <p>${t('study:instructions.watch', { plays: escapeHtml(plays) })}</p>
+      <p>${t(withReference ? 'study:instructions.threeDancers' : 'study:instructions.twoDancers')}</p>
+      <p>${t(withReference ? 'study:instructions.watch' : 'study:instructions.watchNatural', { plays: escapeHtml(plays) })}</p>
       <p>${escapeHtml(t(touch ? 'study:instructions.answerTouch' : 'study:instructions.answerKeys'))}
       ${config.watchBeforeAnswer ? escapeHtml(t('study:instructions.watchFirst')) : ''}
       ${escapeHtml(t('study:instructions.noWrongAnswers'))}</p>${rounds}`;
@@ -83,7 +93,7 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
     const dimsOf = (method) => (method === Method.KEYPOSE || method === Method.UNIFORM ? planned.dimensions : null);
     timeline.push({
       type: AbMotionPlugin,
-      original: s.original,
+      original: withReference ? s.original : null,
       left: motion[planned.left_method],
       right: motion[planned.right_method],
       fps: s.fps,
@@ -92,11 +102,13 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       plays: config.playsPerTrial,
       response_after_plays: config.watchBeforeAnswer ? 1 : 0,
       key_hints: !touch,
-      prompt: t(`study:trial.${planned.kind === TrialKind.PRACTICE ? 'practicePrompt' : 'prompt'}${touch ? 'Touch' : ''}`),
+      prompt: prompt(planned.kind === TrialKind.PRACTICE),
       original_label: t('study:trial.original'),
+      left_answer: answerLabel('left'),
+      right_answer: answerLabel('right'),
       data: {
         trial_id: planned.trial_id, trial_number: planned.trial_number, trial_kind: planned.kind,
-        is_practice: planned.kind === TrialKind.PRACTICE, is_attention_check: planned.kind === TrialKind.ATTENTION,
+        is_practice: planned.kind === TrialKind.PRACTICE, is_attention_check: planned.kind === TrialKind.ATTENTION, design: config.design,
         sequence_id: planned.sequence_id, stimulus_take: stimuli.performers[planned.take].name, stimulus_take_index: planned.take,
         stimulus_file: stimuli.performers[planned.take].file ?? null, dimensions: planned.dimensions,
         repetition: planned.repetition, keypose_side: planned.keypose_side,

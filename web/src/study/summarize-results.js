@@ -36,27 +36,32 @@ export function summarizeResults(rows) {
     }
   }
   const counted = rows.filter((r) => r.trial_kind === 'test' && r.response_side && !failed.has(sessionOf(r)));
+  // Rows of the no-reference design are told apart from the reference design's (rows without a design are older
+  // studies', all of the reference design).
+  const noReference = (r) => r.design === 'no-reference';
+  const designed = (r, key) => (noReference(r) ? `no-reference/${key}` : key);
+  const designedLabel = (r, label) => (noReference(r) ? t('study:results.noReferenceLabel', { label }) : label);
   const bySequence = new Map();
   for (const r of counted) {
-    const key = r.sequence_id;
-    if (!bySequence.has(key)) bySequence.set(key, { rows: [], take: r.stimulus_take, dims: r.left_dimensions });
+    const key = designed(r, r.sequence_id);
+    if (!bySequence.has(key)) bySequence.set(key, { rows: [], take: r.stimulus_take, dims: r.left_dimensions, first: r });
     bySequence.get(key).rows.push(r);
   }
   const sequences = [...bySequence.entries()]
     .sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))
-    .map(([id, s]) => ({ id, ...summarize(s.rows, t('study:results.sequenceLabel', { take: s.take, dims: s.dims })) }));
+    .map(([id, s]) => ({ id, ...summarize(s.rows, designedLabel(s.first, t('study:results.sequenceLabel', { take: s.take, dims: s.dims }))) }));
   // Pooled over performers: one condition per approach × dimensions (the factors the study varies).
   const byCondition = new Map();
   for (const r of counted) {
     const dims = r.dimensions ?? r.left_dimensions;
-    const key = `${r.approach}/${dims}`;
-    if (!byCondition.has(key)) byCondition.set(key, { approach: Number(r.approach), dimensions: Number(dims), rows: [] });
+    const key = designed(r, `${r.approach}/${dims}`);
+    if (!byCondition.has(key)) byCondition.set(key, { id: key, design: noReference(r) ? 'no-reference' : 'reference', approach: Number(r.approach), dimensions: Number(dims), rows: [], first: r });
     byCondition.get(key).rows.push(r);
   }
   const conditions = [...byCondition.values()]
-    .sort((a, b) => a.approach - b.approach || a.dimensions - b.dimensions)
-    .map((c) => ({ id: `${c.approach}/${c.dimensions}`, approach: c.approach, dimensions: c.dimensions,
-      ...summarize(c.rows, t('study:results.conditionLabel', { approach: c.approach, dims: c.dimensions })) }));
+    .sort((a, b) => Number(a.design !== 'reference') - Number(b.design !== 'reference') || a.approach - b.approach || a.dimensions - b.dimensions)
+    .map((c) => ({ id: c.id, design: c.design, approach: c.approach, dimensions: c.dimensions,
+      ...summarize(c.rows, designedLabel(c.first, t('study:results.conditionLabel', { approach: c.approach, dims: c.dimensions }))) }));
   return {
     sequences,
     conditions,

@@ -12,6 +12,8 @@ export const TRIAL_COLUMNS = Object.freeze([
   'stimulus_file', 'dimensions', 'row_id', 'delivered_at',
   // The language the participant saw the study in ("en", "ja"); every other column is the same in every language.
   'language',
+  // The study's design: "reference" (the original in the middle) or "no-reference" (the two reconstructions alone).
+  'design',
 ]);
 
 // jsPsych's node id says nothing a researcher needs; html-button-response's `stimulus` is the page's own HTML.
