@@ -26,3 +26,9 @@ export async function unpackDownload(download, dir) {
   }
   return Object.keys(files);
 }
+
+/** Clicks the button named `name` and returns the text of the file it downloads. */
+export async function downloadedText(page, name) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name, exact: true }).click()]);
+  return fs.readFileSync(await download.path(), 'utf8');
+}

@@ -290,6 +290,80 @@ function takeListView(takes, { rename, remove }) {
   }));
 }
 
+/** One box per performer, ticked when the study shows it. */
+function performerChoices(performers, current) {
+  const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
+  return performers.map((p) => {
+    const box = el('input', { type: 'checkbox', checked: chosen.has(p.index), value: String(p.index), name: 'performer' });
+    const label = check(box, p.name);
+    label.translate = false;  // a performer's name, as the take or the demo gives it
+    return { p, box, label };
+  });
+}
+
+/**
+ * Shows what a checked study allows: which buttons work (and why not), the warnings, its own link and the Prolific
+ * link; a wrong study (null) switches off everything but the folder buttons, which check it again when clicked.
+ */
+function showStudyState(study, { buttons, warnings, link, recruitment, recruitmentHint }) {
+  if (!study) {
+    for (const b of [buttons.copy, buttons.use, buttons.save, buttons.copyRecruitment]) b.disabled = true;
+    link.value = '';
+    recruitment.value = '';
+    warnings.textContent = '';
+    return;
+  }
+  const here = notRunnableHere(study);
+  const exportProblem = notExportable(study);
+  for (const b of [buttons.copy, buttons.use]) {
+    b.disabled = Boolean(here);
+    b.title = here ?? '';
+  }
+  buttons.save.disabled = false;
+  for (const b of [buttons.zip, buttons.jzip]) {
+    b.disabled = Boolean(exportProblem);
+    b.title = exportProblem ?? '';
+  }
+  warnings.textContent = studyWarnings(study, here, exportProblem);
+  link.value = studyLink(study, here);
+  // Prolific's link: to where the folder will be served, else to this study's own link.
+  recruitment.value = prolificLink(study.studyUrl || link.value) ?? '';
+  buttons.copyRecruitment.disabled = !recruitment.value;
+  recruitmentHint.textContent = t(recruitment.value ? 'study:designer.prolificHint' : 'study:designer.prolificNeedsUrl');
+}
+
+/**
+ * The hidden file inputs: a study file, take files picked together (one take), a folder of takes (one per folder
+ * in it, named by it). onTakesAdded(study) runs when the takes changed, with the study as it was before (from
+ * studyNow, asked before the takes change the form); what the loader said is shown in `notes`.
+ */
+function filePickers({ core, takes, notes, onStudyFile, studyNow, onTakesAdded }) {
+  const studyFile = el('input', { type: 'file', accept: '.json,application/json', hidden: true, name: 'study-file' });
+  studyFile.addEventListener('change', async () => {
+    const file = studyFile.files[0];
+    if (file) onStudyFile(await file.text(), file.name);
+  });
+  const takeFiles = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-files' });
+  const takeFolder = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-folder', webkitdirectory: true });
+  const addTakes = async (input) => {
+    const files = [...input.files];
+    input.value = '';
+    if (!files.length) return;
+    notes.textContent = t('study:designer.reading', { files: files.length > 4 ? t('study:designer.filesN', { count: files.length }) : files.map((f) => f.name).join(', ') });
+    const count = takes.length;
+    const before = studyNow();
+    try {
+      notes.textContent = (await openTakes(core, files, takes)).join('\n');
+    } catch (error) {
+      notes.textContent = `${files[0].name}: ${error.message}`;
+    }
+    if (takes.length !== count) onTakesAdded(before);
+  };
+  takeFiles.addEventListener('change', () => addTakes(takeFiles));
+  takeFolder.addEventListener('change', () => addTakes(takeFolder));
+  return { studyFile, takeFiles, takeFolder };
+}
+
 /** The settings' fields, in the order the owner meets them. */
 function settingsGrid(inputs, boxes, performerBoxes) {
   return el('div', { className: 'designer-grid' }, [
@@ -342,13 +416,7 @@ export function renderStudyDesigner(container, options) {
   const performers = usesFiles ? takes.map((take, index) => ({ index, name: take.name })) : demoPerformers;
   const inputs = settingInputs(current, precompute);
   const boxes = studyTextBoxes(current);
-  const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
-  const performerBoxes = performers.map((p) => {
-    const box = el('input', { type: 'checkbox', checked: chosen.has(p.index), value: String(p.index), name: 'performer' });
-    const label = check(box, p.name);
-    label.translate = false;  // a performer's name, as the take or the demo gives it
-    return { p, box, label };
-  });
+  const performerBoxes = performerChoices(performers, current);
   const form = { inputs, boxes, performerBoxes, performers, takes };
   const read = () => readForm({ ...form, current });
 
@@ -366,38 +434,16 @@ export function renderStudyDesigner(container, options) {
   const jzip = button(t('study:designer.downloadJatos'), () => validate() && exportFolder(core, current, takes, true, notes));
   const copyRecruitment = button(t('study:designer.copyProlific'), () => validate() && recruitment.value && copyText(recruitment));
 
-  // Checks the form; shows the errors, or sets which buttons work and the links. False when the study is wrong.
+  const buttons = { save, copy, use, zip, jzip, copyRecruitment };
+  // Checks the form; shows the errors, or what the study allows. False when the study is wrong.
   const validate = () => {
     inputs.endpoint.closest('label').hidden = inputs.target.value !== 'post';
     inputs.experimentId.closest('label').hidden = inputs.target.value !== 'datapipe';
     const result = parseStudyConfig(read(), { performerCount: performers.length });
     errors.textContent = result.ok ? '' : describeConfigErrors(result.errors);
-    if (!result.ok) {
-      for (const b of [copy, use, save, copyRecruitment]) b.disabled = true;
-      link.value = '';
-      recruitment.value = '';
-      warnings.textContent = '';
-      return false;
-    }
-    current = result.config;
-    const here = notRunnableHere(current);
-    const exportProblem = notExportable(current);
-    for (const b of [copy, use]) {
-      b.disabled = Boolean(here);
-      b.title = here ?? '';
-    }
-    save.disabled = false;
-    for (const b of [zip, jzip]) {
-      b.disabled = Boolean(exportProblem);
-      b.title = exportProblem ?? '';
-    }
-    warnings.textContent = studyWarnings(current, here, exportProblem);
-    link.value = studyLink(current, here);
-    // Prolific's link: to where the folder will be served, else to this study's own link.
-    recruitment.value = prolificLink(current.studyUrl || link.value) ?? '';
-    copyRecruitment.disabled = !recruitment.value;
-    recruitmentHint.textContent = t(recruitment.value ? 'study:designer.prolificHint' : 'study:designer.prolificNeedsUrl');
-    return true;
+    if (result.ok) current = result.config;
+    showStudyState(result.ok ? current : null, { buttons, warnings, link, recruitment, recruitmentHint });
+    return result.ok;
   };
   const load = (text, name) => {
     const result = parseStudyJson(text, { performerCount: performers.length });
@@ -408,33 +454,14 @@ export function renderStudyDesigner(container, options) {
     rerender(result.config);
   };
 
-  const fileInput = el('input', { type: 'file', accept: '.json,application/json', hidden: true, name: 'study-file' });
-  fileInput.addEventListener('change', async () => {
-    const file = fileInput.files[0];
-    if (file) load(await file.text(), file.name);
+  const pickers = filePickers({
+    core, takes, notes, onStudyFile: load,
+    studyNow: () => (validate() ? current : config),
+    onTakesAdded(before) {
+      const precomputed = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
+      rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precomputed)) });
+    },
   });
-  // Takes come as files picked together (one take) or as a folder (one take per folder in it, named by it).
-  const takeInput = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-files' });
-  const folderInput = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-folder', webkitdirectory: true });
-  const addTakes = async (input) => {
-    const files = [...input.files];
-    input.value = '';
-    if (!files.length) return;
-    notes.textContent = t('study:designer.reading', { files: files.length > 4 ? t('study:designer.filesN', { count: files.length }) : files.map((f) => f.name).join(', ') });
-    const before = validate() ? current : config;
-    const count = takes.length;
-    try {
-      notes.textContent = (await openTakes(core, files, takes)).join('\n');
-    } catch (error) {
-      notes.textContent = `${files[0].name}: ${error.message}`;
-    }
-    if (takes.length === count) return;
-    const precomputed = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
-    rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precomputed)) });
-  };
-  takeInput.addEventListener('change', () => addTakes(takeInput));
-  folderInput.addEventListener('change', () => addTakes(folderInput));
-
   const takeList = takeListView(takes, {
     rename(i, name) {
       if (name && name !== takes[i].name) takes[i].name = takeName(name, '', takes.filter((_, j) => j !== i).map((take) => take.name));
@@ -453,15 +480,15 @@ export function renderStudyDesigner(container, options) {
       el('legend', { text: t('study:designer.stimuli') }),
       el('p', { className: 'designer-hint', text: t(usesFiles ? 'study:designer.yourTakes' : 'study:designer.demoTakes') }),
       takeList,
-      el('div', { className: 'designer-actions' }, [button(t('study:designer.openTake'), () => takeInput.click()), button(t('study:designer.openFolder'), () => folderInput.click()),
-        takeInput, folderInput]),
+      el('div', { className: 'designer-actions' }, [button(t('study:designer.openTake'), () => pickers.takeFiles.click()),
+        button(t('study:designer.openFolder'), () => pickers.takeFolder.click()), pickers.takeFiles, pickers.takeFolder]),
       el('span', { className: 'designer-hint', text: t('study:designer.openFolderHint') }),
       ...(usesFiles ? [check(inputs.precompute, t('study:designer.precompute')), el('span', { className: 'designer-hint',
         text: t(canPrecompute ? 'study:designer.precomputeHint' : 'study:designer.precomputeReopen') })] : []),
     ]),
     settingsGrid(inputs, boxes, performerBoxes),
     errors, warnings,
-    el('div', { className: 'designer-actions' }, [zip, jzip, save, button(t('study:designer.load'), () => fileInput.click()), copy, use, fileInput]),
+    el('div', { className: 'designer-actions' }, [zip, jzip, save, button(t('study:designer.load'), () => pickers.studyFile.click()), copy, use, pickers.studyFile]),
     notes,
     el('label', { className: 'designer-field' }, [el('span', { className: 'designer-label', text: t('study:designer.prolificLink') }),
       el('div', { className: 'designer-copy' }, [recruitment, copyRecruitment]), recruitmentHint]),
