@@ -132,7 +132,7 @@ test('a Prolific participant runs the whole study with the mouse, is sent to the
   await expect(page.locator('.condition-plot rect.plot-bar')).toHaveCount(1);
   await expect(page.locator('.owner-study')).toContainText('Demo performers');
   const conditions = readCsv(await exportFrom(page, 'Export results per condition (CSV)'));
-  expect(conditions.header).toEqual(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms']);
+  expect(conditions.header).toEqual(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms', 'design']);
   expect(conditions.rows.map((r) => [r.condition, r.n])).toEqual([['1/3', '3'], ['total', '3']]);
   expect(Number(conditions.rows[0].p_value_two_sided)).toBeGreaterThan(0);
   await page.screenshot({ path: studyShot('study-results.png'), fullPage: true });

@@ -60,7 +60,7 @@ function countsText(rows) {
 
 /** What the problem with a loaded file is, in the page's language. */
 export function problemText(p) {
-  return t(`study:results.problem.${p.what}`, { file: p.file, line: p.line, detail: p.detail ?? '' });
+  return t(`study:results.problem.${p.what}`, { file: p.file, line: p.line });
 }
 
 /**
