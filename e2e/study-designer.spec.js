@@ -115,8 +115,10 @@ test('a study with an edited question and the no-reference design runs end to en
   await page.getByRole('button', { name: 'このブラウザの回答を集計する' }).click();
   await expect(page.locator('.results-counting')).toHaveAttribute('data-counting', 'local');
   await page.getByRole('button', { name: '設計' }).click();
+  // (names of formats, fields and services, and the placeholder addresses, as the i18n spec allows them)
   expect(await englishLeft(page, { rootSelector: '.owner-design', allowed: ['DataPipe', 'POST', 'OSF', 'stimulus_take', 'study_id', 'row_id', 'JSON', 'Lines', 'ASF', 'AMC', 'TRC', 'BVH',
-    'config', 'dance', 'with', 'melody', 'Prolific', 'design', 'your', 'server', 'collect', 'Content', 'Security', 'Policy', 'study', 'zip', 'JATOS'] })).toEqual([]);
+    'config', 'dance', 'with', 'melody', 'Prolific', 'design', 'your', 'server', 'collect', 'Content', 'Security', 'Policy', 'study', 'zip', 'JATOS', 'app', 'com',
+    'submissions', 'complete'] })).toEqual([]);
   await page.locator('.owner-head .language-select').selectOption('en');
 });
 

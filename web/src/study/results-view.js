@@ -31,7 +31,10 @@ function resultsTable(first, groups, total, key) {
   for (const s of [...groups, total]) {
     const tr = el('tr', undefined, s === total ? 'results-total' : '');
     tr.dataset[key] = s === total ? 'total' : s.id;
-    tr.append(el('td', s.label), el('td', `${s.keypose} / ${s.n}`), el('td', s.percent === null ? '–' : `${Math.round(s.percent)} %`),
+    const label = el('td', s.label);
+    // A sequence is named by its take as the rows recorded it (the owner's word, the same in every language).
+    if (key === 'sequence' && s !== total) label.translate = false;
+    tr.append(label, el('td', `${s.keypose} / ${s.n}`), el('td', s.percent === null ? '–' : `${Math.round(s.percent)} %`),
       el('td', formatPValue(s.pValue)), el('td', seconds(s.medianRtMs)), el('td', seconds(s.meanRtMs)));
     body.append(tr);
   }
