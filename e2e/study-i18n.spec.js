@@ -99,10 +99,10 @@ test('the designer in Japanese has no English left and edits each study text in 
   await page.goto('/study.html?owner=1');
   await ready(page);
   await page.getByRole('button', { name: '設計' }).click();
-  // Names of formats, fields and services are the same in every language.
+  // Names of formats, fields, data columns (stimulus_take, design) and services are the same in every language.
   const allowed = ['DataPipe', 'POST', 'OSF', 'stimulus_take', 'study_id', 'row_id', 'JSON', 'Lines', 'ASF', 'AMC', 'TRC', 'BVH', 'config', 'dance',
     'with', 'melody', 'Prolific', 'PROLIFIC_PID', 'STUDY_ID', 'SESSION_ID', 'prolific', 'app', 'com', 'submissions', 'complete', 'your', 'server',
-    'collect', 'Content', 'Security', 'Policy', 'study', 'zip'];
+    'collect', 'Content', 'Security', 'Policy', 'study', 'zip', 'design'];
   expect(await englishLeft(page, { rootSelector: '#owner', allowed })).toEqual([]);
   await page.locator('input[name="title"]').fill('The dance study');
   await page.locator('input[name="title-ja"]').fill('踊りの調査');
