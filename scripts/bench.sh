@@ -6,7 +6,9 @@
 #            the whole pipeline on a 3-minute real take with its music and the Eigen motion view's model of the
 #            demo (tests/bench/bench-pipeline-browser.mjs)
 #   (with browser) memory: the wasm heap's peak reading a 30-minute take, against its decoded size (tests/bench/bench-memory.mjs)
-# Usage: scripts/bench.sh [native|browser|all]   (default all)
+#   index: `keypose index` over 1,000 synthetic one-minute takes on 1 job and every core, shards merged, bytes per
+#          keypose (tests/bench/bench-index.sh; the archive is written once into build/bench/)
+# Usage: scripts/bench.sh [native|browser|index|all]   (default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p build/bench
@@ -26,4 +28,8 @@ if [ "$what" = browser ] || [ "$what" = all ]; then
   node tests/bench/bench-beats-browser.mjs
   node tests/bench/bench-pipeline-browser.mjs
   node tests/bench/bench-memory.mjs
+fi
+
+if [ "$what" = index ] || [ "$what" = all ]; then
+  bash tests/bench/bench-index.sh
 fi

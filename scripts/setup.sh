@@ -11,6 +11,10 @@ cd "$(dirname "$0")/.."
 packages=(emscripten node-acorn libeigen3-dev nlohmann-json3-dev libsndfile1-dev chromium sox
           libclang-rt-14-dev clang-14 clang-format cmake g++ libgtest-dev libgmock-dev libbenchmark-dev pkg-config ccache
           fonts-ipafont-gothic libsqlite3-dev sqlite3)
+# slurm-wlm, munge: the engine test runs the archive index as a job array on a real single-node Slurm (the
+# scheduler archives and labs already have; munge is its authentication); parallel: the GNU parallel recipe (one
+# machine, or several over ssh) and its test. See docs/archive-recipes.md.
+packages+=(slurm-wlm munge parallel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every test: lint, native unit tests (ctest), a short fuzz run, node tests against the wasm build, Playwright e2e.
+# Every test: lint, native unit tests (ctest), a short fuzz run, node tests against the wasm build, the archive
+# index sharded on a real single-node Slurm and with GNU parallel (tests/engine), Playwright e2e.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,6 +15,12 @@ bash scripts/fuzz.sh
 
 echo "== wasm boundary and web-module tests (node)"
 node --test tests/wasm/ $( [ -d tests/web ] && echo tests/web/ )
+
+echo "== engine (Slurm job array)"
+bash tests/engine/slurm-array.sh
+
+echo "== engine (GNU parallel)"
+bash tests/engine/parallel-shards.sh
 
 echo "== end-to-end (Playwright, Debian Chromium)"
 npx playwright test

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The GNU parallel recipe of docs/archive-recipes.md: three shards of a small synthetic archive indexed by
+# `parallel ... --shard {}/3 ::: 0 1 2`, merged, and asserted to hold the same rows as a single-process
+# `index build`. Needs GNU parallel (scripts/setup.sh).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+source tests/engine/engine-test-support.sh
+command -v parallel >/dev/null ||
+  { echo "engine (GNU parallel): GNU parallel is missing (bash scripts/setup.sh)" >&2; exit 1; }
+
+start=$(engine_now)
+work=$(mktemp -d /tmp/keypose-parallel.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+
+engine_reference_archive "$work"
+# --halt now,fail=1: one failed shard fails the run (parallel's exit status counts the failed jobs).
+env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT parallel --will-cite --halt now,fail=1 -j "$(nproc)" \
+  "$engine_keypose" index build "$work/synth" --shard {}/3 --jobs 1 --out "$work/s{}.sqlite" '>' /dev/null ::: 0 1 2
+"$engine_keypose" index merge "$work"/s0.sqlite "$work"/s1.sqlite "$work"/s2.sqlite --out "$work/merged.sqlite" >/dev/null
+
+engine_same_rows "$work/single.sqlite" "$work/merged.sqlite"
+echo "engine (GNU parallel): passed: parallel ... --shard {}/3 ::: 0 1 2 and index merge hold the same" \
+  "$(engine_count "$work/merged.sqlite" keyposes) keyposes of $(engine_count "$work/merged.sqlite" takes) takes" \
+  "and every other row of a single-process index build ($(engine_since "$start") s)"
