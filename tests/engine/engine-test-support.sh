@@ -23,35 +23,29 @@ engine_reference_archive() {
 
 engine_sql() { sqlite3 -batch -noheader "$@"; }
 
-# Every row of every table of DB, in an order and a form that do not depend on how the index was made: row ids
-# (which the order of work decides) are left out, a take_id is replaced by its take's path, BLOBs are written in hex,
-# and the columns that record the run itself (when, how long) are left out.
-engine_index_rows() {
-  local db=$1 table columns column type select
-  for table in $(engine_sql "$db" "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name"); do
-    columns=()
-    while IFS='|' read -r column type; do
-      case "$column" in
-        id | rowid | *_at | seconds | *_seconds | *_s_taken | elapsed*) continue ;;
-        take_id) columns+=("(SELECT path FROM takes WHERE takes.id = \"$table\".take_id) AS take_path") ;;
-        *) if [ "${type^^}" = BLOB ]; then columns+=("hex(\"$column\")"); else columns+=("quote(\"$column\")"); fi ;;
-      esac
-    done < <(engine_sql "$db" "SELECT name, type FROM pragma_table_info('$table')")
-    [ ${#columns[@]} -gt 0 ] || continue
-    select=$(IFS=,; echo "${columns[*]}")
-    echo "== $table"
-    engine_sql "$db" "SELECT $select FROM \"$table\"" | LC_ALL=C sort
-  done
-}
-
-# Fails, showing the first differences, unless the indexes A and B hold the same rows.
+# Fails, showing the first differences, unless the indexes A and B hold the same tables with the same rows, value
+# for value (SQLite compares them itself: EXCEPT both ways, so no value goes through text; row ids included, since
+# docs/archive-schema.md makes them a hash of the take's path, and the schema has no timestamps).
 engine_same_rows() {
-  local a=$1 b=$2
-  if ! diff <(engine_index_rows "$a") <(engine_index_rows "$b") >"$a.diff"; then
-    echo "engine test: $b does not hold the same rows as $a; first differences:" >&2
-    head -n 20 "$a.diff" >&2
+  local a=$1 b=$2 tables table differences=0 rows
+  tables="SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name"
+  if [ "$(engine_sql "$a" "$tables")" != "$(engine_sql "$b" "$tables")" ]; then
+    echo "engine test: $a has the tables $(engine_sql "$a" "$tables" | paste -sd' '), $b has" \
+      "$(engine_sql "$b" "$tables" | paste -sd' ')" >&2
     return 1
   fi
+  for table in $(engine_sql "$a" "$tables"); do
+    rows=$(engine_sql -quote "$a" "ATTACH '$b' AS other;
+      SELECT 'only in $a', * FROM (SELECT * FROM main.\"$table\" EXCEPT SELECT * FROM other.\"$table\");
+      SELECT 'only in $b', * FROM (SELECT * FROM other.\"$table\" EXCEPT SELECT * FROM main.\"$table\");")
+    if [ -n "$rows" ] || [ "$(engine_count "$a" "$table")" != "$(engine_count "$b" "$table")" ]; then
+      echo "engine test: table $table differs ($(engine_count "$a" "$table") rows in $a," \
+        "$(engine_count "$b" "$table") in $b); first differing rows:" >&2
+      printf '%s\n' "$rows" | head -n 6 | cut -c1-300 >&2
+      differences=1
+    fi
+  done
+  return $differences
 }
 
 engine_count() { engine_sql "$1" "SELECT count(*) FROM $2"; }
