@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # What the engine tests (tests/engine/*.sh) share: the CLI, a small synthetic archive with its single-process
 # index (the reference every sharded run must equal), and the comparison of two indexes row by row. Source it.
 
@@ -49,3 +50,20 @@ engine_same_rows() {
 }
 
 engine_count() { engine_sql "$1" "SELECT count(*) FROM $2"; }
+
+# Fails unless the shards SHARD... split the takes of the reference REF between them, each take in exactly one (a
+# task that ignored its shard would index every take, and the merge alone could not tell).
+engine_shards_split() {
+  local ref=$1 shard total sum=0 counts=()
+  shift
+  total=$(engine_count "$ref" takes)
+  for shard in "$@"; do
+    counts+=("$(engine_count "$shard" takes)")
+    sum=$((sum + counts[-1]))
+  done
+  if [ "$sum" -ne "$total" ]; then
+    echo "engine test: the shards hold $(IFS=+; echo "${counts[*]}") = $sum takes, the archive $total" >&2
+    return 1
+  fi
+  (IFS=+; echo "${counts[*]}")
+}

@@ -19,6 +19,7 @@ env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT parallel --will-cite --halt
 "$engine_keypose" index merge "$work"/s0.sqlite "$work"/s1.sqlite "$work"/s2.sqlite --out "$work/merged.sqlite" >/dev/null
 
 engine_same_rows "$work/single.sqlite" "$work/merged.sqlite"
-echo "engine (GNU parallel): passed: parallel ... --shard {}/3 ::: 0 1 2 and index merge hold the same" \
-  "$(engine_count "$work/merged.sqlite" keyposes) keyposes of $(engine_count "$work/merged.sqlite" takes) takes" \
+shard_takes=$(engine_shards_split "$work/single.sqlite" "$work"/s0.sqlite "$work"/s1.sqlite "$work"/s2.sqlite)
+echo "engine (GNU parallel): passed: parallel ... --shard {}/3 ::: 0 1 2 split $(engine_count "$work/merged.sqlite" takes)" \
+  "takes as $shard_takes, and index merge holds the same $(engine_count "$work/merged.sqlite" keyposes) keyposes" \
   "and every other row of a single-process index build ($(engine_since "$start") s)"

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # A real single-node Slurm (Debian's slurm-wlm 22.05 and munge), started by hand and stopped after, for the engine
 # tests. Source it, then:
 #   slurm_start DIR   # munged, slurmctld and slurmd with everything (key, socket, config, state, logs) under DIR;

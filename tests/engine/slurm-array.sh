@@ -33,13 +33,15 @@ if ! sbatch --quiet --wait --array=0-$((tasks - 1)) --chdir="$work" --output="$w
   tail -n 20 "$work"/task-*.log >&2
   exit 1
 fi
+shard_files=()
 for ((i = 0; i < tasks; i++)); do
   [ -s "$work/shard-$i.sqlite" ] || { echo "engine (Slurm job array): task $i wrote no shard" >&2; exit 1; }
+  shard_files+=("$work/shard-$i.sqlite")
 done
-"$engine_keypose" index merge "$work"/shard-*.sqlite --out "$work/merged.sqlite" >/dev/null
+"$engine_keypose" index merge "${shard_files[@]}" --out "$work/merged.sqlite" >/dev/null
 
 engine_same_rows "$work/single.sqlite" "$work/merged.sqlite"
-shard_takes=$(for ((i = 0; i < tasks; i++)); do engine_count "$work/shard-$i.sqlite" takes; done | paste -sd+)
+shard_takes=$(engine_shards_split "$work/single.sqlite" "${shard_files[@]}")
 echo "engine (Slurm job array): passed: sbatch --array=0-$((tasks - 1)) on a real single-node Slurm" \
   "($(sbatch --version)) indexed $(engine_count "$work/single.sqlite" takes) takes as shards of $shard_takes;" \
   "the merge holds the same $(engine_count "$work/merged.sqlite" keyposes) keyposes and every other row of a" \
