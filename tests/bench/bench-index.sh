@@ -26,13 +26,17 @@ mkdir -p "$work"
 unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT   # this bench shards explicitly
 
 load() { uptime | sed 's/.*load average: //'; }
-# Runs "$@" and prints its wall time in seconds.
+# Runs "$@" (its output to $work/last.log) and prints its wall time in seconds; the CPU seconds it and its children
+# used go to $work/last.cpu (on a shared machine the wall time depends on the others' load, the CPU time much less).
 wall() {
-  local start
-  start=$(engine_now)
-  "$@" >/dev/null
-  engine_since "$start"
+  local times
+  times=$( { TIMEFORMAT='%R %U %S'; time "$@" >"$work/last.log" 2>&1; } 2>&1) ||
+    { echo "bench-index: $* failed:" >&2; tail -n 5 "$work/last.log" >&2; exit 1; }
+  read -r real user sys <<<"$times"
+  awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.1f", u + s }' >"$work/last.cpu"
+  echo "$real"
 }
+cpu() { cat "$work/last.cpu"; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 rate() { awk -v n="$1" -v s="$2" 'BEGIN { printf "%.1f", n / s }'; }
 
@@ -53,11 +57,14 @@ warm_s=$(wall cat "$archive"/*)
 echo "bench-index: load before: $(load)"
 load_one_before=$(load)
 one_s=$(wall "$engine_keypose" index build "$archive" --jobs 1 --out "$work/one-job.sqlite")
+one_cpu=$(cpu)
 load_all_before=$(load)
 all_s=$(wall "$engine_keypose" index build "$archive" --jobs "$cores" --out "$work/all-cores.sqlite")
+all_cpu=$(cpu)
 load_parallel_before=$(load)
 parallel_s=$(wall parallel --will-cite -j "$cores" "$engine_keypose" index build "$archive" --shard {}/$shards \
   --jobs 1 --out "$work/shard-{}.sqlite" '>' /dev/null ::: $(seq 0 $((shards - 1))))
+parallel_cpu=$(cpu)
 merge_s=$(wall "$engine_keypose" index merge "$work"/shard-*.sqlite --out "$work/merged.sqlite")
 load_after=$(load)
 
@@ -79,12 +86,12 @@ Archive index, $indexed takes of $seconds s at $fps fps with music ($((archive_b
 $failed errors), on $cores cores ($cpu). Synthetic archive written in ${synth_s} s; read into the page cache in
 ${warm_s} s before the runs.
 
-| run | wall s | takes/s | keyposes/s | × 1 job | load (1, 5, 15 min) before |
-|---|---|---|---|---|---|
-| index build --jobs 1 | $one_s | $(rate "$indexed" "$one_s") | $(rate "$keyposes" "$one_s") | 1.00 | $load_one_before |
-| index build --jobs $cores | $all_s | $(rate "$indexed" "$all_s") | $(rate "$keyposes" "$all_s") | $speedup | $load_all_before |
-| parallel -j $cores, $shards × --shard I/$shards --jobs 1 | $parallel_s | $(rate "$indexed" "$parallel_s") | $(rate "$keyposes" "$parallel_s") | $(ratio "$one_s" "$parallel_s") | $load_parallel_before |
-| index merge of the $shards shards | $merge_s | | | | |
+| run | wall s | takes/s | keyposes/s | × 1 job | CPU s | load (1, 5, 15 min) before |
+|---|---|---|---|---|---|---|
+| index build --jobs 1 | $one_s | $(rate "$indexed" "$one_s") | $(rate "$keyposes" "$one_s") | 1.00 | $one_cpu | $load_one_before |
+| index build --jobs $cores | $all_s | $(rate "$indexed" "$all_s") | $(rate "$keyposes" "$all_s") | $speedup | $all_cpu | $load_all_before |
+| parallel -j $cores, $shards × --shard I/$shards --jobs 1 | $parallel_s | $(rate "$indexed" "$parallel_s") | $(rate "$keyposes" "$parallel_s") | $(ratio "$one_s" "$parallel_s") | $parallel_cpu | $load_parallel_before |
+| index merge of the $shards shards | $merge_s | | | | $(cpu) | |
 
 | measure | value | target |
 |---|---|---|
@@ -100,7 +107,7 @@ echo "$table" | tee "$out/index.md"
 cat >"$out/index.json" <<EOF
 {"takes": $indexed, "keyposes": $keyposes, "errors": $failed, "seconds_per_take": $seconds, "fps": $fps,
  "cores": $cores, "archive_bytes": $archive_bytes, "synth_s": "$synth_s", "one_job_s": $one_s,
- "all_cores_s": $all_s, "speedup": $speedup, "parallel_shards_s": $parallel_s, "merge_s": $merge_s,
+ "all_cores_s": $all_s, "one_job_cpu_s": $one_cpu, "all_cores_cpu_s": $all_cpu, "speedup": $speedup, "parallel_shards_s": $parallel_s, "merge_s": $merge_s,
  "database_bytes": $db_bytes, "bytes_per_keypose": $bytes_per_keypose, "merged_equals_single": "$same",
  "load_before": "$load_one_before", "load_after": "$load_after"}
 EOF
