@@ -44,6 +44,13 @@ slurm_start() {
       { echo "single-node Slurm: '$tool' is missing (install slurm-wlm and munge: bash scripts/setup.sh)" >&2; return 1; }
   done
   export PATH="$PATH:/usr/sbin"
+  local port
+  for port in ${ports%/*} ${ports#*/}; do   # a Slurm (or anything) already there would take our messages
+    if (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then
+      slurm_fail "port $port is in use (choose others with SLURM_TEST_PORTS=CTLD/SLURMD)"
+      return 1
+    fi
+  done
 
   # munged runs as the munge user and checks that its key and socket folders are its own and not open to others.
   mkdir -p "$slurm_dir"/{munge,state,spool,log}
@@ -71,7 +78,8 @@ slurm_start() {
   cat >"$SLURM_CONF" <<EOF
 # Written by tests/engine/single-node-slurm.sh for one test run; everything lives under $slurm_dir.
 ClusterName=keypose-test
-SlurmctldHost=$host
+# The loopback address, so that the test does not depend on the host name resolving.
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmctldPort=${ports%/*}
 SlurmdPort=${ports#*/}
@@ -98,7 +106,7 @@ SlurmdTimeout=30
 InactiveLimit=0
 MinJobAge=300
 KillWait=5
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
   # -i: ignore state a previous run might have left (there is none: the state folder is new).
