@@ -41,14 +41,16 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 rate() { awk -v n="$1" -v s="$2" 'BEGIN { printf "%.1f", n / s }'; }
 
 # The archive, once: its .complete stamp is written only after synth-archive succeeded.
-synth_s=cached
 if [ ! -f "$archive/.complete" ]; then
   rm -rf "$archive" "$archive.partial"
   echo "bench-index: writing $takes synthetic takes of $seconds s at $fps fps into $archive (once; kept for next time)"
   synth_s=$(wall "$engine_keypose" synth-archive --takes "$takes" --seconds "$seconds" --fps "$fps" --seed 1 \
     --out "$archive.partial")
+  synth_s="in $synth_s s (CPU $(cpu) s)"
   mv "$archive.partial" "$archive"
   echo "$synth_s" >"$archive/.complete"
+else
+  synth_s="$(cat "$archive/.complete"), cached from an earlier run"
 fi
 archive_bytes=$(du -sb "$archive" | cut -f1)
 # Both runs read the takes from the page cache (a first cold run would flatter the second one).
@@ -80,22 +82,24 @@ same_one=no
 engine_same_rows "$work/all-cores.sqlite" "$work/one-job.sqlite" 2>/dev/null && same_one=yes
 met() { awk -v v="$1" -v t="$3" -v op="$2" 'BEGIN { ok = (op == "<") ? v < t : v >= t; print ok ? "met" : "missed" }'; }
 
+time_target="not measured (fewer than 1,000 takes)"
+[ "$indexed" -ge 1000 ] && time_target=$(met "$all_s" "<" 120)
 cpu=$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1)
 table=$(cat <<EOF
 Archive index, $indexed takes of $seconds s at $fps fps with music ($((archive_bytes / 1000000)) MB of TRC + WAV;
-$failed errors), on $cores cores ($cpu). Synthetic archive written in ${synth_s} s; read into the page cache in
+$failed errors), on $cores cores ($cpu). Synthetic archive written ${synth_s}; read into the page cache in
 ${warm_s} s before the runs.
 
-| run | wall s | takes/s | keyposes/s | × 1 job | CPU s | load (1, 5, 15 min) before |
-|---|---|---|---|---|---|---|
-| index build --jobs 1 | $one_s | $(rate "$indexed" "$one_s") | $(rate "$keyposes" "$one_s") | 1.00 | $one_cpu | $load_one_before |
-| index build --jobs $cores | $all_s | $(rate "$indexed" "$all_s") | $(rate "$keyposes" "$all_s") | $speedup | $all_cpu | $load_all_before |
-| parallel -j $cores, $shards × --shard I/$shards --jobs 1 | $parallel_s | $(rate "$indexed" "$parallel_s") | $(rate "$keyposes" "$parallel_s") | $(ratio "$one_s" "$parallel_s") | $parallel_cpu | $load_parallel_before |
-| index merge of the $shards shards | $merge_s | | | | $(cpu) | |
+| run | wall s | takes/s | keyposes/s | × 1 job | CPU s | takes per CPU s | load (1, 5, 15 min) before |
+|---|---|---|---|---|---|---|---|
+| index build --jobs 1 | $one_s | $(rate "$indexed" "$one_s") | $(rate "$keyposes" "$one_s") | 1.00 | $one_cpu | $(rate "$indexed" "$one_cpu") | $load_one_before |
+| index build --jobs $cores | $all_s | $(rate "$indexed" "$all_s") | $(rate "$keyposes" "$all_s") | $speedup | $all_cpu | $(rate "$indexed" "$all_cpu") | $load_all_before |
+| parallel -j $cores, $shards × --shard I/$shards --jobs 1 | $parallel_s | $(rate "$indexed" "$parallel_s") | $(rate "$keyposes" "$parallel_s") | $(ratio "$one_s" "$parallel_s") | $parallel_cpu | $(rate "$indexed" "$parallel_cpu") | $load_parallel_before |
+| index merge of the $shards shards | $merge_s | | | | $(cpu) | | |
 
 | measure | value | target |
 |---|---|---|
-| $indexed takes on every core | $all_s s | < 120 s: $(met "$all_s" "<" 120) |
+| $indexed takes on every core | $all_s s | 1,000 takes < 120 s: $time_target |
 | $cores jobs against 1 | ${speedup}× | ≥ 1.7×: $(met "$speedup" ">=" 1.7) |
 | database per keypose | $bytes_per_keypose bytes ($db_bytes bytes, $keyposes keyposes) | < 1024: $(met "$bytes_per_keypose" "<" 1024) |
 | merged shards = one index | $same (1 job = $cores jobs: $same_one) | yes |
@@ -106,7 +110,7 @@ EOF
 echo "$table" | tee "$out/index.md"
 cat >"$out/index.json" <<EOF
 {"takes": $indexed, "keyposes": $keyposes, "errors": $failed, "seconds_per_take": $seconds, "fps": $fps,
- "cores": $cores, "archive_bytes": $archive_bytes, "synth_s": "$synth_s", "one_job_s": $one_s,
+ "cores": $cores, "archive_bytes": $archive_bytes, "synth": "$synth_s", "one_job_s": $one_s,
  "all_cores_s": $all_s, "one_job_cpu_s": $one_cpu, "all_cores_cpu_s": $all_cpu, "speedup": $speedup, "parallel_shards_s": $parallel_s, "merge_s": $merge_s,
  "database_bytes": $db_bytes, "bytes_per_keypose": $bytes_per_keypose, "merged_equals_single": "$same",
  "load_before": "$load_one_before", "load_after": "$load_after"}
