@@ -8,19 +8,19 @@ const memoryStorage = () => {
 };
 
 test('stored exhibit settings that do not fit fall back to the defaults field by field', () => {
-  const s = validExhibitSettings({ enabled: 'yes', idleSeconds: 3, pin: '12a4', allowFiles: true, start: { tab: 'style', dims: 9, keyposeOptions: { globalPrime: 0.2 } } });
+  const s = validExhibitSettings({ enabled: 'yes', idleSeconds: 3, pin: '12a4', allowFiles: true, start: { tab: 'style', dims: 9, keyposeOptions: { globalPrime: 0.2 }, language: 'fr' } });
   assert.equal(s.enabled, EXHIBIT_DEFAULTS.enabled);
   assert.equal(s.idleSeconds, EXHIBIT_DEFAULTS.idleSeconds, 'an owner idle time under 10 s is refused');
   assert.equal(s.pin, EXHIBIT_DEFAULTS.pin);
   assert.equal(s.allowFiles, true);
-  assert.deepEqual(s.start, { tab: 'studio', dims: 3, keyposeOptions: { globalPrime: 0.2 } });
+  assert.deepEqual(s.start, { tab: 'studio', dims: 3, keyposeOptions: { globalPrime: 0.2 }, language: null });
 });
 
 test('the owner settings saved are the ones loaded after a reload', () => {
   const storage = memoryStorage();
-  assert.ok(saveExhibitSettings({ enabled: true, idleSeconds: 45, pin: '2468', allowFiles: false, start: { tab: 'lowdim', dims: 5 } }, storage));
+  assert.ok(saveExhibitSettings({ enabled: true, idleSeconds: 45, pin: '2468', allowFiles: false, start: { tab: 'lowdim', dims: 5, language: 'ja' } }, storage));
   const s = loadExhibitSettings(storage);
-  assert.deepEqual([s.enabled, s.idleSeconds, s.pin, s.start.tab, s.start.dims], [true, 45, '2468', 'lowdim', 5]);
+  assert.deepEqual([s.enabled, s.idleSeconds, s.pin, s.start.tab, s.start.dims, s.start.language], [true, 45, '2468', 'lowdim', 5, 'ja']);
 });
 
 test('a broken stored value does not stop the studio: the defaults apply', () => {

@@ -53,7 +53,7 @@ const exhibit = exhibitFromUrl(new URLSearchParams(location.search), exhibitSett
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
 core.onRestart = (reason, code) => state.report('warning', code === ErrorCode.ABORTED
-  ? message('studio:analysisStopped') : message('studio:workerRestarted', { detail: reason }));
+  ? message('studio:analysisStopped') : message('studio:workerRestarted', {}, reason));
 const clock = new PlaybackClock();
 const player = new Player(state, clock);
 if (!exhibit.on) persistKeyposeOptions(state);  // an exhibit keeps no visitor's settings: it starts from the owner's

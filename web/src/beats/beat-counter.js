@@ -4,6 +4,8 @@
 import { StateEvent } from '../app-state.js';
 import { CoreMessage } from '../core/messages.js';
 import { t } from '../i18n/i18n.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message } from '../ui/message-text.js';
 import { musicKey } from './beat-edits-store.js';
 import { effectiveMeter } from './meter-choice.js';
 import { AUTO_METER, loadMeterChoice, saveMeterChoice } from './meter-choice-store.js';
@@ -63,7 +65,7 @@ export class BeatCounter {
       if (state.beats !== beats) return;  // the grid changed meanwhile; its own update follows
       state.setCounts({ beats, meter, choice, bars, counts });
     } catch (error) {
-      state.report('error', t('counts:countFailed', { message: error.message }));
+      state.report('error', message('counts:countFailed', { message: errorMessage(error) }));
     }
   }
 }

@@ -8,7 +8,7 @@ import { askForPin } from '../study/pin-gate.js';
 import { requestFullscreen, startIdleTimer } from '../study/kiosk-mode.js';
 import { registerStudyServiceWorker } from '../study/register-service-worker.js';
 import { openResponseStore } from '../study/response-store.js';
-import { localize } from '../i18n/i18n.js';
+import { language, localize, rememberLanguageChoices } from '../i18n/i18n.js';
 import { AttractLoop } from './attract-loop.js';
 import { mountExhibitPanel } from './exhibit-panel.js';
 import { ExhibitRebuilds } from './exhibit-rebuilds.js';
@@ -37,6 +37,8 @@ function guardFiles(allowed) {
  */
 export function mountExhibit({ state, core, player, stage, viewTabs, settings, idleSeconds, openFiles, openDemo }) {
   let owner = settings;
+  const openedIn = language();  // the owner's (stored or the browser's); a visitor's switch is not kept
+  rememberLanguageChoices(false);
   const body = document.body;
   body.classList.add('exhibit');
   const showFileAccess = () => body.classList.toggle('exhibit-files', owner.allowFiles);
@@ -88,7 +90,7 @@ export function mountExhibit({ state, core, player, stage, viewTabs, settings, i
     document.querySelector('.pin-gate [data-key="cancel"]')?.click();
     for (const open of document.querySelectorAll('.exhibit-owner')) open.remove();
     body.classList.remove('exhibit-owner-tools');
-    applyOwnerStart(context, owner.start);
+    applyOwnerStart(context, owner.start, openedIn);
     visitor = newVisitor();
   };
 

@@ -1,7 +1,9 @@
 // The exhibit's owner settings, kept in this browser's localStorage: whether the studio opens as an exhibit, the
 // idle time, the owner PIN, whether visitors may open files, and what every visitor starts from (the view tab, the
-// eigen dimensions, the keypose settings). Only the owner writes them (behind the PIN); a visitor's changes live
+// eigen dimensions, the keypose settings, the language). Only the owner writes them (behind the PIN); a visitor's changes live
 // in the page and are gone at the idle reset and at a reload. A stored value that does not fit is ignored.
+
+import { LANGUAGES } from '../i18n/catalogues.js';
 
 const KEY = 'keypose-studio.exhibit.v1';
 export const EXHIBIT_TABS = Object.freeze(['studio', 'lowdim']);
@@ -12,7 +14,8 @@ export const EXHIBIT_DEFAULTS = Object.freeze({
   idleSeconds: 90,     // without a touch this long, the exhibit resets and its attract loop plays
   pin: '0000',         // the owner PIN (the study kiosk's default); keeps visitors out, not a secret store
   allowFiles: false,   // whether visitors see "Open files…" and may drop files
-  start: Object.freeze({ tab: 'studio', dims: 3, keyposeOptions: Object.freeze({}) }),
+  // language null: the one the page opened in (the owner's stored choice, else the browser's)
+  start: Object.freeze({ tab: 'studio', dims: 3, keyposeOptions: Object.freeze({}), language: null }),
 });
 
 const isPin = (v) => typeof v === 'string' && /^[0-9]{4,8}$/.test(v);
@@ -31,6 +34,7 @@ export function validExhibitSettings(stored) {
       tab: EXHIBIT_TABS.includes(start.tab) ? start.tab : EXHIBIT_DEFAULTS.start.tab,
       dims: isDims(start.dims) ? start.dims : EXHIBIT_DEFAULTS.start.dims,
       keyposeOptions: start.keyposeOptions && typeof start.keyposeOptions === 'object' ? { ...start.keyposeOptions } : {},
+      language: LANGUAGES.includes(start.language) ? start.language : EXHIBIT_DEFAULTS.start.language,
     },
   };
 }

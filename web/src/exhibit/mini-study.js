@@ -4,6 +4,8 @@
 // and the visitor reads what they and the visitors before them chose.
 import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
 import { MotionStage } from '../study/motion-stage.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message, showMessage } from '../ui/message-text.js';
 import { EXHIBIT_APPROACH } from './exhibit-rebuilds.js';
 import { EXHIBIT_STUDY_ID, exhibitAnswerRow } from './exhibit-answer-row.js';
 import { visitorFeedback } from './visitor-feedback.js';
@@ -80,7 +82,7 @@ export class MiniStudy {
       if (mine !== this.generation) return;
       this.dialog.dataset.state = 'error';
       this.message.removeAttribute('data-i18n');
-      this.message.textContent = t('exhibit:study.failed', { reason: error.message });
+      showMessage(this.message, message('exhibit:study.failed', { reason: errorMessage(error) }));
       return;
     }
     if (mine !== this.generation || this.dialog.hidden) return;

@@ -1,14 +1,20 @@
 // Every visitor starts from the owner's choices: the keypose settings, the view tab, the eigen dimensions, the
-// camera, the first performer at the start of the dance at normal speed. Applied when the exhibit opens and at
+// language, the camera, the first performer at the start of the dance at normal speed, no message left. Applied when the exhibit opens and at
 // every idle reset, so nothing a visitor changed is left for the next one.
 import { DEFAULT_KEYPOSE_OPTIONS } from '../app-state.js';
+import { language, setLanguage } from '../i18n/i18n.js';
 import { validKeyposeOptions } from '../settings-store.js';
 
 /**
  * @param {{state, player, stage, viewTabs: {show: (name: string) => void}, panel: {setDims: (d: number) => void}}} context
- * @param {{tab: string, dims: number, keyposeOptions: object}} start the owner's stored start (exhibit-settings.js)
+ * @param {{tab: string, dims: number, keyposeOptions: object, language: string | null}} start the owner's stored
+ *   start (exhibit-settings.js)
+ * @param {string} openedIn the language the page opened in (the owner's when the start names none)
  */
-export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start) {
+export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start, openedIn) {
+  const ownerLanguage = start.language ?? openedIn;
+  if (language() !== ownerLanguage) setLanguage(ownerLanguage);
+  for (const m of [...state.messages]) state.dismiss(m.id);
   if (state.playing) player.pause();
   player.setSpeed(1);
   const options = { ...DEFAULT_KEYPOSE_OPTIONS, ...validKeyposeOptions(start.keyposeOptions) };
@@ -25,5 +31,5 @@ export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start
 /** What is on screen now as a start the owner can store. */
 export function currentStart({ state, panel }) {
   const tab = document.querySelector('.view-tabs [aria-pressed="true"]')?.dataset.view ?? 'studio';
-  return { tab, dims: panel.dims(), keyposeOptions: { ...state.keyposeOptions } };
+  return { tab, dims: panel.dims(), keyposeOptions: { ...state.keyposeOptions }, language: language() };
 }

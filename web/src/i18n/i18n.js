@@ -6,6 +6,7 @@ import { CATALOGUES, LANGUAGES } from './catalogues.js';
 
 const STORAGE_KEY = 'keypose.language';
 const listeners = new Set();
+let remembering = true;
 
 /** The first of the browser's languages that we have a catalogue for, else English. */
 export function preferredLanguage(stored = safeStored(), browserLanguages = globalThis.navigator?.languages ?? []) {
@@ -56,13 +57,21 @@ export async function setLanguage(code) {
   if (!LANGUAGES.includes(code)) throw new Error(`unknown language "${code}"; have ${LANGUAGES.join(', ')}`);
   await i18next.changeLanguage(code);
   try {
-    globalThis.localStorage?.setItem(STORAGE_KEY, code);
+    if (remembering) globalThis.localStorage?.setItem(STORAGE_KEY, code);
   } catch {
     // not remembered across reloads where storage is blocked; the switch still applies now
   }
   syncDocumentLanguage();
   if (globalThis.document) translateElements(globalThis.document);
   for (const listener of listeners) listener(code);
+}
+
+/**
+ * Whether a switch is remembered for the next page load (yes by default). An exhibit turns it off: a visitor's
+ * language lasts until the idle reset and never becomes the next visitor's (or the owner's) start.
+ */
+export function rememberLanguageChoices(on) {
+  remembering = on;
 }
 
 /** Forget the stored choice (for a kiosk's next visitor): after a reload the browser's language applies again. */

@@ -17,6 +17,8 @@ import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-
 import { openStudyTake } from './study-take-loader.js';
 import { STIMULUS_KEYPOSES } from './study-stimuli.js';
 import { takeGroups, takeName } from './take-files.js';
+import { errorMessage } from '../ui/error-message.js';
+import { messageText } from '../ui/message-text.js';
 
 const el = (tag, props = {}, children = []) => {
   const e = document.createElement(tag);
@@ -243,7 +245,7 @@ async function openTakes(core, files, takes) {
   const told = [];
   for (const group of groups) {
     const { take, messages } = await openStudyTake(core, group.files);
-    told.push(...messages.map((m) => m.text));
+    told.push(...messages.map((m) => messageText(m.text)));  // the loader's messages are {key, values}
     if (!take) continue;
     take.name = takeName(take.name, group.folder, takes.map((other) => other.name));
     takes.push(take);
@@ -269,7 +271,7 @@ async function exportFolder(core, current, takes, jatos, notes) {
     download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
     notes.textContent = t(jatos ? 'study:designer.madeJatos' : 'study:designer.madeFolder', { files: files.size, mb: (bytes.length / 1e6).toFixed(1) });
   } catch (error) {
-    notes.textContent = t('study:designer.couldNotMake', { reason: error.message });
+    notes.textContent = t('study:designer.couldNotMake', { reason: messageText(errorMessage(error)) });
   }
 }
 
@@ -355,7 +357,7 @@ function filePickers({ core, takes, notes, onStudyFile, studyNow, onTakesAdded }
     try {
       notes.textContent = (await openTakes(core, files, takes)).join('\n');
     } catch (error) {
-      notes.textContent = `${files[0].name}: ${error.message}`;
+      notes.textContent = `${files[0].name}: ${messageText(errorMessage(error))}`;
     }
     if (takes.length !== count) onTakesAdded(before);
   };

@@ -28,6 +28,8 @@ import { showStudyText } from './study-text.js';
 import { buildStudyTimeline } from './study-timeline.js';
 import { completionTarget } from './submit-results.js';
 import { trialRow } from './trial-row.js';
+import { errorMessage } from '../ui/error-message.js';
+import { messageText } from '../ui/message-text.js';
 
 letJatosLoadItsHelpers();  // now, before the window's load event starts jatos.js (a JATOS archive's page loads it in its head)
 
@@ -104,7 +106,7 @@ async function main() {
   try {
     stimuli = await makeStudyStimuli(core, config, status, { baseUrl: chosen.baseUrl });
   } catch (error) {
-    showError(t('study:errors.noStimuli', { reason: error.message }));
+    showError(t('study:errors.noStimuli', { reason: messageText(errorMessage(error)) }));  // the core's sentence, not its detail
     return;
   }
   const checked = parseStudyConfig(config, { performerCount: stimuli.performerCount });
