@@ -187,7 +187,9 @@ test.describe('exhibit mini study and owner', () => {
       expect(small).toEqual([]);
       await page.locator(`.exhibit-choose-${side}`).tap();
       await expect(study).toHaveAttribute('data-state', 'answered');
-      await expect(page.locator('.exhibit-feedback')).toHaveText(new RegExp(`^You chose the keypose version [0-${n}] of ${n} times; \\d+ % of visitors' choices so far did\\.$`));
+      await expect(page.locator('.exhibit-feedback')).toHaveText(n === 1
+        ? /^You chose the (keypose|other) version; \d+ % of visitors' choices so far (did|went to the keypose version)\.$/
+        : new RegExp(`^You chose the keypose version [0-${n}] of ${n} times; \\d+ % of visitors' choices so far did\\.$`));
       await expect(page.locator('.exhibit-study-message')).toHaveText(/^The keypose version was on the (left|right)\.$/);
     }
     fs.mkdirSync(screenshots, { recursive: true });
@@ -212,7 +214,7 @@ test.describe('exhibit mini study and owner', () => {
     for (const key of ['0', '0', '0', '0']) await page.locator(`.pin-key[data-key="${key}"]`).tap();
     const owner = page.locator('.exhibit-owner');
     await expect(owner).toBeVisible();
-    await expect(owner.locator('.exhibit-owner-count')).toHaveText(/^2 answers from 1 visitors/);
+    await expect(owner.locator('.exhibit-owner-count')).toHaveText(/^2 answers from 1 visitor,/);
     await expect(owner.locator('.results-total').first()).toContainText('/ 2');
     const [download] = await Promise.all([page.waitForEvent('download'), owner.locator('.exhibit-owner-export').tap()]);
     expect(download.suggestedFilename()).toMatch(/^exhibit-answers-.*\.csv$/);

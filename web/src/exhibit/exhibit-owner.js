@@ -73,7 +73,7 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
   const results = element('div', 'exhibit-owner-results');
   const rows = await (await store).trials(EXHIBIT_STUDY_ID).catch(() => []);
   const count = element('p', 'exhibit-owner-count');
-  count.textContent = t('exhibit:owner.count', { answers: rows.length, visitors: new Set(rows.map((r) => r.session_id)).size });
+  count.textContent = t('exhibit:owner.count', { count: rows.length, visitors: t('exhibit:owner.visitors', { count: new Set(rows.map((r) => r.session_id)).size }) });
   renderResults(results, rows);
   const exportCsv = element('button', 'exhibit-owner-export', { text: 'exhibit:owner.export' });
   exportCsv.addEventListener('click', () => {

@@ -92,7 +92,7 @@ export class MiniStudy {
     this.motion = new MotionStage(this.stageBox, SIDES.map((side) => ({ positions: bySide[side], color: FIGURE_COLOR })));
     this.animate(pair.fps);
     this.message.removeAttribute('data-i18n');
-    this.message.textContent = t('exhibit:study.dims', { dims });
+    this.message.textContent = t('exhibit:study.dims', { count: dims });
     for (const b of this.sideButtons) b.disabled = false;
     this.dialog.dataset.state = 'asking';
   }
@@ -133,8 +133,9 @@ export class MiniStudy {
   showFeedback() {
     const f = this.lastFeedback;
     if (!f) return;
-    this.feedback.textContent = t(f.unsaved ? 'exhibit:study.feedbackUnsaved' : 'exhibit:study.feedback',
-      { chosen: f.chosen, answered: f.answered, percent: f.percent });
+    // After the first answer there is no "0 of 1 times": the sentence says which version was chosen.
+    const first = f.answered === 1 ? `First${f.unsaved ? 'Unsaved' : ''}.${f.chosen ? 'keypose' : 'other'}` : (f.unsaved ? 'Unsaved' : '');
+    this.feedback.textContent = t(`exhibit:study.feedback${first}`, { chosen: f.chosen, answered: f.answered, percent: f.percent });
   }
 
   disposeStage() {

@@ -7,7 +7,9 @@ export function beatFacts(state) {
   const beats = state.beats;
   if (!beats || beats.times.length === 0) return null;
   const next = Array.from(beats.times).find((t) => t > state.time + 1e-3) ?? null;
-  return { count: beats.times.length, bpm: beats.tempoBpm, next };
+  // Where the beats came from: a take without music has beats found in its own motion (or tapped).
+  const fromMotion = Boolean(state.selectedTake?.withoutMusic);
+  return { count: beats.times.length, bpm: beats.tempoBpm, next, fromMotion };
 }
 
 /**

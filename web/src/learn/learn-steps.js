@@ -28,7 +28,7 @@ const beats = {
     const facts = beatFacts(state);
     return {
       title: t('learn:beats.title'),
-      body: facts ? t('learn:beats.body', { count: facts.count, bpm: Math.round(facts.bpm) }) : t('learn:beats.none'),
+      body: facts ? t(facts.fromMotion ? 'learn:beats.bodyFromMotion' : 'learn:beats.body', { count: facts.count, bpm: Math.round(facts.bpm) }) : t('learn:beats.none'),
       live: facts?.next != null ? t('learn:beats.next', { time: seconds(facts.next) }) : null,
       symbols: 'BPM',
       actions: facts ? [state.playing

@@ -3,6 +3,7 @@
 // Apply re-reads the take with the fix (remembered for the rig); the fix can be exported and imported as JSON.
 // The height found from the body's proportions is shown and can be typed over (a scale in the fix). With
 // `assign`, a file whose markers have no usable names gets each body marker assigned one of them by hand.
+import { bodyModel } from '../body-model.js';
 import { download } from '../export/download.js';
 import { t } from '../i18n/i18n.js';
 import { parseMappingDocument } from '../io/mapping-store.js';
@@ -20,6 +21,19 @@ export function mappingIsUnsure(mapping) {
   if (!mapping?.parts?.length) return false;
   if (mapping.parts[0] !== 'left hip') return mapping.sources.some((s, i) => s && mapping.confidence[i] < UNSURE_BELOW);
   return mapping.confidence.slice(0, 12).some((c) => c < UNSURE_BELOW);
+}
+
+const BODY_MARKERS = new Set(bodyModel.markers.map((m) => m.name));
+
+/** A body part's name in the page's language: a skeleton's joint ("left knee") or a body marker ("LFHD"). */
+function bodyPartName(part) {
+  return BODY_MARKERS.has(part) ? t(`rigs:marker.${part}`) : t(`studio:bodyPart.${part.replaceAll(' ', '_')}`, { defaultValue: part });
+}
+
+/** The body marker a file's label names ("Matt:LFHD" → "LFHD"), or null. */
+function bodyMarkerOf(label) {
+  const code = String(label).split(':').pop().toUpperCase();
+  return BODY_MARKERS.has(code) ? code : null;
 }
 
 function el(tag, props = {}, children = []) {
@@ -40,21 +54,26 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
   const selects = new Map();
   const rows = mapping.parts.map((part, i) => {
     const select = el('select', { name: part });
-    const partName = t(`studio:bodyPart.${part.replaceAll(' ', '_')}`, { defaultValue: part });
+    const partName = bodyPartName(part);
     select.setAttribute('aria-label', partName);
     // A part made from several of the file's markers (a segment cluster's centre) has no one label: the empty
     // choice keeps it and says what it is made from.
     const source = mapping.sources[i] ?? '';
     const derived = source !== '' && !take.labels.includes(source);
     select.append(el('option', { value: '', textContent: derived ? source : t('studio:mapping.none'), translate: !derived }));
-    for (const label of take.labels) select.append(el('option', { value: label, textContent: label, translate: false }));
+    // The file's labels as they are; one that names a body marker says which part of the body it is on.
+    for (const label of take.labels) {
+      const marker = bodyMarkerOf(label);
+      select.append(el('option', { value: label, textContent: marker ? `${label} — ${bodyPartName(marker)}` : label, translate: false }));
+    }
     select.value = mapping.sources[i] ?? '';
     selects.set(part, select);
     const confidence = mapping.confidence[i];
     const sure = el('td', { className: confidence < UNSURE_BELOW ? 'unsure' : 'sure', textContent: mapping.sources[i] ? `${Math.round(100 * confidence)} %` : '—' });
-    // The part is shown in the page's language (the core's English name is the mapping file's key); the joints
-    // are the file's names.
-    return el('tr', {}, [el('th', { textContent: partName, scope: 'row' }), el('td', {}, [select]), sure]);
+    // The part is shown in the page's language (the core's English name is the mapping file's key), a body
+    // marker's code after it, smaller; the joints are the file's names.
+    const code = BODY_MARKERS.has(part) ? [' ', el('small', { className: 'marker-code', textContent: part, translate: false })] : [];
+    return el('tr', {}, [el('th', { scope: 'row' }, [partName, ...code]), el('td', {}, [select]), sure]);
   });
   const chosen = () => {
     const parts = {};

@@ -6,6 +6,7 @@ import { fpsText } from './fps-text.js';
 import { performerColor } from '../view/performer-colors.js';
 import { message, messageText, showMessage } from './message-text.js';
 import { rigName } from './rig-name.js';
+import { takeNeedsAttention } from './take-concerns.js';
 
 function renameInPlace(nameElement, take, state) {
   const input = document.createElement('input');
@@ -66,8 +67,8 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       meta.textContent = facts.join(' · ');
       if (take.fileName) meta.append(' · ', Object.assign(document.createElement('span'), { translate: false, textContent: take.fileName }));
       item.append(name, meta);
-      if (take.warnings.length) {
-        // The core's warnings about the file, in its words: data, shown on hover of a mark.
+      if (takeNeedsAttention(take)) {
+        // Something missing or unsure: the core's warnings about the file, in its words, on hover of the mark.
         const warning = Object.assign(document.createElement('span'), { className: 'take-warning', translate: false, textContent: '⚠' });
         warning.title = take.warnings.join('\n');
         meta.append(' ', warning);
