@@ -4,9 +4,9 @@
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openApp } from './support/app.js';
+import { dropFiles, openApp } from './support/app.js';
 import { englishLeft } from './support/english-left.js';
-import { screenshotDir } from './support/fixtures.js';
+import { clickTrackWav, requireData, screenshotDir } from './support/fixtures.js';
 
 /** The state's grid and its counts, as plain arrays. */
 const counted = (page) => page.evaluate(() => {
@@ -113,7 +113,7 @@ test('the CSV\'s bar and count columns match the grid; choosing 3/4 recounts the
 /** Width and height from a PNG's IHDR chunk. */
 const pngSize = (bytes) => ({ width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) });
 
-test('compared with a second performer, the sheet shows the two side by side, aligned by beat', async ({ page }) => {
+test('compared with a second performer, the sheet shows the two side by side on A4 pages, one row per bar and count either has a keypose on', async ({ page }) => {
   await openApp(page);
   await keyposesReady(page);
   const [single] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sheet').click()]);
@@ -127,16 +127,62 @@ test('compared with a second performer, the sheet shows the two side by side, al
   fs.copyFileSync(await pair.path(), path.join(screenshotDir, 'keypose-sheet-compare.png'));
   const size = pngSize(png);
   const layout = await page.evaluate(() => window.keyposeStudio.lastSheet);
-  expect(layout).toMatchObject({ performers: 2, columns: 2, width: size.width, height: size.height });
-  // One row per beat on which either performer has a keypose.
-  const beats = await page.evaluate((id) => {
+  expect(layout).toMatchObject({ performers: 2, columns: 2, align: 'count', width: size.width, height: size.height });
+  // One row per bar and count on which either performer has a keypose (the demo's performers share the music's grid).
+  const keys = await page.evaluate((id) => {
     const { state } = window.keyposeStudio;
-    const beatsOf = (takeId) => state.keyposes.get(takeId).keyposes.map((k) => k.beat);
-    return new Set([...beatsOf(state.selectedTakeId), ...beatsOf(id)]).size;
+    const keysOf = (takeId) => {
+      const take = state.takes.find((t) => t.id === takeId);
+      const counts = state.countsFor(take);
+      return state.keyposes.get(takeId).keyposes.map((k) => `${counts.bars[k.beat]}·${counts.counts[k.beat]}`);
+    };
+    return new Set([...keysOf(state.selectedTakeId), ...keysOf(id)]).size;
   }, second);
-  expect(layout.rows).toBe(beats);
-  expect(size.width).toBeLessThan(alone.width);  // two poses wide, not six
-  expect(size.height / size.width).toBeGreaterThan(alone.height / alone.width);
+  expect(layout.rows).toBe(keys);
+  // A4 pages (1240 × 1754 px) of 8 rows, about 16 keyposes a page.
+  expect(layout.perPage).toBe(8);
+  expect(layout.pages).toBe(Math.ceil(keys / 8));
+  expect([size.width, size.height]).toEqual([1240, 1754 * layout.pages]);
+  expect(alone.width).toBeGreaterThan(0);
+});
+
+test('two takes with different beat sources (music, motion) each show their own counts; their compared sheet is at most two pages', async ({ page }) => {
+  const file = (relative) => ({ name: path.basename(relative), bytes: fs.readFileSync(requireData(test, relative)) });
+  const asf = file('cmu-amc/05.asf');
+  await openApp(page);
+  // 05_02 opened with music (a click track), 05_06 alone: its beats come from its motion.
+  await dropFiles(page, [asf, file('cmu-amc/05_02.amc'), { name: 'clicks.wav', bytes: clickTrackWav({ seconds: 10, bpm: 120 }) }]);
+  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.some((t) => t.fileName === '05_02.amc')), { timeout: 60_000 }).toBe(true);
+  await dropFiles(page, [asf, file('cmu-amc/05_06.amc')]);
+  const opened = () => page.evaluate(() => {
+    const { state } = window.keyposeStudio;
+    const takes = ['05_02.amc', '05_06.amc'].map((name) => state.takes.find((t) => t.fileName === name));
+    if (!takes.every((t) => t && state.keyposes.has(t.id))) return null;
+    return { ids: takes.map((t) => t.id), sources: takes.map((t) => state.beatsFor(t)?.source) };
+  });
+  await expect.poll(opened, { timeout: 60_000 }).not.toBeNull();
+  const { ids, sources } = await opened();
+  expect(sources).toEqual(['music', 'motion']);
+  const [musicTake, motionTake] = ids;
+  await page.locator(`#take-list li[data-take-id="${motionTake}"]`).click();
+  // The take whose beats came from its motion has bars and counts on its strip.
+  await expect(page.locator('.strip-row .keypose-thumb[data-bar]').first()).toBeVisible({ timeout: 20_000 });
+  await page.locator(`#take-list li[data-take-id="${musicTake}"]`).click();
+  await page.locator('#compare-select').selectOption(String(motionTake));
+  // The compared take's strip row is counted in its own (motion) beats too.
+  await expect(page.locator('.strip-row').nth(1).locator('.keypose-thumb[data-bar]').first()).toBeVisible({ timeout: 20_000 });
+  const total = await page.evaluate((takeIds) => takeIds.reduce((n, id) => n + window.keyposeStudio.state.keyposes.get(id).keyposes.length, 0), ids);
+  for (const align of ['count', 'time']) {
+    await page.locator('#compare-align').selectOption(align);
+    const [pair] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sheet').click()]);
+    const size = pngSize(fs.readFileSync(await pair.path()));
+    if (align === 'count') fs.copyFileSync(await pair.path(), path.join(screenshotDir, 'keypose-sheet-compare-sources.png'));
+    const layout = await page.evaluate(() => window.keyposeStudio.lastSheet);
+    console.log(`compared sheet by ${align}: ${total} keyposes in ${layout.rows} rows on ${layout.pages} pages`);
+    expect(layout).toMatchObject({ performers: 2, align, shown: total, width: size.width, height: size.height });
+    expect(layout.rows).toBeLessThanOrEqual(total);  // every row holds a keypose: none says "no keypose on this beat"
+    expect(layout.pages).toBeLessThanOrEqual(2);
+  }
 });
 
 test('the meter controls and the strip\'s counts have no English left in Japanese', async ({ page }) => {

@@ -176,6 +176,35 @@ for (const size of SIZES) {
 test.describe('exhibit mini study and owner', () => {
   test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
 
+  test("after the idle reset the exhibit is back in the owner's language with no banner, and the settings button is on screen", async ({ page }) => {
+    await openExhibit(page, 'exhibit=1&idle=4');
+    const body = page.locator('body');
+    await expect(body).toHaveAttribute('data-attract', 'on', { timeout: 4000 + 3000 });
+    await tapCentre(page);
+    // A visitor switches to Japanese; the studio reports something technical meanwhile.
+    await page.locator('#language-select').selectOption('ja');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'ja');
+    await page.evaluate(() => window.keyposeStudio.state.report('warning', 'rig recognised as something technical'));
+    await expect(page.locator('#status')).toBeHidden();  // visitors see no technical banner
+    await expect(body).toHaveAttribute('data-attract', 'on', { timeout: 4000 + 3000 });
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    await expect(page.locator('.exhibit-natural')).toHaveText('Which one looks more natural?');
+    expect(await page.evaluate(() => window.keyposeStudio.state.messages.length)).toBe(0);
+    expect(await page.evaluate(() => localStorage.getItem('keypose.language'))).not.toBe('ja');
+    await page.reload();
+    await expect(body).toHaveAttribute('data-ready', 'true');
+    await expect(page.locator('html')).toHaveAttribute('lang', 'en');
+    // The owner's settings button is on screen, not under the timeline: the point at its centre is the button
+    // (checked before the attract loop's layer comes back).
+    const button = page.locator('.exhibit-owner-button');
+    await expect(button).toBeVisible();
+    const box = await button.boundingBox();
+    expect(box.y + box.height).toBeLessThanOrEqual(768);
+    const hit = await page.evaluate(({ x, y }) => document.elementFromPoint(x, y)?.closest('.exhibit-owner-button') !== null,
+      { x: box.x + box.width / 2, y: box.y + box.height / 2 });
+    expect(hit, 'the settings button is covered').toBe(true);
+  });
+
   test('the mini study records an answer, the visitor reads the feedback, and the owner PIN opens the results and keeps the start', async ({ page }) => {
     const errors = await openExhibit(page, 'exhibit=1&idle=120');
     const study = page.locator('.exhibit-study');

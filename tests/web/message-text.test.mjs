@@ -38,7 +38,7 @@ test('a refusal with a common cause is said plainly, its values rounded: "2 s", 
   assert.deepEqual(messageDetails(m), [detail]);
   const noRepeat = errorMessage(new CoreError(ErrorCode.NOT_ENOUGH_DATA, "take 'skeletons': find_cycle: the keyposes do not repeat (the best period, 4 keyposes, scores 0.61, above 0.35)"));
   await setLanguage('ja');
-  assert.equal(messageText(noRepeat), 'このダンスはキーポーズの周期を繰り返していません。');
+  assert.equal(messageText(noRepeat), 'この踊りのキーポーズは繰り返さないため、周期が見つかりませんでした。「ここから」「ここまで」で周期を指定してください。');
   await setLanguage('en');
 });
 

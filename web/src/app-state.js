@@ -46,6 +46,7 @@ export class AppState {
     this.musicBeats = null;     // BeatGrid of the music, shared by the takes opened with music
     this.musicMeter = null;     // the meter the core found in the music (boundary.d.ts Meter)
     this.counts = null;         // {beats, meter: {beatsPerBar, downbeatPhase, …}, bars, counts: Int32Array}: state.beats as counted
+    this.compareCounts = null;  // the same for the compared take's own grid, when it is not state.beats (beats from its motion)
     this.time = 0;              // seconds
     this.playing = false;
     this.speed = 1;
@@ -91,9 +92,16 @@ export class AppState {
   }
 
   /** The bar and count of every beat of `counts.beats` (web/src/beats/beat-counter.js). */
-  setCounts(counts) {
-    this.counts = counts;
+  setCounts(counts, { compared = false } = {}) {
+    if (compared) this.compareCounts = counts;
+    else this.counts = counts;
     this.emit(StateEvent.COUNTS);
+  }
+
+  /** The counts of a take's own grid (the selected take's, or the compared one's), or null when not counted. */
+  countsFor(take) {
+    const beats = this.beatsFor(take);
+    return [this.counts, this.compareCounts].find((c) => c && beats && c.beats === beats) ?? null;
   }
 
   setTakes(takes) {

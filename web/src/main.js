@@ -85,16 +85,16 @@ const selectedExport = () => {
 const comparedForSheet = () => {
   const take = state.takes.find((t) => t.id === state.compareTakeId && t.id !== state.selectedTakeId);
   const analysis = take && state.keyposes.get(take.id);
-  return analysis ? { take, analysis, beats: state.beatsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
+  return analysis ? { take, analysis, beats: state.beatsFor(take), counts: state.countsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
 };
 mountKeyposeControls($('keypose-controls'), state, {
-  onExportSheet: async () => {
+  onExportSheet: async ({ align } = {}) => {
     const e = selectedExport();
     if (!e) return;
     try {
       const color = performerColor(state.takes.indexOf(e.take));
       const compare = comparedForSheet();
-      const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare });
+      const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare, align });
       window.keyposeStudio.lastSheet = layout;  // for the tests: how many performers wide it was drawn
       download(blob, compare ? `${e.base}-and-${safeFileName(compare.take.name)}-keyposes.png` : `${e.base}-keyposes.png`);
     } catch (error) {

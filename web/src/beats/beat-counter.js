@@ -20,17 +20,17 @@ export class BeatCounter {
     state.on(StateEvent.MUSIC, () => { this.musicKey = state.music ? musicKey(state.music) : null; });
     state.on(StateEvent.BEATS, () => this.update());
     state.on(StateEvent.SELECTION, () => this.update());
+    state.on(StateEvent.COMPARE, () => this.updateCompared());
   }
 
   /** Where the choice is kept: the music's key, or the take's own for a take without music. */
-  key() {
-    const take = this.state.selectedTake;
+  key(take = this.state.selectedTake) {
     if (take?.withoutMusic) return `take|${take.fileName ?? take.name}|${take.frameCount}`;
     return this.musicKey;
   }
 
-  choice() {
-    const key = this.key();
+  choice(take = this.state.selectedTake) {
+    const key = this.key(take);
     if (!key) return AUTO_METER;
     if (!this.choices.has(key)) this.choices.set(key, loadMeterChoice(key));
     return this.choices.get(key);
@@ -50,20 +50,38 @@ export class BeatCounter {
   }
 
   async update() {
+    await this.count(this.state.selectedTake, this.state.beats, { compared: false });
+    await this.updateCompared();
+  }
+
+  /** The compared take's own grid is counted too when it is not the selected take's (e.g. beats from its motion). */
+  async updateCompared() {
     const { state } = this;
-    const beats = state.beats;
-    if (!beats || beats.times.length === 0) {
-      state.setCounts(null);
+    const take = state.takes.find((t) => t.id === state.compareTakeId && t.id !== state.selectedTakeId);
+    const beats = take ? state.beatsFor(take) : null;
+    if (!beats || beats === state.beats) {
+      if (state.compareCounts) state.setCounts(null, { compared: true });
       return;
     }
-    const choice = this.choice();
-    const meter = { ...effectiveMeter(state.meterFor(state.selectedTake), choice), estimated: state.meterFor(state.selectedTake) };
+    if (state.compareCounts?.beats === beats) return;
+    await this.count(take, beats, { compared: true });
+  }
+
+  async count(take, beats, { compared }) {
+    const { state } = this;
+    const current = () => (compared ? state.beatsFor(state.takes.find((t) => t.id === state.compareTakeId)) : state.beats);
+    if (!beats || beats.times.length === 0) {
+      state.setCounts(null, { compared });
+      return;
+    }
+    const choice = this.choice(take);
+    const meter = { ...effectiveMeter(state.meterFor(take), choice), estimated: state.meterFor(take) };
     try {
       const { bars, counts } = await this.core.call(CoreMessage.COUNT_BEATS, {
         beatCount: beats.times.length, beatsPerBar: meter.beatsPerBar, downbeatPhase: meter.downbeatPhase,
       });
-      if (state.beats !== beats) return;  // the grid changed meanwhile; its own update follows
-      state.setCounts({ beats, meter, choice, bars, counts });
+      if (current() !== beats) return;  // the grid changed meanwhile; its own update follows
+      state.setCounts({ beats, meter, choice, bars, counts }, { compared });
     } catch (error) {
       state.report('error', message('counts:countFailed', { message: errorMessage(error) }));
     }

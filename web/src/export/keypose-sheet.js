@@ -1,8 +1,10 @@
 // A printable sheet of a performer's keyposes (PNG): a title, then the poses in dance order in a grid, each with
 // its number, the dancers' count ("bar 5 · 1"), time and beat — what a teacher hands out. With a second
-// performer to compare, the two stand side by side, one row per beat on which either has a keypose.
+// performer to compare, the two stand side by side on A4 pages, each keypose counted in its own take's beats, the
+// rows aligned by bar and count or by time (align-keyposes.js).
 // Captions are measured and shrunk (then cut with an ellipsis) to their cell, so that they never overlap.
-import { beatNumber, countLabel } from '../beats/count-label.js';
+import { beatNumber, countLabel, countOf } from '../beats/count-label.js';
+import { alignKeyposes, SheetAlignment } from './align-keyposes.js';
 import { t } from '../i18n/i18n.js';
 import { LocalizedError } from '../ui/error-message.js';
 import { messageText } from '../ui/message-text.js';
@@ -11,7 +13,6 @@ const CELL = { width: 220, height: 290, caption: 46 };
 const COLUMNS = 6;
 const MARGIN = 40;
 const TITLE = 96;
-const LABEL = 160;  // the comparison sheet's column of counts
 const FONT = 'system-ui, sans-serif';
 
 /** Draws `text` at (x, y) in at most `width` px: the largest size from `size` down to `minSize` that fits, else cut. */
@@ -26,12 +27,12 @@ export function fitText(g, text, x, y, width, { size, minSize = 10, weight = '' 
   return { size: s, width: g.measureText(shown).width, cut: shown !== text };
 }
 
-function drawPose(g, { take, frame, color, thumbnails }, x, y) {
-  const picture = thumbnails.draw(take.positions, Math.min(frame, take.frameCount - 1),
-    { color, width: CELL.width - 12, height: CELL.height - 12, background: '#f3f4f6' });
-  g.drawImage(picture, x + 6, y + 6);
+function drawPose(g, { take, frame, color, thumbnails }, x, y, size = CELL) {
+  const [width, height] = [Math.round(size.width - 12), Math.round(size.height - 12)];
+  const picture = thumbnails.draw(take.positions, Math.min(frame, take.frameCount - 1), { color, width, height, background: '#f3f4f6' });
+  g.drawImage(picture, x + 6, y + 6, width, height);
   g.strokeStyle = '#d0d4da';
-  g.strokeRect(x + 6, y + 6, CELL.width - 12, CELL.height - 12);
+  g.strokeRect(x + 6, y + 6, width, height);
 }
 
 /** The two caption lines under a pose: number and count, then time · beat · source. */
@@ -62,8 +63,8 @@ function toPng(canvas, layout) {
 /**
  * @returns {Promise<{blob: Blob, layout: {performers: number, columns: number, rows: number, width: number, height: number}}>}
  */
-export async function keyposeSheet({ take, analysis, beats, counts = null, color, thumbnails, compare = null }) {
-  if (compare) return comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare });
+export async function keyposeSheet({ take, analysis, beats, counts = null, color, thumbnails, compare = null, align = SheetAlignment.COUNT }) {
+  if (compare) return comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare, align });
   const keyposes = analysis.keyposes;
   // A video take's cells are twice as wide: its video still beside the skeleton.
   const stills = take.video?.stills;
@@ -100,39 +101,70 @@ export async function keyposeSheet({ take, analysis, beats, counts = null, color
   return toPng(canvas, { performers: 1, columns, rows: rowsCount, width: canvas.width, height: canvas.height });
 }
 
-/** Two performers side by side, aligned by beat: a row per beat on which either has a keypose. */
-function comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare }) {
-  // compare: {take, analysis, color, beats}; its captions are counted only when it shares the grid.
-  const sides = [{ take, analysis, color, beats }, compare];
-  const byBeat = sides.map((s) => new Map(s.analysis.keyposes.map((k, i) => [k.beat, { k, index: i + 1 }])));
-  const rowBeats = [...new Set(sides.flatMap((s) => s.analysis.keyposes.map((k) => k.beat)))].sort((a, b) => a - b);
-  const width = MARGIN * 2 + LABEL + 2 * CELL.width;
-  const { canvas, g } = newCanvas(width, MARGIN * 2 + TITLE + Math.max(1, rowBeats.length) * (CELL.height + CELL.caption));
+// The comparison sheet is printed: pages of A4 proportions (1240 × 1754 px, 150 dpi), each of two columns of four
+// rows of pairs, so that a page holds 16 keyposes.
+const PAGE = { width: 1240, height: 1754, margin: 48, header: 92, footer: 36, columns: 2, rows: 4 };
+const PAIR = { label: 30, gap: 24 };
 
-  g.fillStyle = '#111111';
-  fitText(g, t('counts:sheetPerformers', { first: take.name, second: compare.take.name }), MARGIN, MARGIN + 30, width - 2 * MARGIN, { size: 26, weight: '600' });
-  sides.forEach((s, column) => {
-    g.fillStyle = s.color;
-    fitText(g, s.take.name, MARGIN + LABEL + column * CELL.width + 8, MARGIN + TITLE - 12, CELL.width - 16, { size: 18, weight: '600' });
-  });
+/**
+ * Two performers side by side, each keypose with its own take's count: rows aligned by bar and count (each take's
+ * own) or by time, as the user chose; a row has a keypose on one side or both.
+ */
+function comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare, align }) {
+  // compare: {take, analysis, color, beats, counts}: its own grid and counts (beats from its motion, or the music's).
+  const sides = [{ take, analysis, color, beats, counts }, compare];
+  const { rows, align: used } = alignKeyposes(sides.map((s) => ({
+    keyposes: s.analysis.keyposes, fps: s.analysis.energy.fps, countOf: (beat) => countOf(s.counts, s.beats, beat),
+  })), align);
+  const perPage = PAGE.columns * PAGE.rows;
+  const pages = Math.max(1, Math.ceil(rows.length / perPage));
+  const { canvas, g } = newCanvas(PAGE.width, pages * PAGE.height);
+  const inner = PAGE.width - 2 * PAGE.margin;
+  const pairWidth = (inner - (PAGE.columns - 1) * PAIR.gap) / PAGE.columns;
+  const cellWidth = pairWidth / 2;
+  const pairHeight = (PAGE.height - 2 * PAGE.margin - PAGE.header - PAGE.footer) / PAGE.rows;
+  const cell = { width: cellWidth, height: pairHeight - PAIR.label - CELL.caption - 8 };
+  const title = t(used === 'count' ? 'counts:sheetPerformersByCount' : 'counts:sheetPerformersByTime', { first: take.name, second: compare.take.name });
 
-  rowBeats.forEach((beat, row) => {
-    const y = MARGIN + TITLE + row * (CELL.height + CELL.caption);
+  for (let page = 0; page < pages; page++) {
+    const top = page * PAGE.height;
+    if (page > 0) {  // where the paper is cut
+      g.strokeStyle = '#c8ccd2';
+      g.setLineDash([6, 6]);
+      g.beginPath();
+      g.moveTo(0, top + 0.5);
+      g.lineTo(PAGE.width, top + 0.5);
+      g.stroke();
+      g.setLineDash([]);
+    }
     g.fillStyle = '#111111';
-    fitText(g, countLabel(counts, beats, beat) || t('counts:sheetBeat', { beat: beat + 1 }), MARGIN, y + CELL.height / 2, LABEL - 12, { size: 20, weight: '600' });
-    g.fillStyle = '#555555';
-    fitText(g, t('counts:sheetBeat', { beat: beat + 1 }), MARGIN, y + CELL.height / 2 + 24, LABEL - 12, { size: 15 });
-    sides.forEach((s, column) => {
-      const x = MARGIN + LABEL + column * CELL.width;
-      const entry = byBeat[column].get(beat);
-      if (!entry) {
-        g.fillStyle = '#8a8f98';
-        fitText(g, t('counts:sheetNoKeypose'), x + 8, y + CELL.height / 2, CELL.width - 16, { size: 13 });
-        return;
-      }
-      drawPose(g, { take: s.take, frame: entry.k.frame, color: s.color, thumbnails }, x, y);
-      drawCaption(g, { index: entry.index, keypose: entry.k, fps: s.analysis.energy.fps, beats: s.beats, counts }, x, y + CELL.height, CELL.width);
+    fitText(g, title, PAGE.margin, top + PAGE.margin + 28, inner, { size: 26, weight: '600' });
+    for (let column = 0; column < PAGE.columns; column++) {
+      sides.forEach((s, side) => {
+        g.fillStyle = s.color;
+        fitText(g, s.take.name, PAGE.margin + column * (pairWidth + PAIR.gap) + side * cellWidth + 8, top + PAGE.margin + PAGE.header - 14, cellWidth - 16, { size: 17, weight: '600' });
+      });
+    }
+    g.fillStyle = '#777777';
+    fitText(g, t('counts:sheetPage', { page: page + 1, pages }), PAGE.margin, top + PAGE.height - PAGE.margin + 4, inner, { size: 14 });
+  }
+
+  rows.forEach((row, r) => {
+    const page = Math.floor(r / perPage);
+    const slot = r % perPage;
+    const x = PAGE.margin + (slot % PAGE.columns) * (pairWidth + PAIR.gap);
+    const y = page * PAGE.height + PAGE.margin + PAGE.header + Math.floor(slot / PAGE.columns) * pairHeight;
+    g.fillStyle = '#111111';
+    const label = row.bar !== undefined ? t('counts:barCount', { bar: row.bar, count: row.count }) : t('counts:sheetAt', { seconds: row.time.toFixed(2) });
+    fitText(g, label, x + 4, y + 21, pairWidth - 8, { size: 18, weight: '600' });
+    row.cells.forEach((entry, side) => {
+      if (!entry) return;  // this performer has no keypose here: the cell stays blank
+      const s = sides[side];
+      const cx = x + side * cellWidth;
+      drawPose(g, { take: s.take, frame: entry.k.frame, color: s.color, thumbnails }, cx, y + PAIR.label, cell);
+      drawCaption(g, { index: entry.index, keypose: entry.k, fps: s.analysis.energy.fps, beats: s.beats, counts: s.counts }, cx, y + PAIR.label + cell.height, cellWidth);
     });
   });
-  return toPng(canvas, { performers: 2, columns: 2, rows: rowBeats.length, width: canvas.width, height: canvas.height });
+  const shown = rows.reduce((n, row) => n + row.cells.filter(Boolean).length, 0);
+  return toPng(canvas, { performers: 2, columns: 2, rows: rows.length, pages, perPage, align: used, shown, width: canvas.width, height: canvas.height });
 }

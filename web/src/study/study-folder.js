@@ -51,9 +51,10 @@ export function studyPageHtml(html, config) {
   return withPolicyMeta(named, contentSecurityPolicy(origin ? [origin] : []));
 }
 
-// The folder's front door for hosts that serve index.html (a meta refresh: no script).
-const INDEX_HTML = `<!doctype html>
-<html lang="en"><head><meta charset="utf-8"><meta http-equiv="refresh" content="0; url=study.html"><title>Study</title></head>
+// The folder's front door for hosts that serve index.html (a meta refresh: no script), with the app's icon so
+// that the browser does not ask the host for a /favicon.ico it lacks.
+const indexHtml = (icon) => `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><meta http-equiv="refresh" content="0; url=study.html"><title>Study</title>${icon ? `<link rel="icon" href="${icon}" type="image/svg+xml">` : ''}</head>
 <body><p><a href="study.html">Open the study</a></p></body></html>
 `;
 
@@ -72,7 +73,7 @@ export async function studyFolderFiles({ config, takes, readFile, appFiles, stim
   const page = appFiles.get('study.html');
   if (!page) throw new Error('the built study page (study.html) is missing from the app files');
   files.set('study.html', encoder.encode(studyPageHtml(new TextDecoder().decode(page), config)));
-  files.set('index.html', encoder.encode(INDEX_HTML));
+  files.set('index.html', encoder.encode(indexHtml([...appFiles.keys()].find((path) => /(^|\/)favicon[^/]*\.svg$/.test(path)))));
   files.set('study.json', encoder.encode(`${JSON.stringify(compactStudyConfig(config), null, 2)}\n`));
   const precomputed = config.stimuli.precomputed;
   if (Boolean(precomputed) !== Boolean(stimuli)) {

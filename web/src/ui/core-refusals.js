@@ -10,7 +10,7 @@ export const seconds = (s) => (Math.abs(s) >= 10 ? Math.round(s) : Math.round(s 
 export const bpm = (b) => Math.round(b);
 const number = (text) => Number(text);
 
-/** [pattern over the detail, key under errors:cause., values from the match] */
+/** @type {[RegExp, string, (match: RegExpExecArray) => Record<string, number>][]} [pattern over the detail, key under errors:cause., values from the match] */
 const REFUSALS = [
   // rhythm/estimate_tempo.cpp: the music (or the motion's curve) is shorter than two periods of the slowest tempo.
   [/estimate_tempo: ([\d.]+) s of curve is too short for a ([\d.]+) BPM beat \(needs two periods, ([\d.]+) s\)/,

@@ -3,6 +3,7 @@
 // sliders that re-extract live, the weights, a reset to the method's values, the exports, and the performer to
 // compare with.
 import { DEFAULT_KEYPOSE_OPTIONS, StateEvent } from '../app-state.js';
+import { SheetAlignment } from '../export/align-keyposes.js';
 import { localize } from '../i18n/i18n.js';
 
 // Each threshold by a plain name (keyposes:threshold.<name>) with the method's symbol beside it, small, for the
@@ -135,11 +136,25 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   state.on(StateEvent.SELECTION, fillCompare);
   state.on(StateEvent.TAKE_NAMES, fillCompare);
   compare.append(compareSelect);
+  // How the compared sheet lines the two up: each by its own bars and counts, or by time.
+  const align = document.createElement('label');
+  align.className = 'inline';
+  align.append(text('span', 'counts:alignLabel'), ' ');
+  const alignSelect = localize(document.createElement('select'), { title: 'counts:alignTitle' });
+  alignSelect.id = 'compare-align';
+  for (const value of [SheetAlignment.COUNT, SheetAlignment.TIME]) {
+    alignSelect.append(localize(new Option('', value), { text: `counts:align${value === SheetAlignment.COUNT ? 'Count' : 'Time'}` }));
+  }
+  align.append(alignSelect);
+  const showAlign = () => { align.hidden = state.compareTakeId === null || state.compareTakeId === state.selectedTakeId; };
+  state.on(StateEvent.COMPARE, showAlign);
+  state.on(StateEvent.SELECTION, showAlign);
+  showAlign();
 
   const exports = document.createElement('div');
   exports.className = 'button-row';
   exports.append(
-    button('keyposes:export.sheet', onExportSheet, 'export-sheet'),
+    button('keyposes:export.sheet', () => onExportSheet({ align: alignSelect.value }), 'export-sheet'),
     button('keyposes:export.csv', onExportCsv, 'export-csv'),
     button('keyposes:export.json', onExportJson, 'export-json'),
   );
@@ -151,7 +166,7 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   state.on(StateEvent.SELECTION, enableExports);
   enableExports();
 
-  element.replaceChildren(methodControls(state), sliders, weights, reset, compare, exports);
+  element.replaceChildren(methodControls(state), sliders, weights, reset, compare, align, exports);
 }
 
 /** A button whose text is `key` and whose title is `key`Title. */

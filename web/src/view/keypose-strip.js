@@ -81,8 +81,9 @@ export class KeyposeStrip {
       caption.textContent = `${i + 1} · ${time.toFixed(1)}s`;
       // The dancers' count of the keypose's beat ("bar 5 · 1"), the same as on the sheet and in the CSV.
       const beats = this.state.beatsFor(take);
-      const counted = countOf(this.state.counts, beats, k.beat);
-      const count = Object.assign(document.createElement('span'), { className: 'keypose-count', textContent: countLabel(this.state.counts, beats, k.beat) });
+      const counts = this.state.countsFor(take);  // each take's own grid: the compared take's may come from its motion
+      const counted = countOf(counts, beats, k.beat);
+      const count = Object.assign(document.createElement('span'), { className: 'keypose-count', textContent: countLabel(counts, beats, k.beat) });
       button.dataset.beat = String(k.beat);
       if (counted) Object.assign(button.dataset, { bar: String(counted.bar), count: String(counted.count) });
       const still = take.video?.stills.get(k.frame);  // a video take's frame beside its pose (web/src/video)
