@@ -29,7 +29,7 @@ export function startAttractLoop(container, stimuli, { takes, dimensions }, onTa
   };
   const tick = (now) => {
     if (stopped) return;
-    const frame = Math.floor(((now - cycleStart) / 1000) * fps);
+    const frame = Math.floor((Math.max(0, now - cycleStart) / 1000) * fps);  // a frame's timestamp may precede cycleStart
     if (frame >= stage.frameCount) {
       turn += 1;
       showTurn();

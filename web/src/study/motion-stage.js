@@ -67,10 +67,10 @@ export class MotionStage {
     return Math.max(...this.lanes.map((l) => l.frames));
   }
 
-  /** Poses every lane at `frame` (a still lane keeps its one pose) and draws. */
+  /** Poses every lane at `frame` (a still lane keeps its one pose) and draws; a frame outside a lane is its nearest. */
   render(frame) {
     this.lastFrame = frame;
-    for (const lane of this.lanes) lane.figure.setPose(lane.positions, Math.min(frame, lane.frames - 1), lane.shift);
+    for (const lane of this.lanes) lane.figure.setPose(lane.positions, Math.max(0, Math.min(Math.floor(frame), lane.frames - 1)), lane.shift);
     this.renderer.render(this.scene, this.camera);
   }
 

@@ -146,7 +146,9 @@ export class AbMotionPlugin {
       if (done || !root.isConnected) return;
       startTime ??= now;
       if (running) {
-        let elapsed = now - playStart;
+        // A frame's timestamp can be earlier than the performance.now() that started the play: never a frame before 0
+        // (frame -1 posed the figures at NaN, and three.js logged "Computed radius is NaN" for every such frame).
+        let elapsed = Math.max(0, now - playStart);
         if (elapsed >= cycleMs) {
           playsInRun++;
           playsWatched++;
