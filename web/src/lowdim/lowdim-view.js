@@ -228,7 +228,7 @@ export function mountLowDimView(container, { state, core }) {
     const cycleSeconds = (r.cycle.end - r.cycle.start) / r.fps;
     const marked = markedCycle(state.cycles.get(resultIds[shownIndex]));
     setStatus(message(marked ? 'lowdim:status.markedCycle' : 'lowdim:status.foundCycle', {
-      start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length, performers: result.takes.length,
+      start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length, performers: message('lowdim:status.performers', { count: result.takes.length }),
     }));
   };
 
