@@ -4,7 +4,7 @@
 // no number with more than three decimals; a refusal is a plain sentence with the core's text behind "details".
 import { expect, test } from '@playwright/test';
 import fs from 'node:fs';
-import { dropFiles, openApp } from './support/app.js';
+import { dropFiles } from './support/app.js';
 import { coreWording } from './support/core-wording.js';
 import { clickTrackWav, danceWithMelodyFiles, requireData } from './support/fixtures.js';
 
@@ -36,9 +36,15 @@ async function walkStudio(page, lng) {
   await panel.locator('.learn-close').click();
 }
 
+/** The studio with its demo, given the time a busy machine needs. */
+async function openStudio(page) {
+  await page.goto('/');
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 90_000 });
+}
+
 test('the studio with the demo shows no core wording in any view or Learn step, in English and Japanese', async ({ page }) => {
   test.setTimeout(240_000);
-  await openApp(page);
+  await openStudio(page);
   await expect(page.locator('.keypose-thumb').first()).toBeVisible({ timeout: 30_000 });
   for (const lng of LANGUAGES) {
     await setLanguage(page, lng);
@@ -49,7 +55,7 @@ test('the studio with the demo shows no core wording in any view or Learn step, 
 test('music too short for a beat and a short take without music are refused in a plain sentence, the core\'s text behind "details"', async ({ page }) => {
   const amc = requireData(test, 'cmu-amc/05_03.amc');
   const asf = requireData(test, 'cmu-amc/05.asf');
-  await openApp(page);
+  await openStudio(page);
   await dropFiles(page, [{ name: 'short.wav', bytes: clickTrackWav({ seconds: 1.5, bpm: 120 }) }]);
   const error = page.locator('#status .message.error').filter({ hasText: 'short.wav' });
   await expect(error).toHaveCount(1, { timeout: 30_000 });
@@ -75,7 +81,7 @@ test('music too short for a beat and a short take without music are refused in a
 test('a dance whose keyposes do not repeat says so plainly in every view and Learn step, in English and Japanese', async ({ page }) => {
   test.setTimeout(360_000);
   const files = danceWithMelodyFiles(test, 'DANCE_C_2');
-  await openApp(page);
+  await openStudio(page);
   await page.locator('#file-input').setInputFiles(files);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
   await page.locator('.view-tabs [data-view="lowdim"]').click();
@@ -117,17 +123,17 @@ test('a study session shows no core wording and logs no console error (no NaN-ra
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
     await expectNoCoreWording(page, `the study's welcome (${locale})`);
     await page.locator('#start-button').click();
-    await page.locator('.study-page button').last().click();  // consent
-    await page.locator('.study-page button').last().click();  // instructions
-    for (let i = 0; i < 2; i++) {
+    await page.locator('button.study-primary:visible').click();  // consent
+    await page.locator('button.study-primary:visible').click();  // instructions
+    for (let i = 0; i < 2; i++) {  // the practice, the one test
       await expect(page.locator('.ab-trial')).toBeVisible();
       await page.waitForTimeout(1500);  // the motions play for a while
       await expectNoCoreWording(page, `trial ${i} (${locale})`);
       await page.locator('.ab-choice-left').click();
-      if (i === 0) await page.locator('.study-page button').last().click();
+      if (i === 0) await page.locator('button.study-primary:visible').click();
     }
-    await page.locator('.choice-question input').first().check();
-    await page.locator('.study-page button').last().click();
+    await page.locator('.choice-question input[type="checkbox"]').first().check();
+    await page.locator('.choice-question button').click();
     await expect(page.locator('#finished-title')).toBeVisible();
     await expectNoCoreWording(page, `the end page (${locale})`);
     expect(consoleErrors, `console errors (${locale})`).toEqual([]);

@@ -35,10 +35,11 @@ export async function coreWording(page, { rootSelector = 'body' } = {}) {
       return long ? `number ${long[0]}` : null;
     };
     const skipped = (element) => element.closest('canvas, script, style, noscript') !== null;
+    // A closed <details>'s content still has a layout box in Chromium (content-visibility: hidden): ask the browser.
     const visible = (element) => {
-      if (element.closest('[hidden]')) return false;
+      if (element.closest('[hidden]') || !element.checkVisibility({ visibilityProperty: true, opacityProperty: false })) return false;
       const box = element.getBoundingClientRect();
-      return box.width > 0 && box.height > 0 && getComputedStyle(element).visibility !== 'hidden';
+      return box.width > 0 && box.height > 0;
     };
     const found = [];
     const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
