@@ -42,7 +42,9 @@ export function mountExhibitPanel(panel, { state, player, onDims, onNatural, onO
 
   const natural = button('exhibit-natural', { text: 'exhibit:panel.natural' });
   const owner = button('exhibit-owner-button', { text: 'exhibit:panel.owner', ariaLabel: 'exhibit:panel.ownerLabel' });
-  panel.replaceChildren(intro, row, dimsLabel, natural, owner);
+  panel.replaceChildren(intro, row, dimsLabel, natural);
+  // The owner's button sits in the header, always on screen (at the panel's foot it ran under the timeline at 1024×768).
+  (document.querySelector('.bar .bar-actions') ?? panel).prepend(owner);
 
   const showPlaying = () => {
     play.textContent = state.playing ? '❚❚' : '▶';
