@@ -191,11 +191,11 @@ test.describe('exhibit mini study and owner', () => {
     await expect(page.locator('.exhibit-natural')).toHaveText('Which one looks more natural?');
     expect(await page.evaluate(() => window.keyposeStudio.state.messages.length)).toBe(0);
     expect(await page.evaluate(() => localStorage.getItem('keypose.language'))).not.toBe('ja');
-    await page.reload();
+    // Opened again (with a long idle time, so that the attract loop's layer stays away): still the owner's language.
+    await page.goto('/?exhibit=1&idle=600');
     await expect(body).toHaveAttribute('data-ready', 'true');
     await expect(page.locator('html')).toHaveAttribute('lang', 'en');
-    // The owner's settings button is on screen, not under the timeline: the point at its centre is the button
-    // (checked before the attract loop's layer comes back).
+    // The owner's settings button is on screen, not under the timeline: the point at its centre is the button.
     const button = page.locator('.exhibit-owner-button');
     await expect(button).toBeVisible();
     const box = await button.boundingBox();
