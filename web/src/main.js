@@ -53,7 +53,7 @@ const exhibit = exhibitFromUrl(new URLSearchParams(location.search), exhibitSett
 const state = new AppState();
 const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
 core.onRestart = (reason, code) => state.report('warning', code === ErrorCode.ABORTED
-  ? message('studio:analysisStopped') : message('studio:workerRestarted', { detail: reason }));
+  ? message('studio:analysisStopped') : message('studio:workerRestarted', {}, reason));
 const clock = new PlaybackClock();
 const player = new Player(state, clock);
 if (!exhibit.on) persistKeyposeOptions(state);  // an exhibit keeps no visitor's settings: it starts from the owner's
@@ -85,16 +85,16 @@ const selectedExport = () => {
 const comparedForSheet = () => {
   const take = state.takes.find((t) => t.id === state.compareTakeId && t.id !== state.selectedTakeId);
   const analysis = take && state.keyposes.get(take.id);
-  return analysis ? { take, analysis, beats: state.beatsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
+  return analysis ? { take, analysis, beats: state.beatsFor(take), counts: state.countsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
 };
 mountKeyposeControls($('keypose-controls'), state, {
-  onExportSheet: async () => {
+  onExportSheet: async ({ align } = {}) => {
     const e = selectedExport();
     if (!e) return;
     try {
       const color = performerColor(state.takes.indexOf(e.take));
       const compare = comparedForSheet();
-      const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare });
+      const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare, align });
       window.keyposeStudio.lastSheet = layout;  // for the tests: how many performers wide it was drawn
       download(blob, compare ? `${e.base}-and-${safeFileName(compare.take.name)}-keyposes.png` : `${e.base}-keyposes.png`);
     } catch (error) {

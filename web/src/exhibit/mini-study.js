@@ -4,6 +4,8 @@
 // and the visitor reads what they and the visitors before them chose.
 import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
 import { MotionStage } from '../study/motion-stage.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message, showMessage } from '../ui/message-text.js';
 import { EXHIBIT_APPROACH } from './exhibit-rebuilds.js';
 import { EXHIBIT_STUDY_ID, exhibitAnswerRow } from './exhibit-answer-row.js';
 import { visitorFeedback } from './visitor-feedback.js';
@@ -80,7 +82,7 @@ export class MiniStudy {
       if (mine !== this.generation) return;
       this.dialog.dataset.state = 'error';
       this.message.removeAttribute('data-i18n');
-      this.message.textContent = t('exhibit:study.failed', { reason: error.message });
+      showMessage(this.message, message('exhibit:study.failed', { reason: errorMessage(error) }));
       return;
     }
     if (mine !== this.generation || this.dialog.hidden) return;
@@ -90,7 +92,7 @@ export class MiniStudy {
     this.motion = new MotionStage(this.stageBox, SIDES.map((side) => ({ positions: bySide[side], color: FIGURE_COLOR })));
     this.animate(pair.fps);
     this.message.removeAttribute('data-i18n');
-    this.message.textContent = t('exhibit:study.dims', { dims });
+    this.message.textContent = t('exhibit:study.dims', { count: dims });
     for (const b of this.sideButtons) b.disabled = false;
     this.dialog.dataset.state = 'asking';
   }
@@ -131,8 +133,9 @@ export class MiniStudy {
   showFeedback() {
     const f = this.lastFeedback;
     if (!f) return;
-    this.feedback.textContent = t(f.unsaved ? 'exhibit:study.feedbackUnsaved' : 'exhibit:study.feedback',
-      { chosen: f.chosen, answered: f.answered, percent: f.percent });
+    // After the first answer there is no "0 of 1 times": the sentence says which version was chosen.
+    const first = f.answered === 1 ? `First${f.unsaved ? 'Unsaved' : ''}.${f.chosen ? 'keypose' : 'other'}` : (f.unsaved ? 'Unsaved' : '');
+    this.feedback.textContent = t(`exhibit:study.feedback${first}`, { chosen: f.chosen, answered: f.answered, percent: f.percent });
   }
 
   disposeStage() {
