@@ -113,6 +113,14 @@ class Statement {
   bool ok_ = false;
 };
 
+// An archive written by a later keypose: its rows may mean something this build does not know.
+Error newer_schema(const std::string& path, int user_version) {
+  return make_error(ErrorCode::kUnsupportedFormat,
+                    path + ": the archive's schema version " + std::to_string(user_version) +
+                        " is newer than this keypose knows (" + std::to_string(kArchiveSchemaVersion) +
+                        "); open it with a newer keypose");
+}
+
 }  // namespace
 
 std::int64_t take_id_for_path(const std::string& path) {
@@ -163,6 +171,7 @@ Result<ArchiveDb> ArchiveDb::open(const std::string& path) {
     Statement tables(handle, "SELECT count(*) FROM sqlite_master");
     table_count = tables.step() ? sqlite3_column_int(tables.get(), 0) : 0;
   }
+  if (user_version > kArchiveSchemaVersion) return newer_schema(path, user_version);
   if (user_version != kArchiveSchemaVersion && (user_version != 0 || table_count != 0))
     return make_error(ErrorCode::kUnsupportedFormat, path + ": not a keypose archive of schema version " +
                                                          std::to_string(kArchiveSchemaVersion) +
@@ -191,6 +200,7 @@ Result<ArchiveDb> ArchiveDb::open_to_read(const std::string& path) {
   Statement version(handle, "PRAGMA user_version");
   if (!version.step()) return make_error(ErrorCode::kUnsupportedFormat, path + ": not an SQLite database");
   const int user_version = sqlite3_column_int(version.get(), 0);
+  if (user_version > kArchiveSchemaVersion) return newer_schema(path, user_version);
   if (user_version != kArchiveSchemaVersion)
     return make_error(ErrorCode::kUnsupportedFormat, path + ": not a keypose archive of schema version " +
                                                          std::to_string(kArchiveSchemaVersion) +
@@ -299,6 +309,25 @@ Result<long long> ArchiveDb::row_count(const std::string& table) const {
   Statement count(db_, ("SELECT count(*) FROM " + table).c_str());
   if (!count.step()) return sqlite_error("cannot count the rows of " + table);
   return static_cast<long long>(sqlite3_column_int64(count.get(), 0));
+}
+
+Result<std::vector<StoredKeypose>> ArchiveDb::keyposes() const {
+  Statement select(db_,
+                   "SELECT t.path, k.time_s, k.bar, k.count, k.descriptor FROM keyposes k JOIN takes t ON "
+                   "t.id = k.take_id ORDER BY t.path, k.ordinal");
+  if (!select.ok()) return sqlite_error("cannot read the keyposes");
+  std::vector<StoredKeypose> out;
+  while (select.step()) {
+    StoredKeypose k;
+    k.take = select.text(0);
+    k.time_s = sqlite3_column_double(select.get(), 1);
+    k.bar = sqlite3_column_int(select.get(), 2);
+    k.count = sqlite3_column_int(select.get(), 3);
+    const auto* blob = static_cast<const std::uint8_t*>(sqlite3_column_blob(select.get(), 4));
+    k.descriptor.assign(blob, blob + sqlite3_column_bytes(select.get(), 4));
+    out.push_back(std::move(k));
+  }
+  return out;
 }
 
 Result<bool> ArchiveDb::finish() {

@@ -55,6 +55,16 @@ struct TakeRow {
   std::vector<KeyposeRow> keyposes;
 };
 
+// A keypose as a search reads it back (`keypose index search`): its take, when it is in the take, and its
+// descriptor blob (core/archive/descriptor_blob.h).
+struct StoredKeypose {
+  std::string take;  // takes.path
+  double time_s = 0;
+  int bar = 0;
+  int count = 0;
+  std::vector<std::uint8_t> descriptor;
+};
+
 struct ErrorRow {
   std::string path;
   std::string content_hash;  // "" when the file could not be read
@@ -97,6 +107,8 @@ class ArchiveDb {
   Result<bool> finish();
   // Rows in one of the archive's tables (takes, keyposes, errors, meta).
   Result<long long> row_count(const std::string& table) const;
+  // Every keypose, by take path then ordinal.
+  Result<std::vector<StoredKeypose>> keyposes() const;
   // SQL for the merge (merge_archives.h); what SQLite says when it fails.
   Result<bool> exec(const std::string& sql);
 
