@@ -87,4 +87,19 @@ if(TARGET keypose)
                      ${CMAKE_CURRENT_BINARY_DIR}/index-tests)
     set_tests_properties(Cli.Index${index_claim} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
   endforeach()
+  # The archive's search (issue 24): tests/cli/test_index_search.sh, one case each, on a 3-take synthetic archive.
+  set(search_cases own-keypose:OwnKeyposeComesFirstAtDistanceZero
+                   exclude-take:ExcludeTakeLeavesOnlyTheOtherTakes
+                   take-not-indexed:TakeOutsideTheArchiveIsReadAndFindsItsCopy
+                   pose-file:OneFrameTrcIsAQueryPose
+                   errors:NotAnArchiveNewerSchemaAndMissingTakeEachSaySo)
+  foreach(entry ${search_cases})
+    string(REPLACE ":" ";" parts ${entry})
+    list(GET parts 0 search_case)
+    list(GET parts 1 search_claim)
+    add_test(NAME Cli.IndexSearch${search_claim}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_index_search.sh ${search_case} $<TARGET_FILE:keypose>
+                     ${CMAKE_CURRENT_BINARY_DIR}/search-tests)
+    set_tests_properties(Cli.IndexSearch${search_claim} PROPERTIES LABELS cli)
+  endforeach()
 endif()

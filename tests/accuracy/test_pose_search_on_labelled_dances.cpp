@@ -1,11 +1,12 @@
 // Retrieval quality of the archive's pose search (core/archive/nearest_poses.h, issue 24) on real dances with
 // labels: ChoreoNet's ballroom figures (raw Vicon C3D at 80 Hz; movement_interval.csv gives each figure
-// instance "<dance>-<figure>-<instance>" and its frames) and the dance-with-melody sequences (25 fps; ChoreoNet's
-// choreography/<type>.json gives their figures and beats, the folder name the dance type C/R/T/W). Keyposes
-// are found on the labelled beat grid (the figure spans divided by their beats) by the app's energy method; a
-// keypose inside a figure instance is labelled with the figure. Precision@10: of a query keypose's 10 nearest
-// keyposes, outside the query's own figure instance (same figure) or take (same dance), the share with the
-// query's label. Both search vector kinds (search_vector.h) are measured, printed side by side, and pinned.
+// instance "<dance>-<figure>-<instance>" and its frames) and the dance-with-melody sequences (25 fps;
+// ChoreoNet's choreography/<type>.json gives their figures and beats, the folder name the dance type
+// C/R/T/W). Keyposes are found on the labelled beat grid (the figure spans divided by their beats) by the
+// app's energy method; a keypose inside a figure instance is labelled with the figure. Precision@10: of a
+// query keypose's 10 nearest keyposes, outside the query's own figure instance (same figure) or take (same
+// dance), the share with the query's label. Both search vector kinds (search_vector.h) are measured, printed
+// side by side, and pinned.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,11 +48,12 @@ struct Span {
 };
 
 // Keyposes of a take on the beat grid of its labelled spans, each labelled with the span it falls in.
-void add_keyposes(const Take& take, const std::string& name, const std::string& dance, std::vector<Span> spans,
-                  std::vector<LabelledPose>& out) {
+void add_keyposes(const Take& take, const std::string& name, const std::string& dance,
+                  std::vector<Span> spans, std::vector<LabelledPose>& out) {
   auto motion = prepare_body_motion(take);
   ASSERT_TRUE(motion.ok()) << name << ": " << motion.error().message;
-  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.start_frame < b.start_frame; });
+  std::sort(spans.begin(), spans.end(),
+            [](const Span& a, const Span& b) { return a.start_frame < b.start_frame; });
   BeatGrid beats;
   beats.source = BeatSource::kFile;
   for (const Span& s : spans) {
@@ -90,7 +92,8 @@ std::vector<LabelledPose> choreonet_poses() {
     // Rows that are no figure (NIL) or give no beat count; lines end in CR LF.
     if (f.size() < 7 || f[1] == "NIL" || f[6].find_first_of("0123456789") == std::string::npos) continue;
     const std::string tag = f[1];
-    spans[f[0]].push_back({tag, tag.substr(0, tag.rfind('-')), std::stod(f[4]), std::stod(f[5]), std::stoi(f[6])});
+    spans[f[0]].push_back(
+        {tag, tag.substr(0, tag.rfind('-')), std::stod(f[4]), std::stod(f[5]), std::stoi(f[6])});
   }
   for (const auto& [file, file_spans] : spans) {
     const std::string path = testing::data_path("choreonet/c3d/" + file + ".c3d");
@@ -131,8 +134,9 @@ std::vector<LabelledPose> dance_with_melody_poses() {
         beat += beats;
         // "HOLD" and the like are no figure; their beats still count (a span without a figure).
         const bool figure = std::count(movement.begin(), movement.end(), '-') == 2;
-        spans.push_back({movement + "@" + std::to_string(m), figure ? movement.substr(0, movement.rfind('-')) : "",
-                         start, beat * frames_per_beat, std::max(1, beats)});
+        spans.push_back({movement + "@" + std::to_string(m),
+                         figure ? movement.substr(0, movement.rfind('-')) : "", start, beat * frames_per_beat,
+                         std::max(1, beats)});
       }
       add_keyposes(*take, "dance-with-melody/" + name, std::string(1, type), spans, out);
     }
@@ -208,15 +212,18 @@ class PoseSearchOnLabelledDances : public ::testing::Test {
                                  {"ChoreoNet c3d, same dance", choreonet_, Relevance::kSameDance},
                                  {"dance-with-melody, same figure", melody_, Relevance::kSameFigure},
                                  {"dance-with-melody, same dance", melody_, Relevance::kSameDance}};
-    std::printf("precision@10                     queries  chance  positions  relational   (keyposes: ChoreoNet "
-                "%zu, dance-with-melody %zu)\n",
-                choreonet_->size(), melody_->size());
+    std::printf(
+        "precision@10                     queries  chance  positions  relational   (keyposes: ChoreoNet "
+        "%zu, dance-with-melody %zu)\n",
+        choreonet_->size(), melody_->size());
     for (Row& r : *rows_) {
       int q = 0;
       double c = 0;
-      r.positions = precision_at_10(*r.poses, SearchVectorKind::kPositions, r.relevance, &r.queries, &r.chance);
+      r.positions =
+          precision_at_10(*r.poses, SearchVectorKind::kPositions, r.relevance, &r.queries, &r.chance);
       r.relational = precision_at_10(*r.poses, SearchVectorKind::kRelational, r.relevance, &q, &c);
-      std::printf("%-32s %7d  %6.3f  %9.3f  %10.3f\n", r.name, r.queries, r.chance, r.positions, r.relational);
+      std::printf("%-32s %7d  %6.3f  %9.3f  %10.3f\n", r.name, r.queries, r.chance, r.positions,
+                  r.relational);
     }
   }
   void SetUp() override {

@@ -8,7 +8,7 @@
 // N. Prints one JSON line: {"indexed", "skipped", "failed", "keyposes", "seconds", "takes", "shard", "jobs",
 // "out", "interrupted"} (a progress bar on stderr when it is a terminal). merge: shards into one archive;
 // prints
-// {"shards", "takes", "keyposes", "errors", "seconds", "out"}.
+// {"shards", "takes", "keyposes", "errors", "seconds", "out"}. search: cli/search_archive.h.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -27,6 +27,7 @@
 #include "cli/merge_archives.h"
 #include "cli/options.h"
 #include "cli/run_index_build.h"
+#include "cli/search_archive.h"
 #include "core/archive/descriptor_blob.h"
 #include "core/body/body_model.h"
 #include "core/body/read_mapping_json.h"
@@ -43,7 +44,9 @@ namespace {
 constexpr const char* kUsage =
     "index build INPUT... --out ARCHIVE.sqlite [--jobs N] [--shard I/N] [--mapping FILE]... "
     "[--method energy|optimal] [--count K | --budget-mm B]   |   index merge SHARD.sqlite... --out "
-    "ARCHIVE.sqlite";
+    "ARCHIVE.sqlite   |   index search ARCHIVE.sqlite (--take PATH --time S | --pose FILE) [-k 10] "
+    "[--mirror] "
+    "[--exclude-take] [--body whole|upper|lower] [--descriptor positions|relational]";
 
 std::atomic<bool> g_stop{false};
 void on_interrupt(int) {
@@ -205,12 +208,14 @@ int run_merge(const Args& args) {
 int run_index(const Args& args) {
   if (!args.empty() && args[0] == "build") return run_build(Args(args.begin() + 1, args.end()));
   if (!args.empty() && args[0] == "merge") return run_merge(Args(args.begin() + 1, args.end()));
+  if (!args.empty() && args[0] == "search") return run_index_search(Args(args.begin() + 1, args.end()));
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::printf("usage: keypose %s\n", kUsage);
     return 0;
   }
-  return usage_error(kUsage, args.empty() ? "index needs build or merge"
-                                          : "index: unknown subcommand '" + args[0] + "' (build or merge)");
+  return usage_error(kUsage, args.empty()
+                                 ? "index needs build, merge or search"
+                                 : "index: unknown subcommand '" + args[0] + "' (build, merge or search)");
 }
 
 const CommandRegistration kRegistration{"index", kUsage, run_index};

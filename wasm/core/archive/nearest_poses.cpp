@@ -29,7 +29,9 @@ bool is_lower_body(int marker) {
 class TopK {
  public:
   explicit TopK(int k) : k_(static_cast<std::size_t>(k)) { best_.reserve(k_ + 1); }
-  float worst() const { return best_.size() < k_ ? std::numeric_limits<float>::infinity() : best_.back().squared; }
+  float worst() const {
+    return best_.size() < k_ ? std::numeric_limits<float>::infinity() : best_.back().squared;
+  }
   void offer(float squared, int index, bool mirrored) {
     if (!(squared < worst())) return;
     Entry e{squared, index, mirrored};
@@ -41,7 +43,8 @@ class TopK {
   std::vector<PoseMatch> matches(double scale) const {
     std::vector<PoseMatch> out;
     out.reserve(best_.size());
-    for (const Entry& e : best_) out.push_back({e.index, std::sqrt(static_cast<double>(e.squared)) / scale, e.mirrored});
+    for (const Entry& e : best_)
+      out.push_back({e.index, std::sqrt(static_cast<double>(e.squared)) / scale, e.mirrored});
     return out;
   }
 
@@ -125,8 +128,9 @@ std::vector<bool> pose_region_slots(PoseRegion region) {
   return slots;
 }
 
-std::vector<PoseMatch> nearest_vectors(const float* candidates, std::size_t count, int dim, const float* query,
-                                       const float* mirrored, const float* weights, int k) {
+std::vector<PoseMatch> nearest_vectors(const float* candidates, std::size_t count, int dim,
+                                       const float* query, const float* mirrored, const float* weights,
+                                       int k) {
   return search(candidates, count, dim, query, mirrored, weights, k, 1.0);
 }
 

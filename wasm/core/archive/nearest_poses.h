@@ -44,8 +44,9 @@ std::vector<PoseMatch> nearest_poses(const PoseDescriptor& query,
 // (nullptr: no mirror search) are dim floats in the candidates' unit; weights (dim, e.g. a region's 0/1
 // mask) scale each squared difference. For int16 candidates the query is in the same int16 units (value ×
 // scale) and the distances come back divided by scale. k as above.
-std::vector<PoseMatch> nearest_vectors(const float* candidates, std::size_t count, int dim, const float* query,
-                                       const float* mirrored, const float* weights, int k);
+std::vector<PoseMatch> nearest_vectors(const float* candidates, std::size_t count, int dim,
+                                       const float* query, const float* mirrored, const float* weights,
+                                       int k);
 std::vector<PoseMatch> nearest_vectors(const std::int16_t* candidates, std::size_t count, int dim,
                                        const float* query, const float* mirrored, const float* weights, int k,
                                        double scale);

@@ -14,11 +14,12 @@ std::vector<PoseMatch> search_poses(const float* candidates, std::size_t count, 
 }
 
 Result<std::vector<PoseMatch>> search_pose_blobs(const std::int16_t* candidates, std::size_t count,
-                                                 const PoseDescriptor& query, const PoseSearchOptions& options) {
+                                                 const PoseDescriptor& query,
+                                                 const PoseSearchOptions& options) {
   if (options.kind != SearchVectorKind::kPositions)
-    return make_error(ErrorCode::kInvalidArgument,
-                      std::string("int16 descriptor blobs are positions; the ") +
-                          search_vector_kind_name(options.kind) + " kind needs float32 search vectors");
+    return make_error(ErrorCode::kInvalidArgument, std::string("int16 descriptor blobs are positions; the ") +
+                                                       search_vector_kind_name(options.kind) +
+                                                       " kind needs float32 search vectors");
   std::vector<float> v(query.begin(), query.end());
   const PoseDescriptor mirror = mirror_pose_descriptor(query);
   std::vector<float> m(mirror.begin(), mirror.end());
@@ -27,8 +28,9 @@ Result<std::vector<PoseMatch>> search_pose_blobs(const std::int16_t* candidates,
     m[i] *= static_cast<float>(kDescriptorBlobScale);
   }
   const std::vector<float> weights = search_vector_weights(options.kind, options.region);
-  return nearest_vectors(candidates, count, kPoseDescriptorSize, v.data(), options.mirror ? m.data() : nullptr,
-                         weights.data(), options.k, kDescriptorBlobScale);
+  return nearest_vectors(candidates, count, kPoseDescriptorSize, v.data(),
+                         options.mirror ? m.data() : nullptr, weights.data(), options.k,
+                         kDescriptorBlobScale);
 }
 
 }  // namespace keypose

@@ -29,6 +29,7 @@ std::vector<PoseMatch> search_poses(const float* candidates, std::size_t count, 
 // candidates: count descriptor blobs' values (int16, value × kDescriptorBlobScale, 96 each, as the archive
 // stores them); only the positions kind compares them without decoding (kInvalidArgument otherwise).
 Result<std::vector<PoseMatch>> search_pose_blobs(const std::int16_t* candidates, std::size_t count,
-                                                 const PoseDescriptor& query, const PoseSearchOptions& options = {});
+                                                 const PoseDescriptor& query,
+                                                 const PoseSearchOptions& options = {});
 
 }  // namespace keypose

@@ -89,15 +89,15 @@ void relations(const PoseDescriptor& descriptor, float* out, bool* lower) {
     const Vec hand = left ? lhand : rhand;
     const Vec shoulder = p.at(left ? "LSHO" : "RSHO");
     const Vec elbow = p.at(left ? "LELB" : "RELB");
-    const double outward = left ? -1 : 1;  // x towards this side
-    put(hand[2] - head[2], false);                      // hand above the head
-    put(hand[2] - shoulder[2], false);                  // hand above the shoulder
-    put(hand[1] - chest[1], false);                     // hand in front of the chest
-    put(outward * (hand[0] - shoulder[0]), false);      // hand out to the side
-    put(bend(shoulder, elbow, hand), false);            // elbow bent
-    put(distance(hand, head), false);                   // hand near the head
-    put(distance(hand, waist), false);                  // hand near the hip
-    put(elbow[2] - shoulder[2], false);                 // elbow raised
+    const double outward = left ? -1 : 1;                         // x towards this side
+    put(hand[2] - head[2], false);                                // hand above the head
+    put(hand[2] - shoulder[2], false);                            // hand above the shoulder
+    put(hand[1] - chest[1], false);                               // hand in front of the chest
+    put(outward * (hand[0] - shoulder[0]), false);                // hand out to the side
+    put(bend(shoulder, elbow, hand), false);                      // elbow bent
+    put(distance(hand, head), false);                             // hand near the head
+    put(distance(hand, waist), false);                            // hand near the hip
+    put(elbow[2] - shoulder[2], false);                           // elbow raised
     put(outward * (hand[0] - (left ? rhand : lhand)[0]), false);  // hands crossed
   }
   put(distance(lhand, rhand), false);
@@ -110,12 +110,12 @@ void relations(const PoseDescriptor& descriptor, float* out, bool* lower) {
     const Vec foot = left ? lfoot : rfoot;
     const Vec other = left ? rfoot : lfoot;
     const double outward = left ? -1 : 1;
-    put(bend(hip, knee, ankle), true);         // knee bent
-    put(knee[2] - hip[2], true);               // thigh raised
-    put(foot[1] - other[1], true);             // foot in front of the other
-    put(foot[2] - other[2], true);             // foot raised above the other
-    put(outward * (foot[0] - hip[0]), true);   // foot out to the side
-    put(foot[1] - waist[1], true);             // foot in front of the body
+    put(bend(hip, knee, ankle), true);        // knee bent
+    put(knee[2] - hip[2], true);              // thigh raised
+    put(foot[1] - other[1], true);            // foot in front of the other
+    put(foot[2] - other[2], true);            // foot raised above the other
+    put(outward * (foot[0] - hip[0]), true);  // foot out to the side
+    put(foot[1] - waist[1], true);            // foot in front of the body
     put(p.at(left ? "LTOE" : "RTOE")[2] - p.at(left ? "LHEE" : "RHEE")[2], true);  // on the toes / heel
     put(outward * (p.at(left ? "LTOE" : "RTOE")[0] - p.at(left ? "LHEE" : "RHEE")[0]), true);  // turnout
   }
@@ -148,7 +148,8 @@ int search_vector_size(SearchVectorKind kind) {
   return kind == SearchVectorKind::kRelational ? kRelationalSize : kPoseDescriptorSize;
 }
 
-void append_search_vector(SearchVectorKind kind, const PoseDescriptor& descriptor, std::vector<float>& block) {
+void append_search_vector(SearchVectorKind kind, const PoseDescriptor& descriptor,
+                          std::vector<float>& block) {
   if (kind == SearchVectorKind::kPositions) {
     block.insert(block.end(), descriptor.begin(), descriptor.end());
     return;
