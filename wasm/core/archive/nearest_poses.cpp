@@ -60,13 +60,26 @@ class TopK {
 
 // Squared weighted distances of one candidate row to the query and (when given) its mirror image. The wasm
 // build takes four values a step (f32x4); the native build the same sums in scalar.
+// A row is abandoned (to_query and to_mirror left at least `worst`) as soon as both partial sums pass the
+// k-th best so far, checked every kBlock values: most rows of a large archive stop before their end, and the
+// rest of their values are never read (the scan is bound by memory, not arithmetic). Exact all the same.
+constexpr int kBlock = 16;
+
 template <typename T>
 void row_distances(const T* row, int dim, const float* query, const float* mirrored, const float* weights,
-                   float& to_query, float& to_mirror) {
+                   float worst, float& to_query, float& to_mirror) {
   int d = 0;
 #if defined(__wasm_simd128__)
   v128_t sum_q = wasm_f32x4_splat(0.f), sum_m = wasm_f32x4_splat(0.f);
+  auto total = [](v128_t v) {
+    return wasm_f32x4_extract_lane(v, 0) + wasm_f32x4_extract_lane(v, 1) + wasm_f32x4_extract_lane(v, 2) +
+           wasm_f32x4_extract_lane(v, 3);
+  };
   for (; d + 4 <= dim; d += 4) {
+    if (d > 0 && d % kBlock == 0 && total(sum_q) >= worst && (!mirrored || total(sum_m) >= worst)) {
+      to_query = to_mirror = worst;
+      return;
+    }
     v128_t value;
     if constexpr (sizeof(T) == 2) {
       value = wasm_f32x4_convert_i32x4(wasm_i32x4_load16x4(row + d));
@@ -81,15 +94,17 @@ void row_distances(const T* row, int dim, const float* query, const float* mirro
       sum_m = wasm_f32x4_add(sum_m, wasm_f32x4_mul(w, wasm_f32x4_mul(dm, dm)));
     }
   }
-  to_query = wasm_f32x4_extract_lane(sum_q, 0) + wasm_f32x4_extract_lane(sum_q, 1) +
-             wasm_f32x4_extract_lane(sum_q, 2) + wasm_f32x4_extract_lane(sum_q, 3);
-  to_mirror = wasm_f32x4_extract_lane(sum_m, 0) + wasm_f32x4_extract_lane(sum_m, 1) +
-              wasm_f32x4_extract_lane(sum_m, 2) + wasm_f32x4_extract_lane(sum_m, 3);
+  to_query = total(sum_q);
+  to_mirror = total(sum_m);
 #else
   to_query = 0;
   to_mirror = 0;
 #endif
   for (; d < dim; ++d) {
+    if (d > 0 && d % kBlock == 0 && to_query >= worst && (!mirrored || to_mirror >= worst)) {
+      to_query = to_mirror = worst;
+      return;
+    }
     const float value = static_cast<float>(row[d]);
     const float dq = value - query[d];
     to_query += weights[d] * dq * dq;
@@ -107,8 +122,8 @@ std::vector<PoseMatch> search(const T* candidates, std::size_t count, int dim, c
   TopK best(k);
   for (std::size_t i = 0; i < count; ++i) {
     float to_query = 0, to_mirror = 0;
-    row_distances(candidates + i * static_cast<std::size_t>(dim), dim, query, mirrored, weights, to_query,
-                  to_mirror);
+    row_distances(candidates + i * static_cast<std::size_t>(dim), dim, query, mirrored, weights, best.worst(),
+                  to_query, to_mirror);
     if (mirrored && to_mirror < to_query)
       best.offer(to_mirror, static_cast<int>(i), true);
     else
