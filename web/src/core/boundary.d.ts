@@ -337,6 +337,19 @@ export interface CoreDefaults {
   sweep: { primes: Float64Array; heights: Float64Array; heightsAtBasePrime: Float64Array; toleranceS: number };
 }
 
+/** searchPoses' options (core/archive/search_poses.h; absent: the defaults). */
+export interface SearchPosesOptions {
+  k?: number;                                  // 1..10000, default 10
+  mirror?: boolean;                            // also match the query's mirror image
+  body?: 'whole' | 'upper' | 'lower';
+  descriptor?: 'positions' | 'relational';     // what is compared (default positions, measured better)
+}
+
+/** The k nearest descriptors, in increasing distance (body heights); index into the descriptors. */
+export interface SearchPosesResult {
+  results: { index: number; distance: number; mirrored: boolean }[];
+}
+
 /** The wasm module's functions (wasm/bindings/), as docs/architecture.md lists them. */
 export interface CoreModule {
   version(): string;
@@ -357,6 +370,10 @@ export interface CoreModule {
   lowDimRebuild(args: LowDimRebuildArgs): Outcome<LowDimRebuildResult>;
   lowDimRelease(handle: number): Outcome<Record<string, never>>;
   recognizeStyle(args: RecognizeStyleArgs): Outcome<RecognizeStyleResult>;
+  // descriptors: count × 96 values (Float32Array body heights, or the archive's Int16Array blob values);
+  // the core keeps the last array it was given, so the same unchanged array is searched without a copy.
+  searchPoses(descriptors: Float32Array | Int16Array, count: number, query: Float32Array | Int16Array,
+              options: SearchPosesOptions): Outcome<SearchPosesResult>;
   writeTrc(positions: Float32Array, fps: number): Outcome<WriteTrcResult>;
   scoreBeats(referenceTimes: Float64Array, estimatedTimes: Float64Array): Outcome<BeatScoresResult>;
   scoreTempo(estimatedBpm: number, referenceBpm: number): Outcome<{ acc1: boolean; acc2: boolean }>;
@@ -385,6 +402,12 @@ export interface CoreCalls {
     result: SweepThresholdsResult;
   };
   recognizeStyle: { args: RecognizeStyleArgs; result: RecognizeStyleResult };
+  // descriptors: sent once (transferred); later searches leave it out and the worker searches the last ones.
+  searchPoses: {
+    args: { descriptors?: Float32Array | Int16Array; count: number; query: Float32Array | Int16Array;
+            options?: SearchPosesOptions };
+    result: SearchPosesResult;
+  };
   writeTrc: { args: { positions: Float32Array; fps: number }; result: WriteTrcResult };
   lowDim: { args: LowDimArgs; result: LowDimResult };
   lowDimModel: { args: LowDimModelArgs; result: LowDimModelResult };

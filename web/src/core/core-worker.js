@@ -30,6 +30,9 @@ function transferables(value, found = new Set()) {
  * @type {{[T in keyof CoreCalls]: (core: CoreModule, args: CoreCalls[T]['args']) =>
  *   import('./boundary').Outcome<CoreCalls[T]['result']>}}
  */
+/** The archive's descriptors the last searchPoses message brought (later ones search them again). */
+let archiveDescriptors = /** @type {Float32Array | Int16Array | null} */ (null);
+
 const stages = {
   [CoreMessage.SYNTHESIZE_DEMO]: (core, { options }) => core.synthesizeDemo(options ?? {}),
   [CoreMessage.READ_TAKE]: (core, { bytes, fileName, companion, mapping }) =>
@@ -44,6 +47,13 @@ const stages = {
   [CoreMessage.SWEEP_THRESHOLDS]: (core, { positions, fps, beatTimes, referenceTimes, options }) =>
     core.sweepThresholds(positions, fps, beatTimes, referenceTimes, options ?? {}),
   [CoreMessage.STYLE_RECOGNIZE]: (core, args) => core.recognizeStyle(args),
+  [CoreMessage.SEARCH_POSES]: (core, { descriptors, count, query, options }) => {
+    if (descriptors) archiveDescriptors = descriptors;
+    if (!archiveDescriptors) {
+      return { ok: false, error: { code: 'invalid_argument', message: 'searchPoses: no descriptors were sent yet' } };
+    }
+    return core.searchPoses(archiveDescriptors, count, query, options ?? {});
+  },
   [CoreMessage.WRITE_TRC]: (core, { positions, fps }) => core.writeTrc(positions, fps),
   [CoreMessage.LOW_DIM]: (core, args) => core.lowDim(args),
   [CoreMessage.LOW_DIM_MODEL]: (core, args) => core.lowDimModel(args),

@@ -9,6 +9,7 @@ export const CoreMessage = Object.freeze(/** @type {const} @satisfies {Record<st
   EXTRACT_KEYPOSES: 'extractKeyposes',
   SWEEP_THRESHOLDS: 'sweepThresholds',
   STYLE_RECOGNIZE: 'recognizeStyle',
+  SEARCH_POSES: 'searchPoses',
   WRITE_TRC: 'writeTrc',
   LOW_DIM: 'lowDim',
   LOW_DIM_MODEL: 'lowDimModel',
