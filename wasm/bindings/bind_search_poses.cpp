@@ -27,7 +27,7 @@ struct DescriptorStore {
   bool int16 = false;
   std::vector<std::int16_t> blobs;  // Int16Array input
   std::vector<float> positions;     // Float32Array input
-  std::vector<float> relational;  // made on the first relational search
+  std::vector<float> relational;    // made on the first relational search
 };
 
 DescriptorStore& store() {
