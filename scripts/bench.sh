@@ -6,6 +6,8 @@
 #            the whole pipeline on a 3-minute real take with its music and the Eigen motion view's model of the
 #            demo (tests/bench/bench-pipeline-browser.mjs)
 #   (with browser) memory: the wasm heap's peak reading a 30-minute take, against its decoded size (tests/bench/bench-memory.mjs)
+#   (with browser) search: one pose query over 1,000,000 descriptors in the wasm core vs a JavaScript loop in node
+#          (tests/bench/bench-search-poses.mjs)
 #   index: `keypose index` over 1,000 synthetic one-minute takes on 1 job and every core, shards merged, bytes per
 #          keypose (tests/bench/bench-index.sh; the archive is written once into build/bench/)
 # Usage: scripts/bench.sh [native|browser|index|all]   (default all)
@@ -28,6 +30,7 @@ if [ "$what" = browser ] || [ "$what" = all ]; then
   node tests/bench/bench-beats-browser.mjs
   node tests/bench/bench-pipeline-browser.mjs
   node tests/bench/bench-memory.mjs
+  node tests/bench/bench-search-poses.mjs
 fi
 
 if [ "$what" = index ] || [ "$what" = all ]; then
