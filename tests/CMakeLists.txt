@@ -87,4 +87,17 @@ if(TARGET keypose)
                      ${CMAKE_CURRENT_BINARY_DIR}/index-tests)
     set_tests_properties(Cli.Index${index_claim} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
   endforeach()
+  # Help is asked for, not a usage error: the command list (or a command's options) on stdout, exit 0. stderr is
+  # dropped, so the text must be on stdout.
+  add_test(NAME Cli.HelpFlagsAndHelpCommandPrintTheCommandListAndExitZero
+           COMMAND sh -c "for a in --help -h help; do \"$<TARGET_FILE:keypose>\" $a 2>/dev/null; echo exit=$?; done")
+  set_tests_properties(Cli.HelpFlagsAndHelpCommandPrintTheCommandListAndExitZero PROPERTIES
+                       PASS_REGULAR_EXPRESSION
+                       "usage: keypose COMMAND.*keypose convert IN.*exit=0.*usage: keypose COMMAND.*exit=0.*usage: keypose COMMAND.*exit=0"
+                       FAIL_REGULAR_EXPRESSION "unknown command;exit=[1-9]")
+  add_test(NAME Cli.CommandHelpAndHelpCommandPrintItsOptionsAndExitZero
+           COMMAND sh -c "for a in 'convert --help' 'help convert'; do \"$<TARGET_FILE:keypose>\" $a 2>/dev/null; echo exit=$?; done")
+  set_tests_properties(Cli.CommandHelpAndHelpCommandPrintItsOptionsAndExitZero PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--sigma.*exit=0.*--sigma.*exit=0"
+                       FAIL_REGULAR_EXPRESSION "unknown command;exit=[1-9]")
 endif()
