@@ -151,6 +151,38 @@ TEST(RigsOpen, EveryMotionFileOfTheDataOpensWithThirtyMarkersOrAStatedPartialMap
   EXPECT_EQ(opened, files);
 }
 
+// The CMU salsa couple (cmu-amc 60 lead, 61 follow, one take) and the modern dancer (05) from their ASF
+// skeletons: human heights from the proportions (ASF `:units length 0.45`, 1/0.45 inch a unit). Their bones
+// say the same by the usual ratios (femur and tibia about 0.245 of the height): 60 about 1.68 m, 61 about
+// 1.53 m. Pinned as measured: 1.64, 1.50 and 1.65 m. The 1.31 m reported for "the CMU salsa" (issue 26) is
+// another file: rigs/bvh_daz_cmu_60_10_salsa.bvh, subject 60's take 10 retargeted onto a DAZ figure and
+// scaled by its publisher to a 1.3 m figure in metres (thigh 0.29 m, shin 0.35 m; forehead 1.20 m above the
+// floor at the 90th percentile), pinned here as the file gives it.
+TEST(RigsOpen, CmuSalsaCoupleAndModernDancerStandAtHumanHeightTheDazSalsaBvhAtItsFiguresPin) {
+  KEYPOSE_REQUIRE_FILE(lead, "cmu-amc/60_12.amc");
+  KEYPOSE_REQUIRE_FILE(follow, "cmu-amc/61_12.amc");
+  KEYPOSE_REQUIRE_FILE(modern, "cmu-amc/05_02.amc");
+  KEYPOSE_REQUIRE_FILE(daz, "rigs/bvh_daz_cmu_60_10_salsa.bvh");
+  struct Pin {
+    std::string path;
+    double height_m;
+    bool human;  // from the subject's own skeleton
+  };
+  const Pin pins[] = {{lead, 1.64, true}, {follow, 1.50, true}, {modern, 1.65, true}, {daz, 1.31, false}};
+  for (const Pin& pin : pins) {
+    const Opened o = open(pin.path);
+    ASSERT_TRUE(o.ok) << pin.path << ": " << o.message;
+    const BodyMapping& m = o.motion.mapping;
+    std::printf("%-32s %-30s %.3f m tall (scale %.3f: %s)\n", fs::path(pin.path).filename().string().c_str(),
+                m.rig.c_str(), m.height_m, m.scale, m.scale_basis.c_str());
+    if (pin.human) {
+      EXPECT_GE(m.height_m, 1.45) << pin.path;
+      EXPECT_LE(m.height_m, 1.95) << pin.path;
+    }
+    EXPECT_NEAR(m.height_m, pin.height_m, 0.01) << pin.path;
+  }
+}
+
 // The mapper's cost (recognising the rig, standing it upright at human size) against reading the file, on the
 // Mixamo BVH repeated to three minutes.
 TEST(RigsOpen, TheMapperAddsAtMostFivePercentToReadingAThreeMinuteTakePin) {
