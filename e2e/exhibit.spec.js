@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { c3dFile } from './support/c3d-fixture.js';
+import { danceWithMelodyFiles } from './support/fixtures.js';
 import { englishLeft } from './support/english-left.js';
 
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -254,6 +255,37 @@ test.describe('exhibit with the owner\'s takes', () => {
     await page.reload();
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
     expect(await page.evaluate(() => window.keyposeStudio.state.takes.every((t) => t.source === 'demo'))).toBe(true);
+    expect(errors).toEqual([]);
+  });
+});
+
+test.describe("exhibit with a dance that does not repeat", () => {
+  test.use({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+
+  test("the owner's dance-with-melody take that does not repeat plays in the mini study, from its excerpt, with no banner", async ({ page }) => {
+    test.setTimeout(180_000);
+    const files = danceWithMelodyFiles(test, 'DANCE_C_2');
+    const errors = await openExhibit(page, 'exhibit=1&idle=120');
+    await page.locator('.exhibit-owner-button').tap();
+    for (const key of ['0', '0', '0', '0']) await page.locator(`.pin-key[data-key="${key}"]`).tap();
+    await page.locator('input[name="exhibit-takes"]').setInputFiles(files);
+    await expect(page.locator('.exhibit-owner-note')).toHaveText('The exhibit now opens the chosen files (3).', { timeout: 60_000 });
+    await page.locator('.exhibit-owner-close').tap();
+    await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
+    await page.locator('.exhibit-natural').tap();
+    const study = page.locator('.exhibit-study');
+    await expect(study).toHaveAttribute('data-state', 'asking', { timeout: 90_000 });
+    // The two dancers move: the stage's pixels change between two moments.
+    const box = study.locator('canvas').first();
+    const before = await box.screenshot();
+    await page.waitForTimeout(400);
+    expect((await box.screenshot()).equals(before)).toBe(false);
+    // The rebuild is the core's excerpt (the dance does not repeat), and nothing technical is shown to the visitor.
+    const cycle = await page.evaluate(() => window.keyposeStudio.session.allRebuilt.then(({ result }) => result.takes[0].cycle.source));
+    expect(cycle).toBe('excerpt');
+    await expect(page.locator('#status .message.error')).toHaveCount(0);
+    await page.locator('.exhibit-choose-left').tap();
+    await expect(study).toHaveAttribute('data-state', 'answered');
     expect(errors).toEqual([]);
   });
 });

@@ -142,14 +142,12 @@ test('the Learn path on a real dance with its music cites that take, and says wh
   expect(n.performers).toBe(1);
   await panel(page).locator('.learn-next').click();
   expect(await step(page)).toBe('eigen');
-  // Either its rebuild (numbers from the view) or, when no cycle repeats, what to mark.
-  await expect(page.locator('#lowdim-view')).toHaveAttribute('data-state', /ready|error/, { timeout: 90_000 });
+  // Its rebuild (numbers from the view); a waltz that does not repeat is rebuilt from its excerpt, said first.
+  await expect(page.locator('#lowdim-view')).toHaveAttribute('data-state', 'ready', { timeout: 90_000 });
   const live = panel(page).locator('.learn-live');
-  if (await page.locator('#lowdim-view').getAttribute('data-state') === 'ready') {
-    await expect(live).toContainText(/^With 3 dimensions, [\d.]+ % of the variety of poses is kept/);
-  } else {
-    await expect(live).toContainText('found no repeating cycle');
-    await expect(page.locator('#lowdim-view .lowdim-cycle-start')).toHaveAttribute('data-learn-target', 'true');
+  await expect(live).toContainText(/With 3 dimensions, [\d.]+ % of the variety of poses is kept/);
+  if (await page.locator('#lowdim-view').getAttribute('data-cycle') === 'excerpt') {
+    await expect(live).toContainText(/^This dance does not repeat, so its first 5 keyposes stand for it/);
   }
   await page.screenshot({ path: path.join(shots, 'learn-real-take.png') });
   await panel(page).locator('.learn-next').click();

@@ -129,7 +129,7 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
 
   // The worker restarts and loses the kept model: another performer is computed afresh, not refused.
   const before = await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model);
-  await page.evaluate(() => window.keyposeStudio.core.restart('the analysis worker stopped: test crash'));
+  await page.evaluate(() => window.keyposeStudio.session.restartWorker('the analysis worker stopped: test crash'));
   await view.locator('select[name="lowdim-performer"]').selectOption({ index: 6 });
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.lowdim.snapshot().performer), { timeout: 60_000 })
     .toBe(await page.evaluate(() => window.keyposeStudio.state.takes[6].id));
@@ -175,7 +175,7 @@ test('a cycle marked at the playhead replaces the one found, and Auto brings the
   await expect(view.locator('.lowdim-status')).toContainText('cycle (found)', { timeout: 60_000 });
 });
 
-test('a take whose keyposes do not repeat gets no made-up cycle: the view asks for one to be marked', async ({ page }) => {
+test('a dance-with-melody take that does not repeat shows its excerpt of the first keyposes, said in words; a marked cycle replaces it', async ({ page }) => {
   test.setTimeout(180_000);
   const files = danceWithMelodyFiles(test, 'DANCE_C_2');
   await openApp(page);
@@ -183,9 +183,19 @@ test('a take whose keyposes do not repeat gets no made-up cycle: the view asks f
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
   await page.getByRole('button', { name: 'Eigen motion' }).click();
   const view = page.locator('#lowdim-view');
-  await expect(view).toHaveAttribute('data-state', 'error', { timeout: 60_000 });
-  await expect(view.locator('.lowdim-status')).toContainText('do not repeat');
+  await expect(view).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
+  await expect(view).toHaveAttribute('data-cycle', 'excerpt');
+  await expect(view.locator('.lowdim-status')).toContainText('this dance does not repeat, so its first 5 keyposes are used');
   await expect(view.locator('.lowdim-status')).toContainText('Start here / End here');
+  // The excerpt runs from the first keypose to the fifth (the core's keypose_excerpt), and its rebuild is drawn.
+  const { snap, frames } = await page.evaluate(() => ({
+    snap: window.keyposeStudio.lowdim.snapshot(),
+    frames: [...new Set(window.keyposeStudio.state.selectedKeyposes.keyposes.map((k) => k.frame))].sort((a, b) => a - b),
+  }));
+  expect(snap.cycle).toMatchObject({ source: 'excerpt', start: frames[0], end: frames[4] });
+  expect(snap.figureRows.keypose).toBeGreaterThan(0);
+  // No error banner over the view: the status line says it all.
+  await expect(page.locator('#status .message.error')).toHaveCount(0);
   // Marking a cycle by hand works: 4 s from the playhead at 2 s.
   await page.evaluate(() => window.keyposeStudio.player.seek(2));
   await view.locator('.lowdim-cycle-start').click();

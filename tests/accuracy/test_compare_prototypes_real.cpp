@@ -439,9 +439,11 @@ TEST(ComparePrototypesReal, DanceWithMelodyRumbaFigure) {
   EXPECT_GT(keypose_gain(c.posture[1], 3), 0);  // and approach 2 at K' = 3 (not at K' >= 4)
 }
 
-// Whole dance-with-melody sequences do not repeat: find_cycle refuses them (and asks for a marked cycle), as
-// compare_prototypes and `keypose lowdim` without --range then do. Printed: the score each would have had.
-TEST(ComparePrototypesReal, DanceWithMelodyWholeSequencesAreRefusedAsCycles) {
+// Whole dance-with-melody sequences do not repeat: find_cycle refuses them (and asks for a marked cycle);
+// compare_prototypes then takes each one's keypose excerpt (the one rule,
+// LowDimOptions::excerpt_without_cycle), and refuses only when that rule is switched off. Printed: the score
+// each would have had.
+TEST(ComparePrototypesReal, DanceWithMelodyWholeSequencesAreRefusedAsCyclesAndGetTheExcerpt) {
   KEYPOSE_REQUIRE_FILE(skeletons, "dance-with-melody/DANCE_C_2/skeletons.json");
   KEYPOSE_REQUIRE_FILE(choreography, "choreonet/choreography/C.json");
   for (char type : {'C', 'R'}) {
@@ -462,8 +464,16 @@ TEST(ComparePrototypesReal, DanceWithMelodyWholeSequencesAreRefusedAsCycles) {
       EXPECT_GT(scored->score, CycleOptions{}.max_score) << t.name;
     }
     auto c = compare(takes, PrototypeApproach::kJoint);
-    ASSERT_FALSE(c.ok());
-    EXPECT_NE(c.error().message.find("do not repeat"), std::string::npos) << c.error().message;
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    for (size_t i = 0; i < takes.size(); ++i) {
+      EXPECT_EQ(c->takes[i].cycle_source, CycleSource::kExcerpt) << takes[i].name;
+      EXPECT_EQ(c->takes[i].cycle.start_frame, takes[i].keypose_frames.front()) << takes[i].name;
+    }
+    LowDimOptions refuse;
+    refuse.excerpt_without_cycle = 0;
+    auto refused = compare_prototypes(takes, refuse);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("do not repeat"), std::string::npos) << refused.error().message;
   }
 }
 

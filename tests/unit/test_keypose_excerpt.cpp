@@ -37,5 +37,28 @@ TEST(KeyposeExcerpt, PrepareComparisonTakesTheExcerptInsteadOfSearchingForACycle
   EXPECT_EQ(prepared->takes[0].cycle_period, 0);  // not find_cycle's
 }
 
+// The one rule for a take that does not repeat: without a marked cycle or an asked excerpt, find_cycle's
+// refusal turns into the excerpt of LowDimOptions::excerpt_without_cycle keyposes, said in cycle_source;
+// switched off (0), the refusal stands.
+TEST(KeyposeExcerpt, ATakeThatDoesNotRepeatGetsTheExcerptUnlessTheRuleIsSwitchedOff) {
+  LowDimTake take;
+  take.positions = MatrixRX::Zero(300, 99);
+  for (int f = 0; f < 300; ++f)
+    for (int c = 0; c < 99; ++c) take.positions(f, c) = 0.01 * ((c % 3 == 2) ? 10 : 1) + 0.001 * f * (c % 7);
+  take.keypose_frames = {12, 40, 75, 110, 160, 200, 260};
+  ASSERT_FALSE(find_cycle(take.positions, take.keypose_frames).ok());  // the premise: no repeat
+  LowDimOptions options;
+  options.excerpt_without_cycle = 3;
+  auto prepared = prepare_comparison({take, take}, options);
+  ASSERT_TRUE(prepared) << prepared.error().message;
+  EXPECT_EQ(prepared->takes[0].cycle_source, CycleSource::kExcerpt);
+  EXPECT_EQ(prepared->takes[0].cycle.start_frame, 12);
+  EXPECT_EQ(prepared->takes[0].cycle.end_frame, 75);
+  options.excerpt_without_cycle = 0;
+  auto refused = prepare_comparison({take, take}, options);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().code, ErrorCode::kNotEnoughData);
+}
+
 }  // namespace
 }  // namespace keypose

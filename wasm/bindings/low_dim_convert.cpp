@@ -171,6 +171,9 @@ val take_summary(const TakeComparison& t, double fps) {
   cycle.set("end", t.cycle.end_frame);
   cycle.set("period", t.cycle_period);
   cycle.set("score", t.cycle_score);
+  cycle.set("source", std::string(t.cycle_source == CycleSource::kMarked  ? "marked"
+                                  : t.cycle_source == CycleSource::kFound ? "found"
+                                                                          : "excerpt"));
   val out = val::object();
   out.set("name", t.name);
   out.set("cycle", cycle);

@@ -19,6 +19,7 @@ export const StateEvent = Object.freeze({
   CYCLES: 'cycles',         // a dance cycle marked by the user changed
   TAKE_NAMES: 'takeNames',  // a take was renamed
   COUNTS: 'counts',         // the meter or the bar/count of the beats changed
+  EIGEN: 'eigen',           // the session's eigen analysis (session/eigen-analysis.js) changed status, model or shown take
 });
 
 /**

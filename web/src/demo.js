@@ -1,20 +1,20 @@
 // The built-in demo: a dance synthesised by the core itself (performers, music, beat grid, ground truth).
 import { bufferFromSamples } from './audio/decode-audio.js';
 import { StateEvent } from './app-state.js';
-import { CoreMessage } from './core/messages.js';
 import { takeFromCore } from './take-from-core.js';
 import { errorMessage } from './ui/error-message.js';
 import { message, messageText } from './ui/message-text.js';
 
 /**
- * @param {{state: import('./app-state.js').AppState, core: import('./core/core-client.js').CoreClient, player: any,
+ * @param {{session: import('./session/analysis-session.js').AnalysisSession, player: any,
  *   analyseMusic: (samples: Float32Array, sampleRate: number, name: any) => Promise<void>}} context
  * @param {import('./core/boundary').SynthesizeDemoOptions} [options]
  */
-export async function loadDemo({ state, core, player, analyseMusic }, options = {}) {
+export async function loadDemo({ session, player, analyseMusic }, options = {}) {
+  const { state } = session;
   state.setBusy({ label: message('studio:demoBusy') });
   try {
-    const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options });
+    const demo = await session.synthesizeDemo(options);
     player.pause();
     const truth = JSON.parse(demo.truthJson);
     const takes = demo.performers.map((p, i) => {

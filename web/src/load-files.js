@@ -3,7 +3,6 @@
 import { decodeAudio, mixToMono } from './audio/decode-audio.js';
 import { bodyModel } from './body-model.js';
 import { ErrorCode } from './core/error-codes.js';
-import { CoreMessage } from './core/messages.js';
 import { t } from './i18n/i18n.js';
 import { loadMapping, mappingDocument, rigSignature, saveMapping } from './io/mapping-store.js';
 import { readSkinnedAnimation, SKINNED } from './io/read-skinned-animation.js';
@@ -68,14 +67,14 @@ export function asfFor(amcName, asfFiles) {
 
 export class FileLoader {
   /**
-   * @param {{state: import('./app-state.js').AppState, core: import('./core/core-client.js').CoreClient, player: any,
+   * @param {{session: import('./session/analysis-session.js').AnalysisSession, player: {setMusic: (buffer: AudioBuffer | null) => void},
    *   analyseMusic: (samples: Float32Array, sampleRate: number, name: string, startS?: number) => Promise<void>,
    *   openVideo?: (file: File) => Promise<void>}} context
    */
-  constructor({ state, core, player, analyseMusic, openVideo }) {
-    this.state = state;
+  constructor({ session, player, analyseMusic, openVideo }) {
+    this.session = session;
+    this.state = session.state;
     this.openVideo = openVideo;
-    this.core = core;
     this.player = player;
     this.analyseMusic = analyseMusic;
   }
@@ -128,8 +127,7 @@ export class FileLoader {
       }
       const signature = file.signature;
       const remembered = mapping ?? (signature ? loadMapping(signature) : null);
-      const transfer = [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])];
-      const result = await this.core.call(CoreMessage.READ_TAKE, { bytes, fileName: coreName, companion, mapping: remembered ?? undefined }, { transfer });
+      const result = await this.session.readTake({ bytes, fileName: coreName, companion, mapping: remembered ?? undefined });
       // The app's take: the core's facts plus what the page keeps beside them (mapping, file, music, video).
       const take = /** @type {any} */ ({ ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra });
       take.mapping = result.take.mapping;
@@ -202,11 +200,7 @@ export class FileLoader {
   /** Beats for a take without music, from its own motion (labelled so), with the lane showing its energy. */
   async beatsFromMotion(take) {
     try {
-      const positions = take.positions.slice();
-      const result = await this.core.call(CoreMessage.BEATS_FROM_MOTION, { positions, fps: take.fps }, { transfer: [positions.buffer] });
-      take.ownBeats = { ...result.beats, source: 'motion' };
-      take.ownMeter = result.meter;
-      take.motionCurve = { values: result.curve.values, rate: result.curve.rate, label: 'studio:timeline.motionEnergy' };
+      await this.session.beatsFromMotion(take);
     } catch (error) {
       take.ownBeats = null;
       this.state.report('warning', message('studio:noMotionBeats', { take: take.name, error: errorMessage(error) }));

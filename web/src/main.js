@@ -1,15 +1,12 @@
-// Composition root: creates the state, the core client, the views and the controls, and wires them together.
-import { keepKeyposesCurrent } from './analyse-keyposes.js';
-import { AppState, StateEvent } from './app-state.js';
+// Composition root: creates the analysis session (the state and the only caller of the core worker), the views
+// and the controls, and wires them together.
+import { StateEvent } from './app-state.js';
 import { Metronome } from './audio/metronome.js';
 import { PlaybackClock } from './audio/playback-clock.js';
 import { Player } from './audio/player.js';
 import { BeatCounter } from './beats/beat-counter.js';
 import { BeatEditKeeper } from './beats/keep-beat-edits.js';
 import { TapAlong } from './beats/tap-along.js';
-import { CoreClient } from './core/core-client.js';
-import { ErrorCode } from './core/error-codes.js';
-import { CoreMessage } from './core/messages.js';
 import { loadDemo, translateDemoNames } from './demo.js';
 import { download, safeFileName } from './export/download.js';
 import { mountExhibit } from './exhibit/exhibit-mode.js';
@@ -21,6 +18,7 @@ import { onLanguageChanged, translateElements } from './i18n/i18n.js';
 import { mountLanguageSwitch } from './i18n/language-switch.js';
 import { mountLearn } from './learn/learn-mode.js';
 import { mountLowDimView } from './lowdim/lowdim-view.js';
+import { AnalysisSession } from './session/analysis-session.js';
 import { mountStyleView } from './style/style-view.js';
 import { persistKeyposeOptions } from './settings-store.js';
 import { mountBeatControls } from './ui/beat-controls.js';
@@ -50,15 +48,13 @@ mountLanguageSwitch($('language-select'));
 
 const exhibitSettings = loadExhibitSettings();
 const exhibit = exhibitFromUrl(new URLSearchParams(location.search), exhibitSettings);
-const state = new AppState();
-const core = new CoreClient(() => new Worker(new URL('./core/core-worker.js', import.meta.url), { type: 'module' }));
-core.onRestart = (reason, code) => state.report('warning', code === ErrorCode.ABORTED
-  ? message('studio:analysisStopped') : message('studio:workerRestarted', { detail: reason }));
+const session = new AnalysisSession();
+const { state } = session;
 const clock = new PlaybackClock();
 const player = new Player(state, clock);
 if (!exhibit.on) persistKeyposeOptions(state);  // an exhibit keeps no visitor's settings: it starts from the owner's
 const beatKeeper = new BeatEditKeeper(state);
-const beatCounter = new BeatCounter(state, core);
+const beatCounter = new BeatCounter(session);
 const metronome = new Metronome(state, clock);
 
 const stage = new StageView($('stage'), state);
@@ -69,11 +65,11 @@ const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: 
 mountTakeList($('take-list'), state, { onEditMapping: (take) => loader.editMapping(take) });
 mountMusicInfo($('music-info'), $('beat-info'), state);
 mountStatusArea($('status'), state);
-mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => core.abort() });
+mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => session.abort() });
 mountTransport({ playButton: $('play-button'), timeDisplay: $('time-display'), speedSelect: $('speed-select') }, state, player);
 mountBeatControls($('beat-controls'), state, { metronome, tapAlong: new TapAlong(state, beatKeeper), keeper: beatKeeper });
 mountMeterControls($('meter-controls'), state, { counter: beatCounter });
-mountSweepPanel($('sweep-panel'), state, core);
+mountSweepPanel($('sweep-panel'), session);
 
 // Exports of the selected performer's keyposes (counted as the timeline counts them), and the sheet of the
 // performer compared with, side by side.
@@ -123,8 +119,7 @@ state.on(StateEvent.SELECTION, showCurve);
 async function analyseMusic(samples, sampleRate, name) {
   state.setBusy({ label: message('studio:trackingBeats', { name }) });
   try {
-    const copy = samples.slice();  // the state keeps its samples; the copy moves to the worker
-    const { beats, onset, meter } = await core.call(CoreMessage.TRACK_BEATS, { samples: copy, sampleRate }, { transfer: [copy.buffer] });
+    const { beats, onset, meter } = await session.trackBeats(samples, sampleRate);
     state.musicMeter = meter;  // before the grid, so that its counts use it
     beatKeeper.tracked(beats);
     musicCurve = { values: onset.values, rate: onset.rate, start: onset.start, label: 'studio:timeline.onset' };
@@ -136,21 +131,20 @@ async function analyseMusic(samples, sampleRate, name) {
   }
 }
 
-keepKeyposesCurrent(state, core);
 onLanguageChanged(() => translateDemoNames(state));
 
 let videoOpener = null;
-const loader = new FileLoader({ state, core, player, analyseMusic, openVideo: (file) => videoOpener.open(file) });
+const loader = new FileLoader({ session, player, analyseMusic, openVideo: (file) => videoOpener.open(file) });
 videoOpener = new VideoOpener({ state, loader, onStills: () => strip.render() });
 mountVideoPanel($('video-panel'), state, videoOpener);
 mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => loader.open(files));
-$('demo-button').addEventListener('click', () => loadDemo({ state, core, player, analyseMusic }));
+$('demo-button').addEventListener('click', () => loadDemo({ session, player, analyseMusic }));
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
 // messageText: a status message ({key, values}) as the text shown, in the page's language.
-window.keyposeStudio = { state, player, stage, timeline, strip, metronome, core, video: videoOpener, counter: beatCounter, messageText };
-window.keyposeStudio.style = mountStyleView($('style-view'), { state, core, player });
-const lowdim = mountLowDimView($('lowdim-view'), { state, core });  window.keyposeStudio.lowdim = lowdim;
+window.keyposeStudio = { session, state, player, stage, timeline, strip, metronome, video: videoOpener, counter: beatCounter, messageText };
+window.keyposeStudio.style = mountStyleView($('style-view'), { session, player });
+const lowdim = mountLowDimView($('lowdim-view'), { session });  window.keyposeStudio.lowdim = lowdim;
 const viewTabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
   studio: { elements: [$('stage').parentElement] },
   lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
@@ -160,10 +154,10 @@ const viewTabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]
 window.keyposeStudio.learn = mountLearn($('learn-button'), { state, player, lowdim, style: window.keyposeStudio.style, showView: viewTabs.show });
 
 if (exhibit.on) {
-  window.keyposeStudio.exhibit = mountExhibit({ state, core, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds,
-    openFiles: (files) => { state.setTakes([]); loader.clearDemo(); return loader.open(files); }, openDemo: () => loadDemo({ state, core, player, analyseMusic }) });
+  window.keyposeStudio.exhibit = mountExhibit({ session, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds,
+    openFiles: (files) => { state.setTakes([]); loader.clearDemo(); return loader.open(files); }, openDemo: () => loadDemo({ session, player, analyseMusic }) });
 }
 
-(window.keyposeStudio.exhibit?.openStart() ?? loadDemo({ state, core, player, analyseMusic })).then(() => {
+(window.keyposeStudio.exhibit?.openStart() ?? loadDemo({ session, player, analyseMusic })).then(() => {
   document.body.dataset.ready = 'true';
 });

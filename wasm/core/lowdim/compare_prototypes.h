@@ -25,6 +25,10 @@ struct LowDimTake {
   int excerpt_keyposes = 0;         // > 0 without a cycle: keypose_excerpt of this many keyposes instead
 };
 
+// Where a take's cycle came from: marked by the user, found by find_cycle, or (the take does not repeat, or
+// was asked for one) the keypose_excerpt that stands for it.
+enum class CycleSource { kMarked, kFound, kExcerpt };
+
 struct LowDimOptions {
   PrototypeApproach approach = PrototypeApproach::kJoint;
   int max_dims = 6;     // K' = 1..max_dims (clipped to what both prototypes offer)
@@ -34,6 +38,10 @@ struct LowDimOptions {
   double uniform_phase = 0.5;
   NormalizeOptions normalize;  // applied to each cycle as one segment
   CycleOptions cycle;
+  // The one rule for a take whose keyposes do not repeat (find_cycle refuses it): its keypose_excerpt of this
+  // many keyposes stands for it, in the Eigen motion view, Learn, the exhibit and the study alike (a trial
+  // should stay short: the demo's cycles have 8 keyposes). 0: refuse, as find_cycle does.
+  int excerpt_without_cycle = 5;
 };
 
 struct DimsErrors {  // one take rebuilt with K' components
@@ -48,6 +56,7 @@ struct TakeComparison {
   CycleRange cycle;
   int cycle_period = 0;  // keyposes per cycle as find_cycle found it (0 for a user-marked cycle)
   double cycle_score = 0;
+  CycleSource cycle_source = CycleSource::kFound;
   std::vector<int> keypose_frames;  // the cycle's keyposes (take frames)
   std::vector<int> uniform_frames;  // as many uniformly spaced frames
   MatrixRX normalized;              // the cycle normalised: cycle.frame_count() by 3·33

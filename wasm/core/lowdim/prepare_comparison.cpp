@@ -33,8 +33,10 @@ Result<TakeComparison> prepare_take(const LowDimTake& take, const LowDimOptions&
   if (take.positions.cols() != 3 * kBodyMarkerCount)
     return make_error(ErrorCode::kInvalidArgument,
                       "positions are " + std::to_string(take.positions.cols()) + " wide, expected 3·33");
+  const int frame_count = static_cast<int>(take.positions.rows());
   if (take.cycle) {
     out.cycle = *take.cycle;
+    out.cycle_source = CycleSource::kMarked;
     if (out.cycle.start_frame < 0 || out.cycle.end_frame > take.positions.rows() ||
         out.cycle.frame_count() < 2)
       return make_error(ErrorCode::kInvalidArgument, "cycle " + std::to_string(out.cycle.start_frame) + ".." +
@@ -42,18 +44,24 @@ Result<TakeComparison> prepare_take(const LowDimTake& take, const LowDimOptions&
                                                          " is not within the take's " +
                                                          std::to_string(take.positions.rows()) + " frames");
   } else if (take.excerpt_keyposes > 0) {
-    out.cycle =
-        keypose_excerpt(take.keypose_frames, static_cast<int>(take.positions.rows()), take.excerpt_keyposes);
+    out.cycle = keypose_excerpt(take.keypose_frames, frame_count, take.excerpt_keyposes);
+    out.cycle_source = CycleSource::kExcerpt;
   } else {
     auto cycles = find_cycle(take.positions, take.keypose_frames, options.cycle);
-    if (!cycles) return cycles.error();
-    if (options.cycle_index < 0 || options.cycle_index >= static_cast<int>(cycles->cycles.size()))
-      return make_error(ErrorCode::kNotEnoughData, "cycle " + std::to_string(options.cycle_index) +
-                                                       " asked, " + std::to_string(cycles->cycles.size()) +
-                                                       " complete cycles found");
-    out.cycle = cycles->cycles[options.cycle_index];
-    out.cycle_period = cycles->period;
-    out.cycle_score = cycles->score;
+    // No repeat (or too few keyposes to see one): the excerpt stands for the take, said in its cycle_source.
+    if (!cycles && cycles.error().code == ErrorCode::kNotEnoughData && options.excerpt_without_cycle > 0) {
+      out.cycle = keypose_excerpt(take.keypose_frames, frame_count, options.excerpt_without_cycle);
+      out.cycle_source = CycleSource::kExcerpt;
+    } else {
+      if (!cycles) return cycles.error();
+      if (options.cycle_index < 0 || options.cycle_index >= static_cast<int>(cycles->cycles.size()))
+        return make_error(ErrorCode::kNotEnoughData, "cycle " + std::to_string(options.cycle_index) +
+                                                         " asked, " + std::to_string(cycles->cycles.size()) +
+                                                         " complete cycles found");
+      out.cycle = cycles->cycles[options.cycle_index];
+      out.cycle_period = cycles->period;
+      out.cycle_score = cycles->score;
+    }
   }
   out.keypose_frames = keypose_frames_in_cycle(take.keypose_frames, out.cycle);
   if (out.keypose_frames.empty())

@@ -2,17 +2,17 @@
 // choice changes, the core counts the beats (countBeats) with the effective meter, and the state gets
 // {beats, meter, bars, counts}. The user's meter choice is kept per piece of music (or per take without music).
 import { StateEvent } from '../app-state.js';
-import { CoreMessage } from '../core/messages.js';
 import { t } from '../i18n/i18n.js';
 import { musicKey } from './beat-edits-store.js';
 import { effectiveMeter } from './meter-choice.js';
 import { AUTO_METER, loadMeterChoice, saveMeterChoice } from './meter-choice-store.js';
 
 export class BeatCounter {
-  /** @param {import('../app-state.js').AppState} state @param {import('../core/core-client.js').CoreClient} core */
-  constructor(state, core) {
+  /** @param {import('../session/analysis-session.js').AnalysisSession} session */
+  constructor(session) {
+    const state = session.state;
     this.state = state;
-    this.core = core;
+    this.session = session;
     this.musicKey = null;
     this.choices = new Map();  // key → choice, as stored (or as chosen, when the browser refused to store it)
     state.on(StateEvent.MUSIC, () => { this.musicKey = state.music ? musicKey(state.music) : null; });
@@ -57,9 +57,7 @@ export class BeatCounter {
     const choice = this.choice();
     const meter = { ...effectiveMeter(state.meterFor(state.selectedTake), choice), estimated: state.meterFor(state.selectedTake) };
     try {
-      const { bars, counts } = await this.core.call(CoreMessage.COUNT_BEATS, {
-        beatCount: beats.times.length, beatsPerBar: meter.beatsPerBar, downbeatPhase: meter.downbeatPhase,
-      });
+      const { bars, counts } = await this.session.countBeats(beats.times.length, meter);
       if (state.beats !== beats) return;  // the grid changed meanwhile; its own update follows
       state.setCounts({ beats, meter, choice, bars, counts });
     } catch (error) {

@@ -179,7 +179,9 @@ export interface LowDimTakeArgs {
   fps: number;
   keyposeFrames: Int32Array;  // ascending
   cycle?: { start: number; end: number };
-  excerptKeyposes?: number;  // without a cycle: from the first keypose to this many-th (the core's keypose_excerpt)
+  // without a cycle: from the first keypose to this many-th (the core's keypose_excerpt), whether or not the take
+  // repeats; absent, a take that does not repeat gets the core's excerpt anyway (LowDimOptions::excerpt_without_cycle)
+  excerptKeyposes?: number;
   name?: string;
 }
 
@@ -198,11 +200,15 @@ export interface SpacePoints {
 /** One take's cycle as lowDim and lowDimModel summarise it. */
 export interface LowDimTakeSummary {
   name: string;
-  cycle: { start: number; end: number; period: number; score: number };
+  // source: where the cycle came from; 'excerpt' when the take does not repeat (the core's one rule) or was asked
+  // for one; period and score are find_cycle's (0 unless found)
+  cycle: { start: number; end: number; period: number; score: number; source: CycleSource };
   fps: number;
   keyposeFrames: Int32Array;
   uniformFrames: Int32Array;
 }
+
+export type CycleSource = 'found' | 'marked' | 'excerpt';
 
 /** One take's cycle and its rebuilds, one per dims entry. */
 export interface LowDimCycle {

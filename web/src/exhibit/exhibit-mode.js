@@ -30,12 +30,13 @@ function guardFiles(allowed) {
 }
 
 /**
- * @param {{state, core, player, stage, viewTabs: {show: (name: string) => void}, settings: object, idleSeconds: number,
+ * @param {{session: import('../session/analysis-session.js').AnalysisSession, player, stage, viewTabs: {show: (name: string) => void}, settings: object, idleSeconds: number,
  *   openFiles: (files: File[]) => Promise<void>, openDemo: () => Promise<void>}} context
  *   settings: the owner's (exhibit-settings.js); idleSeconds: this visit's (the URL may shorten it); openFiles: in
  *   place of the takes on screen
  */
-export function mountExhibit({ state, core, player, stage, viewTabs, settings, idleSeconds, openFiles, openDemo }) {
+export function mountExhibit({ session, player, stage, viewTabs, settings, idleSeconds, openFiles, openDemo }) {
+  const { state } = session;
   let owner = settings;
   const body = document.body;
   body.classList.add('exhibit');
@@ -52,7 +53,7 @@ export function mountExhibit({ state, core, player, stage, viewTabs, settings, i
   document.querySelector('.workspace').append(panelElement);
 
   let visitor = newVisitor();
-  const rebuilds = new ExhibitRebuilds(state, core);
+  const rebuilds = new ExhibitRebuilds(session);
   const study = new MiniStudy(body, { state, rebuilds, store, visitor: () => visitor });
   const dimsInput = () => document.querySelector('#lowdim-view input[name="lowdim-dims"]');
   const showDimsInEigenView = (dims) => {

@@ -45,6 +45,8 @@ export function eigenFacts(lowdim, container, slider) {
     kept: snap.variance.keypose[dims - 1] ?? null,
     error: snap.endEffectorError.keypose[focus] / 1000,
     uniformError: snap.endEffectorError.uniform[focus] / 1000,
+    // a dance that does not repeat: the core's excerpt of its first keyposes stands for it
+    excerptKeyposes: snap.cycle.source === 'excerpt' ? snap.keyposes : 0,
   };
 }
 

@@ -99,6 +99,7 @@ const eigen = {
         dims: facts.dims, kept: facts.kept === null ? '–' : (100 * facts.kept).toFixed(1),
         error: facts.error.toFixed(1), uniform: facts.uniformError.toFixed(1),
       });
+      if (facts.excerptKeyposes) live = `${t('learn:eigen.excerpt', { count: facts.excerptKeyposes })} ${live}`;
     }
     return {
       title: t('learn:eigen.title'),

@@ -1,7 +1,6 @@
 // Exports of the low-dimensional motion view: a rebuilt cycle as TRC (written by the core) and the eigen
 // prototype as JSON (the data the analysis keeps: mean pose, components, eigenvalues, ρ).
 import { bodyModel, centerMarkers } from '../body-model.js';
-import { CoreMessage } from '../core/messages.js';
 import { downloadText, safeFileName } from '../export/download.js';
 
 // Normalised poses have the first frame's waist centre at the origin (feet below the floor); the TRC stands
@@ -10,15 +9,15 @@ const restWaistHeight = centerMarkers.reduce((sum, m) => sum + bodyModel.markers
 
 /**
  * Downloads normalised `positions` (#frames·99) as TRC, lifted by the rest waist height.
- * @param {import('../core/core-client.js').CoreClient} core
+ * @param {{writeTrc: (positions: Float32Array, fps: number) => Promise<string>}} session the analysis session (the core writes it)
  * @param {Float32Array} positions
  * @param {number} fps
  * @param {string} fileStem
  */
-export async function exportTrc(core, positions, fps, fileStem) {
+export async function exportTrc(session, positions, fps, fileStem) {
   const copy = positions.slice();
   for (let i = 2; i < copy.length; i += 3) copy[i] += restWaistHeight;
-  const { text } = await core.call(CoreMessage.WRITE_TRC, { positions: copy, fps }, { transfer: [copy.buffer] });
+  const text = await session.writeTrc(copy, fps);
   downloadText(text, `${safeFileName(fileStem)}.trc`, 'text/plain');
 }
 

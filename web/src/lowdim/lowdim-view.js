@@ -1,24 +1,23 @@
 // The "Eigen motion" view (dissertation chapter 3 in the app): the selected performer's cycle and its
 // rebuilds with 1..6 dimensions from the keypose-based and the uniform-based eigen prototype, the eigen space,
-// the variance plot and the end-effector errors. The model is computed in the worker when shown and when the
-// takes or their keyposes change, and kept there (a handle): only the selected performer's cycle is rebuilt
-// and sent, and choosing another performer asks the kept model for its rebuild. Played in sync with
-// state.time (looping the cycle).
+// the variance plot and the end-effector errors. It renders the session's eigen analysis
+// (web/src/session/eigen-analysis.js: the model kept in the worker, the shown performer's rebuild) and sends
+// intents (show me, this approach, mark a cycle); it never calls the core. Played in sync with state.time
+// (looping the cycle). A dance that does not repeat shows the core's excerpt, said in words in the status line.
 import './lowdim-view.css';
 import { StateEvent } from '../app-state.js';
-import { CoreMessage } from '../core/messages.js';
 import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
 import { errorMessage } from '../ui/error-message.js';
 import { message, showMessage } from '../ui/message-text.js';
 import { EigenSpaceView, AXIS_COLORS, CURVE_COLOR } from './eigen-space-view.js';
 import { renderErrorTable } from './error-table.js';
 import { exportPrototypeJson, exportTrc } from './lowdim-export.js';
-import { buildLowDimRequest, markedCycle, REBUILT_DIMS } from './lowdim-request.js';
+import { REBUILT_DIMS } from '../session/lowdim-request.js';
 import { ReconstructionFigures, STRETCH_LIMIT } from './reconstruction-figures.js';
 import { describeVariance, drawVarianceChart } from './variance-chart.js';
 
-// Keypose analyses arrive one take at a time: wait this long after the last one before computing.
-const SETTLE_MS = 300;
+/** The status line's key for each source of a take's cycle (boundary.d.ts CycleSource). */
+const CYCLE_STATUS = { found: 'lowdim:status.foundCycle', marked: 'lowdim:status.markedCycle', excerpt: 'lowdim:status.excerpt' };
 
 function el(tag, className, text) {
   const e = document.createElement(tag);
@@ -116,56 +115,39 @@ function buildDom(container) {
 }
 
 /**
- * @param {HTMLElement} container
- * @param {{state: import('../app-state.js').AppState, core: import('../core/core-client.js').CoreClient}} context
+ * @typedef {ReturnType<typeof buildDom>} LowDimDom
+ * @typedef {import('../session/analysis-session.js').AnalysisSession} AnalysisSession
  */
-export function mountLowDimView(container, { state, core }) {
-  const dom = buildDom(container);
+
+/**
+ * What the view draws from the session's eigen analysis: the figures, the eigen space, the variance chart, the
+ * error table and the status line, each drawn again on a change, a new frame or a language switch.
+ * @param {HTMLElement} container
+ * @param {LowDimDom} dom
+ * @param {AnalysisSession} session
+ */
+function eigenRenderer(container, dom, session) {
+  const { state, eigen: analysis } = session;
   const figures = new ReconstructionFigures(dom.figures);
   const eigen = new EigenSpaceView(dom.eigen);
-  let visible = false;
-  let dirty = true;
-  let generation = 0;
-  let settleTimer = null;
-  let result = null;      // the last lowDimModel result (its model is kept in the worker under result.handle)
-  let resultIds = [];     // state take id of result.takes[i]
-  let shownIndex = -1;    // index into result.takes of the performer on screen
-  let shown = null;       // that performer's rebuilt cycle (lowDimRebuild's result)
-  let rebuildAsked = -1;  // the take index of the rebuild on its way
-
   const focusIndex = () => Number(dom.dims.value) - 1;
+  /** @type {import('../ui/message-text.js').Message | string} */
   let statusMessage = '';
-  const setStatus = (text) => {
+  const setStatus = (/** @type {import('../ui/message-text.js').Message | string} */ text) => {
     statusMessage = text;
     showMessage(dom.status, text);
   };
-  const showStretchedLabel = () => {
-    const limit = Math.round(STRETCH_LIMIT * 100);
-    dom.stretchedLabel.firstChild.textContent = t('lowdim:stretched', { limit });
-    dom.stretchedLabel.title = t('lowdim:stretchedTitle', { limit });
-  };
-  showStretchedLabel();
-
-  const fillPerformers = () => {
-    dom.performer.replaceChildren(...state.takes.map((take) => {
-      const option = el('option', '', take.name);
-      option.value = String(take.id);
-      option.translate = false;  // a performer's name
-      return option;
-    }));
-    dom.performer.value = String(state.selectedTakeId ?? '');
-  };
 
   const cycleFrame = () => {
-    const t = shown && result?.takes[shownIndex];
-    if (!t) return 0;
-    const length = t.cycle.end - t.cycle.start;
-    const frame = Math.floor(state.time * t.fps + 1e-6) - t.cycle.start;
+    const take = analysis.shownTake();
+    if (!take) return 0;
+    const length = take.cycle.end - take.cycle.start;
+    const frame = Math.floor(state.time * take.fps + 1e-6) - take.cycle.start;
     return ((frame % length) + length) % length;
   };
 
   const showTime = () => {
-    if (!visible || shownIndex < 0) return;
+    if (container.hidden || !analysis.shown) return;
     const frame = cycleFrame();
     figures.setFrame(frame);
     eigen.setFrame(frame);
@@ -173,9 +155,10 @@ export function mountLowDimView(container, { state, core }) {
 
   const showFocus = () => {
     const i = focusIndex();
+    const { result, shown } = analysis;
     dom.dimsValue.textContent = `${REBUILT_DIMS[i]}D`;
     figures.setFocus(i);
-    if (shown) renderErrorTable(dom.errors, Array.from(result.dims), shown.endEffectorError, i);
+    if (result && shown) renderErrorTable(dom.errors, Array.from(result.dims), shown.endEffectorError, i);
     if (result) {
       drawVarianceChart(dom.variance, result.variance, result.dims[i]);
       dom.variance.setAttribute('aria-label', describeVariance(result.variance));
@@ -189,36 +172,16 @@ export function mountLowDimView(container, { state, core }) {
     return s;
   };
 
-  // The selected performer's rebuild from the kept model, unless it is the one on screen or on its way.
-  const rebuildSelected = async () => {
-    const index = Math.max(0, resultIds.indexOf(state.selectedTakeId));
-    if (index === shown?.take || index === rebuildAsked) return;
-    const mine = generation;
-    rebuildAsked = index;
-    try {
-      const r = await core.call(CoreMessage.LOW_DIM_REBUILD, { handle: result.handle, take: index });
-      if (mine !== generation || rebuildAsked !== index) return;
-      rebuildAsked = -1;
-      shown = r;
-      showPerformer();
-    } catch {
-      // The kept model is gone (a restarted worker has none): compute it again, showing this performer.
-      if (mine !== generation) return;
-      rebuildAsked = -1;
-      dirty = true;
-      compute();
-    }
-  };
-
   // The legend under the eigen space and the status line: text only, drawn again after a language switch.
   const describePerformer = () => {
-    const r = result.takes[shownIndex];
+    const r = analysis.shownTake();
+    const { result } = analysis;
+    if (!r || !result) return;
     const uniformSpace = dom.space.value === 'uniform';
-    const axes = Array.from(result.eigenAxes);
-    const name = el('span', '', state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? '');
+    const name = el('span', '', state.takes.find((x) => x.id === analysis.shownTakeId())?.name ?? '');
     name.translate = false;
     dom.eigenLegend.replaceChildren(
-      ...axes.map((axis, a) => {
+      ...Array.from(result.eigenAxes).map((axis, a) => {
         const s = el('span', 'lowdim-axis', axis);
         s.style.color = AXIS_COLORS[a];
         return s;
@@ -226,170 +189,151 @@ export function mountLowDimView(container, { state, core }) {
       el('span', '', ` · ${t(uniformSpace ? 'lowdim:eigen.pointsUniform' : 'lowdim:eigen.pointsKeyposes')} · `),
       curveLabel(), ': ', name);
     const cycleSeconds = (r.cycle.end - r.cycle.start) / r.fps;
-    const marked = markedCycle(state.cycles.get(resultIds[shownIndex]));
-    setStatus(message(marked ? 'lowdim:status.markedCycle' : 'lowdim:status.foundCycle', {
+    container.dataset.cycle = r.cycle.source;
+    setStatus(message(CYCLE_STATUS[r.cycle.source] ?? CYCLE_STATUS.found, {
       start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length, performers: result.takes.length,
     }));
   };
 
   const showPerformer = () => {
-    if (!result) return;
-    const index = Math.max(0, resultIds.indexOf(state.selectedTakeId));
-    if (shown?.take !== index) {
-      rebuildSelected();
-      if (!shown) return;
-    }
-    shownIndex = shown.take;
+    const { result, shown } = analysis;
+    if (!result || !shown) return;
     figures.setData({ original: shown.original, keypose: shown.keypose, uniform: shown.uniform, dims: Array.from(result.dims) });
     const uniformSpace = dom.space.value === 'uniform';
     eigen.setData(uniformSpace ? result.eigenUniformPoses : result.eigenKeyposes,
-      uniformSpace ? shown.eigenCurveUniform : shown.eigenCurve, shownIndex);
+      uniformSpace ? shown.eigenCurveUniform : shown.eigenCurve, shown.take);
     describePerformer();
     showFocus();
     showTime();
   };
 
-  // The worker keeps one model: the one before is forgotten.
-  const forgetModel = () => {
-    if (result) core.call(CoreMessage.LOW_DIM_RELEASE, { handle: result.handle }).catch(() => {});
-    result = null;
-    shown = null;
-    rebuildAsked = -1;
+  const clear = () => {
+    figures.clear();
+    eigen.clear();
+    dom.errors.replaceChildren();
+    dom.variance.getContext('2d')?.clearRect(0, 0, dom.variance.width, dom.variance.height);
   };
 
-  const compute = async () => {
-    clearTimeout(settleTimer);
-    if (!visible) return;  // hidden since it was scheduled: computed when shown again (still dirty)
-    dirty = false;
-    const mine = ++generation;
-    const { args, transfer, takeIds } = buildLowDimRequest(state, Number(dom.approach.value));
-    if (args.takes.length === 0) {
-      forgetModel();
-      shownIndex = -1;
-      figures.clear();
-      eigen.clear();
-      dom.errors.replaceChildren();
-      dom.variance.getContext('2d').clearRect(0, 0, dom.variance.width, dom.variance.height);
-      container.dataset.state = 'empty';
-      setStatus(message(state.takes.length ? 'lowdim:status.waiting' : 'lowdim:status.noTakes'));
-      return;
-    }
-    setStatus(message('lowdim:status.computing', { count: args.takes.length }));
-    container.dataset.state = 'computing';
-    try {
-      const show = Math.max(0, takeIds.indexOf(state.selectedTakeId));
-      const r = await core.call(CoreMessage.LOW_DIM_MODEL, { ...args, show }, { transfer });
-      if (mine !== generation) {
-        core.call(CoreMessage.LOW_DIM_RELEASE, { handle: r.handle }).catch(() => {});
-        return;
-      }
-      forgetModel();
-      result = r;
-      shown = r.shown;
-      resultIds = takeIds;
-      container.dataset.state = 'ready';
-      showPerformer();
-    } catch (error) {
-      if (mine !== generation) return;
-      container.dataset.state = 'error';
-      setStatus(message('lowdim:status.failed', { error: errorMessage(error) }));
-      state.report('error', message('lowdim:failed', { error: errorMessage(error) }));
+  /** The analysis changed: its status, its model or the shown performer. */
+  const render = () => {
+    container.dataset.state = analysis.status;
+    if (analysis.status === 'ready') showPerformer();
+    else {
+      if (analysis.status === 'empty') clear();
+      delete container.dataset.cycle;
+      setStatus(analysis.statusMessage);
     }
   };
 
-  const invalidate = () => {
-    dirty = true;
-    if (!visible) return;
-    clearTimeout(settleTimer);
-    settleTimer = setTimeout(compute, SETTLE_MS);
-  };
-
-  state.on(StateEvent.TAKES, () => {
-    fillPerformers();
-    invalidate();
-  });
-  state.on(StateEvent.KEYPOSES, invalidate);
-  state.on(StateEvent.CYCLES, invalidate);
-  // Marking a cycle: each end at the playhead, in the selected performer's frames.
-  const markCycle = (end) => {
-    const take = state.selectedTake;
-    if (!take) return;
-    const frame = Math.min(take.frameCount - 1, Math.max(0, Math.round(state.time * take.fps)));
-    state.setCycle(take.id, { ...state.cycles.get(take.id), [end]: frame });
-    const cycle = state.cycles.get(take.id);
-    if (cycle.start !== undefined && cycle.end !== undefined && !markedCycle(cycle)) {
-      state.report('warning', message('lowdim:cycle.backwards', { take: take.name, start: cycle.start, end: cycle.end }));
-    }
-  };
-  dom.cycleStart.addEventListener('click', () => markCycle('start'));
-  dom.cycleEnd.addEventListener('click', () => markCycle('end'));
-  dom.cycleAuto.addEventListener('click', () => state.selectedTake && state.setCycle(state.selectedTake.id, null));
-  state.on(StateEvent.SELECTION, () => {
-    dom.performer.value = String(state.selectedTakeId ?? '');
-    if (visible) showPerformer();
-  });
-  state.on(StateEvent.TIME, showTime);
-  dom.performer.addEventListener('change', () => {
-    const take = state.takes.find((t) => String(t.id) === dom.performer.value);
-    if (take) state.select(take.id);
-  });
-  dom.approach.addEventListener('change', () => {
-    dirty = true;
-    if (visible) compute();
-  });
-  dom.dims.addEventListener('input', showFocus);
-  dom.space.addEventListener('change', () => { if (visible) showPerformer(); });
-  dom.stretched.addEventListener('change', () => figures.setMarkStretched(dom.stretched.checked));
-  new ResizeObserver(() => { if (visible && result) showFocus(); }).observe(dom.variance);
-
-  dom.exportTrcButton.addEventListener('click', async () => {
-    const t = shown && result?.takes[shownIndex];
-    if (!t) return;
-    const i = focusIndex();
-    const name = state.takes.find((x) => x.id === resultIds[shownIndex])?.name ?? 'take';
-    try {
-      await exportTrc(core, shown.keypose[i], t.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
-    } catch (error) {
-      state.report('error', message('lowdim:export.trcFailed', { error: errorMessage(error) }));
-    }
-  });
-  dom.exportJsonButton.addEventListener('click', () => {
-    if (!result) return;
-    exportPrototypeJson(result, resultIds.map((id) => state.takes.find((x) => x.id === id)?.name ?? String(id)));
-  });
-  fillPerformers();
-  state.on(StateEvent.TAKE_NAMES, () => {
-    fillPerformers();
-    if (result && shownIndex >= 0) describePerformer();
-  });
-  onLanguageChanged(() => {
-    showStretchedLabel();
-    if (result && shownIndex >= 0) {
+  const relabel = () => {
+    if (analysis.status === 'ready' && analysis.shown) {
       describePerformer();
       showFocus();  // the error table's and the variance chart's words
     } else {
       showMessage(dom.status, statusMessage);
     }
+  };
+  return { figures, render, showTime, showFocus, showPerformer, describePerformer, relabel, cycleFrame, focusIndex };
+}
+
+/**
+ * The toolbar's controls as intents to the session; the exports of what is on screen.
+ * @param {LowDimDom} dom
+ * @param {AnalysisSession} session
+ * @param {ReturnType<typeof eigenRenderer>} view
+ */
+function wireControls(dom, session, view) {
+  const { state, eigen: analysis } = session;
+  dom.cycleStart.addEventListener('click', () => session.markCycle('start'));
+  dom.cycleEnd.addEventListener('click', () => session.markCycle('end'));
+  dom.cycleAuto.addEventListener('click', () => session.forgetCycle());
+  dom.performer.addEventListener('change', () => {
+    const take = state.takes.find((x) => String(x.id) === dom.performer.value);
+    if (take) state.select(take.id);
   });
+  dom.approach.addEventListener('change', () => analysis.setApproach(Number(dom.approach.value)));
+  dom.dims.addEventListener('input', view.showFocus);
+  dom.space.addEventListener('change', () => { if (analysis.status === 'ready') view.showPerformer(); });
+  dom.stretched.addEventListener('change', () => view.figures.setMarkStretched(dom.stretched.checked));
+  new ResizeObserver(() => { if (analysis.result) view.showFocus(); }).observe(dom.variance);
+
+  dom.exportTrcButton.addEventListener('click', async () => {
+    const { result, shown } = analysis;
+    const take = analysis.shownTake();
+    if (!take || !result || !shown) return;
+    const i = view.focusIndex();
+    const name = state.takes.find((x) => x.id === analysis.shownTakeId())?.name ?? 'take';
+    try {
+      await exportTrc(session, shown.keypose[i], take.fps, `${name}-keypose-${result.dims[i]}d-approach${result.prototype.approach}`);
+    } catch (error) {
+      state.report('error', message('lowdim:export.trcFailed', { error: errorMessage(error) }));
+    }
+  });
+  dom.exportJsonButton.addEventListener('click', () => {
+    const { result } = analysis;
+    if (!result) return;
+    exportPrototypeJson(result, analysis.takeIds.map((id) => state.takes.find((x) => x.id === id)?.name ?? String(id)));
+  });
+}
+
+/**
+ * @param {HTMLElement} container
+ * @param {{session: AnalysisSession}} context
+ */
+export function mountLowDimView(container, { session }) {
+  const { state, eigen: analysis } = session;
+  const dom = buildDom(container);
+  const view = eigenRenderer(container, dom, session);
+  const showStretchedLabel = () => {
+    const limit = Math.round(STRETCH_LIMIT * 100);
+    const label = /** @type {HTMLElement} */ (dom.stretchedLabel.firstChild);
+    label.textContent = t('lowdim:stretched', { limit });
+    dom.stretchedLabel.title = t('lowdim:stretchedTitle', { limit });
+  };
+  const fillPerformers = () => {
+    dom.performer.replaceChildren(...state.takes.map((take) => {
+      const option = /** @type {HTMLOptionElement} */ (el('option', '', take.name));
+      option.value = String(take.id);
+      option.translate = false;  // a performer's name
+      return option;
+    }));
+    dom.performer.value = String(state.selectedTakeId ?? '');
+  };
+  showStretchedLabel();
+  wireControls(dom, session, view);
+  state.on(StateEvent.EIGEN, view.render);
+  state.on(StateEvent.TAKES, fillPerformers);
+  state.on(StateEvent.SELECTION, () => { dom.performer.value = String(state.selectedTakeId ?? ''); });
+  state.on(StateEvent.TIME, view.showTime);
+  state.on(StateEvent.TAKE_NAMES, () => {
+    fillPerformers();
+    if (analysis.shown) view.describePerformer();
+  });
+  onLanguageChanged(() => {
+    showStretchedLabel();
+    view.relabel();
+  });
+  fillPerformers();
 
   return {
+    /** @param {boolean} show */
     setVisible(show) {
-      visible = show;
       container.hidden = !show;
-      if (show && dirty) compute();
-      else if (show) showPerformer();
+      analysis.want(show);
+      if (show) view.render();
     },
-    /** What is on screen, for tests: the result's numbers for the shown performer. */
+    /** What is on screen, for tests and Learn: the result's numbers for the shown performer. */
     snapshot() {
-      const t = shown && result?.takes[shownIndex];
-      return t ? {
-        dims: Array.from(result.dims), approach: result.prototype.approach, performer: resultIds[shownIndex], model: result.handle,
-        takes: result.takes.length, cycle: { ...t.cycle }, frame: cycleFrame(),
+      const { result, shown } = analysis;
+      const take = analysis.shownTake();
+      return take && result && shown ? {
+        dims: Array.from(result.dims), approach: result.prototype.approach, performer: analysis.shownTakeId(), model: result.handle,
+        takes: result.takes.length, cycle: { ...take.cycle }, keyposes: take.keyposeFrames.length, frame: view.cycleFrame(),
         variance: { keypose: Array.from(result.variance.keypose), uniform: Array.from(result.variance.uniform) },
         endEffectorError: { keypose: Array.from(shown.endEffectorError.keypose), uniform: Array.from(shown.endEffectorError.uniform) },
         figureRows: { keypose: shown.keypose.length, uniform: shown.uniform.length }, eigenKeyposes: result.eigenKeyposes.order.length,
         stretchedLimbs: dom.stretched.checked
-          ? { keypose: [...figures.stretchedCounts.keypose], uniform: [...figures.stretchedCounts.uniform] } : null,
+          ? { keypose: [...view.figures.stretchedCounts.keypose], uniform: [...view.figures.stretchedCounts.uniform] } : null,
       } : null;
     },
   };

@@ -33,10 +33,10 @@ const firstPerRowId = (rows) => {
 
 /**
  * @param {HTMLElement} container
- * @param {{config, performers, store, core, source: string, baseUrl: string, onUse: (config) => void, onClose: () => void}} options
+ * @param {{config, performers, store, analysis: import('../session/analysis-session.js').AnalysisSession, source: string, baseUrl: string, onUse: (config) => void, onClose: () => void}} options
  *   source: where the study came from (folder, link, device, default)
  */
-export async function renderOwnerView(container, { config, performers, store, core, source, baseUrl, onUse, onClose }) {
+export async function renderOwnerView(container, { config, performers, store, analysis, source, baseUrl, onUse, onClose }) {
   container.replaceChildren();
   const head = el('div', undefined, 'owner-head');
   // The study's id and performers' names are the owner's words, the same in every language.
@@ -148,7 +148,7 @@ export async function renderOwnerView(container, { config, performers, store, co
     panel.append(actions);
   };
   const takes = source === 'folder' && config.stimuli.source === 'file' ? folderTakes(config, baseUrl) : [];
-  renderStudyDesigner(panels.design, { config, performers, onUse, core, takes });
+  renderStudyDesigner(panels.design, { config, performers, onUse, analysis, takes });
   select('results');
   await refresh();
 }

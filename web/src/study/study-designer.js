@@ -4,7 +4,6 @@
 // instructions), where the answers go, the completion URL and the recruitment link, kiosk settings; every change
 // checked against the schema with its messages shown. A study is saved as a JSON file, carried in a link, or
 // downloaded as a study folder (.zip) or JATOS archive (.jzip).
-import { CoreMessage } from '../core/messages.js';
 import { download, downloadText } from '../export/download.js';
 import { LANGUAGE_NAMES } from '../i18n/catalogues.js';
 import { onLanguageChanged, t } from '../i18n/i18n.js';
@@ -15,7 +14,6 @@ import { collectionOf, compactStudyConfig, defaultStudyConfig, describeConfigErr
 import { targetBlockedBy, targetOrigin } from './study-csp.js';
 import { fileStimuli, jatosArchive, studyFolderFiles, zipFolder } from './study-folder.js';
 import { openStudyTake } from './study-take-loader.js';
-import { STIMULUS_KEYPOSES } from './study-stimuli.js';
 import { takeGroups, takeName } from './take-files.js';
 
 const el = (tag, props = {}, children = []) => {
@@ -84,13 +82,12 @@ const PRECOMPUTE_BY_DEFAULT = true;
  * the eigen prototypes have): {problem} when they cannot give the study's reconstructions, else {stimuli} for
  * stimuli.bin; null for takes of a loaded folder (checked when they were made; their positions are not here).
  */
-async function stimuliOfTakes(core, study, takes) {
+async function stimuliOfTakes(analysis, study, takes) {
   const list = study.stimuli.performers ?? takes.map((_, i) => i);
   const chosen = list.map((i) => takes[i]);
   if (!chosen.every((t) => t.positions)) return null;
-  const lowDim = await core.call(CoreMessage.LOW_DIM, {
-    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames),
-      excerptKeyposes: STIMULUS_KEYPOSES })),
+  const lowDim = await analysis.rebuildTakes({
+    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames) })),
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
@@ -237,12 +234,12 @@ function studyLink(study, here) {
  * adds them to `takes`, each name told apart from those in use.
  * @returns {Promise<string[]>} what to tell the owner (the loader's messages)
  */
-async function openTakes(core, files, takes) {
+async function openTakes(analysis, files, takes) {
   const groups = takeGroups(files);
   if (!groups.length) return [t('study:designer.noTakeInFolder')];
   const told = [];
   for (const group of groups) {
-    const { take, messages } = await openStudyTake(core, group.files);
+    const { take, messages } = await openStudyTake(analysis, group.files);
     told.push(...messages.map((m) => m.text));
     if (!take) continue;
     take.name = takeName(take.name, group.folder, takes.map((other) => other.name));
@@ -252,11 +249,11 @@ async function openTakes(core, files, takes) {
 }
 
 /** Makes the study folder (or the JATOS archive) and downloads it; says in `notes` how it went. */
-async function exportFolder(core, current, takes, jatos, notes) {
+async function exportFolder(analysis, current, takes, jatos, notes) {
   const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
   notes.textContent = t('study:designer.checking');
   try {
-    const made = takes.length ? await stimuliOfTakes(core, study, takes) : null;
+    const made = takes.length ? await stimuliOfTakes(analysis, study, takes) : null;
     if (made?.problem) {
       notes.textContent = t('study:designer.notMade', { reason: made.problem });
       return;
@@ -337,7 +334,7 @@ function showStudyState(study, { buttons, warnings, link, recruitment, recruitme
  * in it, named by it). onTakesAdded(study) runs when the takes changed, with the study as it was before (from
  * studyNow, asked before the takes change the form); what the loader said is shown in `notes`.
  */
-function filePickers({ core, takes, notes, onStudyFile, studyNow, onTakesAdded }) {
+function filePickers({ analysis, takes, notes, onStudyFile, studyNow, onTakesAdded }) {
   const studyFile = el('input', { type: 'file', accept: '.json,application/json', hidden: true, name: 'study-file' });
   studyFile.addEventListener('change', async () => {
     const file = studyFile.files[0];
@@ -353,7 +350,7 @@ function filePickers({ core, takes, notes, onStudyFile, studyNow, onTakesAdded }
     const count = takes.length;
     const before = studyNow();
     try {
-      notes.textContent = (await openTakes(core, files, takes)).join('\n');
+      notes.textContent = (await openTakes(analysis, files, takes)).join('\n');
     } catch (error) {
       notes.textContent = `${files[0].name}: ${error.message}`;
     }
@@ -401,11 +398,11 @@ function settingsGrid(inputs, boxes, performerBoxes) {
 
 /**
  * @param {HTMLElement} container
- * @param {{config: object, performers: {index: number, name: string}[], onUse: (config: object) => void, core,
+ * @param {{config: object, performers: {index: number, name: string}[], onUse: (config: object) => void, analysis,
  *   takes: object[]}} options takes: the designer's stimulus takes (kept across re-renders by the owner view)
  */
 export function renderStudyDesigner(container, options) {
-  const { config, performers: demoPerformers, onUse, core, takes } = options;
+  const { config, performers: demoPerformers, onUse, analysis, takes } = options;
   const rerender = (next) => renderStudyDesigner(container, { ...options, config: next });
   // A new study gets an id of its own: its rows must not mix with the demo's.
   let current = config.id === defaultStudyConfig.id ? { ...structuredClone(config), id: freshStudyId() } : structuredClone(config);
@@ -430,8 +427,8 @@ export function renderStudyDesigner(container, options) {
   const save = button(t('study:designer.save'), () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
   const copy = button(t('study:designer.copyLink'), () => validate() && copyText(link));
   const use = button(t('study:designer.use'), () => validate() && onUse(current), 'study-primary');
-  const zip = button(t('study:designer.downloadFolder'), () => validate() && exportFolder(core, current, takes, false, notes), 'study-primary');
-  const jzip = button(t('study:designer.downloadJatos'), () => validate() && exportFolder(core, current, takes, true, notes));
+  const zip = button(t('study:designer.downloadFolder'), () => validate() && exportFolder(analysis, current, takes, false, notes), 'study-primary');
+  const jzip = button(t('study:designer.downloadJatos'), () => validate() && exportFolder(analysis, current, takes, true, notes));
   const copyRecruitment = button(t('study:designer.copyProlific'), () => validate() && recruitment.value && copyText(recruitment));
 
   const buttons = { save, copy, use, zip, jzip, copyRecruitment };
@@ -455,7 +452,7 @@ export function renderStudyDesigner(container, options) {
   };
 
   const pickers = filePickers({
-    core, takes, notes, onStudyFile: load,
+    analysis, takes, notes, onStudyFile: load,
     studyNow: () => (validate() ? current : config),
     onTakesAdded(before) {
       const precomputed = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;

@@ -6,7 +6,6 @@ import 'jspsych/css/jspsych.css';
 import './study.css';
 import { initJsPsych } from 'jspsych';
 import { version as appVersion } from '../../../package.json';
-import { CoreClient } from '../core/core-client.js';
 import { forgetLanguageChoice, language, onLanguageChanged, t, translateElements } from '../i18n/i18n.js';
 import { mountLanguageSwitch } from '../i18n/language-switch.js';
 import { startAttractLoop } from './attract-loop.js';
@@ -16,6 +15,7 @@ import { showFinishPage } from './finish-page.js';
 import { endOnJatos, jatosIdentity, jatosParams, keepSessionInJatos, letJatosLoadItsHelpers, loadJatos, sessionFromJatos } from './jatos-bridge.js';
 import { requestFullscreen, startIdleTimer } from './kiosk-mode.js';
 import { renderOwnerView } from './owner-view.js';
+import { AnalysisSession } from '../session/analysis-session.js';
 import { askForPin } from './pin-gate.js';
 import { platformIdentity } from './platform-ids.js';
 import { registerStudyServiceWorker } from './register-service-worker.js';
@@ -91,7 +91,8 @@ async function main() {
   }
   if (kiosk) registerStudyServiceWorker();
 
-  const core = new CoreClient(() => new Worker(new URL('../core/core-worker.js', import.meta.url), { type: 'module' }));
+  // The page's analysis session (the only caller of the core worker): it makes the stimuli and the designer's takes.
+  const analysis = new AnalysisSession({ analyseKeyposes: false });
   let store;
   let stimuli;
   try {
@@ -102,7 +103,7 @@ async function main() {
   }
   const prepareStart = performance.now();
   try {
-    stimuli = await makeStudyStimuli(core, config, status, { baseUrl: chosen.baseUrl });
+    stimuli = await makeStudyStimuli(analysis, config, status, { baseUrl: chosen.baseUrl });
   } catch (error) {
     showError(t('study:errors.noStimuli', { reason: error.message }));
     return;
@@ -115,7 +116,7 @@ async function main() {
   status('');
   const target = makeCollectionTarget(collection, { jatos });
   const page = {
-    config, store, stimuli, core, session: null, identity, kiosk, jatos, target, source: chosen.source, baseUrl: chosen.baseUrl,
+    config, store, stimuli, analysis, session: null, identity, kiosk, jatos, target, source: chosen.source, baseUrl: chosen.baseUrl,
     prepareMs: performance.now() - prepareStart, deliveryStatus: null, finishPage: null,
   };
   // A target this page's policy refuses (a header CSP narrower than the study's) is named as the reason.
@@ -305,7 +306,7 @@ async function openOwner(page) {
   stopAttractLoop();
   showOnly('owner');
   await renderOwnerView($('owner'), {
-    config: page.config, performers: page.stimuli.performers, store: page.store, core: page.core, source: page.source, baseUrl: page.baseUrl,
+    config: page.config, performers: page.stimuli.performers, store: page.store, analysis: page.analysis, source: page.source, baseUrl: page.baseUrl,
     onUse: (next) => {
       localStorage.setItem(ACTIVE_STUDY_KEY, JSON.stringify(next));
       location.assign(`${location.pathname}${next.kiosk.enabled ? '?kiosk=1' : ''}`);

@@ -3,7 +3,6 @@
 // for every performer × dimensions the original cycle with its keypose-based and uniform-based reconstructions;
 // or, for a folder whose designer precomputed them with the same core, those arrays read from its stimuli.bin.
 import { t } from '../i18n/i18n.js';
-import { CoreMessage } from '../core/messages.js';
 import { precomputedStimulusSet } from './precomputed-stimuli.js';
 import { stimulusSet } from './stimulus-set.js';
 
@@ -16,17 +15,16 @@ async function fetchBytes(url) {
 
 const baseName = (path) => path.split('/').pop();
 
-/**
- * How many keyposes a file take's stimulus spans (the demo's cycles have 8; a trial should stay short): the
- * core's keypose_excerpt, from the first keypose to this many-th. A researcher's take need not repeat (find_cycle
- * refuses a "cycle" that does not), so the study names its excerpt instead of searching for one; the designer and
- * every participant's browser ask the core for the same excerpt, so the stimuli they rebuild agree.
- */
-export const STIMULUS_KEYPOSES = 5;
+// Each take's stimulus is the core's one rule for a motion excerpt (core/lowdim/compare_prototypes.h,
+// excerpt_without_cycle): its repeating cycle, or, for a take that does not repeat (a researcher's own dance, most
+// often), its first keyposes. The designer, every participant's browser, the Eigen motion view and the exhibit
+// all ask the core, so the stimuli they rebuild agree.
+
+/** @typedef {import('../session/analysis-session.js').AnalysisSession} AnalysisSession */
 
 /** The demo's performers with keyposes found on its beats. */
-async function demoTakes(core, config, chosen, onProgress) {
-  const demo = await core.call(CoreMessage.SYNTHESIZE_DEMO, { options: config.stimuli.demoOptions ?? {} });
+async function demoTakes(session, config, chosen, onProgress) {
+  const demo = await session.synthesizeDemo(config.stimuli.demoOptions ?? {});
   const performers = demo.performers.map((p, index) => ({ index, name: p.name || t('study:performer', { n: index + 1 }), file: null }));
   const list = chosen ?? performers.map((p) => p.index);
   for (const index of list) {
@@ -36,14 +34,14 @@ async function demoTakes(core, config, chosen, onProgress) {
   for (const [n, index] of list.entries()) {
     onProgress(t('study:welcome.findingKeyposes', { n: n + 1, total: list.length }));
     const p = demo.performers[index];
-    const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: p.positions, fps: p.fps, beatTimes: demo.beats.times });
+    const { keyposes } = await session.keyposesOf(p, demo.beats.times);
     takes.push({ positions: p.positions, fps: p.fps, keyposeFrames: Int32Array.from(keyposes, (k) => k.frame), name: performers[index].name });
   }
   return { performers, list, takes };
 }
 
 /** The study folder's takes: each file read by the core, with the keyposes the designer found for it. */
-async function fileTakes(core, config, chosen, onProgress, baseUrl) {
+async function fileTakes(session, config, chosen, onProgress, baseUrl) {
   const entries = config.stimuli.takes;
   const performers = entries.map((t, index) => ({ index, name: t.name, file: t.file }));
   const list = chosen ?? performers.map((p) => p.index);
@@ -53,23 +51,21 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
     onProgress(t('study:welcome.loadingDancers', { n: n + 1, total: list.length }));
     const bytes = await fetchBytes(new URL(entry.file, baseUrl));
     const companion = entry.companion ? { fileName: baseName(entry.companion), bytes: await fetchBytes(new URL(entry.companion, baseUrl)) } : undefined;
-    const { take } = await core.call(CoreMessage.READ_TAKE, { bytes, fileName: baseName(entry.file), companion },
-      { transfer: [bytes.buffer, ...(companion ? [companion.bytes.buffer] : [])] });
+    const { take } = await session.readTake({ bytes, fileName: baseName(entry.file), companion });
     let frames = entry.keyposeFrames;
     if (!frames) {
-      const { keyposes } = await core.call(CoreMessage.EXTRACT_KEYPOSES, { positions: take.positions, fps: take.fps, beatTimes: new Float64Array(0) });
+      const { keyposes } = await session.keyposesOf(take, new Float64Array(0));
       frames = keyposes.map((k) => k.frame);
     }
     const last = Math.max(...frames);
     if (last >= take.frameCount) throw new Error(t('study:errors.keyposeBeyondTake', { file: entry.file, last, frames: take.frameCount }));
-    takes.push({ positions: take.positions, fps: take.fps, keyposeFrames: Int32Array.from(frames), name: entry.name,
-      excerptKeyposes: STIMULUS_KEYPOSES });
+    takes.push({ positions: take.positions, fps: take.fps, keyposeFrames: Int32Array.from(frames), name: entry.name });
   }
   return { performers, list, takes };
 }
 
 /**
- * @param {import('../core/core-client.js').CoreClient} core
+ * @param {AnalysisSession} session
  * @param {{stimuli: {source?: string, demoOptions?: import('../core/boundary').SynthesizeDemoOptions,
  *   performers?: number[], takes?: {name: string, file: string, companion?: string, keyposeFrames?: number[]}[],
  *   precomputed?: string},
@@ -79,24 +75,24 @@ async function fileTakes(core, config, chosen, onProgress, baseUrl) {
  * @returns {Promise<{performers: {index: number, name: string, file: string|null}[], performerCount: number,
  *   bytes: number, sequence: (take: number, dims: number) => {original, keypose, uniform, frozen, fps}}>}
  */
-export async function makeStudyStimuli(core, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
+export async function makeStudyStimuli(session, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
   onProgress(t('study:welcome.preparing'));
   if (config.stimuli.source === 'file' && config.stimuli.precomputed) {
     return precomputedStimulusSet(await fetchBytes(new URL(config.stimuli.precomputed, baseUrl)), config);
   }
-  const { performers, list, lowDim } = await prepareInThisBrowser(core, config, onProgress, baseUrl);
+  const { performers, list, lowDim } = await prepareInThisBrowser(session, config, onProgress, baseUrl);
   return stimulusSet({ performers, dimensions: config.dimensions, byTake: new Map(list.map((index, i) => [index, lowDim.takes[i]])) });
 }
 
 /** The takes read and keyposed here, then the core's lowDim on them. */
-async function prepareInThisBrowser(core, config, onProgress, baseUrl) {
+async function prepareInThisBrowser(session, config, onProgress, baseUrl) {
   const chosen = config.stimuli.performers;
   const { performers, list, takes } = config.stimuli.source === 'file'
-    ? await fileTakes(core, config, chosen, onProgress, baseUrl)
-    : await demoTakes(core, config, chosen, onProgress);
+    ? await fileTakes(session, config, chosen, onProgress, baseUrl)
+    : await demoTakes(session, config, chosen, onProgress);
   onProgress(t('study:welcome.makingMotions'));
   const dims = Int32Array.from(config.dimensions);
-  const lowDim = await core.call(CoreMessage.LOW_DIM, { takes, dims, approach: config.approach });
+  const lowDim = await session.rebuildTakes({ takes, dims, approach: config.approach });
   // The core clips dimensions to what its prototypes have; a study must show what it says it shows.
   config.dimensions.forEach((d, i) => {
     if (lowDim.dims && lowDim.dims[i] !== d) {

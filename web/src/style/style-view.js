@@ -2,17 +2,17 @@
 // at their keyposes, one cycle per person builds the multi-factor tensor model, and every segment is
 // recognised as a task and as a person — with alien recognition, assigned to a known category or declared
 // new. A picked segment shows its scores; the confusion matrices show all probes of the other cycles.
-// Computed in the worker on "Build the model", again when an option changes or the keyposes change after.
+// Computed by the session (the core's recognizeStyle in its worker) on "Build the model", again when an option
+// changes or the keyposes change after.
 import './style-view.css';
 import { StateEvent } from '../app-state.js';
-import { CoreMessage } from '../core/messages.js';
 import { localize, onLanguageChanged, t } from '../i18n/i18n.js';
 import { errorMessage } from '../ui/error-message.js';
 import { message, messageNodes, messageText, showMessage } from '../ui/message-text.js';
 import { renderConfusion } from './confusion-table.js';
 import { renderScoreBars } from './score-bars.js';
 import { markPicked, renderSegmentRows } from './segment-table.js';
-import { buildStyleRequest, demoTruthOf, KeyposeSource, MIN_KEYPOSES } from './style-request.js';
+import { demoTruthOf, KeyposeSource, MIN_KEYPOSES } from './style-request.js';
 
 // Keypose analyses arrive one take at a time: wait this long after the last one before rebuilding.
 const SETTLE_MS = 400;
@@ -144,7 +144,8 @@ function fillSelect(select, entries) {
   if (entries.some(([v]) => v === value)) select.value = value;
 }
 
-export function mountStyleView(container, { state, core, player }) {
+export function mountStyleView(container, { session, player }) {
+  const { state } = session;
   const dom = buildDom(container);
   let visible = false;
   let built = false;      // the user asked for a model: later changes rebuild it
@@ -275,19 +276,19 @@ export function mountStyleView(container, { state, core, player }) {
     stale = false;
     const mine = ++generation;
     const asked = options();
-    const { args, transfer, takeIds, skipped } = buildStyleRequest(state, asked);
-    const skippedNote = skipped.length ? message('style:status.skipped', { least: MIN_KEYPOSES, takes: skipped }) : null;
-    if (args.takes.length === 0) {
+    const ready = session.styleTakes(asked);
+    const skippedNote = ready.skipped.length ? message('style:status.skipped', { least: MIN_KEYPOSES, takes: ready.skipped }) : null;
+    if (ready.count === 0) {
       container.dataset.state = 'idle';
       setStatus(message(state.takes.length ? 'style:status.waiting' : 'style:status.noTakes'), state.takes.length ? skippedNote : null);
       return;
     }
     container.dataset.state = 'computing';
     dom.build.disabled = true;
-    setStatus(message('style:status.building', { count: args.takes.length }));
+    setStatus(message('style:status.building', { count: ready.count }));
     try {
-      const r = await core.call(CoreMessage.STYLE_RECOGNIZE, args, { transfer });
-      if (mine !== generation) return;
+      const { result: r, takeIds } = await session.recognizeStyle(asked);
+      if (mine !== generation || !r) return;
       result = r;
       resultIds = takeIds;
       resultOptions = asked;

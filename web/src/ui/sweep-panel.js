@@ -1,7 +1,6 @@
 // Precision and recall of the keyposes against a take's known keyposes (the demo's ground truth), for the current
 // thresholds and as Th_Pr^G and Diff_Ht^G vary (the method's figures 2.27–2.30).
 import { DEFAULT_SWEEP, StateEvent } from '../app-state.js';
-import { CoreMessage } from '../core/messages.js';
 import { localize, onLanguageChanged } from '../i18n/i18n.js';
 import { drawSweepPlot } from '../view/sweep-plot.js';
 import { errorMessage } from './error-message.js';
@@ -12,10 +11,10 @@ const HEIGHTS = [...DEFAULT_SWEEP.heightsAtBasePrime];
 
 /**
  * @param {HTMLElement} element
- * @param {import('../app-state.js').AppState} state
- * @param {import('../core/core-client.js').CoreClient} core
+ * @param {import('../session/analysis-session.js').AnalysisSession} session
  */
-export function mountSweepPanel(element, state, core) {
+export function mountSweepPanel(element, session) {
+  const { state } = session;
   const summary = document.createElement('p');
   summary.id = 'accuracy-summary';
   const run = document.createElement('button');
@@ -29,14 +28,7 @@ export function mountSweepPanel(element, state, core) {
   element.replaceChildren(summary, run, primePlot, heightPlot);
 
   const reference = () => state.selectedTake?.referenceKeyposes ?? null;
-  const request = (take, primes, heights, heightsAtBasePrime) => {
-    const positions = take.positions.slice();
-    const beatTimes = Float64Array.from(state.beats.times);
-    const referenceTimes = Float64Array.from(take.referenceKeyposes.times);
-    return core.call(CoreMessage.SWEEP_THRESHOLDS,
-      { positions, fps: take.fps, beatTimes, referenceTimes, options: { ...state.keyposeOptions, primes, heights, heightsAtBasePrime } },
-      { transfer: [positions.buffer, beatTimes.buffer, referenceTimes.buffer] });
-  };
+  const request = (take, primes, heights, heightsAtBasePrime) => session.sweepThresholds(take, { primes, heights, heightsAtBasePrime });
 
   let generation = 0;
   /** @type {import('./message-text.js').Message | string} */

@@ -1,10 +1,10 @@
 // Keeps every take's keyposes current: whenever the takes, the beat grid or the keypose options change, each
 // take is analysed again in the worker (energy, candidates, keyposes), the selected take first. A newer request
 // supersedes an older one still running; while it runs the previous result stays on screen (sliders feel live).
-import { CoreMessage } from './core/messages.js';
-import { StateEvent } from './app-state.js';
-import { errorMessage } from './ui/error-message.js';
-import { message } from './ui/message-text.js';
+// A part of the analysis session (analysis-session.js), which hands it its way to the worker.
+import { StateEvent } from '../app-state.js';
+import { errorMessage } from '../ui/error-message.js';
+import { message } from '../ui/message-text.js';
 
 const SETTLE_MS = 60;  // slider moves closer together than this are one request
 // Fewer energy keyposes than one per this many beats: the dance seldom stops (a flowing dance, a walk), which is
@@ -13,10 +13,12 @@ const BEATS_PER_KEYPOSE_HINT = 4;
 const MIN_BEATS_FOR_HINT = 8;
 
 /**
- * @param {import('./app-state.js').AppState} state
- * @param {import('./core/core-client.js').CoreClient} core
+ * @typedef {import('../core/boundary').CoreCalls['extractKeyposes']} ExtractCall
+ * @param {import('../app-state.js').AppState} state
+ * @param {(args: ExtractCall['args'], transfer: Transferable[]) => Promise<ExtractCall['result']>} extract the session's
+ *   extractKeyposes message
  */
-export function keepKeyposesCurrent(state, core) {
+export function keepKeyposesCurrent(state, extract) {
   let generation = 0;
   let timer = null;
   const hinted = new Set();  // take ids told about the optimal selection
@@ -41,9 +43,8 @@ export function keepKeyposesCurrent(state, core) {
       const positions = take.positions.slice();  // the take keeps its copy; this one moves to the worker
       const beatTimes = Float64Array.from(beats.times);
       try {
-        const result = await core.call(CoreMessage.EXTRACT_KEYPOSES,
-          { positions, fps: take.fps, beatTimes, options: state.keyposeOptions },
-          { transfer: [positions.buffer, beatTimes.buffer] });
+        const result = await extract({ positions, fps: take.fps, beatTimes, options: state.keyposeOptions },
+          [positions.buffer, beatTimes.buffer]);
         if (mine !== generation) return;
         state.setKeyposes(take.id, result);
         hintIfFew(take, beats.times, result.keyposes);
