@@ -2,7 +2,34 @@
 import defaults from '@shared/defaults.json';
 import { distinctName } from './distinct-name.js';
 
-/** @typedef {{times: Float64Array, confidence: Float64Array, tempoBpm: number, source: string}} BeatGrid */
+/**
+ * @typedef {import('./core/boundary').BeatGrid} BeatGrid
+ * @typedef {import('./core/boundary').Meter} Meter
+ * @typedef {import('./core/boundary').ExtractKeyposesResult} KeyposeAnalysis the core's energy, candidates and keyposes of a take
+ * @typedef {import('./ui/message-text.js').Message | string} MessageContent a message, or text from outside the page
+ * @typedef {{values: Float32Array, rate: number, start?: number, label: string}} Curve a timeline lane's curve
+ */
+
+/**
+ * A take as the app keeps it: the core's facts (take-from-core.js) and what the page adds beside them (its file,
+ * its mapping, its own beats when opened without music, a demo performer's truth, a video's facts).
+ * @typedef {{
+ *   id: number, name: string, fileName: string, source: string, format: string, fps: number, fpsAssumed: boolean,
+ *   frameCount: number, durationS: number, positions: Float32Array, found: Uint8Array, synthesized: Uint8Array,
+ *   filledShare: number, labels: string[], unit: string, upAxis: string, warnings: string[],
+ *   nameMessage?: import('./ui/message-text.js').Message | null, mapping?: import('./core/boundary').BodyMapping,
+ *   file?: File & {signature?: string}, signature?: string, withoutMusic?: boolean, ownBeats?: BeatGrid | null, ownMeter?: Meter,
+ *   motionCurve?: Curve, demoPerformer?: number, referenceKeyposes?: {times: ArrayLike<number>, label: string},
+ *   [extra: string]: unknown,
+ * }} Take
+ * @typedef {{name: string, source: string, samples: Float32Array, sampleRate: number, durationS: number, startS?: number}} Music
+ * @typedef {{beats: BeatGrid, meter: Meter & {estimated?: Meter | null}, choice?: unknown, bars: number, counts: Int32Array}} Counts
+ * @typedef {{id: number, level: 'error' | 'warning' | 'info', text: MessageContent}} StatusMessage
+ * @typedef {{start?: number, end?: number}} MarkedCycle a dance cycle the user marked, one end or both (frames)
+ * @typedef {(typeof StateEvent)[keyof typeof StateEvent]} StateEventName
+ * @typedef {{beats: BeatGrid, performers: {keyposes: {times_s: number[], frames: number[]}}[]}} DemoTruth the synthesiser's
+ *   truth JSON (synth/truth_json) with its beat grid: each performer's keyposes
+ */
 
 export const StateEvent = Object.freeze({
   TAKES: 'takes',           // takes added, removed or replaced
@@ -40,34 +67,57 @@ export const DEFAULT_SWEEP = Object.freeze({
 
 export class AppState {
   constructor() {
-    this.takes = [];            // [{id, name, fileName, format, fps, frameCount, durationS, positions: Float32Array (#frames·99), found, synthesized, filledShare, warnings, source}]
+    /** @type {Take[]} */
+    this.takes = [];
+    /** @type {number | null} */
     this.selectedTakeId = null;
-    this.music = null;          // {name, samples: Float32Array, sampleRate, durationS}
-    this.beats = null;          // BeatGrid of the selected take (its music's, or its own from motion)
-    this.musicBeats = null;     // BeatGrid of the music, shared by the takes opened with music
-    this.musicMeter = null;     // the meter the core found in the music (boundary.d.ts Meter)
-    this.counts = null;         // {beats, meter: {beatsPerBar, downbeatPhase, …}, bars, counts: Int32Array}: state.beats as counted
+    /** @type {Music | null} */
+    this.music = null;
+    /** @type {BeatGrid | null} the selected take's grid (its music's, or its own from motion) */
+    this.beats = null;
+    /** @type {BeatGrid | null} the music's, shared by the takes opened with music */
+    this.musicBeats = null;
+    /** @type {Meter | null} the meter the core found in the music */
+    this.musicMeter = null;
+    /** @type {Counts | null} state.beats as counted */
+    this.counts = null;
     this.time = 0;              // seconds
     this.playing = false;
     this.speed = 1;
-    this.messages = [];         // [{id, level: 'error'|'warning'|'info', text}], text a message {key, values} (ui/message-text.js)
-    this.busy = null;           // {label: a message} while long work runs
+    /** @type {StatusMessage[]} */
+    this.messages = [];
+    /** @type {{label: MessageContent} | null} while long work runs */
+    this.busy = null;
+    /** @type {Required<import('./core/boundary').KeyposeOptions>} */
     this.keyposeOptions = { ...DEFAULT_KEYPOSE_OPTIONS };
-    this.trackedBeats = null;   // the grid the tracker found, kept so that user edits can be undone
-    this.demoTruth = null;      // the built-in demo's ground truth (beats, performers' keyposes), else null
-    this.compareTakeId = null;  // a second performer whose keyposes are shown beside the selected one's
-    this.cycles = new Map();    // take id → {start, end} frames: a dance cycle the user marked (else found)
-    this.keyposes = new Map();  // take id → {energy: {global, local, fps}, candidates: {global, local}, keyposes: [{frame, time, beat, source}]}
+    /** @type {BeatGrid | null} the grid the tracker found, kept so that user edits can be undone */
+    this.trackedBeats = null;
+    /** @type {DemoTruth | null} the built-in demo's ground truth, else null */
+    this.demoTruth = null;
+    /** @type {number | null} a second performer whose keyposes are shown beside the selected one's */
+    this.compareTakeId = null;
+    /** @type {Map<number, MarkedCycle>} take id → a dance cycle the user marked (else the core's rule) */
+    this.cycles = new Map();
+    /** @type {Map<number, KeyposeAnalysis>} */
+    this.keyposes = new Map();
+    /** @type {Map<string, Set<(state: AppState) => void>>} */
     this.listeners = new Map();
     this.nextMessageId = 1;
   }
 
+  /**
+   * @param {StateEventName} event
+   * @param {(state: AppState) => void} listener
+   * @returns {() => void} stops listening
+   */
   on(event, listener) {
-    if (!this.listeners.has(event)) this.listeners.set(event, new Set());
-    this.listeners.get(event).add(listener);
-    return () => this.listeners.get(event).delete(listener);
+    let listeners = this.listeners.get(event);
+    if (!listeners) this.listeners.set(event, (listeners = new Set()));
+    listeners.add(listener);
+    return () => { listeners.delete(listener); };
   }
 
+  /** @param {StateEventName} event */
   emit(event) {
     for (const listener of this.listeners.get(event) ?? []) listener(this);
   }
@@ -81,22 +131,32 @@ export class AppState {
     return this.takes.find((t) => t.id === this.selectedTakeId) ?? null;
   }
 
-  /** The grid a take's keyposes use: its own from motion when it was opened without music, else the music's. */
+  /**
+   * The grid a take's keyposes use: its own from motion when it was opened without music, else the music's.
+   * @param {Take | null | undefined} take
+   */
   beatsFor(take) {
     return take?.withoutMusic ? take.ownBeats ?? null : this.musicBeats;
   }
 
-  /** The meter the core found for a take's grid: its motion's when it has no music, else the music's. */
+  /**
+   * The meter the core found for a take's grid: its motion's when it has no music, else the music's.
+   * @param {Take | null | undefined} take
+   */
   meterFor(take) {
     return take?.withoutMusic ? take.ownMeter ?? null : this.musicMeter;
   }
 
-  /** The bar and count of every beat of `counts.beats` (web/src/beats/beat-counter.js). */
+  /**
+   * The bar and count of every beat of `counts.beats` (web/src/beats/beat-counter.js).
+   * @param {Counts | null} counts
+   */
   setCounts(counts) {
     this.counts = counts;
     this.emit(StateEvent.COUNTS);
   }
 
+  /** @param {Take[]} takes */
   setTakes(takes) {
     this.takes = takes;
     if (!takes.some((t) => t.id === this.selectedTakeId)) this.selectedTakeId = takes[0]?.id ?? null;
@@ -105,6 +165,7 @@ export class AppState {
     this.showSelectedBeats();
   }
 
+  /** @param {number} id @param {string} name */
   renameTake(id, name) {
     const take = this.takes.find((t) => t.id === id);
     if (!take || !name.trim() || take.name === name.trim()) return;
@@ -120,16 +181,21 @@ export class AppState {
     this.emit(StateEvent.BEATS);
   }
 
-  /** Adds a take, its name told apart from the takes' already open (see distinctName). */
+  /**
+   * Adds a take, its name told apart from the takes' already open (see distinctName).
+   * @param {Take} take
+   */
   addTake(take) {
     take.name = distinctName(take.name, this.takes.map((t) => t.name));
     this.setTakes([...this.takes, take]);
   }
 
+  /** @param {number} id */
   removeTake(id) {
     this.setTakes(this.takes.filter((t) => t.id !== id));
   }
 
+  /** @param {number | null} id */
   select(id) {
     if (this.selectedTakeId === id) return;
     this.selectedTakeId = id;
@@ -137,12 +203,16 @@ export class AppState {
     this.showSelectedBeats();
   }
 
+  /** @param {Music | null} music */
   setMusic(music) {
     this.music = music;
     this.emit(StateEvent.MUSIC);
   }
 
-  /** The selected take's grid (a tracked, corrected or tapped one): its own if it has no music, else the music's. */
+  /**
+   * The selected take's grid (a tracked, corrected or tapped one): its own if it has no music, else the music's.
+   * @param {BeatGrid | null} beats
+   */
   setBeats(beats) {
     const take = this.selectedTake;
     if (take?.withoutMusic) take.ownBeats = beats;
@@ -151,28 +221,38 @@ export class AppState {
     this.emit(StateEvent.BEATS);
   }
 
-  /** The tracker's grid, kept apart from the current one (which the user may have corrected). */
+  /**
+   * The tracker's grid, kept apart from the current one (which the user may have corrected).
+   * @param {BeatGrid | null} beats
+   */
   setTrackedBeats(beats) {
     this.trackedBeats = beats;
   }
 
+  /** @param {import('./core/boundary').KeyposeOptions} changes */
   setKeyposeOptions(changes) {
     this.keyposeOptions = { ...this.keyposeOptions, ...changes };
     this.emit(StateEvent.KEYPOSE_OPTIONS);
   }
 
-  /** Marks (or with null forgets) a take's dance cycle; a half-marked cycle ({start} or {end}) waits for the other end. */
+  /**
+   * Marks (or with null forgets) a take's dance cycle; a half-marked cycle ({start} or {end}) waits for the other end.
+   * @param {number} takeId
+   * @param {MarkedCycle | null} cycle
+   */
   setCycle(takeId, cycle) {
     if (cycle) this.cycles.set(takeId, cycle);
     else this.cycles.delete(takeId);
     this.emit(StateEvent.CYCLES);
   }
 
+  /** @param {number | null} takeId */
   setCompare(takeId) {
     this.compareTakeId = takeId;
     this.emit(StateEvent.COMPARE);
   }
 
+  /** @param {number} seconds */
   setTime(seconds) {
     const t = Math.min(Math.max(0, seconds), this.duration);
     if (t === this.time) return;
@@ -180,28 +260,36 @@ export class AppState {
     this.emit(StateEvent.TIME);
   }
 
+  /** @param {boolean} playing */
   setPlaying(playing) {
     if (this.playing === playing) return;
     this.playing = playing;
     this.emit(StateEvent.PLAYING);
   }
 
+  /** @param {number} speed */
   setSpeed(speed) {
     this.speed = speed;
     this.emit(StateEvent.PLAYING);
   }
 
-  /** `text`: a message {key, values}, shown in the current language (a plain string is shown as it is). */
+  /**
+   * `text`: a message {key, values}, shown in the current language (a plain string is shown as it is).
+   * @param {StatusMessage['level']} level
+   * @param {MessageContent} text
+   */
   report(level, text) {
     this.messages = [...this.messages, { id: this.nextMessageId++, level, text }].slice(-20);
     this.emit(StateEvent.MESSAGES);
   }
 
+  /** @param {number} id */
   dismiss(id) {
     this.messages = this.messages.filter((m) => m.id !== id);
     this.emit(StateEvent.MESSAGES);
   }
 
+  /** @param {number} takeId @param {KeyposeAnalysis} analysis */
   setKeyposes(takeId, analysis) {
     this.keyposes.set(takeId, analysis);
     this.emit(StateEvent.KEYPOSES);
@@ -213,9 +301,10 @@ export class AppState {
   }
 
   get selectedKeyposes() {
-    return this.keyposes.get(this.selectedTakeId) ?? null;
+    return this.selectedTakeId === null ? null : this.keyposes.get(this.selectedTakeId) ?? null;
   }
 
+  /** @param {{label: MessageContent} | null} busy */
   setBusy(busy) {
     this.busy = busy;
     this.emit(StateEvent.BUSY);

@@ -15,13 +15,20 @@ export class CoreClient {
     /** @type {Map<number, PendingCall>} */
     this.pending = new Map();
     this.nextId = 1;
+    /** @type {Worker} */
+    this.worker = createWorker();
     /** @type {((reason: string, code: string) => void) | null} told when the worker had to be restarted (why, and the error code) */
     this.onRestart = null;
-    this.start();
+    this.listen();
   }
 
+  /** A fresh worker in place of the one before (whose calls were settled). */
   start() {
     this.worker = this.createWorker();
+    this.listen();
+  }
+
+  listen() {
     this.worker.onmessage = (event) => this.receive(event.data);
     this.worker.onerror = (event) => {
       event.preventDefault?.();

@@ -16,12 +16,17 @@ function loadCore() {
   return corePromise;
 }
 
-// Every ArrayBuffer reachable in a result, so it moves to the page instead of being copied.
+/**
+ * Every ArrayBuffer reachable in a result, so it moves to the page instead of being copied.
+ * @param {unknown} value
+ * @param {Set<ArrayBufferLike>} [found]
+ * @returns {Transferable[]}
+ */
 function transferables(value, found = new Set()) {
   if (ArrayBuffer.isView(value)) found.add(value.buffer);
   else if (Array.isArray(value)) value.forEach((v) => transferables(v, found));
   else if (value && typeof value === 'object') Object.values(value).forEach((v) => transferables(v, found));
-  return [...found];
+  return /** @type {Transferable[]} */ ([...found]);
 }
 
 /**
@@ -64,7 +69,7 @@ self.onmessage = async ({ data: { id, type, args } }) => {
     }
     reply({ id, ok: true, result }, transferables(result));
   } catch (error) {
-    reply({ id, ok: false, error: { code: 'worker_crashed', message: String(error?.message ?? error) } });
+    reply({ id, ok: false, error: { code: 'worker_crashed', message: String(error instanceof Error ? error.message : error) } });
   }
 };
 

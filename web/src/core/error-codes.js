@@ -17,6 +17,12 @@ export const ErrorCode = Object.freeze({
  * unlabelled markers the core's guess of their body markers).
  */
 export class CoreError extends Error {
+  /**
+   * @param {string} code one of ErrorCode
+   * @param {string} message the core's what and where
+   * @param {string[]} [labels] the refused file's labels
+   * @param {import('./boundary').MarkerGuess} [guess] unlabelled markers' body markers by their places
+   */
   constructor(code, message, labels = undefined, guess = undefined) {
     super(message);
     this.name = 'CoreError';

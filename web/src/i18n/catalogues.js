@@ -30,6 +30,7 @@ import jaVideo from './locales/ja/video.json' with { type: 'json' };
 
 export const LANGUAGES = ['en', 'ja'];
 
+/** @type {Record<string, string>} */
 export const LANGUAGE_NAMES = { en: 'English', ja: '日本語' };
 
 export const CATALOGUES = {

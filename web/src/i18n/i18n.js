@@ -51,7 +51,10 @@ export function language() {
   return i18next.language;
 }
 
-/** Switch the language, remember the choice, retranslate the marked elements and tell the views. */
+/**
+ * Switch the language, remember the choice, retranslate the marked elements and tell the views.
+ * @param {string} code one of LANGUAGES
+ */
 export async function setLanguage(code) {
   if (!LANGUAGES.includes(code)) throw new Error(`unknown language "${code}"; have ${LANGUAGES.join(', ')}`);
   await i18next.changeLanguage(code);
@@ -74,7 +77,10 @@ export function forgetLanguageChoice() {
   }
 }
 
-/** Call `listener(code)` after every language switch (views redraw their own text); returns an unsubscribe. */
+/**
+ * Call `listener(code)` after every language switch (views redraw their own text); returns an unsubscribe.
+ * @param {(code: string) => void} listener
+ */
 export function onLanguageChanged(listener) {
   listeners.add(listener);
   return () => listeners.delete(listener);
@@ -84,9 +90,14 @@ export function onLanguageChanged(listener) {
 // data-i18n-placeholder. Elements made in code use localize() below.
 const ATTRIBUTES = [['i18nTitle', 'title'], ['i18nAriaLabel', 'aria-label'], ['i18nPlaceholder', 'placeholder']];
 
-/** Translate every marked element under `root` (the document at start-up and after each switch). */
+/**
+ * Translate every marked element under `root` (the document at start-up and after each switch).
+ * @param {ParentNode} root
+ */
 export function translateElements(root) {
-  for (const element of root.querySelectorAll('[data-i18n], [data-i18n-title], [data-i18n-aria-label], [data-i18n-placeholder]')) {
+  /** @type {NodeListOf<HTMLElement>} the marked elements are HTML ones */
+  const marked = root.querySelectorAll('[data-i18n], [data-i18n-title], [data-i18n-aria-label], [data-i18n-placeholder]');
+  for (const element of marked) {
     if (element.dataset.i18n) element.textContent = t(element.dataset.i18n);
     for (const [dataName, attribute] of ATTRIBUTES) {
       if (element.dataset[dataName]) element.setAttribute(attribute, t(element.dataset[dataName]));

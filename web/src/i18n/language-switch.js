@@ -2,7 +2,10 @@
 import { language, onLanguageChanged, setLanguage, t } from './i18n.js';
 import { LANGUAGE_NAMES, LANGUAGES } from './catalogues.js';
 
-/** Fill `select` with the languages and switch on change; it follows switches made elsewhere. */
+/**
+ * Fill `select` with the languages and switch on change; it follows switches made elsewhere.
+ * @param {HTMLSelectElement} select
+ */
 export function mountLanguageSwitch(select) {
   for (const code of LANGUAGES) select.append(new Option(LANGUAGE_NAMES[code], code));
   const show = () => {

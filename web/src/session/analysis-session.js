@@ -211,8 +211,8 @@ export class AnalysisSession {
     const take = state.selectedTake;
     if (!take) return;
     const frame = Math.min(take.frameCount - 1, Math.max(0, Math.round(state.time * take.fps)));
-    state.setCycle(take.id, { ...state.cycles.get(take.id), [end]: frame });
-    const cycle = state.cycles.get(take.id);
+    const cycle = { ...state.cycles.get(take.id), [end]: frame };
+    state.setCycle(take.id, cycle);
     if (cycle.start !== undefined && cycle.end !== undefined && !markedCycle(cycle)) {
       state.report('warning', message('lowdim:cycle.backwards', { take: take.name, start: cycle.start, end: cycle.end }));
     }

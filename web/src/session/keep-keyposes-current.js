@@ -20,8 +20,15 @@ const MIN_BEATS_FOR_HINT = 8;
  */
 export function keepKeyposesCurrent(state, extract) {
   let generation = 0;
-  let timer = null;
-  const hinted = new Set();  // take ids told about the optimal selection
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let timer;
+  /** @type {Set<number>} take ids told about the optimal selection */
+  const hinted = new Set();
+  /**
+   * @param {import('../app-state.js').Take} take
+   * @param {Float64Array} beatTimes
+   * @param {unknown[]} keyposes
+   */
   const hintIfFew = (take, beatTimes, keyposes) => {
     if (state.keyposeOptions.method !== 'energy' || hinted.has(take.id)) return;
     const beats = beatTimes.filter((t) => t <= take.durationS).length;
@@ -33,7 +40,7 @@ export function keepKeyposesCurrent(state, extract) {
   const run = async () => {
     const mine = ++generation;
     const takes = [...state.takes].sort((p, q) => Number(q.id === state.selectedTakeId) - Number(p.id === state.selectedTakeId));
-    if (!takes.some((t) => state.beatsFor(t)?.times.length >= 2)) {
+    if (!takes.some((t) => (state.beatsFor(t)?.times.length ?? 0) >= 2)) {
       state.clearKeyposes();
       return;
     }

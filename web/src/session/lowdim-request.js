@@ -2,13 +2,22 @@
 // that the copy can move to the worker.
 export const REBUILT_DIMS = [1, 2, 3, 4, 5, 6];
 
-/** A user-marked cycle when both of its ends are marked in the right order, else null (find_cycle decides). */
+/**
+ * A user-marked cycle when both of its ends are marked in the right order, else null (the core's rule decides:
+ * the cycle find_cycle finds, else the take's excerpt).
+ * @param {import('../app-state.js').MarkedCycle | null | undefined} cycle
+ * @returns {{start: number, end: number} | null}
+ */
 export function markedCycle(cycle) {
-  return cycle && Number.isInteger(cycle.start) && Number.isInteger(cycle.end) && cycle.end > cycle.start + 1
-    ? { start: cycle.start, end: cycle.end } : null;
+  const { start, end } = cycle ?? {};
+  if (typeof start !== 'number' || typeof end !== 'number' || !Number.isInteger(start) || !Number.isInteger(end)) return null;
+  return end > start + 1 ? { start, end } : null;
 }
 
-/** Ascending, distinct keypose frames of one take's analysis. */
+/**
+ * Ascending, distinct keypose frames of one take's analysis.
+ * @param {{keyposes: {frame: number}[]}} analysis
+ */
 export function keyposeFrames(analysis) {
   const frames = [...new Set(analysis.keyposes.map((k) => k.frame))].sort((a, b) => a - b);
   return Int32Array.from(frames);

@@ -12,15 +12,31 @@ export const KeyposeSource = Object.freeze({
   TRUTH: 'truth',          // the demo's ground-truth keyposes
 });
 
-/** The demo truth's record of a take (its performer index), or null. */
+/**
+ * @typedef {import('../app-state.js').AppState} AppState
+ * @typedef {import('../app-state.js').Take} Take
+ * @typedef {(typeof KeyposeSource)[keyof typeof KeyposeSource]} KeyposeSourceName
+ * @typedef {{source: KeyposeSourceName, trainCycle: number, alien: boolean, epsilon: {task?: number, person?: number},
+ *   leaveOut: {person?: string, task?: string}, probeOnlyTakeId?: number | null}} StyleAsk
+ */
+
+/**
+ * The demo truth's record of a take (its performer index), or null.
+ * @param {AppState} state
+ * @param {Take} take
+ */
 export function demoTruthOf(state, take) {
-  if (take.source !== 'demo') return null;
+  if (take.source !== 'demo' || take.demoPerformer === undefined) return null;
   return state.demoTruth?.performers?.[take.demoPerformer] ?? null;  // by index: the name follows the language
 }
 
 /**
  * Ascending, distinct keypose frames for one take. The demo's ready pose before and after the dance is still,
  * and its keyposes belong to no cycle: they are dropped with the demo's truth span.
+ * @param {AppState} state
+ * @param {Take} take
+ * @param {{keyposes: {frame: number}[]}} analysis
+ * @param {KeyposeSourceName} source
  */
 export function styleKeyposeFrames(state, take, analysis, source) {
   const truth = demoTruthOf(state, take);
@@ -34,11 +50,11 @@ export function styleKeyposeFrames(state, take, analysis, source) {
 }
 
 /**
- * @param {object} options {source, trainCycle, alien, epsilon: {task?, person?} (what the user set; absent: the core's),
- *   leaveOut: {person?, task?},
- *   probeOnlyTakeId?: a take sent without its person label: recognised, never trained on (e.g. a dropped new take)}
- * @returns {{args: object, transfer: ArrayBuffer[], takeIds: number[], skipped: string[]}} takeIds[i] is the state
- * id of args.takes[i]; skipped names the takes with too few keyposes to find their cycle
+ * @param {AppState} state
+ * @param {StyleAsk} asked epsilon: what the user set (absent: the core's); probeOnlyTakeId: a take sent without its
+ *   person label: recognised, never trained on (e.g. a dropped new take)
+ * @returns {{args: import('../core/boundary').RecognizeStyleArgs, transfer: ArrayBuffer[], takeIds: number[], skipped: string[]}}
+ *   takeIds[i] is the state id of args.takes[i]; skipped names the takes with too few keyposes to find their cycle
  */
 export function buildStyleRequest(state, { source, trainCycle, alien, epsilon, leaveOut, probeOnlyTakeId = null }) {
   const takes = [];

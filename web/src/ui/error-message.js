@@ -9,6 +9,11 @@ const KNOWN_CODES = new Set(Object.values(ErrorCode));
 
 /** An error raised by the page with a message for the user ({key, values}); its `message` is the English text. */
 export class LocalizedError extends Error {
+  /**
+   * @param {string} key
+   * @param {Record<string, unknown>} [values]
+   * @param {ErrorOptions} [options]
+   */
   constructor(key, values = {}, options = undefined) {
     super(t(key, { ...values, lng: 'en' }), options);
     this.name = 'LocalizedError';

@@ -8,12 +8,18 @@ import { t } from '../i18n/i18n.js';
 
 /** @typedef {{key: string, values?: Record<string, any>}} Message */
 
-/** A message of `key` with `values` (a shorthand that reads well at the call sites). */
+/**
+ * A message of `key` with `values` (a shorthand that reads well at the call sites).
+ * @param {string} key
+ * @param {Record<string, any>} [values]
+ * @returns {Message}
+ */
 export function message(key, values = {}) {
   return { key, values };
 }
 
-const isMessage = (value) => typeof value === 'object' && value !== null && typeof value.key === 'string';
+/** @returns {value is Message} */
+const isMessage = (/** @type {any} */ value) => typeof value === 'object' && value !== null && typeof value.key === 'string';
 
 // Placeholders are filled with numbered marks, then the translated text is cut at the marks, so that each value
 // becomes its own node wherever the language puts it.
@@ -26,7 +32,9 @@ const MARK = /\u0001(\d+)\u0002/;  // eslint-disable-line no-control-regex -- th
  */
 export function messageNodes(content) {
   if (typeof content === 'string' || !isMessage(content)) return [document.createTextNode(String(content ?? ''))];
+  /** @type {unknown[]} */
   const slots = [];
+  /** @type {Record<string, string | number>} */
   const filled = {};
   for (const [name, value] of Object.entries(content.values ?? {})) {
     if (typeof value === 'number') {
@@ -41,6 +49,7 @@ export function messageNodes(content) {
   return parts.flatMap((part, i) => /** @type {Node[]} */ (i % 2 === 0 ? (part ? [document.createTextNode(part)] : []) : [valueNode(slots[Number(part)])]));
 }
 
+/** @param {unknown} value @returns {HTMLSpanElement} */
 function valueNode(value) {
   const span = document.createElement('span');
   if (isMessage(value)) {
@@ -54,18 +63,27 @@ function valueNode(value) {
   return span;
 }
 
-/** The message as plain text in the current language (titles, canvas captions, file contents). */
+/**
+ * The message as plain text in the current language (titles, canvas captions, file contents).
+ * @param {Message | string | null | undefined} content
+ * @returns {string}
+ */
 export function messageText(content) {
   if (typeof content === 'string' || !isMessage(content)) return String(content ?? '');
   return t(content.key, Object.fromEntries(Object.entries(content.values ?? {}).map(([name, value]) => [name, valueText(value)])));
 }
 
+/** @param {unknown} value @returns {unknown} */
 function valueText(value) {
   if (Array.isArray(value)) return value.map(valueText).join(t('studio:listSeparator'));
   return isMessage(value) ? messageText(value) : value;
 }
 
-/** Show a message as the content of `element` (replacing what was there). */
+/**
+ * Show a message as the content of `element` (replacing what was there).
+ * @param {Element} element
+ * @param {Message | string} content
+ */
 export function showMessage(element, content) {
   element.replaceChildren(...messageNodes(content));
 }
