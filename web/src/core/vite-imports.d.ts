@@ -11,3 +11,8 @@ declare module '*?url' {
 }
 
 declare module '*.css';
+
+// three.js ships JavaScript without declarations and @types/three is not a dependency: its classes are untyped
+// (any) where the views use them. The views' own data around them is typed.
+declare module 'three';
+declare module 'three/addons/*';

@@ -8,16 +8,22 @@ import { createViewRenderer, fitToContainer, renderOnDemand } from '../view/rend
 const CURVE_COLOR = '#ff5a5a';
 const AXIS_COLORS = ['#ff6b6b', '#5fd38d', '#4fb3ff'];
 
-/** The colour of keypose `order` of a cycle with `count` keyposes (evenly spread hues). */
+/**
+ * The colour of keypose `order` of a cycle with `count` keyposes (evenly spread hues).
+ * @param {number} order
+ * @param {number} count
+ */
 export function keyposeOrderColor(order, count) {
   return new THREE.Color().setHSL((order / Math.max(1, count)) * 0.85, 0.75, 0.6);
 }
 
 export class EigenSpaceView {
+  /** @param {HTMLElement} container */
   constructor(container) {
     this.container = container;
     /** @type {(() => void) | null} made on the first render request */
     this.renderSoon = null;
+    this.scale = 1;  // data units to the unit sphere (set with the data)
     this.renderer = createViewRenderer('lowdim-canvas');
     container.append(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -98,11 +104,12 @@ export class EigenSpaceView {
     this.requestRender();
   }
 
+  /** @param {Float32Array} array @param {number} index @returns {[number, number, number]} */
   scaled(array, index) {
-    return [0, 1, 2].map((axis) => array[3 * index + axis] * this.scale);
+    return [array[3 * index] * this.scale, array[3 * index + 1] * this.scale, array[3 * index + 2] * this.scale];
   }
 
-  /** Marks frame `frame` of the curve. */
+  /** Marks frame `frame` of the curve. @param {number} frame */
   setFrame(frame) {
     if (!this.curvePoints || 3 * frame + 2 >= this.curvePoints.length) return;
     this.marker.position.set(...this.scaled(this.curvePoints, frame));

@@ -4,7 +4,7 @@
 import { t } from '../i18n/i18n.js';
 
 // Metres with one decimal: the sums run to hundreds of thousands of millimetres over a cycle.
-const formatMetres = (mm) => (mm / 1000).toFixed(1);
+const formatMetres = (/** @type {number} */ mm) => (mm / 1000).toFixed(1);
 
 /**
  * @param {HTMLTableElement} table
@@ -13,18 +13,18 @@ const formatMetres = (mm) => (mm / 1000).toFixed(1);
  * @param {number} focus index of the highlighted dims entry
  */
 export function renderErrorTable(table, dims, errors, focus) {
-  const cell = (tag, text, className) => {
+  const cell = (/** @type {'th' | 'td'} */ tag, /** @type {string} */ text, /** @type {string} */ className = '') => {
     const c = document.createElement(tag);
     c.textContent = text;
     if (className) c.className = className;
     return c;
   };
-  const focused = (i, className = '') => `${className}${i === focus ? ' focused' : ''}`.trim();
+  const focused = (/** @type {number} */ i, className = '') => `${className}${i === focus ? ' focused' : ''}`.trim();
   const head = document.createElement('thead');
   const headRow = document.createElement('tr');
   headRow.append(cell('th', 'Σ m'), ...dims.map((d, i) => cell('th', `${d}D`, focused(i))));
   head.append(headRow);
-  const row = (label, className, values) => {
+  const row = (/** @type {string} */ label, /** @type {string} */ className, /** @type {HTMLElement[]} */ values) => {
     const tr = document.createElement('tr');
     tr.append(cell('th', label, className), ...values);
     return tr;

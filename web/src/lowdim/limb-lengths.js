@@ -15,10 +15,13 @@ export const restBoneLengths = bones.map(([parent, child]) => {
 /**
  * (length − model length) / model length of every bone at `frame` of `positions` (#frames·99); 0 for a bone
  * of zero model length.
+ * @param {Float32Array} positions
+ * @param {number} frame
+ * @param {Float64Array} [out]
  */
 export function boneLengthDeviations(positions, frame, out = new Float64Array(bones.length)) {
   const base = frame * bodyModel.markers.length * 3;
-  const p = (m, axis) => positions[base + 3 * m + axis];
+  const p = (/** @type {number} */ m, /** @type {number} */ axis) => positions[base + 3 * m + axis];
   const center = [0, 1, 2].map((axis) => centerMarkers.reduce((sum, m) => sum + p(m, axis), 0) / centerMarkers.length);
   bones.forEach(([parent, child], i) => {
     const a = parent < 0 ? center : [p(parent, 0), p(parent, 1), p(parent, 2)];

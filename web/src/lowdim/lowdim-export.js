@@ -21,7 +21,11 @@ export async function exportTrc(session, positions, fps, fileStem) {
   downloadText(text, `${safeFileName(fileStem)}.trc`, 'text/plain');
 }
 
-/** The eigen prototype of a lowDim result as a plain JSON-able object. */
+/**
+ * The eigen prototype of a lowDim result as a plain JSON-able object.
+ * @param {import('../core/boundary').LowDimModelResult | import('../core/boundary').LowDimResult} result
+ * @param {string[]} takeNames
+ */
 export function prototypeJson(result, takeNames) {
   const p = result.prototype;
   const components = [];
@@ -36,12 +40,13 @@ export function prototypeJson(result, takeNames) {
     components,
     eigenvalues: Array.from(p.eigenvalues),
     variance: { keypose: Array.from(result.variance.keypose), uniform: Array.from(result.variance.uniform) },
-    takes: result.takes.map((t, i) => ({
+    takes: result.takes.map((/** @type {import('../core/boundary').LowDimTakeSummary} */ t, /** @type {number} */ i) => ({
       name: takeNames[i], cycle: { start: t.cycle.start, end: t.cycle.end }, keyposeFrames: Array.from(t.keyposeFrames),
     })),
   };
 }
 
+/** @param {Parameters<typeof prototypeJson>[0]} result @param {string[]} takeNames */
 export function exportPrototypeJson(result, takeNames) {
   downloadText(JSON.stringify(prototypeJson(result, takeNames), null, 1), `eigen-prototype-approach${result.prototype.approach}.json`,
     'application/json');

@@ -19,6 +19,13 @@ import { describeVariance, drawVarianceChart } from './variance-chart.js';
 /** The status line's key for each source of a take's cycle (boundary.d.ts CycleSource). */
 const CYCLE_STATUS = { found: 'lowdim:status.foundCycle', marked: 'lowdim:status.markedCycle', excerpt: 'lowdim:status.excerpt' };
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {string} [text]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, className, text) {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -26,17 +33,26 @@ function el(tag, className, text) {
   return e;
 }
 
-/** An element whose text (and title) are the keys `text` (and `title`), in the current language. */
+/**
+ * An element whose text (and title) are the keys `text` (and `title`), in the current language.
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} className
+ * @param {string} text
+ * @param {string} [title]
+ */
 function tr(tag, className, text, title) {
   return localize(el(tag, className), { text, title });
 }
 
+/** @param {string} key @param {HTMLElement} control */
 function labelled(key, control) {
   const label = el('label', 'lowdim-control');
   label.append(tr('span', '', key), ' ', control);
   return label;
 }
 
+/** @param {HTMLElement} container */
 function buildDom(container) {
   const performer = el('select');
   performer.name = 'lowdim-performer';
@@ -93,20 +109,20 @@ function buildDom(container) {
   variance.setAttribute('role', 'img');
   const errors = el('table', 'lowdim-errors');
   const errorNote = tr('p', 'lowdim-legend muted', 'lowdim:errors.note');
-  const panel = (className, title, ...children) => {
+  // A panel with its heading (and what follows the heading's text, after it).
+  const panel = (/** @type {string} */ className, /** @type {string} */ title, /** @type {HTMLElement[]} */ headingExtra,
+    /** @type {HTMLElement[]} */ ...children) => {
     const p = el('div', `lowdim-panel ${className}`);
     const heading = el('h2');
-    heading.append(tr('span', '', title), ' ');
+    heading.append(tr('span', '', title), ' ', ...headingExtra);
     p.append(heading, ...children);
     return p;
   };
-  const variancePanel = panel('lowdim-variance-panel', 'lowdim:variance.heading', variance);
-  variancePanel.firstChild.append(el('span', 'lowdim-math', 'ρ(K′)'));
+  const variancePanel = panel('lowdim-variance-panel', 'lowdim:variance.heading', [el('span', 'lowdim-math', 'ρ(K′)')], variance);
   const side = el('div', 'lowdim-side');
-  const eigenPanel = panel('lowdim-eigen-panel', 'lowdim:eigen.heading', eigen, eigenLegend);
-  eigenPanel.firstChild.append(space);
+  const eigenPanel = panel('lowdim-eigen-panel', 'lowdim:eigen.heading', [space], eigen, eigenLegend);
   side.append(eigenPanel, variancePanel,
-    panel('lowdim-errors-panel', 'lowdim:errors.heading', errors, errorNote));
+    panel('lowdim-errors-panel', 'lowdim:errors.heading', [], errors, errorNote));
   const body = el('div', 'lowdim-body');
   body.append(figureArea, side);
   container.replaceChildren(toolbar, body);

@@ -19,6 +19,14 @@ export const ROW_COLORS = { keypose: '#4fb3ff', uniform: '#ff9f43', original: '#
 // The normalised poses have the body centre at the origin; figures stand on a floor this far below it.
 const WAIST_HEIGHT_M = centerMarkers.reduce((sum, m) => sum + bodyModel.markers[m].rest[2], 0) / centerMarkers.length;
 
+/**
+ * @typedef {'keypose' | 'uniform'} Row a row of rebuilt figures
+ * @typedef {{original: Float32Array, keypose: Float32Array[], uniform: Float32Array[], dims: number[]}} CycleData
+ * @typedef {import('../view/skeleton-figure.js').SkeletonFigure} Figure
+ */
+/** @type {readonly Row[]} */
+const ROWS = ['keypose', 'uniform'];
+
 export class ReconstructionFigures {
   /** @param {HTMLElement} container an element with a size; the canvas and the labels go inside it */
   constructor(container) {
@@ -46,13 +54,16 @@ export class ReconstructionFigures {
     this.scene.add(this.focusPanel);
     this.scene.add(this.floorLines());
 
-    this.rows = { keypose: [], uniform: [] };  // SkeletonFigure per dims entry
+    /** @type {Record<Row, Figure[]>} a figure per dims entry */
+    this.rows = { keypose: [], uniform: [] };
     this.originals = [new SkeletonFigure(ROW_COLORS.original), new SkeletonFigure(ROW_COLORS.original)];
     for (const f of this.originals) this.scene.add(f.group);
+    /** @type {CycleData | null} */
     this.data = null;
     this.frame = 0;
     this.focus = 0;
     this.markStretched = false;
+    /** @type {Record<Row, number[]>} stretched bones of each figure at the frame drawn */
     this.stretchedCounts = { keypose: [], uniform: [] };
     this.deviations = new Float64Array(bodyModel.markers.length);
 
@@ -60,10 +71,12 @@ export class ReconstructionFigures {
     this.resize();
   }
 
+  /** @param {number} column @param {number} columns */
   columnX(column, columns) {
     return (column - (columns - 1) / 2) * COLUMN_SPACING_M;
   }
 
+  /** @param {Row} row */
   rowZ(row) {
     return row === 'keypose' ? ROW_SPACING_M : 0;
   }
@@ -71,7 +84,7 @@ export class ReconstructionFigures {
   floorLines() {
     const half = 3.8 * COLUMN_SPACING_M;
     const points = [];
-    for (const row of ['keypose', 'uniform']) {
+    for (const row of ROWS) {
       const z = this.rowZ(row);
       points.push(new THREE.Vector3(-half, 0, z), new THREE.Vector3(half, 0, z));
     }
@@ -86,7 +99,7 @@ export class ReconstructionFigures {
   setData(data) {
     this.data = data;
     for (const f of this.originals) f.group.visible = true;
-    for (const row of ['keypose', 'uniform']) {
+    for (const row of ROWS) {
       for (const f of this.rows[row]) {
         this.scene.remove(f.group);
         f.dispose();
@@ -105,7 +118,7 @@ export class ReconstructionFigures {
   /** Nothing to show (no takes): only the floor stays. */
   clear() {
     this.data = null;
-    for (const row of ['keypose', 'uniform']) {
+    for (const row of ROWS) {
       for (const f of this.rows[row]) {
         this.scene.remove(f.group);
         f.dispose();
@@ -117,28 +130,30 @@ export class ReconstructionFigures {
     this.requestRender();
   }
 
+  /** @param {number} frame */
   setFrame(frame) {
     this.frame = frame;
     this.requestRender();
   }
 
-  /** Highlights the pair (keypose and uniform) of dims entry `index`. */
+  /** Highlights the pair (keypose and uniform) of dims entry `index`. @param {number} index */
   setFocus(index) {
     this.focus = index;
     this.applyFocus();
     this.requestRender();
   }
 
+  /** @param {boolean} on */
   setMarkStretched(on) {
     this.markStretched = on;
-    if (!on) for (const row of ['keypose', 'uniform']) for (const f of this.rows[row]) f.setBoneColors(null);
+    if (!on) for (const row of ROWS) for (const f of this.rows[row]) f.setBoneColors(null);
     this.requestRender();
   }
 
   applyFocus() {
     if (!this.data) return;
     const columns = this.data.dims.length + 1;
-    for (const row of ['keypose', 'uniform']) {
+    for (const row of ROWS) {
       this.rows[row].forEach((f, i) => f.setOpacity(i === this.focus ? 1 : 0.45));
     }
     this.focusPanel.position.x = this.columnX(this.focus, columns);
@@ -151,7 +166,7 @@ export class ReconstructionFigures {
     if (!this.data) return;
     const columns = this.data.dims.length + 1;
     const names = [...this.data.dims.map((d) => `${d}D`), null];  // null: the original's column
-    const make = (text, className, world) => {
+    const make = (/** @type {string | null} */ text, /** @type {string} */ className, /** @type {{x: number, z: number}} */ world) => {
       const label = document.createElement('span');
       label.className = className;
       if (text === null || text.includes(':')) localize(label, { text: text ?? 'lowdim:original' });  // a key: follows the language
@@ -207,7 +222,14 @@ export class ReconstructionFigures {
     this.renderSoon();
   }
 
-  /** Each figure stands in its own place: its own waist centre moved onto its column and row. */
+  /**
+   * Each figure stands in its own place: its own waist centre moved onto its column and row.
+   * @param {Figure} figure
+   * @param {Float32Array} positions
+   * @param {number} column
+   * @param {number} columns
+   * @param {Row} row
+   */
   poseFigure(figure, positions, column, columns, row) {
     const c = poseCenter(positions, this.frame);
     figure.setPose(positions, this.frame,
@@ -218,7 +240,7 @@ export class ReconstructionFigures {
     const data = this.data;
     if (!data) return;
     const columns = data.dims.length + 1;
-    for (const row of ['keypose', 'uniform']) {
+    for (const row of ROWS) {
       this.rows[row].forEach((figure, i) => {
         this.poseFigure(figure, data[row][i], i, columns, row);
         if (this.markStretched) this.colorStretched(figure, data[row][i], row, i);
@@ -228,6 +250,7 @@ export class ReconstructionFigures {
     this.poseFigure(this.originals[1], data.original, columns - 1, columns, 'uniform');
   }
 
+  /** @param {Figure} figure @param {Float32Array} positions @param {Row} row @param {number} index */
   colorStretched(figure, positions, row, index) {
     const deviations = boneLengthDeviations(positions, this.frame, this.deviations);
     let count = 0;

@@ -8,6 +8,7 @@ const MAX_SHOWN_DIMS = 10;
 
 /**
  * Draws ρ for K′ = 1..n (n at most MAX_SHOWN_DIMS) of both prototypes into `canvas` (sized by CSS).
+ * @param {HTMLCanvasElement} canvas
  * @param {{keypose: Float64Array, uniform: Float64Array}} variance
  * @param {number} focusDims the K′ the dimensions slider is on (marked)
  */
@@ -19,18 +20,19 @@ export function drawVarianceChart(canvas, variance, focusDims) {
   canvas.width = Math.round(w * dpr);
   canvas.height = Math.round(h * dpr);
   const g = canvas.getContext('2d');
+  if (!g) return;
   g.setTransform(dpr, 0, 0, dpr, 0, 0);
   g.clearRect(0, 0, w, h);
   const n = Math.min(MAX_SHOWN_DIMS, variance.keypose.length, variance.uniform.length);
   if (n < 1) return;
   const box = { left: 46, right: w - 8, top: 8, bottom: h - 30 };
-  const x = (k) => box.left + ((k - 1) / Math.max(1, n - 1)) * (box.right - box.left);
+  const x = (/** @type {number} */ k) => box.left + ((k - 1) / Math.max(1, n - 1)) * (box.right - box.left);
   // The y axis starts below the smaller ρ(1), on a tick, so that the curves are not squeezed at the top.
   const lowest = Math.min(variance.keypose[0], variance.uniform[0]);
   const step = lowest >= 0.5 ? 0.1 : 0.2;
   const steps = Math.max(1, Math.ceil((1 - lowest) / step + 1e-9));
   const floor = Math.max(0, 1 - steps * step);
-  const y = (rho) => box.bottom - ((rho - floor) / (1 - floor)) * (box.bottom - box.top);
+  const y = (/** @type {number} */ rho) => box.bottom - ((rho - floor) / (1 - floor)) * (box.bottom - box.top);
 
   g.font = '11px system-ui, sans-serif';
   g.lineWidth = 1;
@@ -66,7 +68,7 @@ export function drawVarianceChart(canvas, variance, focusDims) {
     g.stroke();
     g.setLineDash([]);
   }
-  for (const name of ['uniform', 'keypose']) {
+  for (const name of /** @type {const} */ (['uniform', 'keypose'])) {
     const values = variance[name];
     g.strokeStyle = STYLE[name];
     g.fillStyle = STYLE[name];
@@ -82,7 +84,7 @@ export function drawVarianceChart(canvas, variance, focusDims) {
   }
   // Legend, bottom right inside the plot.
   g.textBaseline = 'middle';
-  ['keypose', 'uniform'].forEach((name, i) => {
+  /** @type {const} */ (['keypose', 'uniform']).forEach((name, i) => {
     const ly = box.bottom - 26 + i * 14;
     g.fillStyle = STYLE[name];
     g.fillRect(box.right - 64, ly - 1, 12, 3);
@@ -92,9 +94,12 @@ export function drawVarianceChart(canvas, variance, focusDims) {
   });
 }
 
-/** The chart as text (for its aria-label): ρ per K′ of both prototypes, in %. */
+/**
+ * The chart as text (for its aria-label): ρ per K′ of both prototypes, in %.
+ * @param {{keypose: Float64Array, uniform: Float64Array}} variance
+ */
 export function describeVariance(variance) {
   const n = Math.min(MAX_SHOWN_DIMS, variance.keypose.length, variance.uniform.length);
-  const list = (values) => Array.from(values.slice(0, n), (v, i) => `${i + 1}: ${(100 * v).toFixed(1)} %`).join(', ');
+  const list = (/** @type {Float64Array} */ values) => Array.from(values.slice(0, n), (v, i) => `${i + 1}: ${(100 * v).toFixed(1)} %`).join(', ');
   return t('lowdim:variance.described', { keypose: list(variance.keypose), uniform: list(variance.uniform) });
 }

@@ -6,7 +6,12 @@ import { bones, centerMarkers, MARKER_COUNT } from '../body-model.js';
 const sphere = new THREE.SphereGeometry(1, 10, 8);
 const matrix = new THREE.Matrix4();
 
-/** The waist centre (mean of the waist markers) of one frame. */
+/**
+ * The waist centre (mean of the waist markers) of one frame.
+ * @param {Float32Array} positions #frames·99
+ * @param {number} frame
+ * @param {any} [out] a three.js Vector3 (three.js is untyped here, core/vite-imports.d.ts)
+ */
 export function poseCenter(positions, frame, out = new THREE.Vector3()) {
   const base = frame * MARKER_COUNT * 3;
   out.set(0, 0, 0);
@@ -15,6 +20,7 @@ export function poseCenter(positions, frame, out = new THREE.Vector3()) {
 }
 
 export class SkeletonFigure {
+  /** @param {string | number} color @param {{markerRadius?: number}} [options] */
   constructor(color, { markerRadius = 0.022 } = {}) {
     this.color = new THREE.Color(color);
     this.markerRadius = markerRadius;
@@ -28,13 +34,18 @@ export class SkeletonFigure {
     this.setBoneColors(null);
   }
 
-  /** Poses the figure at `frame` of `positions`, moved by `offset` (a Vector3) if given. */
+  /**
+   * Poses the figure at `frame` of `positions`, moved by `offset` if given.
+   * @param {Float32Array} positions
+   * @param {number} frame
+   * @param {{x: number, y: number, z: number} | null} [offset]
+   */
   setPose(positions, frame, offset = null) {
     const base = frame * MARKER_COUNT * 3;
     const dx = offset?.x ?? 0;
     const dy = offset?.y ?? 0;
     const dz = offset?.z ?? 0;
-    const at = (m) => [positions[base + 3 * m] + dx, positions[base + 3 * m + 1] + dy, positions[base + 3 * m + 2] + dz];
+    const at = (/** @type {number} */ m) => /** @type {[number, number, number]} */ [positions[base + 3 * m] + dx, positions[base + 3 * m + 1] + dy, positions[base + 3 * m + 2] + dz];
     const r = this.markerRadius;
     for (let m = 0; m < MARKER_COUNT; m++) {
       const [x, y, z] = at(m);
@@ -44,6 +55,7 @@ export class SkeletonFigure {
     this.markers.instanceMatrix.needsUpdate = true;
     this.markers.computeBoundingSphere();
     const c = poseCenter(positions, frame);
+    /** @type {[number, number, number]} */
     const center = [c.x + dx, c.y + dy, c.z + dz];
     const lines = this.bones.geometry.attributes.position;
     bones.forEach(([parent, child], i) => {
@@ -54,7 +66,10 @@ export class SkeletonFigure {
     this.bones.geometry.computeBoundingSphere();
   }
 
-  /** One colour per bone (in body-model bone order), or null for the figure's own colour everywhere. */
+  /**
+   * One colour per bone (in body-model bone order), or null for the figure's own colour everywhere.
+   * @param {({r: number, g: number, b: number} | null)[] | null} colors
+   */
   setBoneColors(colors) {
     const attribute = this.bones.geometry.attributes.color;
     bones.forEach((_, i) => {
@@ -65,6 +80,7 @@ export class SkeletonFigure {
     attribute.needsUpdate = true;
   }
 
+  /** @param {number} opacity */
   setOpacity(opacity) {
     for (const material of [this.markers.material, this.bones.material]) {
       material.opacity = opacity;
