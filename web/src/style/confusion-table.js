@@ -2,11 +2,22 @@
 // row, the diagonal (correct) in green and the rest in red.
 import { t } from '../i18n/i18n.js';
 
-/** A label as shown: the core's 'new' category in the page's language, every other label (a name) as it is. */
+/**
+ * A label as shown: the core's 'new' category in the page's language, every other label (a name) as it is.
+ * @param {string} label
+ * @param {string} [shown]
+ */
 function labelText(label, shown = label) {
   return label === 'new' ? t('style:confusion.new') : shown;
 }
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {string} [text]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, className, text) {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -14,13 +25,16 @@ function el(tag, className, text) {
   return e;
 }
 
-/** @param {{labels: string[], counts: Int32Array}} confusion row truth, column predicted */
+/**
+ * @param {HTMLTableElement} table
+ * @param {{labels: string[], counts: Int32Array}} confusion row truth, column predicted
+ */
 export function renderConfusion(table, confusion) {
   const labels = Array.from(confusion.labels);
   const n = labels.length;
   // Long labels (performer names) would make the columns wide: columns show the number, rows number and name.
   const short = labels.map((label, k) => (label.length <= 4 ? label : String(k + 1)));
-  const rowName = (k) => (short[k] === labels[k] ? labels[k] : `${short[k]} · ${labels[k]}`);
+  const rowName = (/** @type {number} */ k) => (short[k] === labels[k] ? labels[k] : `${short[k]} · ${labels[k]}`);
   const head = el('thead');
   const headRow = el('tr');
   const corner = el('th', 'style-confusion-corner', t('style:confusion.corner'));

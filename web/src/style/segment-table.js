@@ -2,6 +2,13 @@
 // got its task and person right. A click (or Enter) on a row picks it as the probe.
 import { t } from '../i18n/i18n.js';
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {string} [text]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, className, text) {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -10,8 +17,9 @@ function el(tag, className, text) {
 }
 
 // The role column: 'model' in the page's language; F_k is the method's symbol.
-const roleText = (role) => (role === 'train' ? t('style:role.train') : role === 'validation' ? 'F_k' : '');
+const roleText = (/** @type {string} */ role) => (role === 'train' ? t('style:role.train') : role === 'validation' ? 'F_k' : '');
 
+/** @param {{correct: boolean | null, predicted: string | null, truth: string | null} | undefined} result */
 function mark(result) {
   if (!result || result.correct === null) return el('td', 'style-mark', '');
   const right = result.correct;
@@ -23,8 +31,8 @@ function mark(result) {
 
 /**
  * @param {HTMLTableSectionElement} body
- * @param {{segments: object[], task: object, person: object}} result the recognizeStyle result
- * @param {(take: number) => {name: string, fps: number}} takeOf the state's take of result.segments[i].take
+ * @param {import('../core/boundary').RecognizeStyleResult} result
+ * @param {(take: number) => {name: string, fps: number} | null} takeOf the state's take of result.segments[i].take
  * @param {(segment: number) => void} onPick
  */
 export function renderSegmentRows(body, result, takeOf, onPick) {
@@ -58,7 +66,11 @@ export function renderSegmentRows(body, result, takeOf, onPick) {
   body.replaceChildren(...rows);
 }
 
-/** Highlights the picked row and scrolls it into view. */
+/**
+ * Highlights the picked row and scrolls it into view.
+ * @param {HTMLTableSectionElement} body
+ * @param {number} segment
+ */
 export function markPicked(body, segment) {
   for (const row of body.querySelectorAll('tr[aria-selected="true"]')) row.removeAttribute('aria-selected');
   const row = body.querySelector(`tr[data-segment="${segment}"]`);

@@ -16,8 +16,20 @@ import { demoTruthOf, KeyposeSource, MIN_KEYPOSES } from './style-request.js';
 
 // Keypose analyses arrive one take at a time: wait this long after the last one before rebuilding.
 const SETTLE_MS = 400;
+/** @type {readonly ('task' | 'person')[]} */
 const MODES = ['task', 'person'];
 
+/**
+ * @typedef {[string, import('../ui/message-text.js').Message | string]} SelectEntry an option's value and its content
+ */
+
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {string} [text]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, className, text) {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -25,14 +37,22 @@ function el(tag, className, text) {
   return e;
 }
 
-/** A control with its label; `key` names the label's text and `key`Title its explanation. */
+/**
+ * A control with its label; `key` names the label's text and `key`Title its explanation.
+ * @param {string} key
+ * @param {HTMLElement} control
+ */
 function labelled(key, control) {
   const label = localize(el('label', 'style-control'), { title: `${key}Title` });
   label.append(localize(el('span'), { text: key }), ' ', control);
   return label;
 }
 
-/** An option whose text is a message (in the page's language) or a string: a name from the takes, as it is. */
+/**
+ * An option whose text is a message (in the page's language) or a string: a name from the takes, as it is.
+ * @param {string} value
+ * @param {SelectEntry[1]} content
+ */
 function option(value, content) {
   const o = el('option', '', messageText(content));
   o.value = value;
@@ -41,12 +61,14 @@ function option(value, content) {
   return o;
 }
 
-const key = (k) => ({ key: k });
+const key = (/** @type {string} */ k) => ({ key: k });
 
+/** @param {number | null | undefined} share */
 function percent(share) {
   return share === null || share === undefined ? '–' : `${(100 * share).toFixed(1)} %`;
 }
 
+/** @param {HTMLElement} container */
 function buildDom(container) {
   const build = localize(el('button', 'style-build primary'), { text: 'style:build', title: 'style:buildTitle' });
   build.type = 'button';
@@ -60,7 +82,7 @@ function buildDom(container) {
   alien.type = 'checkbox';
   alien.name = 'style-alien';
   // Empty: the core's threshold share (shown as the placeholder once a result says which it used).
-  const epsilonInput = (mode) => {
+  const epsilonInput = (/** @type {string} */ mode) => {
     const input = el('input');
     Object.assign(input, { type: 'number', min: '0', max: '0.95', step: '0.01', name: `style-epsilon-${mode}`, disabled: true });
     return input;
@@ -102,9 +124,13 @@ function buildDom(container) {
 
   const probeTitle = localize(el('h2', 'style-probe-title'), { text: 'style:probe.heading' });
   const probeInfo = localize(el('p', 'style-probe-info muted'), { text: 'style:probe.hint' });
+  /** @type {Record<string, HTMLParagraphElement>} */
   const verdicts = {};
+  /** @type {Record<string, HTMLDivElement>} */
   const bars = {};
+  /** @type {Record<string, HTMLTableElement>} */
   const confusions = {};
+  /** @type {Record<string, HTMLParagraphElement>} */
   const accuracies = {};
   const probeColumns = el('div', 'style-probe-columns');
   const confusionColumns = el('div', 'style-confusion-columns');
@@ -137,13 +163,141 @@ function buildDom(container) {
   return { build, source, trainCycle, alien, epsilon, leaveOut, probeOnly, status, rows, probeInfo, verdicts, bars, confusions, accuracies };
 }
 
-/** Fills a select with [value, content] entries (see option()), keeping the chosen value when it is still there. */
+/**
+ * Fills a select with [value, content] entries (see option()), keeping the chosen value when it is still there.
+ * @param {HTMLSelectElement} select
+ * @param {SelectEntry[]} entries
+ */
 function fillSelect(select, entries) {
   const value = select.value;
   select.replaceChildren(...entries.map(([v, content]) => option(v, content)));
   if (entries.some(([v]) => v === value)) select.value = value;
 }
 
+/**
+ * @typedef {ReturnType<typeof buildDom>} StyleDom
+ * @typedef {import('../core/boundary').RecognizeStyleResult} StyleResult
+ * @typedef {import('./style-request.js').StyleAsk} StyleAsk
+ * @typedef {import('../app-state.js').Take} Take
+ * @typedef {import('../ui/message-text.js').Message} Message
+ */
+
+/**
+ * What the user asked for in the toolbar, as the session's style request takes it.
+ * @param {StyleDom} dom
+ * @returns {StyleAsk}
+ */
+function readOptions(dom) {
+  const colon = dom.leaveOut.value.indexOf(':');
+  const kind = colon > 0 ? dom.leaveOut.value.slice(0, colon) : '';
+  const label = dom.leaveOut.value.slice(colon + 1);
+  // Only what the user typed: the core has the defaults.
+  /** @type {{task?: number, person?: number}} */
+  const epsilon = {};
+  for (const mode of MODES) {
+    const input = dom.epsilon[mode];
+    if (input.value !== '' && Number.isFinite(Number(input.value))) epsilon[mode] = Number(input.value);
+  }
+  return {
+    source: /** @type {StyleAsk['source']} */ (dom.source.value), trainCycle: Number(dom.trainCycle.value), alien: dom.alien.checked, epsilon,
+    leaveOut: kind === 'person' ? { person: label } : kind === 'task' ? { task: label } : {},
+    probeOnlyTakeId: dom.probeOnly.value ? Number(dom.probeOnly.value) : null,
+  };
+}
+
+/**
+ * The picked segment's scores and verdicts, per mode (task, person).
+ * @param {StyleDom} dom
+ * @param {StyleResult} result
+ * @param {number} picked index into result.segments
+ * @param {(index: number) => Take | null} takeOf the take of a result's take index
+ */
+function renderProbe(dom, result, picked, takeOf) {
+  const s = result.segments[picked];
+  const take = takeOf(s.take);
+  const fps = take?.fps ?? 1;
+  showMessage(dom.probeInfo, message(`style:probe.info${s.role === 'train' ? 'Train' : s.role === 'validation' ? 'Validation' : ''}`, {
+    name: take?.name ?? message('style:takeNumber', { number: s.take + 1 }), cycle: s.cycle + 1, task: s.task,
+    from: (s.startFrame / fps).toFixed(2), to: (s.endFrame / fps).toFixed(2), startFrame: s.startFrame, endFrame: s.endFrame,
+  }));
+  for (const mode of MODES) {
+    const r = result[mode].results[picked];
+    const verdict = dom.verdicts[mode];
+    const unseen = r.truthInModel === false;
+    const right = r.correct;
+    const predicted = el('span', `style-predicted${r.newCategory ? ' new' : ''}`, r.newCategory ? t(`style:${mode}.new`) : r.predicted ?? '');
+    if (!r.newCategory) predicted.translate = false;  // a task code or a performer's name
+    const truth = el('span', `style-truth ${right === null ? '' : right ? 'right' : 'wrong'}`);
+    showMessage(truth, r.truth === null ? message('style:verdict.noTruth')
+      : message(unseen ? 'style:verdict.truthUnseen' : 'style:verdict.truth', { mark: right ? '✓' : '✗', truth: r.truth }));
+    verdict.replaceChildren(predicted, truth);
+    verdict.dataset.predicted = r.predicted ?? 'new';
+    verdict.dataset.truth = r.truth ?? '';
+    verdict.dataset.correct = right === null ? '' : String(right);
+    verdict.title = t('style:verdict.nearest', { mode: t(`style:${mode}.name`), label: r.nearestNeighbour }) +
+      (r.accepted ? t('style:verdict.accepted', { labels: r.accepted.join(t('studio:listSeparator')) || t('style:verdict.acceptedNone') }) : '');
+    renderScoreBars(dom.bars[mode], Array.from(result[mode].labels), r);
+  }
+  markPicked(dom.rows, picked);
+}
+
+/**
+ * The result's lists (cycles, people and tasks to leave out), its segment table, confusion matrices and
+ * accuracies; returns the model's status line.
+ * @param {StyleDom} dom
+ * @param {StyleResult} result
+ * @param {(index: number) => Take | null} takeOf
+ * @param {(segment: number) => void} pick
+ * @returns {Message}
+ */
+function renderResult(dom, result, takeOf, pick) {
+  const segments = result.segments;
+  fillSelect(dom.trainCycle, [...new Set(segments.map((s) => s.cycle))].sort((a, b) => a - b)
+    .map((c) => [String(c), String(c + 1)]));
+  // People by their takes' current names (a rename or a language switch renames them before the next build).
+  const people = [...new Set(segments.filter((s) => s.person !== null).map((s) => takeOf(s.take)?.name ?? s.person ?? ''))];
+  const tasks = [...new Set(segments.map((s) => s.task))].sort((a, b) => Number(a.slice(1)) - Number(b.slice(1)));
+  fillSelect(dom.leaveOut, [['', key('style:leaveOut.nothing')], ...people.map((p) => /** @type {SelectEntry} */ ([`person:${p}`, p])),
+    ...tasks.map((task) => /** @type {SelectEntry} */ ([`task:${task}`, message('style:leaveOut.task', { task })]))]);
+  renderSegmentRows(dom.rows, result, takeOf, pick);
+  for (const mode of MODES) {
+    const epsilon = typeof result.epsilon === 'number' ? result.epsilon : result.epsilon[mode];
+    dom.epsilon[mode].placeholder = String(epsilon);
+    const m = result[mode];
+    renderConfusion(dom.confusions[mode], m.confusion);
+    dom.accuracies[mode].textContent = m.probes
+      ? t('style:accuracy', { correct: m.correct, probes: m.probes, share: percent(m.accuracy), nn: percent(m.nearestNeighbourAccuracy) })
+      : t('style:noProbes', { mode: t(`style:${mode}.name`) });
+    dom.accuracies[mode].dataset.accuracy = m.accuracy === null ? '' : String(m.accuracy);
+  }
+  const { people: modelPeople, tasks: modelTasks, ranks } = result.model;
+  return message('style:status.model', { people: modelPeople.length, tasks: modelTasks.length, ranks: Array.from(ranks).join('·'),
+    segments: segments.length, ms: result.recognitionMs.toFixed(1) });
+}
+
+/**
+ * The segment to show after a rebuild: the one the user picked when it is still there (same take, start within a
+ * few frames), else the first probe of the selected performer.
+ * @param {StyleResult} result
+ * @param {number[]} resultIds state take id of each result take index
+ * @param {{takeId: number, startFrame: number} | null} pickedKey
+ * @param {number | null} selectedTakeId
+ */
+function segmentToShow(result, resultIds, pickedKey, selectedTakeId) {
+  const segments = result.segments;
+  if (pickedKey) {
+    const take = resultIds.indexOf(pickedKey.takeId);
+    const kept = segments.findIndex((s) => s.take === take && Math.abs(s.startFrame - pickedKey.startFrame) <= 6);
+    if (kept >= 0) return kept;
+  }
+  const selected = selectedTakeId === null ? -1 : resultIds.indexOf(selectedTakeId);
+  return Math.max(0, segments.findIndex((s) => s.role === 'probe' && (selected < 0 || s.take === selected)));
+}
+
+/**
+ * @param {HTMLElement} container
+ * @param {{session: import('../session/analysis-session.js').AnalysisSession, player: {seek: (seconds: number) => void}}} context
+ */
 export function mountStyleView(container, { session, player }) {
   const { state } = session;
   const dom = buildDom(container);
@@ -151,79 +305,45 @@ export function mountStyleView(container, { session, player }) {
   let built = false;      // the user asked for a model: later changes rebuild it
   let stale = false;      // takes or keyposes changed since the last result
   let generation = 0;
-  let settleTimer = null;
-  let result = null;      // the last recognizeStyle result
-  let resultIds = [];     // state take id of result.segments[i].take
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let settleTimer;
+  /** @type {StyleResult | null} the last recognizeStyle result */
+  let result = null;
+  /** @type {number[]} state take id of result.segments[i].take */
+  let resultIds = [];
   let picked = -1;        // index into result.segments
-  let resultOptions = null;  // the options the result was computed with
-  let pickedKey = null;   // {takeId, startFrame} of the segment the user picked, kept across rebuilds
-  let modelStatus = null;  // the status line of the last result
+  /** @type {StyleAsk | null} the options the result was computed with */
+  let resultOptions = null;
+  /** @type {{takeId: number, startFrame: number} | null} the segment the user picked, kept across rebuilds */
+  let pickedKey = null;
+  /** @type {Message | null} the status line of the last result */
+  let modelStatus = null;
   container.dataset.state = 'idle';
 
-  let status = [];  // the status line's messages, drawn again after a language switch
+  /** @type {Message[]} the status line's messages, drawn again after a language switch */
+  let status = [];
   const showStatus = () => dom.status.replaceChildren(...status.flatMap((m, i) => [...(i ? [' · '] : []), ...messageNodes(m)]));
-  const setStatus = (...messages) => {
-    status = messages.filter(Boolean);
+  const setStatus = (/** @type {(Message | null)[]} */ ...messages) => {
+    status = /** @type {Message[]} */ (messages.filter(Boolean));
     showStatus();
   };
-  const takeOf = (index) => state.takes.find((t) => t.id === resultIds[index]) ?? null;
+  const takeOf = (/** @type {number} */ index) => state.takes.find((x) => x.id === resultIds[index]) ?? null;
 
-  const fillProbeOnly = () => fillSelect(dom.probeOnly, [['', key('style:probeOnly.none')], ...state.takes.map((t) => [String(t.id), t.name])]);
+  const fillProbeOnly = () => fillSelect(dom.probeOnly, [['', key('style:probeOnly.none')],
+    ...state.takes.map((x) => /** @type {SelectEntry} */ ([String(x.id), x.name]))]);
 
   const showSourceChoice = () => {
-    const demo = state.takes.some((t) => demoTruthOf(state, t));
-    dom.source.parentElement.hidden = !demo;
+    const demo = state.takes.some((x) => demoTruthOf(state, x));
+    const label = dom.source.parentElement;
+    if (label) label.hidden = !demo;
     if (!demo) dom.source.value = KeyposeSource.EXTRACTED;
   };
 
-  const options = () => {
-    const colon = dom.leaveOut.value.indexOf(':');
-    const kind = colon > 0 ? dom.leaveOut.value.slice(0, colon) : '';
-    const label = dom.leaveOut.value.slice(colon + 1);
-    // Only what the user typed: the core has the defaults.
-    const epsilon = {};
-    for (const mode of ['task', 'person']) {
-      const input = dom.epsilon[mode];
-      if (input.value !== '' && Number.isFinite(Number(input.value))) epsilon[mode] = Number(input.value);
-    }
-    return {
-      source: dom.source.value, trainCycle: Number(dom.trainCycle.value), alien: dom.alien.checked, epsilon,
-      leaveOut: kind === 'person' ? { person: label } : kind === 'task' ? { task: label } : {},
-      probeOnlyTakeId: dom.probeOnly.value ? Number(dom.probeOnly.value) : null,
-    };
-  };
-
   const showProbe = () => {
-    if (!result || picked < 0) return;
-    const s = result.segments[picked];
-    const take = takeOf(s.take);
-    const fps = take?.fps ?? 1;
-    showMessage(dom.probeInfo, message(`style:probe.info${s.role === 'train' ? 'Train' : s.role === 'validation' ? 'Validation' : ''}`, {
-      name: take?.name ?? message('style:takeNumber', { number: s.take + 1 }), cycle: s.cycle + 1, task: s.task,
-      from: (s.startFrame / fps).toFixed(2), to: (s.endFrame / fps).toFixed(2), startFrame: s.startFrame, endFrame: s.endFrame,
-    }));
-    for (const mode of MODES) {
-      const r = result[mode].results[picked];
-      const verdict = dom.verdicts[mode];
-      const unseen = r.truthInModel === false;
-      const right = r.correct;
-      const predicted = el('span', `style-predicted${r.newCategory ? ' new' : ''}`, r.newCategory ? t(`style:${mode}.new`) : r.predicted);
-      if (!r.newCategory) predicted.translate = false;  // a task code or a performer's name
-      const truth = el('span', `style-truth ${right === null ? '' : right ? 'right' : 'wrong'}`);
-      showMessage(truth, r.truth === null ? message('style:verdict.noTruth')
-        : message(unseen ? 'style:verdict.truthUnseen' : 'style:verdict.truth', { mark: right ? '✓' : '✗', truth: r.truth }));
-      verdict.replaceChildren(predicted, truth);
-      verdict.dataset.predicted = r.predicted ?? 'new';
-      verdict.dataset.truth = r.truth ?? '';
-      verdict.dataset.correct = right === null ? '' : String(right);
-      verdict.title = t('style:verdict.nearest', { mode: t(`style:${mode}.name`), label: r.nearestNeighbour }) +
-        (r.accepted ? t('style:verdict.accepted', { labels: r.accepted.join(t('studio:listSeparator')) || t('style:verdict.acceptedNone') }) : '');
-      renderScoreBars(dom.bars[mode], Array.from(result[mode].labels), r);
-    }
-    markPicked(dom.rows, picked);
+    if (result && picked >= 0) renderProbe(dom, result, picked, takeOf);
   };
 
-  const pick = (segment) => {
+  const pick = (/** @type {number} */ segment) => {
     if (!result) return;
     picked = segment;
     showProbe();
@@ -236,38 +356,9 @@ export function mountStyleView(container, { session, player }) {
   };
 
   const showResult = () => {
-    const segments = result.segments;
-    fillSelect(dom.trainCycle, [...new Set(segments.map((s) => s.cycle))].sort((a, b) => a - b)
-      .map((c) => [String(c), String(c + 1)]));
-    // People by their takes' current names (a rename or a language switch renames them before the next build).
-    const people = [...new Set(segments.filter((s) => s.person !== null).map((s) => takeOf(s.take)?.name ?? s.person))];
-    const tasks = [...new Set(segments.map((s) => s.task))].sort((a, b) => Number(a.slice(1)) - Number(b.slice(1)));
-    fillSelect(dom.leaveOut, [['', key('style:leaveOut.nothing')], ...people.map((p) => [`person:${p}`, p]),
-      ...tasks.map((task) => [`task:${task}`, message('style:leaveOut.task', { task })])]);
-    renderSegmentRows(dom.rows, result, takeOf, pick);
-    for (const mode of ['task', 'person']) dom.epsilon[mode].placeholder = String(result.epsilon[mode]);
-    for (const mode of MODES) {
-      const m = result[mode];
-      renderConfusion(dom.confusions[mode], m.confusion);
-      dom.accuracies[mode].textContent = m.probes
-        ? t('style:accuracy', { correct: m.correct, probes: m.probes, share: percent(m.accuracy), nn: percent(m.nearestNeighbourAccuracy) })
-        : t('style:noProbes', { mode: t(`style:${mode}.name`) });
-      dom.accuracies[mode].dataset.accuracy = m.accuracy === null ? '' : String(m.accuracy);
-    }
-    const { people: modelPeople, tasks: modelTasks, ranks } = result.model;
-    modelStatus = message('style:status.model', { people: modelPeople.length, tasks: modelTasks.length, ranks: Array.from(ranks).join('·'),
-      segments: segments.length, ms: result.recognitionMs.toFixed(1) });
-    // Keep the picked segment when it is still there (same take, start within a few frames); else the first
-    // probe of the selected performer.
-    picked = -1;
-    if (pickedKey) {
-      const take = resultIds.indexOf(pickedKey.takeId);
-      picked = segments.findIndex((s) => s.take === take && Math.abs(s.startFrame - pickedKey.startFrame) <= 6);
-    }
-    if (picked < 0) {
-      const selected = resultIds.indexOf(state.selectedTakeId);
-      picked = Math.max(0, segments.findIndex((s) => s.role === 'probe' && (selected < 0 || s.take === selected)));
-    }
+    if (!result) return;
+    modelStatus = renderResult(dom, result, takeOf, pick);
+    picked = segmentToShow(result, resultIds, pickedKey, state.selectedTakeId);
     showProbe();
   };
 
@@ -275,7 +366,7 @@ export function mountStyleView(container, { session, player }) {
     clearTimeout(settleTimer);
     stale = false;
     const mine = ++generation;
-    const asked = options();
+    const asked = readOptions(dom);
     const ready = session.styleTakes(asked);
     const skippedNote = ready.skipped.length ? message('style:status.skipped', { least: MIN_KEYPOSES, takes: ready.skipped }) : null;
     if (ready.count === 0) {
@@ -331,6 +422,7 @@ export function mountStyleView(container, { session, player }) {
     rebuildSoon();
   });
   // A left-out person is kept by take: renamed (by the user, or a demo performer by a language switch), it stays out.
+  /** @type {number | null} */
   let leftOutTake = null;
   dom.leaveOut.addEventListener('change', () => {
     const value = dom.leaveOut.value;
@@ -359,6 +451,7 @@ export function mountStyleView(container, { session, player }) {
   fillProbeOnly();
 
   return {
+    /** @param {boolean} show */
     setVisible(show) {
       visible = show;
       container.hidden = !show;
@@ -367,16 +460,17 @@ export function mountStyleView(container, { session, player }) {
     /** What is on screen, for tests. */
     snapshot() {
       if (!result) return null;
-      const pickedResult = (mode) => {
-        const r = result[mode].results[picked];
+      const shown = result;
+      const pickedResult = (/** @type {'task' | 'person'} */ mode) => {
+        const r = shown[mode].results[picked];
         return r ? { predicted: r.predicted, truth: r.truth, newCategory: r.newCategory } : null;
       };
       return {
-        options: resultOptions, segments: result.segments.length, probes: result.task.probes, picked,
-        pickedSegment: result.segments[picked] ?? null,
-        model: { people: [...result.model.people], tasks: [...result.model.tasks] },
-        accuracy: { task: result.task.accuracy, person: result.person.accuracy },
-        task: pickedResult('task'), person: pickedResult('person'), recognitionMs: result.recognitionMs,
+        options: resultOptions, segments: shown.segments.length, probes: shown.task.probes, picked,
+        pickedSegment: shown.segments[picked] ?? null,
+        model: { people: [...shown.model.people], tasks: [...shown.model.tasks] },
+        accuracy: { task: shown.task.accuracy, person: shown.person.accuracy },
+        task: pickedResult('task'), person: pickedResult('person'), recognitionMs: shown.recognitionMs,
       };
     },
   };
