@@ -23,7 +23,8 @@ import { distinctName } from './distinct-name.js';
  *   [extra: string]: unknown,
  * }} Take
  * @typedef {{name: string, source: string, samples: Float32Array, sampleRate: number, durationS: number, startS?: number}} Music
- * @typedef {{beats: BeatGrid, meter: Meter & {estimated?: Meter | null}, choice?: unknown, bars: number, counts: Int32Array}} Counts
+ * @typedef {{beats: BeatGrid, meter: {beatsPerBar: number, downbeatPhase: number, confidence?: number, chosen?: boolean,
+ *   estimated?: Meter | null}, choice?: unknown, bars: Int32Array, counts: Int32Array}} Counts
  * @typedef {{id: number, level: 'error' | 'warning' | 'info', text: MessageContent}} StatusMessage
  * @typedef {{start?: number, end?: number}} MarkedCycle a dance cycle the user marked, one end or both (frames)
  * @typedef {(typeof StateEvent)[keyof typeof StateEvent]} StateEventName

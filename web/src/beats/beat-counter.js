@@ -34,7 +34,10 @@ export class BeatCounter {
     return this.choices.get(key);
   }
 
-  /** The user chose a bar length ('auto', 2, 3, 4) and/or moved count 1 (shift in beats). */
+  /**
+   * The user chose a bar length ('auto', 2, 3, 4) and/or moved count 1 (shift in beats).
+   * @param {Partial<import('./meter-choice-store.js').MeterChoice>} changes
+   */
   choose(changes) {
     const next = { ...this.choice(), ...changes };
     if ('beatsPerBar' in changes && !('shift' in changes)) next.shift = 0;
@@ -61,7 +64,7 @@ export class BeatCounter {
       if (state.beats !== beats) return;  // the grid changed meanwhile; its own update follows
       state.setCounts({ beats, meter, choice, bars, counts });
     } catch (error) {
-      state.report('error', t('counts:countFailed', { message: error.message }));
+      state.report('error', t('counts:countFailed', { message: error instanceof Error ? error.message : String(error) }));
     }
   }
 }

@@ -6,12 +6,18 @@ import { tempoOf } from './beat-grid-edits.js';
 import { message } from '../ui/message-text.js';
 
 export class BeatEditKeeper {
+  /** @param {import('../app-state.js').AppState} state */
   constructor(state) {
     this.state = state;
+    /** @type {string | null} the current music's key */
+    this.key = null;
     state.on(StateEvent.MUSIC, () => { this.key = state.music ? musicKey(state.music) : null; });
   }
 
-  /** Called with the tracker's grid for the current music: the stored correction wins if there is one. */
+  /**
+   * Called with the tracker's grid for the current music: the stored correction wins if there is one.
+   * @param {import('../core/boundary').BeatGrid} grid
+   */
   tracked(grid) {
     this.state.setTrackedBeats(grid);
     const stored = this.key ? loadEditedBeats(this.key) : null;
@@ -21,11 +27,14 @@ export class BeatEditKeeper {
     }
     const times = Float64Array.from(stored.times);
     this.state.setBeats({ times, confidence: new Float64Array(times.length).fill(1), tempoBpm: tempoOf(times), source: stored.source });
-    const music = this.state.music.source === 'demo' ? message('studio:theDemoMusic') : this.state.music.name;
+    const music = this.state.music?.source === 'demo' ? message('studio:theDemoMusic') : this.state.music?.name ?? '';
     this.state.report('info', message('studio:beats.restored', { music, count: times.length }));
   }
 
-  /** A correction from the timeline or from tapping. */
+  /**
+   * A correction from the timeline or from tapping.
+   * @param {import('../core/boundary').BeatGrid} grid
+   */
   edited(grid) {
     this.state.setBeats(grid);
     if (this.key && !saveEditedBeats(this.key, grid)) {

@@ -2,8 +2,12 @@
 // localStorage per piece of music as the beat corrections are (beat-edits-store.js), so that it comes back.
 const PREFIX = 'keypose-studio.meter.v1.';
 
+/** @typedef {{beatsPerBar: 'auto' | number, shift: number}} MeterChoice */
+
+/** @type {Readonly<MeterChoice>} */
 export const AUTO_METER = Object.freeze({ beatsPerBar: 'auto', shift: 0 });
 
+/** @param {string} key @param {Storage} [storage] @returns {MeterChoice} */
 export function loadMeterChoice(key, storage = localStorage) {
   try {
     const stored = JSON.parse(storage.getItem(PREFIX + key) ?? 'null');
@@ -15,7 +19,10 @@ export function loadMeterChoice(key, storage = localStorage) {
   }
 }
 
-/** Returns false when the browser refused to store it (the choice still applies until the page closes). */
+/**
+ * Returns false when the browser refused to store it (the choice still applies until the page closes).
+ * @param {string} key @param {MeterChoice} choice @param {Storage} [storage]
+ */
 export function saveMeterChoice(key, choice, storage = localStorage) {
   try {
     if (choice.beatsPerBar === 'auto' && choice.shift === 0) storage.removeItem(PREFIX + key);

@@ -7,11 +7,17 @@ import { applyTaps } from './beat-grid-edits.js';
 const IDLE_S = 2.5;
 
 export class TapAlong {
+  /**
+   * @param {import('../app-state.js').AppState} state
+   * @param {{edited: (grid: import('../core/boundary').BeatGrid) => void}} keeper
+   */
   constructor(state, keeper) {
     this.state = state;
     this.keeper = keeper;
+    /** @type {number[]} seconds */
     this.taps = [];
-    this.timer = null;
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.timer = undefined;
     state.on(StateEvent.PLAYING, () => { if (!state.playing) this.finish(); });
   }
 
@@ -36,6 +42,6 @@ export class TapAlong {
       return;
     }
     this.keeper.edited(grid);
-    this.state.report('info', message('studio:beats.tapped', { count: taps.length, from: taps[0].toFixed(1), to: taps.at(-1).toFixed(1) }));
+    this.state.report('info', message('studio:beats.tapped', { count: taps.length, from: taps[0].toFixed(1), to: taps[taps.length - 1].toFixed(1) }));
   }
 }
