@@ -13,12 +13,13 @@ export async function decodeAudio(bytes, fileName) {
   try {
     buffer = await context.decodeAudioData(bytes);
   } catch (error) {
-    throw new LocalizedError('studio:audio.notDecodable', { file: fileName, detail: error?.message || 'decode failed' }, { cause: error });
+    throw new LocalizedError('studio:audio.notDecodable', { file: fileName, detail: (error instanceof Error && error.message) || 'decode failed' }, { cause: error });
   }
   if (buffer.length === 0) throw new LocalizedError('studio:audio.noSamples', { file: fileName });
   return { buffer, mono: mixToMono(buffer), sampleRate: buffer.sampleRate };
 }
 
+/** @param {AudioBuffer} buffer */
 export function mixToMono(buffer) {
   const mono = new Float32Array(buffer.length);
   for (let c = 0; c < buffer.numberOfChannels; c++) {
@@ -28,7 +29,11 @@ export function mixToMono(buffer) {
   return mono;
 }
 
-/** An AudioBuffer from mono samples (the demo's music, synthesised by the core). */
+/**
+ * An AudioBuffer from mono samples (the demo's music, synthesised by the core).
+ * @param {Float32Array<ArrayBuffer>} samples
+ * @param {number} sampleRate
+ */
 export function bufferFromSamples(samples, sampleRate) {
   const buffer = new AudioBuffer({ length: samples.length, numberOfChannels: 1, sampleRate });
   buffer.copyToChannel(samples, 0);

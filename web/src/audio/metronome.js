@@ -6,17 +6,23 @@ const LOOKAHEAD_S = 0.12;
 const TICK_MS = 25;
 
 export class Metronome {
+  /**
+   * @param {import('../app-state.js').AppState} state
+   * @param {import('./playback-clock.js').PlaybackClock} clock
+   */
   constructor(state, clock) {
     this.state = state;
     this.clock = clock;
     this.enabled = false;
-    this.timer = null;
+    /** @type {ReturnType<typeof setInterval> | undefined} */
+    this.timer = undefined;
     this.scheduledUpTo = 0;  // media time up to which clicks are scheduled
     this.clicks = 0;         // clicks scheduled so far (for tests and the curious)
     state.on(StateEvent.PLAYING, () => this.update());
     state.on(StateEvent.BEATS, () => { this.scheduledUpTo = this.clock.now(); });
   }
 
+  /** @param {boolean} enabled */
   setEnabled(enabled) {
     this.enabled = enabled;
     this.update();
@@ -29,7 +35,7 @@ export class Metronome {
       this.timer = setInterval(() => this.schedule(), TICK_MS);
     } else if (!run && this.timer) {
       clearInterval(this.timer);
-      this.timer = null;
+      this.timer = undefined;
     }
   }
 
@@ -50,6 +56,7 @@ export class Metronome {
     this.scheduledUpTo = Math.max(this.scheduledUpTo, horizon);
   }
 
+  /** @param {AudioContext} context @param {number} when */
   click(context, when) {
     const tone = context.createOscillator();
     const envelope = context.createGain();

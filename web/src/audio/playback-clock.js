@@ -3,16 +3,21 @@
 
 export class PlaybackClock {
   constructor() {
+    /** @type {AudioContext | null} */
     this.context = null;
-    this.buffer = null;      // AudioBuffer of the music, or null
-    this.source = null;      // the playing AudioBufferSourceNode
+    /** @type {AudioBuffer | null} the music */
+    this.buffer = null;
+    /** @type {AudioBufferSourceNode | null} the one playing */
+    this.source = null;
     this.startedAt = 0;      // context time (or performance time) when playback started
     this.offset = 0;         // media time at startedAt
     this.speed = 1;
     this.playing = false;
+    /** @type {GainNode | null} */
     this.gain = null;
   }
 
+  /** @param {AudioBuffer | null} buffer */
   setMusic(buffer) {
     const wasPlaying = this.playing;
     const now = this.now();
@@ -22,8 +27,9 @@ export class PlaybackClock {
     if (wasPlaying) this.play(now);
   }
 
+  /** The audio context and the gain every sound goes through, made on first use. */
   ensureContext() {
-    if (!this.context) {
+    if (!this.context || !this.gain) {
       this.context = new AudioContext({ latencyHint: 'interactive' });
       this.gain = this.context.createGain();
       this.gain.connect(this.context.destination);
@@ -34,7 +40,7 @@ export class PlaybackClock {
   /** Media time in seconds. */
   now() {
     if (!this.playing) return this.offset;
-    const elapsed = this.buffer ? this.context.currentTime - this.startedAt : (performance.now() - this.startedAt) / 1000;
+    const elapsed = this.buffer && this.context ? this.context.currentTime - this.startedAt : (performance.now() - this.startedAt) / 1000;
     return this.offset + elapsed * this.speed;
   }
 
@@ -54,7 +60,7 @@ export class PlaybackClock {
       const source = context.createBufferSource();
       source.buffer = this.buffer;
       source.playbackRate.value = this.speed;
-      source.connect(this.gain);
+      if (this.gain) source.connect(this.gain);
       // Past the end of the music the clock keeps running for motion that is longer than the music.
       if (from < this.buffer.duration) source.start(0, from);
       this.source = source;
@@ -79,11 +85,13 @@ export class PlaybackClock {
     this.playing = false;
   }
 
+  /** @param {number} seconds */
   seek(seconds) {
     if (this.playing) this.play(seconds);
     else this.offset = seconds;
   }
 
+  /** @param {number} speed */
   setSpeed(speed) {
     const now = this.now();
     this.speed = speed;

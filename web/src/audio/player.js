@@ -1,11 +1,16 @@
 // Drives the state's time from the playback clock, one animation frame at a time.
 export class Player {
+  /**
+   * @param {import('../app-state.js').AppState} state
+   * @param {import('./playback-clock.js').PlaybackClock} clock
+   */
   constructor(state, clock) {
     this.state = state;
     this.clock = clock;
     this.tick = this.tick.bind(this);
   }
 
+  /** @param {AudioBuffer | null} buffer */
   setMusic(buffer) {
     this.clock.setMusic(buffer);
   }
@@ -27,12 +32,14 @@ export class Player {
     return this.state.playing ? this.pause() : this.play();
   }
 
+  /** @param {number} seconds */
   seek(seconds) {
     const t = Math.min(Math.max(0, seconds), this.state.duration);
     this.clock.seek(t);
     this.state.setTime(t);
   }
 
+  /** @param {number} speed */
   setSpeed(speed) {
     this.clock.setSpeed(speed);
     this.state.setSpeed(speed);
