@@ -6,8 +6,8 @@ import { errorMessage } from './ui/error-message.js';
 import { message, messageText } from './ui/message-text.js';
 
 /**
- * @param {{session: import('./session/analysis-session.js').AnalysisSession, player: any,
- *   analyseMusic: (samples: Float32Array, sampleRate: number, name: any) => Promise<void>}} context
+ * @param {{session: import('./session/analysis-session.js').AnalysisSession, player: import('./audio/player.js').Player,
+ *   analyseMusic: (samples: Float32Array, sampleRate: number, name: import('./app-state.js').MessageContent) => Promise<void>}} context
  * @param {import('./core/boundary').SynthesizeDemoOptions} [options]
  */
 export async function loadDemo({ session, player, analyseMusic }, options = {}) {
@@ -47,9 +47,12 @@ export async function loadDemo({ session, player, analyseMusic }, options = {}) 
   }
 }
 
-/** After a language switch: the demo performers the user has not renamed take their names in the new language. */
+/**
+ * After a language switch: the demo performers the user has not renamed take their names in the new language.
+ * @param {import('./app-state.js').AppState} state
+ */
 export function translateDemoNames(state) {
   const named = state.takes.filter((take) => take.nameMessage);
-  for (const take of named) take.name = messageText(take.nameMessage);
+  for (const take of named) take.name = messageText(take.nameMessage ?? take.name);
   if (named.length) state.emit(StateEvent.TAKE_NAMES);
 }

@@ -4,6 +4,10 @@ import { DEFAULT_KEYPOSE_OPTIONS, StateEvent } from './app-state.js';
 
 const KEY = 'keypose-studio.settings.v1';
 
+/**
+ * @param {Storage} [storage]
+ * @returns {Record<string, unknown>}
+ */
 export function loadSettings(storage = localStorage) {
   try {
     const stored = JSON.parse(storage.getItem(KEY) ?? '{}');
@@ -13,6 +17,7 @@ export function loadSettings(storage = localStorage) {
   }
 }
 
+/** @param {Record<string, unknown>} changes @param {Storage} [storage] */
 export function saveSettings(changes, storage = localStorage) {
   try {
     storage.setItem(KEY, JSON.stringify({ ...loadSettings(storage), ...changes }));
@@ -21,17 +26,26 @@ export function saveSettings(changes, storage = localStorage) {
   }
 }
 
-/** Only the known keypose options, each of the default's type. */
+/**
+ * Only the known keypose options, each of the default's type.
+ * @param {unknown} stored
+ * @returns {import('./core/boundary').KeyposeOptions}
+ */
 export function validKeyposeOptions(stored) {
+  /** @type {Record<string, unknown>} */
   const options = {};
+  const given = /** @type {Record<string, unknown> | null | undefined} */ (stored && typeof stored === 'object' ? stored : null);
   for (const [name, fallback] of Object.entries(DEFAULT_KEYPOSE_OPTIONS)) {
-    const value = stored?.[name];
+    const value = given?.[name];
     if (typeof value === typeof fallback && (typeof value !== 'number' || Number.isFinite(value))) options[name] = value;
   }
-  return options;
+  return /** @type {import('./core/boundary').KeyposeOptions} each checked above */ (options);
 }
 
-/** Restores the stored keypose options into the state and stores every later change. */
+/**
+ * Restores the stored keypose options into the state and stores every later change.
+ * @param {import('./app-state.js').AppState} state
+ */
 export function persistKeyposeOptions(state) {
   state.setKeyposeOptions(validKeyposeOptions(loadSettings().keyposeOptions));
   state.on(StateEvent.KEYPOSE_OPTIONS, () => saveSettings({ keyposeOptions: state.keyposeOptions }));

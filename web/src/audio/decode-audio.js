@@ -31,11 +31,11 @@ export function mixToMono(buffer) {
 
 /**
  * An AudioBuffer from mono samples (the demo's music, synthesised by the core).
- * @param {Float32Array<ArrayBuffer>} samples
+ * @param {Float32Array} samples
  * @param {number} sampleRate
  */
 export function bufferFromSamples(samples, sampleRate) {
   const buffer = new AudioBuffer({ length: samples.length, numberOfChannels: 1, sampleRate });
-  buffer.copyToChannel(samples, 0);
+  buffer.getChannelData(0).set(samples);
   return buffer;
 }
