@@ -17,7 +17,7 @@ import { ReconstructionFigures, STRETCH_LIMIT } from './reconstruction-figures.j
 import { describeVariance, drawVarianceChart } from './variance-chart.js';
 
 /** The status line's key for each source of a take's cycle (boundary.d.ts CycleSource). */
-const CYCLE_STATUS = { found: 'lowdim:status.foundCycle', marked: 'lowdim:status.markedCycle', excerpt: 'lowdim:status.excerpt' };
+const CYCLE_STATUS = { found: 'lowdim:status.foundCycle', marked: 'lowdim:status.markedCycle', excerpt: 'lowdim:cycle.excerpt' };
 
 /**
  * @template {keyof HTMLElementTagNameMap} K
@@ -207,7 +207,8 @@ function eigenRenderer(container, dom, session) {
     const cycleSeconds = (r.cycle.end - r.cycle.start) / r.fps;
     container.dataset.cycle = r.cycle.source;
     setStatus(message(CYCLE_STATUS[r.cycle.source] ?? CYCLE_STATUS.found, {
-      start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length, performers: result.takes.length,
+      start: r.cycle.start, end: r.cycle.end, seconds: cycleSeconds.toFixed(2), keyposes: r.keyposeFrames.length,
+      performers: message('lowdim:status.performers', { count: result.takes.length }),
     }));
   };
 
