@@ -39,7 +39,7 @@ test('a study folder made from a real waltz with its music is served by a static
   await expect(page.locator('.designer-warnings')).toContainText(`allows sending to http://127.0.0.1:${PORT} only`);
   // This page (connect-src 'self') could not send there, and take files need their folder: no link, no "use here".
   await expect(page.getByRole('button', { name: 'Use this study on this device' })).toBeDisabled();
-  // The core's lowDim on this one take (its first five keyposes, the stimulus excerpt), as participants' browsers
+  // The core's lowDim on this one take (the core's excerpt rule: its cycle, else its first five keyposes), as participants' browsers
   // will run it: more dimensions than its eigen prototypes have are refused.
   await page.locator('input[name="dimensions"]').fill('20');
   await page.getByRole('button', { name: 'Download study folder (.zip)' }).click();
