@@ -3,7 +3,10 @@
 // off, so the view opens as it always did.
 import { localize } from '../i18n/i18n.js';
 
-/** @param {HTMLElement} stageSection the stage's section (the controls sit in its bottom right corner) */
+/**
+ * @param {HTMLElement} stageSection the stage's section (the controls sit in its bottom right corner)
+ * @param {{following: boolean, setFollow: (on: boolean) => void, fitEveryone: () => void}} stage the stage view
+ */
 export function mountCameraControls(stageSection, stage) {
   const group = document.createElement('div');
   group.className = 'camera-controls';

@@ -1,7 +1,11 @@
 // Files come in by the picker or by dropping them anywhere on the page; both hand a FileList to onFiles.
+/**
+ * @param {{input: HTMLInputElement, dropHint: HTMLElement}} elements
+ * @param {(files: File[]) => void} onFiles
+ */
 export function mountFileOpen({ input, dropHint }, onFiles) {
   input.addEventListener('change', () => {
-    if (input.files.length) onFiles([...input.files]);
+    if (input.files?.length) onFiles([...input.files]);
     input.value = '';  // the same file can be opened again
   });
   let depth = 0;

@@ -2,6 +2,7 @@
 // gives no rate and the reader's default stands in.
 import { t } from '../i18n/i18n.js';
 
+/** @param {number} fps @param {boolean} [assumed] */
 export function fpsText(fps, assumed = false) {
   return t(assumed ? 'rigs:fpsAssumed' : 'rigs:fps', { fps: Number(fps.toFixed(2)) });
 }

@@ -3,6 +3,7 @@
 // (Mixamo, Plug-in Gait, Vicon) is a name and stays as it is.
 import { message } from './message-text.js';
 
+/** @type {Record<string, string>} the core's generic rig names → their message keys */
 const GENERIC = {
   'hand-assigned markers': 'handAssigned',
   'segment marker clusters': 'segmentClusters',

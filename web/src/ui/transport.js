@@ -2,11 +2,17 @@
 import { StateEvent } from '../app-state.js';
 import { onLanguageChanged, t } from '../i18n/i18n.js';
 
+/** @param {number} s seconds */
 function formatTime(s) {
   const m = Math.floor(s / 60);
   return `${m}:${(s - 60 * m).toFixed(2).padStart(5, '0')}`;
 }
 
+/**
+ * @param {{playButton: HTMLButtonElement, timeDisplay: HTMLElement, speedSelect: HTMLSelectElement}} elements
+ * @param {import('../app-state.js').AppState} state
+ * @param {import('../audio/player.js').Player} player
+ */
 export function mountTransport({ playButton, timeDisplay, speedSelect }, state, player) {
   playButton.addEventListener('click', () => player.toggle());
   const showPlayLabel = () => playButton.setAttribute('aria-label', t(state.playing ? 'studio:transport.pause' : 'studio:transport.play'));
@@ -43,7 +49,7 @@ export function mountTransport({ playButton, timeDisplay, speedSelect }, state, 
       case '.':
       case ',': {
         // Keypose to keypose: the next (.) or previous (,) keypose of the selected take.
-        const analysis = state.keyposes.get(state.selectedTakeId);
+        const analysis = state.selectedKeyposes;
         if (!analysis) break;
         const times = analysis.keyposes.map((k) => k.frame / analysis.energy.fps);
         const target = e.key === '.' ? times.find((t) => t > state.time + 1e-3) : times.findLast((t) => t < state.time - 1e-3);

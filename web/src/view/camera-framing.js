@@ -3,11 +3,16 @@
 import * as THREE from 'three';
 
 /** The share of the remaining gap closed after `dtS` seconds with time constant `tauS` (0 for dt 0, → 1 for long dt). */
+/** @param {number} dtS @param {number} tauS */
 export function smoothingShare(dtS, tauS) {
   return 1 - Math.exp(-Math.max(0, dtS) / tauS);
 }
 
 /** The box (world units) holding every marker of every frame of `figures` ({take, shift}), skipping NaNs. */
+/**
+ * @param {{take: {positions: Float32Array}, shift: {x: number, y: number, z: number}}[]} figures
+ * @returns {any} a three.js Box3 (three.js is untyped here, core/vite-imports.d.ts)
+ */
 export function boundsOverTakes(figures) {
   const box = new THREE.Box3();
   const point = new THREE.Vector3();
@@ -27,6 +32,10 @@ export function boundsOverTakes(figures) {
  * perspective camera with `camera.fov` (vertical, degrees), `camera.aspect` and `camera.up` sees every corner of
  * the box: for each corner v (from the centre), depth D − v·d must reach |v·right| / tan(half width angle) and
  * |v·up| / tan(half height angle). `margin` > 1 leaves room around it.
+ * @param {any} box a three.js Box3
+ * @param {any} direction a three.js Vector3
+ * @param {{fov: number, aspect: number, up: unknown}} camera a perspective camera
+ * @param {number} [margin]
  */
 export function fitDistance(box, direction, camera, margin = 1.1) {
   const center = box.getCenter(new THREE.Vector3());

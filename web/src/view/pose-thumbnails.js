@@ -10,11 +10,18 @@ export class PoseThumbnails {
     this.scene.add(new THREE.HemisphereLight('#ffffff', '#334', 2.4));
     this.camera = new THREE.PerspectiveCamera(30, 0.75, 0.05, 50);
     this.camera.up.set(0, 0, 1);
+    /** @type {SkeletonFigure | null} */
     this.figure = null;
+    /** @type {string | null} */
     this.color = null;
   }
 
   /** Draws frame `frame` of `positions` (#frames·99) and returns the renderer's canvas (valid until the next call). */
+  /**
+   * @param {Float32Array} positions
+   * @param {number} frame
+   * @param {{color: string, width: number, height: number, background?: string}} look
+   */
   draw(positions, frame, { color, width, height, background = '#1b2028' }) {
     if (this.color !== color) {
       if (this.figure) {
@@ -25,8 +32,9 @@ export class PoseThumbnails {
       this.scene.add(this.figure.group);
       this.color = color;
     }
+    const figure = /** @type {SkeletonFigure} made above for this colour */ (this.figure);
     const c = poseCenter(positions, frame);
-    this.figure.setPose(positions, frame, new THREE.Vector3(-c.x, -c.y, 0));
+    figure.setPose(positions, frame, new THREE.Vector3(-c.x, -c.y, 0));
     this.scene.background = new THREE.Color(background);
     this.renderer.setPixelRatio(1);
     this.renderer.setSize(width, height, false);

@@ -5,7 +5,11 @@ import { messageText } from '../ui/message-text.js';
 
 const COLORS = { bg: '#101317', axis: '#3a414d', text: '#8d96a5', precision: '#4fb3ff', recall: '#ff9f43', current: '#5fd38d' };
 
-/** `label`: the threshold's axis, a message (drawn in the current language). */
+/**
+ * `label`: the threshold's axis, a message (drawn in the current language).
+ * @param {HTMLCanvasElement} canvas
+ * @param {{points: {x: number, precision: number, recall: number}[], label: import('../ui/message-text.js').Message | string, current?: number | null}} plot
+ */
 export function drawSweepPlot(canvas, { points, label: labelMessage, current }) {
   const label = messageText(labelMessage);
   const dpr = window.devicePixelRatio || 1;
@@ -14,13 +18,14 @@ export function drawSweepPlot(canvas, { points, label: labelMessage, current }) 
   canvas.width = w;
   canvas.height = h;
   const g = canvas.getContext('2d');
+  if (!g) return;
   g.fillStyle = COLORS.bg;
   g.fillRect(0, 0, w, h);
   const pad = { left: 30 * dpr, right: 8 * dpr, top: 8 * dpr, bottom: 26 * dpr };
   const xs = points.map((p) => p.x);
   const [x0, x1] = [Math.min(...xs), Math.max(...xs)];
-  const x = (v) => pad.left + ((v - x0) / Math.max(1e-9, x1 - x0)) * (w - pad.left - pad.right);
-  const y = (v) => h - pad.bottom - v * (h - pad.top - pad.bottom);
+  const x = (/** @type {number} */ v) => pad.left + ((v - x0) / Math.max(1e-9, x1 - x0)) * (w - pad.left - pad.right);
+  const y = (/** @type {number} */ v) => h - pad.bottom - v * (h - pad.top - pad.bottom);
 
   g.font = `${10 * dpr}px system-ui, sans-serif`;
   g.fillStyle = COLORS.text;
@@ -36,7 +41,7 @@ export function drawSweepPlot(canvas, { points, label: labelMessage, current }) 
   for (const v of [x0, (x0 + x1) / 2, x1]) g.fillText(v.toFixed(1), x(v) - 8 * dpr, h - 12 * dpr);
   g.fillText(label, w / 2 - g.measureText(label).width / 2, h - 2 * dpr);
 
-  if (Number.isFinite(current)) {
+  if (typeof current === 'number' && Number.isFinite(current)) {
     g.strokeStyle = COLORS.current;
     g.setLineDash([3 * dpr, 3 * dpr]);
     g.beginPath();
@@ -45,7 +50,7 @@ export function drawSweepPlot(canvas, { points, label: labelMessage, current }) 
     g.stroke();
     g.setLineDash([]);
   }
-  for (const key of ['precision', 'recall']) {
+  for (const key of /** @type {const} */ (['precision', 'recall'])) {
     g.strokeStyle = COLORS[key];
     g.lineWidth = 2 * dpr;
     g.beginPath();
