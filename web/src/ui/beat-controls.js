@@ -3,6 +3,12 @@ import { StateEvent } from '../app-state.js';
 import { localize } from '../i18n/i18n.js';
 import { loadSettings, saveSettings } from '../settings-store.js';
 
+/**
+ * @param {HTMLElement} element
+ * @param {import('../app-state.js').AppState} state
+ * @param {{metronome: import('../audio/metronome.js').Metronome, tapAlong: import('../beats/tap-along.js').TapAlong,
+ *   keeper: import('../beats/keep-beat-edits.js').BeatEditKeeper}} tools
+ */
 export function mountBeatControls(element, state, { metronome, tapAlong, keeper }) {
   const click = document.createElement('label');
   click.className = 'inline';

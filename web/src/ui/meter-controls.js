@@ -15,7 +15,7 @@ export function mountMeterControls(element, state, { counter }) {
   localize(select, { title: 'counts:meterTitle' });
   label.append(name, ' ', select);
 
-  const shift = (id, text, title, by) => {
+  const shift = (/** @type {string} */ id, /** @type {string} */ text, /** @type {string} */ title, /** @type {number} */ by) => {
     const b = document.createElement('button');
     b.type = 'button';
     b.id = id;
@@ -32,7 +32,7 @@ export function mountMeterControls(element, state, { counter }) {
 
   select.addEventListener('change', () => counter.choose({ beatsPerBar: select.value === 'auto' ? 'auto' : Number(select.value) }));
 
-  const meterName = (beatsPerBar) => t('counts:meterOption', { beats: beatsPerBar });
+  const meterName = (/** @type {number} */ beatsPerBar) => t('counts:meterOption', { beats: beatsPerBar });
   const show = () => {
     const counted = state.counts;
     const estimated = state.meterFor(state.selectedTake);
@@ -51,7 +51,7 @@ export function mountMeterControls(element, state, { counter }) {
     const values = { meter: meterName(meter.beatsPerBar), beat: meter.downbeatPhase + 1 };
     info.textContent = meter.chosen
       ? t('counts:meterInfoChosen', values)
-      : t('counts:meterInfo', { ...values, confidence: t('counts:confidence', { percent: Math.round(meter.confidence * 100) }) });
+      : t('counts:meterInfo', { ...values, confidence: t('counts:confidence', { percent: Math.round((meter.confidence ?? 0) * 100) }) });
   };
   state.on(StateEvent.COUNTS, show);
   onLanguageChanged(show);

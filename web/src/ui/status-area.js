@@ -8,10 +8,16 @@ import { showMessage } from './message-text.js';
 const INFO_FADES_MS = 12000;
 const SHOWN = 3;
 
+/**
+ * @typedef {import('../app-state.js').StatusMessage} StatusMessage
+ */
+
+/** @param {HTMLElement} element @param {import('../app-state.js').AppState} state */
 export function mountStatusArea(element, state) {
+  /** @type {Map<number, ReturnType<typeof setTimeout>>} info messages' fade timers */
   const timers = new Map();
   let expanded = false;
-  const row = (m) => {
+  const row = (/** @type {StatusMessage} */ m) => {
     const r = document.createElement('div');
     r.className = `message ${m.level}`;
     r.setAttribute('role', m.level === 'error' ? 'alert' : 'status');
@@ -36,6 +42,7 @@ export function mountStatusArea(element, state) {
     const others = state.messages.filter((m) => m.level !== 'error');
     const hidden = expanded ? [] : others.slice(0, Math.max(0, others.length - SHOWN));
     const shown = state.messages.filter((m) => !hidden.includes(m));
+    /** @type {HTMLElement[]} */
     const children = shown.map(row);
     if (hidden.length || expanded) {
       const more = document.createElement('button');
@@ -53,8 +60,15 @@ export function mountStatusArea(element, state) {
   render();
 }
 
+/**
+ * @param {HTMLElement} element
+ * @param {HTMLElement} label
+ * @param {import('../app-state.js').AppState} state
+ * @param {{onStop?: () => void}} [actions]
+ */
 export function mountBusyIndicator(element, label, state, { onStop } = {}) {
-  let timer = null;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let timer;
   onLanguageChanged(() => { if (state.busy) showMessage(label, state.busy.label); });
   element.querySelector('button')?.addEventListener('click', () => onStop?.());
   state.on(StateEvent.BUSY, () => {

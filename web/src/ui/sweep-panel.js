@@ -28,12 +28,17 @@ export function mountSweepPanel(element, session) {
   element.replaceChildren(summary, run, primePlot, heightPlot);
 
   const reference = () => state.selectedTake?.referenceKeyposes ?? null;
+  /**
+   * @param {import('../app-state.js').Take & {referenceKeyposes: {times: ArrayLike<number>, label: string}}} take
+   * @param {number[]} primes @param {number[]} heights @param {number[]} heightsAtBasePrime
+   */
   const request = (take, primes, heights, heightsAtBasePrime) => session.sweepThresholds(take, { primes, heights, heightsAtBasePrime });
 
   let generation = 0;
   /** @type {import('./message-text.js').Message | string} */
   let summaryMessage = '';
-  let plots = null;  // what the sweep plots show, drawn again in a new language
+  /** @type {{prime: Parameters<typeof drawSweepPlot>[1], height: Parameters<typeof drawSweepPlot>[1]} | null} what the sweep plots show, drawn again in a new language */
+  let plots = null;
   const drawPlots = () => {
     if (!plots) return;
     drawSweepPlot(primePlot, plots.prime);
@@ -42,15 +47,16 @@ export function mountSweepPanel(element, session) {
   const showCurrent = async () => {
     const mine = ++generation;
     const take = state.selectedTake;
-    element.closest('details')?.toggleAttribute('hidden', !reference());
+    const known = reference();
+    element.closest('details')?.toggleAttribute('hidden', !known);
     primePlot.hidden = heightPlot.hidden = true;
-    if (!take || !reference() || !state.beats) return;
+    if (!take || !known || !state.beats) return;
     try {
-      const { rows } = await request(take, [state.keyposeOptions.globalPrime], [state.keyposeOptions.globalHeight], []);
+      const { rows } = await request({ ...take, referenceKeyposes: known }, [state.keyposeOptions.globalPrime], [state.keyposeOptions.globalHeight], []);
       if (mine !== generation) return;
       const s = rows[0].combined;
       summaryMessage = message('keyposes:accuracy.summary', {
-        reference: message(take.referenceKeyposes.label), matched: s.matched, total: s.reference, extracted: s.extracted,
+        reference: message(known.label), matched: s.matched, total: s.reference, extracted: s.extracted,
         precision: s.precision.toFixed(2), recall: s.recall.toFixed(2),
       });
     } catch (error) {
@@ -61,12 +67,13 @@ export function mountSweepPanel(element, session) {
 
   run.addEventListener('click', async () => {
     const take = state.selectedTake;
-    if (!take || !reference() || !state.beats) return;
+    const known = reference();
+    if (!take || !known || !state.beats) return;
     run.disabled = true;
     try {
       const o = state.keyposeOptions;
-      const { rows } = await request(take, PRIMES, [o.globalHeight], HEIGHTS);
-      const point = (r, x) => ({ x, precision: r.combined.precision, recall: r.combined.recall });
+      const { rows } = await request({ ...take, referenceKeyposes: known }, PRIMES, [o.globalHeight], HEIGHTS);
+      const point = (/** @type {import('../core/boundary').SweepThresholdsResult['rows'][number]} */ r, /** @type {number} */ x) => ({ x, precision: r.combined.precision, recall: r.combined.recall });
       primePlot.hidden = heightPlot.hidden = false;
       plots = {
         prime: { points: rows.slice(0, PRIMES.length).map((r) => point(r, r.prime)), label: message('keyposes:accuracy.primeAxis', { height: o.globalHeight }), current: o.globalPrime },
