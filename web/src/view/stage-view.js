@@ -13,7 +13,10 @@ const LANE_SPACING_M = 1.6;
 const FOLLOW_TAU_S = 0.25;   // the following camera closes 63 % of the gap to the dancer in this time: no jitter
 const FOLLOW_SNAP_M = 1e-4;  // closer than this, the camera stops gliding (and stops asking for frames)
 
+/** @typedef {import('../app-state.js').Take} Take */
+
 export class StageView {
+  /** @param {HTMLElement} container @param {import('../app-state.js').AppState} state */
   constructor(container, state) {
     this.container = container;
     this.state = state;
@@ -39,9 +42,13 @@ export class StageView {
     sun.position.set(3, -4, 8);
     this.scene.add(sun);
 
-    this.figures = [];  // {take, figure: SkeletonFigure, shift: Vector3}
+    /** @type {{take: Take, figure: SkeletonFigure, shift: any}[]} shift: a three.js Vector3 (untyped here) */
+    this.figures = [];
     this.following = false;    // the camera follows the selected take's root (set by setFollow)
-    this.lastFollowMs = null;  // when the following camera last moved
+    /** @type {number | null} when the following camera last moved */
+    this.lastFollowMs = null;
+    /** @type {(() => void) | null} made on the first render request */
+    this.renderSoon = null;
 
     state.on(StateEvent.TAKES, () => this.rebuild());
     state.on(StateEvent.SELECTION, () => this.highlight());
@@ -87,7 +94,7 @@ export class StageView {
     this.requestRender();
   }
 
-  /** The frame of a take shown at the current time (held at the last frame after its end). */
+  /** The frame of a take shown at the current time (held at the last frame after its end). @param {Take} take */
   frameOf(take) {
     return Math.min(take.frameCount - 1, Math.max(0, Math.floor(this.state.time * take.fps + 1e-6)));
   }
@@ -110,6 +117,7 @@ export class StageView {
   }
 
   /** Follow the selected dancer (on) or leave the camera where it is (off, the default). */
+  /** @param {boolean} on */
   setFollow(on) {
     this.following = on;
     this.lastFollowMs = null;
@@ -117,6 +125,7 @@ export class StageView {
   }
 
   /** One glide of the camera's target towards the selected take's root (waist centre). */
+  /** @param {number} nowMs */
   followStep(nowMs) {
     const f = this.figures.find((x) => x.take.id === this.state.selectedTakeId) ?? this.figures[0];
     if (!this.following || !f) return;
@@ -146,6 +155,7 @@ export class StageView {
   }
 
   /** Where a world point is on the canvas now, in CSS pixels from its top left (for tests and overlays). */
+  /** @param {any} point a three.js Vector3 */
   toScreen(point) {
     const ndc = point.clone().project(this.camera);
     return { x: ((ndc.x + 1) / 2) * this.container.clientWidth, y: ((1 - ndc.y) / 2) * this.container.clientHeight };
@@ -165,6 +175,7 @@ export class StageView {
   }
 
   /** The on-screen position of a take's waist centre now (for tests and overlays). */
+  /** @param {number} takeId */
   waistScreenPosition(takeId) {
     const f = this.figures.find((x) => x.take.id === takeId);
     if (!f) return null;
