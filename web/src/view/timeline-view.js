@@ -15,16 +15,34 @@ const COLORS = {
 };
 const GRAB_PX = 6;
 
+/**
+ * @typedef {import('../core/boundary').BeatGrid} BeatGrid
+ * @typedef {import('../app-state.js').Curve} Curve
+ * @typedef {[number, number]} Span seconds [start, end]
+ * @typedef {(seconds: number) => number} ToX
+ */
+
 export class TimelineView {
+  /**
+   * @param {HTMLCanvasElement} canvas
+   * @param {import('../app-state.js').AppState} state
+   * @param {{onSeek: (seconds: number) => void, onEditBeats: (grid: BeatGrid) => void}} actions
+   */
   constructor(canvas, state, { onSeek, onEditBeats }) {
     this.canvas = canvas;
     this.state = state;
     this.onSeek = onSeek;
     this.onEditBeats = onEditBeats;
-    this.curve = null;     // {values: Float32Array, rate: Hz, start: s of value 0 (default 0), label: its legend key}
-    this.view = [0, 0];    // visible seconds [start, end]; end 0 = whole duration
-    this.dragBeat = null;  // {index, grid} while a beat is dragged
-    this.drawnCounts = [];  // [{index, time, bar, count, text}]: the bar and count labels last drawn (for tests)
+    /** @type {Curve | null} the top lane's curve: value i at start + i / rate seconds; label its legend key */
+    this.curve = null;
+    /** @type {Span} visible seconds; end 0 = whole duration */
+    this.view = [0, 0];
+    /** @type {{index: number, grid: BeatGrid} | null} while a beat is dragged */
+    this.dragBeat = null;
+    /** @type {BeatGrid | null} the dragged grid as it would be */
+    this.preview = null;
+    /** @type {{index: number, time: number, bar: number, count: number, text: string}[]} the bar and count labels last drawn (for tests) */
+    this.drawnCounts = [];
     for (const e of [StateEvent.TIME, StateEvent.BEATS, StateEvent.MUSIC, StateEvent.TAKES, StateEvent.KEYPOSES,
       StateEvent.SELECTION, StateEvent.KEYPOSE_OPTIONS, StateEvent.COUNTS]) {
       state.on(e, () => this.draw());
@@ -34,8 +52,10 @@ export class TimelineView {
     onLanguageChanged(() => this.draw());
 
     let scrubbing = false;
-    const touches = new Map();  // pointerId → clientX of each finger down
-    let pinch = null;           // {distance, centre} of the last two-finger move
+    /** @type {Map<number, number>} pointerId → clientX of each finger down */
+    const touches = new Map();
+    /** @type {{distance: number, centre: number} | null} the last two-finger move */
+    let pinch = null;
     const fingerSpread = () => {
       const [a, b] = [...touches.values()];
       return { distance: Math.max(1, Math.abs(a - b)), centre: (a + b) / 2 };
@@ -52,10 +72,11 @@ export class TimelineView {
         return;
       }
       const beat = this.beatUnder(e);
-      if (beat >= 0 && e.altKey) {
-        this.onEditBeats(removeBeat(this.state.beats, beat));
-      } else if (beat >= 0) {
-        this.dragBeat = { index: beat, grid: this.state.beats };
+      const grid = this.state.beats;
+      if (beat >= 0 && grid && e.altKey) {
+        this.onEditBeats(removeBeat(grid, beat));
+      } else if (beat >= 0 && grid) {
+        this.dragBeat = { index: beat, grid };
       } else {
         scrubbing = true;
         this.seekTo(e);
@@ -78,7 +99,7 @@ export class TimelineView {
         canvas.style.cursor = this.beatUnder(e) >= 0 ? 'ew-resize' : 'pointer';
       }
     });
-    const release = (e, cancelled) => {
+    const release = (/** @type {PointerEvent} */ e, /** @type {boolean} */ cancelled) => {
       touches.delete(e.pointerId);
       if (pinch) {
         if (!touches.size) pinch = null;
@@ -98,23 +119,26 @@ export class TimelineView {
     });
     canvas.addEventListener('contextmenu', (e) => {
       const beat = this.beatUnder(e);
-      if (beat < 0) return;
+      if (beat < 0 || !this.state.beats) return;
       e.preventDefault();
       this.onEditBeats(removeBeat(this.state.beats, beat));
     });
     canvas.addEventListener('wheel', (e) => this.zoom(e), { passive: false });
   }
 
+  /** @param {Curve | null} curve */
   setCurve(curve) {
     this.curve = curve;
     this.draw();
   }
 
+  /** @returns {Span} */
   visible() {
     const end = this.view[1] > this.view[0] ? this.view[1] : this.state.duration || 1;
     return [this.view[0], end];
   }
 
+  /** @param {number} clientX */
   timeAt(clientX) {
     const r = this.canvas.getBoundingClientRect();
     const [a, b] = this.visible();
@@ -122,17 +146,20 @@ export class TimelineView {
   }
 
   /** The on-page x of a time (for tests and overlays). */
+  /** @param {number} seconds */
   clientXOf(seconds) {
     const r = this.canvas.getBoundingClientRect();
     const [a, b] = this.visible();
     return r.left + ((seconds - a) / (b - a)) * r.width;
   }
 
+  /** @param {MouseEvent} e */
   inBeatLane(e) {
     const r = this.canvas.getBoundingClientRect();
     return e.clientY - r.top < (r.height - 14) / 2;
   }
 
+  /** @param {MouseEvent} e */
   beatUnder(e) {
     if (!this.state.beats || !this.inBeatLane(e)) return -1;
     const r = this.canvas.getBoundingClientRect();
@@ -140,16 +167,19 @@ export class TimelineView {
     return nearestBeat(this.state.beats, this.timeAt(e.clientX), (GRAB_PX / r.width) * (b - a));
   }
 
+  /** @param {MouseEvent} e */
   seekTo(e) {
     this.onSeek(Math.max(0, this.timeAt(e.clientX)));
   }
 
+  /** @param {WheelEvent} e */
   zoom(e) {
     e.preventDefault();
     this.zoomAround(e.clientX, Math.exp(e.deltaY * 0.002));
   }
 
   /** Scales the visible span by `factor` (> 1 shows more), keeping the time under `clientX` in place. */
+  /** @param {number} clientX @param {number} factor */
   zoomAround(clientX, factor) {
     const duration = this.state.duration || 1;
     const [a, b] = this.visible();
@@ -163,6 +193,7 @@ export class TimelineView {
   /**
    * A high percentile (not the maximum, so one loud onset does not flatten the rest) of the visible values.
    * Value i is at start + i / rate seconds.
+   * @param {Float32Array} values @param {number} rate @param {Span} span @param {number} [start]
    */
   static scaleOf(values, rate, [a, b], start = 0) {
     const i0 = Math.max(0, Math.floor((a - start) * rate));
@@ -172,7 +203,11 @@ export class TimelineView {
     return Math.max(1e-12, sorted[Math.floor(0.98 * (sorted.length - 1))]);
   }
 
-  /** A curve in the lane [top, top + height], `max` at the lane's top; value i at start + i / rate seconds. */
+  /**
+   * A curve in the lane [top, top + height], `max` at the lane's top; value i at start + i / rate seconds.
+   * @param {CanvasRenderingContext2D} g @param {Float32Array} values @param {number} rate @param {ToX} x @param {Span} span
+   * @param {number} top @param {number} height @param {number} max @param {string} color @param {number} [start]
+   */
   drawCurve(g, values, rate, x, [a, b], top, height, max, color, start = 0) {
     const i0 = Math.max(0, Math.floor((a - start) * rate));
     const i1 = Math.min(values.length - 1, Math.ceil((b - start) * rate));
@@ -188,6 +223,7 @@ export class TimelineView {
     g.stroke();
   }
 
+  /** @param {number} top @param {number} height @param {number} max @returns {ToX} */
   laneY(top, height, max) {
     const dpr = window.devicePixelRatio || 1;
     return (v) => top + height - 2 * dpr - Math.min(1, v / max) * (height - 6 * dpr);
@@ -200,11 +236,12 @@ export class TimelineView {
     const h = Math.max(1, Math.round(c.clientHeight * dpr));
     if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
     const g = c.getContext('2d');
+    if (!g) return;
     g.fillStyle = COLORS.bg;
     g.fillRect(0, 0, w, h);
     const range = this.visible();
     const [a, b] = range;
-    const x = (t) => ((t - a) / (b - a)) * w;
+    const x = (/** @type {number} */ time) => ((time - a) / (b - a)) * w;
 
     // Seconds grid.
     g.font = `${11 * dpr}px system-ui, sans-serif`;
@@ -243,12 +280,14 @@ export class TimelineView {
   /**
    * The dancers' counts on the beat lane: each downbeat's bar number (every 2nd, 4th… bar when zoomed out, so
    * that they stay apart), and every beat's count when the beats are far enough apart to read them.
+   * @param {CanvasRenderingContext2D} g @param {BeatGrid | null} beats @param {ToX} x @param {Span} span
+   * @param {number} lane @param {number} dpr
    */
   drawCounts(g, beats, x, [a, b], lane, dpr) {
     this.drawnCounts = [];
     const counts = this.state.counts;
     if (!beats || this.preview || !counts || counts.beats !== beats || beats.times.length < 2) return;
-    const beatPx = (x(beats.times.at(-1)) - x(beats.times[0])) / (beats.times.length - 1);
+    const beatPx = (x(beats.times[beats.times.length - 1]) - x(beats.times[0])) / (beats.times.length - 1);
     const barPx = beatPx * counts.meter.beatsPerBar;
     let every = 1;
     while (barPx * every < 28 * dpr) every *= 2;
@@ -274,6 +313,10 @@ export class TimelineView {
     }
   }
 
+  /**
+   * @param {CanvasRenderingContext2D} g @param {import('../app-state.js').KeyposeAnalysis} analysis @param {ToX} x
+   * @param {Span} range @param {number} lane @param {number} dpr
+   */
   drawEnergy(g, { energy, candidates, keyposes }, x, range, lane, dpr) {
     // Both curves share one scale (threshold units), so the dashed prime thresholds read against either.
     const max = Math.max(TimelineView.scaleOf(energy.global, energy.fps, range), TimelineView.scaleOf(energy.local, energy.fps, range));
@@ -283,7 +326,7 @@ export class TimelineView {
     const options = this.state.keyposeOptions;
     g.setLineDash([4 * dpr, 4 * dpr]);
     g.lineWidth = dpr;
-    for (const [threshold, color] of [[options.globalPrime, COLORS.global], [options.localPrime, COLORS.local]]) {
+    for (const [threshold, color] of /** @type {[number, string][]} */ ([[options.globalPrime, COLORS.global], [options.localPrime, COLORS.local]])) {
       g.strokeStyle = color;
       g.beginPath();
       g.moveTo(0, y(threshold));
@@ -298,7 +341,9 @@ export class TimelineView {
     for (const k of keyposes) g.fillRect(x(k.frame / energy.fps) - dpr, lane, 2 * dpr, lane);
   }
 
+  /** @param {CanvasRenderingContext2D} g @param {number} w @param {number} lane @param {number} dpr */
   drawLegend(g, w, lane, dpr) {
+    /** @type {[string, string, number][]} label, colour, row */
     const items = [[t(this.curve?.label ?? 'studio:timeline.onset'), COLORS.curve, 0], [t('studio:timeline.beats'), COLORS.beat, 0]];
     if (this.state.selectedKeyposes) {
       items.push([t('studio:timeline.globalEnergy'), COLORS.global, 1], [t('studio:timeline.localEnergy'), COLORS.local, 1],
