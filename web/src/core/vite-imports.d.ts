@@ -16,3 +16,4 @@ declare module '*.css';
 // (any) where the views use them. The views' own data around them is typed.
 declare module 'three';
 declare module 'three/addons/*';
+declare module 'three/examples/*';

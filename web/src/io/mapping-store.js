@@ -5,21 +5,35 @@ import { LocalizedError } from '../ui/error-message.js';
 
 const PREFIX = 'keypose.mapping.';
 
-/** A short key for a rig: FNV-1a of its sorted joint names, with their count. */
+/**
+ * @typedef {{format: string, signature: string, parts: Record<string, string>, scale?: number}} MappingDocument
+ */
+
+/**
+ * A short key for a rig: FNV-1a of its sorted joint names, with their count.
+ * @param {string[]} labels
+ */
 export function rigSignature(labels) {
   let hash = 0x811c9dc5;
   for (const ch of [...labels].sort().join('\n')) {
-    hash ^= ch.codePointAt(0);
+    hash ^= ch.codePointAt(0) ?? 0;
     hash = Math.imul(hash, 0x01000193) >>> 0;
   }
   return `${labels.length}-${hash.toString(16).padStart(8, '0')}`;
 }
 
-/** {format, signature, parts: {part: label}, scale?} as the CLI reads it. */
+/**
+ * {format, signature, parts: {part: label}, scale?} as the CLI reads it.
+ * @param {string} signature
+ * @param {Record<string, string>} parts
+ * @param {number} [scale]
+ * @returns {MappingDocument}
+ */
 export function mappingDocument(signature, parts, scale = 0) {
   return { format: 'keypose-mapping', signature, parts, ...(scale > 0 ? { scale } : {}) };
 }
 
+/** @param {string} signature @returns {MappingDocument | null} */
 export function loadMapping(signature) {
   try {
     const text = localStorage.getItem(PREFIX + signature);
@@ -29,6 +43,7 @@ export function loadMapping(signature) {
   }
 }
 
+/** @param {MappingDocument} doc */
 export function saveMapping(doc) {
   try {
     localStorage.setItem(PREFIX + doc.signature, JSON.stringify(doc));
@@ -38,7 +53,11 @@ export function saveMapping(doc) {
   }
 }
 
-/** A mapping JSON from a file the user gives; throws with what is wrong. */
+/**
+ * A mapping JSON from a file the user gives; throws with what is wrong.
+ * @param {string} text
+ * @returns {MappingDocument}
+ */
 export function parseMappingDocument(text) {
   let doc;
   try {

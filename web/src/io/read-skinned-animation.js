@@ -11,17 +11,34 @@ import { LocalizedError } from '../ui/error-message.js';
 export const SKINNED = /\.(fbx|glb|gltf)$/i;
 const DEFAULT_FPS = 30;
 
+/**
+ * What is read of three.js's objects here (three.js is untyped in this project: core/vite-imports.d.ts).
+ * @typedef {{name: string, duration: number, tracks: {times: ArrayLike<number>}[]}} Clip
+ * @typedef {{isBone?: boolean, name: string, parent: unknown, getWorldPosition: (v: {x: number, y: number, z: number}) => void}} SceneObject
+ * @typedef {{traverse: (visit: (o: SceneObject) => void) => void, updateMatrixWorld: (force: boolean) => void}} SceneRoot
+ */
+
+/**
+ * @param {Uint8Array} bytes
+ * @param {string} fileName
+ * @returns {Promise<{root: SceneRoot, animations: Clip[]}>}
+ */
 async function parseScene(bytes, fileName) {
   if (/\.fbx$/i.test(fileName)) {
     const group = new FBXLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '');
     return { root: group, animations: group.animations ?? [] };
   }
+  /** @type {{scene: SceneRoot, animations?: Clip[]}} */
   const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(bytes.buffer, '', resolve, reject));
   return { root: gltf.scene, animations: gltf.animations ?? [] };
 }
 
-// The clip's own key rate: the most common step between its keyframe times.
+/**
+ * The clip's own key rate: the most common step between its keyframe times.
+ * @param {Clip} clip
+ */
 function clipFps(clip) {
+  /** @type {number[]} */
   const steps = [];
   for (const track of clip.tracks.slice(0, 8)) for (let i = 1; i < Math.min(track.times.length, 50); i++) steps.push(track.times[i] - track.times[i - 1]);
   steps.sort((a, b) => a - b);
@@ -29,7 +46,9 @@ function clipFps(clip) {
   return step > 0 ? Math.min(240, Math.max(10, Math.round(1 / step))) : DEFAULT_FPS;
 }
 
+/** @param {SceneRoot} root */
 function bonesOf(root) {
+  /** @type {SceneObject[]} */
   const bones = [];
   root.traverse((o) => { if (o.isBone) bones.push(o); });
   return bones;
@@ -48,7 +67,7 @@ export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } 
   try {
     scene = await parseScene(bytes, fileName);
   } catch (error) {
-    throw new LocalizedError('studio:skinned.notReadable', { format: fileName.split('.').pop().toUpperCase(), detail: String(error?.message ?? error) }, { cause: error });
+    throw new LocalizedError('studio:skinned.notReadable', { format: (fileName.split('.').pop() ?? '').toUpperCase(), detail: String(error instanceof Error ? error.message : error) }, { cause: error });
   }
   const bones = bonesOf(scene.root);
   if (bones.length < 8) throw new LocalizedError('studio:skinned.noSkeleton', { count: bones.length });
@@ -66,6 +85,7 @@ export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } 
   mixer.clipAction(clip).play();
   const frameCount = Math.max(2, Math.floor(clip.duration * fps) + 1);
   const position = new Vector3();
+  /** @type {number[][]} */
   const frames = [];
   for (let f = 0; f < frameCount; f++) {
     mixer.setTime(Math.min(f / fps, clip.duration));
@@ -79,6 +99,7 @@ export async function readSkinnedAnimation(bytes, fileName, { chooseAnimation } 
     });
     frames.push(frame);
   }
+  /** @type {Map<unknown, number>} a bone's index, looked up by its parent object */
   const index0 = new Map(bones.map((b, i) => [b, i]));
   const json = JSON.stringify({
     format: 'keypose-joints', fps, unit: 'm', up: 'y',
