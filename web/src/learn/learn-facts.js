@@ -2,7 +2,12 @@
 // beat each was matched to) and the views' snapshots (eigen motion, style). Nothing is analysed here; the
 // only arithmetic is the gap between a keypose's time and its beat's time, both as the core returned them.
 
-/** The selected take's beat grid: how many beats, the tempo, and the first beat after `time` (seconds). */
+/** @typedef {import('../app-state.js').AppState} AppState */
+
+/**
+ * The selected take's beat grid: how many beats, the tempo, and the first beat after `time` (seconds).
+ * @param {AppState} state
+ */
 export function beatFacts(state) {
   const beats = state.beats;
   if (!beats || beats.times.length === 0) return null;
@@ -13,6 +18,7 @@ export function beatFacts(state) {
 /**
  * The selected take's keyposes with, for each, the gap to the beat the core matched it to; `current` is the
  * index of the last keypose at or before the playhead (-1 before the first).
+ * @param {AppState} state
  */
 export function keyposeFacts(state) {
   const analysis = state.selectedKeyposes;
@@ -23,7 +29,7 @@ export function keyposeFacts(state) {
     const beatTime = beats?.times[k.beat];
     return { time, beat: k.beat, beatGap: beatTime === undefined ? null : Math.abs(time - beatTime) };
   });
-  const gaps = keyposes.map((k) => k.beatGap).filter((g) => g !== null);
+  const gaps = keyposes.flatMap((k) => (k.beatGap === null ? [] : [k.beatGap]));
   const meanGap = gaps.length ? gaps.reduce((a, b) => a + b, 0) / gaps.length : null;
   const current = keyposes.findLastIndex((k) => k.time <= state.time + 1e-3);
   return { keyposes, count: keyposes.length, meanGap, current };
@@ -33,6 +39,9 @@ export function keyposeFacts(state) {
  * The eigen motion view as shown: its state ('computing', 'ready', 'error', 'empty'), the dimension count
  * on its slider, and for that count the share of variance kept and the hands-and-feet error (metres, summed
  * over the cycle) of the keypose-based and of the uniform-based rebuild.
+ * @param {{snapshot: () => ReturnType<ReturnType<typeof import('../lowdim/lowdim-view.js').mountLowDimView>['snapshot']>}} lowdim
+ * @param {HTMLElement} container the view's element
+ * @param {HTMLInputElement} slider its dimensions slider
  */
 export function eigenFacts(lowdim, container, slider) {
   const view = container.dataset.state ?? 'empty';
@@ -50,7 +59,12 @@ export function eigenFacts(lowdim, container, slider) {
   };
 }
 
-/** The style view as shown: how many performers are loaded, its state, and how often it named the right person. */
+/**
+ * The style view as shown: how many performers are loaded, its state, and how often it named the right person.
+ * @param {AppState} state
+ * @param {{snapshot: () => ReturnType<ReturnType<typeof import('../style/style-view.js').mountStyleView>['snapshot']>}} style
+ * @param {HTMLElement} container the view's element
+ */
 export function styleFacts(state, style, container) {
   const view = container.dataset.state ?? 'idle';
   const snap = view === 'ready' ? style.snapshot() : null;
@@ -58,7 +72,7 @@ export function styleFacts(state, style, container) {
   return {
     performers: state.takes.length, view,
     probes: snap?.probes ?? null,
-    right: person === null ? null : Math.round(person * snap.probes),
+    right: person === null || !snap ? null : Math.round(person * snap.probes),
     share: person,
   };
 }
