@@ -3,17 +3,27 @@
 // of the timeline). The outlines follow their elements while the page scrolls, resizes or re-lays out, and let
 // every pointer event through, so the highlighted control stays usable.
 
+/**
+ * @typedef {{left: number, top: number, width: number, height: number}} Box
+ * @typedef {{element: HTMLElement, part?: (rect: Box) => Box}} Target
+ */
+
 export class Highlight {
+  /** @param {HTMLElement} [root] */
   constructor(root = document.body) {
     this.root = root;
-    this.outlines = [];   // {target, box: HTMLElement}
+    /** @type {{target: Target, box: HTMLElement}[]} */
+    this.outlines = [];
     this.frame = 0;
   }
 
-  /** Outline `targets` (elements or {element, part}); missing or hidden elements are skipped. */
+  /**
+   * Outline `targets` (elements or {element, part}); missing or hidden elements are skipped.
+   * @param {(HTMLElement | Target | null | undefined)[]} targets
+   */
   show(targets) {
     this.clear();
-    for (const target of targets.map((t) => (t instanceof Element ? { element: t } : t))) {
+    for (const target of targets.map((t) => (t instanceof HTMLElement ? { element: t } : t))) {
       if (!target?.element) continue;
       target.element.dataset.learnTarget = 'true';
       const box = document.createElement('div');
@@ -54,7 +64,12 @@ export class Highlight {
   }
 }
 
-/** A band of a rectangle, from share `from` to share `to` of its height (0 = top). */
+/**
+ * A band of a rectangle, from share `from` to share `to` of its height (0 = top).
+ * @param {number} from
+ * @param {number} to
+ * @returns {(r: Box) => Box}
+ */
 export function band(from, to) {
   return (r) => ({ left: r.left, top: r.top + from * r.height, width: r.width, height: (to - from) * r.height });
 }
