@@ -8,17 +8,31 @@ const MARGIN = 12;
 
 // Written only when it changed: the live line updates with the playhead, and a screen reader should hear a
 // new number, not the same sentence sixty times a second.
+/** @param {HTMLElement} element @param {string} text */
 function setText(element, text) {
   if (element.textContent !== text) element.textContent = text;
 }
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, className) {
   const e = document.createElement(tag);
   if (className) e.className = className;
   return e;
 }
 
+/**
+ * One step as the panel shows it; strings are already in the current language.
+ * @typedef {{index: number, total: number, title: string, body: string, live?: string | null, symbols?: string,
+ *   actions?: {label: string, run: () => void, disabled?: boolean}[]}} StepView
+ */
+
 export class TourPanel {
+  /** @param {{onBack: () => void, onNext: () => void, onClose: () => void}} actions */
   constructor({ onBack, onNext, onClose }) {
     const panel = el('section', 'learn-panel');
     panel.setAttribute('role', 'dialog');
@@ -44,7 +58,9 @@ export class TourPanel {
     nav.append(this.back, this.next, this.close);
     panel.append(this.counter, this.title, this.body, this.live, this.symbols, this.actions, nav);
     panel.addEventListener('keydown', (e) => {
-      const step = { ArrowLeft: onBack, ArrowRight: onNext, Escape: onClose }[e.key];
+      /** @type {Record<string, (() => void) | undefined>} */
+      const keys = { ArrowLeft: onBack, ArrowRight: onNext, Escape: onClose };
+      const step = keys[e.key];
       if (step) {
         e.preventDefault();
         step();
@@ -53,6 +69,10 @@ export class TourPanel {
       if (step || e.key === ' ' || e.key === 'Enter') e.stopPropagation();
     });
     this.element = panel;
+    /** @type {(() => void)[]} the shown actions' runs */
+    this.runs = [];
+    /** @type {string | undefined} the shown actions, to rebuild them only when they change */
+    this.actionSignature = undefined;
     document.body.append(panel);
   }
 
@@ -63,6 +83,7 @@ export class TourPanel {
   /**
    * Show one step: {index, total, title, body, live, symbols, actions: [{label, run, disabled}]}; strings
    * are already in the current language.
+   * @param {StepView} step
    */
   show({ index, total, title, body, live, symbols, actions = [] }) {
     const wasOpen = this.open;
@@ -98,13 +119,18 @@ export class TourPanel {
     if (!wasOpen) this.next.focus();
   }
 
-  /** Move to the window corner that overlaps `rects` (the highlighted elements) least, below the header. */
+  /**
+   * Move to the window corner that overlaps `rects` (the highlighted elements) least, below the header.
+   * @param {{left: number, right: number, top: number, bottom: number}[]} rects
+   * @param {number} [top]
+   */
   place(rects, top = 0) {
     const { offsetWidth: w, offsetHeight: h } = this.element;
     const right = window.innerWidth - w - MARGIN;
     const bottom = window.innerHeight - h - MARGIN;
+    /** @type {[number, number][]} */
     const corners = [[right, top + MARGIN], [MARGIN, top + MARGIN], [right, bottom], [MARGIN, bottom]];
-    const overlap = ([x, y]) => rects.reduce((sum, r) =>
+    const overlap = (/** @type {[number, number]} */ [x, y]) => rects.reduce((sum, r) =>
       sum + Math.max(0, Math.min(x + w, r.right) - Math.max(x, r.left)) * Math.max(0, Math.min(y + h, r.bottom) - Math.max(y, r.top)), 0);
     const [x, y] = corners.reduce((best, c) => (overlap(c) < overlap(best) ? c : best));
     Object.assign(this.element.style, { left: `${Math.max(0, x)}px`, top: `${Math.max(0, y)}px` });
