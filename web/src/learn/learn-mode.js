@@ -11,7 +11,12 @@ import { TourPanel } from './tour-panel.js';
 
 const LIVE_EVENTS = [StateEvent.TIME, StateEvent.BEATS, StateEvent.KEYPOSES, StateEvent.TAKES, StateEvent.SELECTION, StateEvent.PLAYING];
 
-/** Plays with the metronome on for the beats step; switches it off again after if it was off before. */
+/**
+ * Plays with the metronome on for the beats step; switches it off again after if it was off before.
+ * @param {import('../app-state.js').AppState} state
+ * @param {import('../audio/player.js').Player} player
+ * @param {HTMLInputElement} checkbox
+ */
 function metronomeForTour(state, player, checkbox) {
   let switchedOn = false;
   return {
@@ -32,13 +37,27 @@ function metronomeForTour(state, player, checkbox) {
 
 /**
  * @param {HTMLButtonElement} button the header's Learn button
- * @param {{state: any, player: any, lowdim: any, style: any, showView: (name: string) => void}} app
+ * @param {Omit<import('./learn-steps.js').Studio, 'dom' | 'metronomeTour'>} app
  */
 export function mountLearn(button, { state, player, lowdim, style, showView }) {
-  const $ = (selector) => document.querySelector(selector);
+  const $ = (/** @type {string} */ selector) => document.querySelector(selector);
+  /**
+   * A studio element the steps outline (the page and its views have made each one by now).
+   * @template {HTMLElement} E
+   * @param {string} selector
+   * @param {new () => E} kind
+   * @returns {E}
+   */
+  const need = (selector, kind) => {
+    const element = document.querySelector(selector);
+    if (!(element instanceof kind)) throw new Error(`Learn: the studio has no ${selector}`);
+    return element;
+  };
+  /** @type {import('./learn-steps.js').LearnDom} */
   const dom = {
-    timeline: $('#timeline'), metronome: $('#metronome-toggle'), strip: $('#keypose-strip'), takeList: $('#take-list'),
-    lowdimView: $('#lowdim-view'), dimsSlider: $('#lowdim-view input[name="lowdim-dims"]'), styleView: $('#style-view'),
+    timeline: need('#timeline', HTMLCanvasElement), metronome: need('#metronome-toggle', HTMLInputElement),
+    strip: need('#keypose-strip', HTMLElement), takeList: need('#take-list', HTMLElement), lowdimView: need('#lowdim-view', HTMLElement),
+    dimsSlider: need('#lowdim-view input[name="lowdim-dims"]', HTMLInputElement), styleView: need('#style-view', HTMLElement),
   };
   const studio = { state, player, lowdim, style, showView, dom, metronomeTour: metronomeForTour(state, player, dom.metronome) };
   const highlight = new Highlight();
@@ -54,15 +73,15 @@ export function mountLearn(button, { state, player, lowdim, style, showView }) {
     if (index < 0) return;
     const step = LEARN_STEPS[index];
     panel.show({ index, total: LEARN_STEPS.length, ...step.content(studio) });
-    const targets = step.targets(studio).filter(Boolean);
+    const targets = step.targets(studio).flatMap((x) => (x ? [x] : []));
     // Outlined again only when a target was replaced (the strip redraws its rows).
     const shown = highlight.elements();
-    if (targets.length !== shown.length || targets.some((x, i) => (x.element ?? x) !== shown[i])) highlight.show(targets);
+    if (targets.length !== shown.length || targets.some((x, i) => (x instanceof HTMLElement ? x : x.element) !== shown[i])) highlight.show(targets);
     const rects = highlight.elements().map((e) => e.getBoundingClientRect());
     panel.place(rects, $('header.bar')?.getBoundingClientRect().bottom ?? 0);
   };
 
-  const go = (to) => {
+  const go = (/** @type {number} */ to) => {
     if (to < 0 || to >= LEARN_STEPS.length) return;
     if (index === 0 && to !== 0) studio.metronomeTour.stop();
     index = to;
@@ -84,7 +103,8 @@ export function mountLearn(button, { state, player, lowdim, style, showView }) {
 
   const open = () => {
     if (index >= 0) return;
-    viewBefore = $('.view-tabs [aria-pressed="true"]')?.dataset.view ?? 'studio';
+    const pressed = $('.view-tabs [aria-pressed="true"]');
+    viewBefore = (pressed instanceof HTMLElement ? pressed.dataset.view : undefined) ?? 'studio';
     button.setAttribute('aria-expanded', 'true');
     go(0);
   };

@@ -5,21 +5,38 @@
 import { t } from '../i18n/i18n.js';
 import { beatFacts, eigenFacts, keyposeFacts, styleFacts } from './learn-facts.js';
 
-const seconds = (s) => s.toFixed(2);
+/**
+ * @typedef {{timeline: HTMLCanvasElement, metronome: HTMLInputElement, strip: HTMLElement, takeList: HTMLElement,
+ *   lowdimView: HTMLElement, dimsSlider: HTMLInputElement, styleView: HTMLElement}} LearnDom the studio's elements a step outlines
+ * @typedef {{state: import('../app-state.js').AppState, player: import('../audio/player.js').Player,
+ *   lowdim: Parameters<typeof eigenFacts>[0], style: Parameters<typeof styleFacts>[1], showView: (name: string) => void,
+ *   dom: LearnDom, metronomeTour: {start: () => void, stop: () => void}}} Studio what a step reads the app through
+ * @typedef {Omit<import('./tour-panel.js').StepView, 'index' | 'total'>} StepContent
+ * @typedef {{id: string, enter: (studio: Studio) => void,
+ *   targets: (studio: Studio) => (HTMLElement | import('./highlight.js').Target | null | undefined)[],
+ *   content: (studio: Studio) => StepContent}} LearnStep
+ */
+
+const seconds = (/** @type {number} */ s) => s.toFixed(2);
 
 // The timeline canvas draws its onset/beat lane above its energy lane, over a 14 px seconds axis
 // (web/src/view/timeline-view.js): outline one lane, not the whole canvas.
 const AXIS_PX = 14;
-const onsetLane = (r) => ({ left: r.left, top: r.top, width: r.width, height: (r.height - AXIS_PX) / 2 });
-const energyLane = (r) => ({ left: r.left, top: r.top + (r.height - AXIS_PX) / 2, width: r.width, height: (r.height - AXIS_PX) / 2 });
+const onsetLane = (/** @type {import('./highlight.js').Box} */ r) => ({ left: r.left, top: r.top, width: r.width, height: (r.height - AXIS_PX) / 2 });
+const energyLane = (/** @type {import('./highlight.js').Box} */ r) => ({ left: r.left, top: r.top + (r.height - AXIS_PX) / 2, width: r.width, height: (r.height - AXIS_PX) / 2 });
 
-/** The keypose nearest the playhead (index into facts.keyposes). */
+/**
+ * The keypose nearest the playhead (index into facts.keyposes).
+ * @param {{keyposes: {time: number}[]}} facts
+ * @param {number} time
+ */
 function nearestKeypose(facts, time) {
   let best = 0;
   facts.keyposes.forEach((k, i) => { if (Math.abs(k.time - time) < Math.abs(facts.keyposes[best].time - time)) best = i; });
   return best;
 }
 
+/** @type {LearnStep} */
 const beats = {
   id: 'beats',
   enter: ({ showView }) => showView('studio'),
@@ -38,6 +55,7 @@ const beats = {
   },
 };
 
+/** @type {LearnStep} */
 const energy = {
   id: 'energy',
   enter({ showView, state, player }) {
@@ -62,6 +80,7 @@ const energy = {
   },
 };
 
+/** @type {LearnStep} */
 const strip = {
   id: 'strip',
   enter: ({ showView }) => showView('studio'),
@@ -78,6 +97,7 @@ const strip = {
   },
 };
 
+/** @type {LearnStep} */
 const eigen = {
   id: 'eigen',
   enter: ({ showView }) => showView('lowdim'),
@@ -88,13 +108,13 @@ const eigen = {
   content({ lowdim, dom }) {
     const facts = eigenFacts(lowdim, dom.lowdimView, dom.dimsSlider);
     const slider = dom.dimsSlider;
-    const drive = (by) => () => {
+    const drive = (/** @type {number} */ by) => () => {
       slider.value = String(Number(slider.value) + by);
       slider.dispatchEvent(new Event('input', { bubbles: true }));
     };
     let live = t('learn:waiting');
     if (facts.view === 'error') live = t('learn:eigen.noCycle');
-    if (facts.dims) {
+    if (facts.dims && facts.error !== undefined && facts.uniformError !== undefined) {
       live = t('learn:eigen.live', {
         dims: facts.dims, kept: facts.kept === null ? '–' : (100 * facts.kept).toFixed(1),
         error: facts.error.toFixed(1), uniform: facts.uniformError.toFixed(1),
@@ -114,6 +134,7 @@ const eigen = {
   },
 };
 
+/** @type {LearnStep} */
 const style = {
   id: 'style',
   enter: ({ showView }) => showView('style'),
@@ -126,14 +147,14 @@ const style = {
     let live = null;
     if (facts.view === 'computing') live = t('learn:waiting');
     if (facts.view === 'error') live = t('learn:style.failed');
-    if (facts.right !== null) live = t('learn:style.result', { right: facts.right, probes: facts.probes, percent: (100 * facts.share).toFixed(1) });
-    const build = dom.styleView.querySelector('.style-build');
+    if (facts.right !== null) live = t('learn:style.result', { right: facts.right, probes: facts.probes, percent: (100 * (facts.share ?? 0)).toFixed(1) });
+    const build = /** @type {HTMLButtonElement | null} */ (dom.styleView.querySelector('button.style-build'));
     return {
       title: t('learn:style.title'),
       body: t('learn:style.body', { count: facts.performers }),
       live,
       symbols: 'HOSVD',
-      actions: [{ label: t('learn:style.build'), run: () => build.click(), disabled: build.disabled }],
+      actions: build ? [{ label: t('learn:style.build'), run: () => build.click(), disabled: build.disabled }] : [],
     };
   },
 };
