@@ -15,6 +15,7 @@ export const MEDIAPIPE_NAMES = Object.freeze([
 // The names the core's joint mapper knows (map_joints_to_body.h, the 23-joint dance skeleton's spelling): the
 // ears are the head's two sides, the index finger's knuckle the hand, the foot index the toe. The rest keep
 // MediaPipe's names (the mapper does not use them).
+/** @type {Record<string, string>} */
 const AS_MAPPER_NAMES = { left_ear: 'head_left', right_ear: 'head_right', left_index: 'left_hand',
   right_index: 'right_hand', left_foot_index: 'left_toe', right_foot_index: 'right_toe' };
 export const JOINT_NAMES = Object.freeze(MEDIAPIPE_NAMES.map((n) => AS_MAPPER_NAMES[n] ?? n));
@@ -38,7 +39,7 @@ const ESSENTIAL = [11, 12, 13, 14, 15, 16, 23, 24, 25, 26, 27, 28];
  */
 export function landmarksToJoints(landmarks, { fps, subject = 'video', minVisibility = MIN_VISIBILITY }) {
   const frames = Math.floor(landmarks.length / (LANDMARK_COUNT * 4));
-  const seen = (f, j) => landmarks[(f * LANDMARK_COUNT + j) * 4 + 3] >= minVisibility;
+  const seen = (/** @type {number} */ f, /** @type {number} */ j) => landmarks[(f * LANDMARK_COUNT + j) * 4 + 3] >= minVisibility;
   // MediaPipe's frame turned to Y up, right-handed: (x, −y, −z). Its origin is the hips in every frame, so the
   // floor is put where the feet usually are (the median over frames of the lowest seen foot point).
   const lowestFoot = [];
@@ -72,4 +73,4 @@ export function landmarksToJoints(landmarks, { fps, subject = 'video', minVisibi
   return { json, confidence, confidentFrames };
 }
 
-const round = (v) => Math.round(v * 1e4) / 1e4;  // 0.1 mm: keeps the JSON small
+const round = (/** @type {number} */ v) => Math.round(v * 1e4) / 1e4;  // 0.1 mm: keeps the JSON small

@@ -3,6 +3,7 @@
 import { decodeAudio } from '../audio/decode-audio.js';
 
 /** True when the file has an audio track with samples in it. */
+/** @param {File} file */
 export async function hasAudioTrack(file) {
   try {
     await decodeAudio(await file.arrayBuffer(), file.name);
