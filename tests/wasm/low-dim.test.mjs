@@ -113,10 +113,16 @@ test('lowDim errors arrive as {ok:false, error:{code, message}} and name the tak
   assert.equal(codeOf({ takes, dims: Int32Array.from([0]) }), 'invalid_argument');
   assert.equal(codeOf({ takes, dims, approach: 3 }), 'invalid_argument');
 
+  // Too few keyposes to see a repeat: the core's one rule takes the excerpt (first keypose to the last there is).
   const fewKeyposes = core.lowDim({ takes: [takes[0], { ...takes[1], keyposeFrames: Int32Array.from([10, 70]) }], dims });
-  assert.equal(fewKeyposes.ok, false);
-  assert.equal(fewKeyposes.error.code, 'not_enough_data');
-  assert.match(fewKeyposes.error.message, /performer 2/);
+  assert.equal(fewKeyposes.ok, true, fewKeyposes.error?.message);
+  assert.deepEqual(fewKeyposes.takes[1].cycle, { start: 10, end: 70, period: 0, score: 0, source: 'excerpt' });
+  assert.equal(fewKeyposes.takes[0].cycle.source, 'found');
+  // No keypose at all: nothing to build a prototype from, refused with the take's name.
+  const noKeyposes = core.lowDim({ takes: [takes[0], { ...takes[1], keyposeFrames: new Int32Array(0) }], dims });
+  assert.equal(noKeyposes.ok, false);
+  assert.equal(noKeyposes.error.code, 'not_enough_data');
+  assert.match(noKeyposes.error.message, /performer 2/);
 
   const badPositions = core.lowDim({ takes: [takes[0], { ...takes[1], positions: new Float32Array(98) }], dims });
   assert.equal(badPositions.error.code, 'invalid_argument');
