@@ -271,7 +271,10 @@ test.describe("exhibit with a dance that does not repeat", () => {
     await page.locator('input[name="exhibit-takes"]').setInputFiles(files);
     await expect(page.locator('.exhibit-owner-note')).toHaveText('The exhibit now opens the chosen files (3).', { timeout: 60_000 });
     await page.locator('.exhibit-owner-close').tap();
-    await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
+    await expect.poll(() => page.evaluate(() => {
+      const { state } = window.keyposeStudio;
+      return state.takes.length === 1 && state.takes[0].source === 'file' ? state.selectedKeyposes?.keyposes.length ?? -1 : -1;
+    }), { timeout: 90_000 }).toBeGreaterThan(10);
     await page.locator('.exhibit-natural').tap();
     const study = page.locator('.exhibit-study');
     await expect(study).toHaveAttribute('data-state', 'asking', { timeout: 90_000 });

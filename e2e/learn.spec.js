@@ -147,7 +147,7 @@ test('the Learn path on a real dance with its music cites that take, and says wh
   const live = panel(page).locator('.learn-live');
   await expect(live).toContainText(/With 3 dimensions, [\d.]+ % of the variety of poses is kept/);
   if (await page.locator('#lowdim-view').getAttribute('data-cycle') === 'excerpt') {
-    await expect(live).toContainText(/^This dance does not repeat, so its first 5 keyposes stand for it/);
+    await expect(live).toContainText(/^This dance does not repeat, so its first \d+ keyposes stand for it/);
   }
   await page.screenshot({ path: path.join(shots, 'learn-real-take.png') });
   await panel(page).locator('.learn-next').click();

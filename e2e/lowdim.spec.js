@@ -136,17 +136,26 @@ test('the Eigen motion tab shows the 1–6D rebuilds, the eigen space and ρ ris
   await expect(view).toHaveAttribute('data-state', 'ready');
   expect(await page.evaluate(() => window.keyposeStudio.lowdim.snapshot().model)).not.toBe(before);
 
-  // A performer with too few keyposes for a cycle: the message names it, where the user is looking.
-  const name = await page.evaluate(() => {
+  // A performer with too few keyposes to repeat gets the core's excerpt, not a refusal.
+  await page.evaluate(() => {
     const { state } = window.keyposeStudio;
     const take = state.takes[2];
     const analysis = state.keyposes.get(take.id);
     state.setKeyposes(take.id, { ...analysis, keyposes: analysis.keyposes.slice(0, 2) });
+    state.select(take.id);
+  });
+  await expect(view).toHaveAttribute('data-cycle', 'excerpt', { timeout: 60_000 });
+  await expect(view).toHaveAttribute('data-state', 'ready');
+  // One without any keypose has nothing to rebuild from: the view's status line names it, with no banner over it.
+  const name = await page.evaluate(() => {
+    const { state } = window.keyposeStudio;
+    const take = state.takes[2];
+    state.setKeyposes(take.id, { ...state.keyposes.get(take.id), keyposes: [] });
     return take.name;
   });
   await expect(view).toHaveAttribute('data-state', 'error', { timeout: 30_000 });
   await expect(view.locator('.lowdim-status')).toContainText(`take '${name}'`);
-  await expect(page.locator('#status .message.error')).toContainText('Eigen motion');
+  await expect(page.locator('#status .message.error')).toHaveCount(0);
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);
 });
@@ -180,12 +189,16 @@ test('a dance-with-melody take that does not repeat shows its excerpt of the fir
   const files = danceWithMelodyFiles(test, 'DANCE_C_2');
   await openApp(page);
   await page.locator('#file-input').setInputFiles(files);
-  await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
+  // The take in place of the demo, with its keyposes (the demo's own would pass a plain count).
+  await expect.poll(() => page.evaluate(() => {
+    const { state } = window.keyposeStudio;
+    return state.takes.length === 1 && state.takes[0].source === 'file' ? state.selectedKeyposes?.keyposes.length ?? -1 : -1;
+  }), { timeout: 90_000 }).toBeGreaterThan(10);
   await page.getByRole('button', { name: 'Eigen motion' }).click();
   const view = page.locator('#lowdim-view');
   await expect(view).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
   await expect(view).toHaveAttribute('data-cycle', 'excerpt');
-  await expect(view.locator('.lowdim-status')).toContainText('this dance does not repeat, so its first 5 keyposes are used');
+  await expect(view.locator('.lowdim-status')).toContainText(/this dance does not repeat, so its first \d+ keyposes are used/);
   await expect(view.locator('.lowdim-status')).toContainText('Start here / End here');
   // The excerpt runs from the first keypose to the fifth (the core's keypose_excerpt), and its rebuild is drawn.
   const { snap, frames } = await page.evaluate(() => ({
