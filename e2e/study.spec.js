@@ -163,7 +163,7 @@ test('an anonymous participant answers with the keyboard, survives a worker cras
   await answer(1);
   // The analysis worker crashes mid-study: the participant goes on (the stimuli are on the page) and nothing
   // already answered is lost.
-  await page.evaluate(() => window.keyposeStudy.core.restart('the analysis worker stopped: test crash'));
+  await page.evaluate(() => window.keyposeStudy.analysis.restartWorker('the analysis worker stopped: test crash'));
   await answer(2);
   const before = await page.evaluate(() => window.keyposeStudy.session.completed.slice());
   await page.reload();
