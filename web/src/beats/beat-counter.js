@@ -2,7 +2,6 @@
 // choice changes, the core counts the beats (countBeats) with the effective meter, and the state gets
 // {beats, meter, bars, counts}. The user's meter choice is kept per piece of music (or per take without music).
 import { StateEvent } from '../app-state.js';
-import { CoreMessage } from '../core/messages.js';
 import { t } from '../i18n/i18n.js';
 import { errorMessage } from '../ui/error-message.js';
 import { message } from '../ui/message-text.js';
@@ -11,10 +10,11 @@ import { effectiveMeter } from './meter-choice.js';
 import { AUTO_METER, loadMeterChoice, saveMeterChoice } from './meter-choice-store.js';
 
 export class BeatCounter {
-  /** @param {import('../app-state.js').AppState} state @param {import('../core/core-client.js').CoreClient} core */
-  constructor(state, core) {
+  /** @param {import('../session/analysis-session.js').AnalysisSession} session */
+  constructor(session) {
+    const state = session.state;
     this.state = state;
-    this.core = core;
+    this.session = session;
     this.musicKey = null;
     this.choices = new Map();  // key → choice, as stored (or as chosen, when the browser refused to store it)
     state.on(StateEvent.MUSIC, () => { this.musicKey = state.music ? musicKey(state.music) : null; });
@@ -36,7 +36,10 @@ export class BeatCounter {
     return this.choices.get(key);
   }
 
-  /** The user chose a bar length ('auto', 2, 3, 4) and/or moved count 1 (shift in beats). */
+  /**
+   * The user chose a bar length ('auto', 2, 3, 4) and/or moved count 1 (shift in beats).
+   * @param {Partial<import('./meter-choice-store.js').MeterChoice>} changes
+   */
   choose(changes) {
     const next = { ...this.choice(), ...changes };
     if ('beatsPerBar' in changes && !('shift' in changes)) next.shift = 0;
@@ -67,6 +70,12 @@ export class BeatCounter {
     await this.count(take, beats, { compared: true });
   }
 
+  /**
+   * Counts one grid with its take's meter and puts it in the state (as the compared take's when `compared`).
+   * @param {import('../app-state.js').Take | null | undefined} take
+   * @param {import('../core/boundary').BeatGrid | null} beats
+   * @param {{compared: boolean}} options
+   */
   async count(take, beats, { compared }) {
     const { state } = this;
     const current = () => (compared ? state.beatsFor(state.takes.find((t) => t.id === state.compareTakeId)) : state.beats);
@@ -77,9 +86,7 @@ export class BeatCounter {
     const choice = this.choice(take);
     const meter = { ...effectiveMeter(state.meterFor(take), choice), estimated: state.meterFor(take) };
     try {
-      const { bars, counts } = await this.core.call(CoreMessage.COUNT_BEATS, {
-        beatCount: beats.times.length, beatsPerBar: meter.beatsPerBar, downbeatPhase: meter.downbeatPhase,
-      });
+      const { bars, counts } = await this.session.countBeats(beats.times.length, meter);
       if (current() !== beats) return;  // the grid changed meanwhile; its own update follows
       state.setCounts({ beats, meter, choice, bars, counts }, { compared });
     } catch (error) {

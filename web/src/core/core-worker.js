@@ -16,13 +16,21 @@ function loadCore() {
   return corePromise;
 }
 
-// Every ArrayBuffer reachable in a result, so it moves to the page instead of being copied.
+/**
+ * Every ArrayBuffer reachable in a result, so it moves to the page instead of being copied.
+ * @param {unknown} value
+ * @param {Set<ArrayBufferLike>} [found]
+ * @returns {Transferable[]}
+ */
 function transferables(value, found = new Set()) {
   if (ArrayBuffer.isView(value)) found.add(value.buffer);
   else if (Array.isArray(value)) value.forEach((v) => transferables(v, found));
   else if (value && typeof value === 'object') Object.values(value).forEach((v) => transferables(v, found));
-  return [...found];
+  return /** @type {Transferable[]} */ ([...found]);
 }
+
+/** The archive's descriptors the last searchPoses message brought (later ones search them again). */
+let archiveDescriptors = /** @type {Float32Array | Int16Array | null} */ (null);
 
 /**
  * @typedef {import('./boundary').CoreCalls} CoreCalls
@@ -30,8 +38,6 @@ function transferables(value, found = new Set()) {
  * @type {{[T in keyof CoreCalls]: (core: CoreModule, args: CoreCalls[T]['args']) =>
  *   import('./boundary').Outcome<CoreCalls[T]['result']>}}
  */
-/** The archive's descriptors the last searchPoses message brought (later ones search them again). */
-let archiveDescriptors = /** @type {Float32Array | Int16Array | null} */ (null);
 
 const stages = {
   [CoreMessage.SYNTHESIZE_DEMO]: (core, { options }) => core.synthesizeDemo(options ?? {}),
@@ -74,7 +80,7 @@ self.onmessage = async ({ data: { id, type, args } }) => {
     }
     reply({ id, ok: true, result }, transferables(result));
   } catch (error) {
-    reply({ id, ok: false, error: { code: 'worker_crashed', message: String(error?.message ?? error) } });
+    reply({ id, ok: false, error: { code: 'worker_crashed', message: String(error instanceof Error ? error.message : error) } });
   }
 };
 

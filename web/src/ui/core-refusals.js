@@ -5,10 +5,10 @@
 // there rather than falling back to the general sentence unnoticed.
 
 /** Seconds as people read them: whole seconds from 10 s up, else one decimal ("2 s", "2.4 s"). */
-export const seconds = (s) => (Math.abs(s) >= 10 ? Math.round(s) : Math.round(s * 10) / 10);
+export const seconds = (/** @type {number} */ s) => (Math.abs(s) >= 10 ? Math.round(s) : Math.round(s * 10) / 10);
 /** A tempo in whole BPM. */
-export const bpm = (b) => Math.round(b);
-const number = (text) => Number(text);
+export const bpm = (/** @type {number} */ b) => Math.round(b);
+const number = (/** @type {string} */ text) => Number(text);
 
 /** @type {[RegExp, string, (match: RegExpExecArray) => Record<string, number>][]} [pattern over the detail, key under errors:cause., values from the match] */
 const REFUSALS = [

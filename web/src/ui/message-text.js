@@ -22,20 +22,29 @@ export function message(key, values = {}, detail = undefined) {
   return detail ? { key, values, detail } : { key, values };
 }
 
-/** A number as people read it: integers as they are, others to at most two decimals (three below 1). */
+/**
+ * A number as people read it: integers as they are, others to at most two decimals (three below 1).
+ * @param {number} value
+ * @returns {number}
+ */
 export function humanNumber(value) {
   if (!Number.isFinite(value) || Number.isInteger(value)) return value;
   return Math.abs(value) >= 1 ? Math.round(value * 100) / 100 : Math.round(value * 1000) / 1000;
 }
 
-/** The technical details of a message and of the messages in its values, in order. */
+/**
+ * The technical details of a message and of the messages in its values, in order.
+ * @param {unknown} content
+ * @returns {string[]}
+ */
 export function messageDetails(content) {
   if (!isMessage(content)) return Array.isArray(content) ? content.flatMap(messageDetails) : [];
   const nested = Object.values(content.values ?? {}).flatMap(messageDetails);
   return [...nested, ...(content.detail ? [content.detail] : [])];
 }
 
-const isMessage = (value) => typeof value === 'object' && value !== null && typeof value.key === 'string';
+/** @returns {value is Message} */
+const isMessage = (/** @type {any} */ value) => typeof value === 'object' && value !== null && typeof value.key === 'string';
 
 // Placeholders are filled with numbered marks, then the translated text is cut at the marks, so that each value
 // becomes its own node wherever the language puts it.
@@ -52,7 +61,10 @@ export function messageNodes(content) {
   return details.length ? [...sentenceNodes(content), detailsNode(details)] : sentenceNodes(content);
 }
 
-/** "details" that opens on the core's own text (English, as the core wrote it). */
+/**
+ * "details" that opens on the core's own text (English, as the core wrote it).
+ * @param {string[]} details
+ */
 function detailsNode(details) {
   const box = document.createElement('details');
   box.className = 'message-detail';
@@ -65,8 +77,11 @@ function detailsNode(details) {
   return box;
 }
 
+/** @param {Message} content @returns {Node[]} */
 function sentenceNodes(content) {
+  /** @type {unknown[]} */
   const slots = [];
+  /** @type {Record<string, string | number>} */
   const filled = {};
   for (const [name, value] of Object.entries(content.values ?? {})) {
     if (typeof value === 'number') {
@@ -81,6 +96,7 @@ function sentenceNodes(content) {
   return parts.flatMap((part, i) => /** @type {Node[]} */ (i % 2 === 0 ? (part ? [document.createTextNode(part)] : []) : [valueNode(slots[Number(part)])]));
 }
 
+/** @param {unknown} value @returns {HTMLSpanElement} */
 function valueNode(value) {
   const span = document.createElement('span');
   if (isMessage(value)) {
@@ -94,19 +110,28 @@ function valueNode(value) {
   return span;
 }
 
-/** The message as plain text in the current language (titles, canvas captions, file contents), details left out. */
+/**
+ * The message as plain text in the current language (titles, canvas captions, file contents), details left out.
+ * @param {Message | string | null | undefined} content
+ * @returns {string}
+ */
 export function messageText(content) {
   if (typeof content === 'string' || !isMessage(content)) return String(content ?? '');
   return t(content.key, Object.fromEntries(Object.entries(content.values ?? {}).map(([name, value]) => [name, valueText(value)])));
 }
 
+/** @param {unknown} value @returns {unknown} */
 function valueText(value) {
   if (Array.isArray(value)) return value.map(valueText).join(t('studio:listSeparator'));
   if (typeof value === 'number') return humanNumber(value);
   return isMessage(value) ? messageText(value) : value;
 }
 
-/** Show a message as the content of `element` (replacing what was there). */
+/**
+ * Show a message as the content of `element` (replacing what was there).
+ * @param {Element} element
+ * @param {Message | string} content
+ */
 export function showMessage(element, content) {
   element.replaceChildren(...messageNodes(content));
 }
