@@ -1,9 +1,11 @@
 // Vite builds web/ into dist/ (bundles three.js, hashes files, copies the wasm) and previews it with the CSP.
-// Two pages: the studio (index.html) and the perception study (study.html), which participants see alone.
+// Three pages: the studio (index.html), the perception study (study.html), which participants see alone, and the
+// batch pose page (pose-take.html) that scripts/estimate-videos.mjs drives.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { contentSecurityPolicy as studyContentSecurityPolicy } from './web/src/study/study-csp.js';
+import { POSE_MODELS, poseLandmarkerTask } from './scripts/pose-landmarker-task.mjs';
 
 const here = (p) => fileURLToPath(new URL(p, import.meta.url));
 
@@ -19,7 +21,8 @@ function studyServiceWorker() {
     name: 'study-service-worker',
     apply: 'build',
     generateBundle(_options, bundle) {
-      const files = Object.keys(bundle).filter((name) => !name.endsWith('.map')).sort();
+      // The batch pose page (pose-take.html) is the command line's, not the participant's.
+      const files = Object.keys(bundle).filter((name) => !name.endsWith('.map') && name !== 'pose-take.html').sort();
       const source = readFileSync(here('web/study-sw.js'), 'utf8')
         .replace('self.__STUDY_PRECACHE__', JSON.stringify(['./study.html', ...files.filter((f) => f !== 'study.html')]))
         .replace('self.__STUDY_OPTIONAL__', JSON.stringify(['./index.html']))
@@ -63,6 +66,25 @@ function mediapipePoseAssets() {
   };
 }
 
+// MediaPipe's PoseLandmarker (@mediapipe/tasks-vision, the CPU path: XNNPACK in wasm SIMD) loads its wasm by file
+// name and its model as a .task bundle: the wasm is copied from the package and the bundles are made here from
+// @mediapipe/pose's own BlazePose models (scripts/pose-landmarker-task.mjs), into dist/mediapipe/tasks/.
+export const MEDIAPIPE_TASKS_FILES = ['vision_wasm_internal.js', 'vision_wasm_internal.wasm'];
+function mediapipeTasksAssets() {
+  return {
+    name: 'mediapipe-tasks-assets',
+    apply: 'build',
+    generateBundle() {
+      for (const name of MEDIAPIPE_TASKS_FILES) {
+        this.emitFile({ type: 'asset', fileName: `mediapipe/tasks/${name}`, source: readFileSync(here(`node_modules/@mediapipe/tasks-vision/wasm/${name}`)) });
+      }
+      for (const model of POSE_MODELS) {
+        this.emitFile({ type: 'asset', fileName: `mediapipe/tasks/pose_landmarker_${model}.task`, source: poseLandmarkerTask(here('node_modules/@mediapipe/pose'), model) });
+      }
+    },
+  };
+}
+
 export default defineConfig({
   root: here('web'),
   base: './',
@@ -73,7 +95,7 @@ export default defineConfig({
       '@shared': here('shared'),
     },
   },
-  plugins: [jsPsychWithoutDataFonts(), studyServiceWorker(), mediapipePoseAssets()],
+  plugins: [jsPsychWithoutDataFonts(), studyServiceWorker(), mediapipePoseAssets(), mediapipeTasksAssets()],
   build: {
     outDir: here('dist'),
     emptyOutDir: true,
@@ -81,7 +103,7 @@ export default defineConfig({
     assetsInlineLimit: 0,
     chunkSizeWarningLimit: 1200,
     rollupOptions: {
-      input: { index: here('web/index.html'), study: here('web/study.html') },
+      input: { index: here('web/index.html'), study: here('web/study.html'), poseTake: here('web/pose-take.html') },
     },
   },
   worker: { format: 'es' },

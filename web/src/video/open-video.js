@@ -6,7 +6,8 @@ import { t } from '../i18n/i18n.js';
 import { errorMessage } from '../ui/error-message.js';
 import { message } from '../ui/message-text.js';
 import { downloadText, safeFileName } from '../export/download.js';
-import { createPoseEstimator, webglRenderer } from './pose-estimator.js';
+import { webglRenderer } from './pose-estimator.js';
+import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE, ESTIMATORS, modelsOf } from './video-estimator.js';
 import { estimateVideoPoses } from './estimate-video-poses.js';
 import { landmarksToJoints } from './landmarks-to-joints.js';
 import { cacheKey, cachedRun, keepRun } from './pose-cache.js';
@@ -14,13 +15,15 @@ import { hasAudioTrack } from './video-audio.js';
 import { captureStills } from './video-stills.js';
 import { openVideoElement } from './sample-video-frames.js';
 
-export const DEFAULT_RATE = 15;
 
-/** Settings from the page's address (for tests and demos): ?videoRate=5&videoSeconds=4&videoModel=0. */
+/** Settings from the page's address (for tests, demos and comparisons):
+ * ?videoRate=5&videoSeconds=4&videoEstimator=webgl&videoModel=lite. */
 export function videoOptionsFromUrl(search = location.search) {
   const p = new URLSearchParams(search);
   const number = (name, fallback) => (Number(p.get(name)) > 0 ? Number(p.get(name)) : fallback);
-  return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), modelComplexity: p.get('videoModel') === '0' ? 0 : 1 };
+  const estimator = ESTIMATORS.includes(p.get('videoEstimator')) ? p.get('videoEstimator') : DEFAULT_ESTIMATOR;
+  const model = modelsOf(estimator).includes(p.get('videoModel')) ? p.get('videoModel') : DEFAULT_MODEL;
+  return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), estimator, model };
 }
 
 export class VideoOpener {
@@ -33,7 +36,7 @@ export class VideoOpener {
     this.picks = [];       // [{x, y}] in 0..1 of the frame: the dancers the user clicked
     this.abort = null;
     this.listeners = new Set();
-    this.measured = null;  // {secondsPerFrame, renderer} of the last run
+    this.measured = null;  // {secondsPerFrame, estimator, model, renderer, frames} of the last run
     this.capturing = false;
     state.on(StateEvent.KEYPOSES, () => this.keepStills());
   }
@@ -72,7 +75,8 @@ export class VideoOpener {
   }
 
   settings(pick) {
-    return { rate: this.options.rate, maxSeconds: this.options.maxSeconds, pick };
+    const { rate, maxSeconds, estimator, model } = this.options;
+    return { rate, maxSeconds, pick, estimator, model };
   }
 
   pick(point) {
@@ -113,14 +117,15 @@ export class VideoOpener {
         } else {
           if (!estimator) {
             this.changed({ done: 0, total: 1, label: message('video:loadingEstimator') });
-            estimator = await createPoseEstimator({ modelComplexity: this.options.modelComplexity });
+            estimator = await createVideoEstimator({ estimator: this.options.estimator, model: this.options.model });
             video = await openVideoElement(url, file.name);
           }
           const dancer = who.length > 1 ? i + 1 : null;
-          run = await estimateVideoPoses({ video, estimator, ...this.settings(pick), signal,
+          run = await estimateVideoPoses({ video, ...this.settings(pick), estimator, signal,
             onProgress: (done, total) => this.changed({ done, total, label: dancer
               ? message('video:estimatingDancer', { dancer, done, total }) : message('video:estimating', { done, total }) }) });
-          this.measured = { secondsPerFrame: run.secondsPerFrame, renderer: webglRenderer(), frames: run.times.length };
+          this.measured = { secondsPerFrame: run.secondsPerFrame, estimator: this.options.estimator, model: this.options.model,
+            renderer: this.options.estimator === 'webgl' ? webglRenderer() : null, frames: run.times.length };
           if (!run.stopped) await keepRun(key, run);
         }
         await this.addTake(run, { file, url, key, dancer: who.length > 1 ? i + 1 : null });
@@ -160,10 +165,12 @@ export class VideoOpener {
     this.state.report('info', message('video:takeMade', { name, note }));
   }
 
-  /** Saves the selected video take's poses as joint JSON: the file the CLI and the app open like any other take. */
+  /** Saves the selected video take's poses as joint JSON: the file the CLI and the app open like any other take,
+   * named as scripts/estimate-videos.mjs names it (dance.mp4 → dance.joints.json), so that saved beside the video
+   * it is what `keypose index build` indexes, and the script does not estimate that video again. */
   saveJoints() {
     const take = this.state.selectedTake;
-    if (take?.video) downloadText(take.video.joints, `${safeFileName(take.name)}-joints.json`, 'application/json');
+    if (take?.video) downloadText(take.video.joints, `${safeFileName(take.name)}.joints.json`, 'application/json');
   }
 
   /** Captures the stills of the video takes' keyposes that are not captured yet, then lets the strip redraw. */

@@ -3,10 +3,11 @@
 const DB = 'keypose-video-poses';
 const STORE = 'runs';
 
-/** The key of one run: the file (name, size, modification time) and what was asked of it. */
-export function cacheKey(file, { rate, maxSeconds, pick }) {
+/** The key of one run: the file (name, size, modification time) and what was asked of it (with which estimator
+ * and model: runs of the WebGL and the CPU path differ a little, and a comparison must not read the other's). */
+export function cacheKey(file, { rate, maxSeconds, pick, estimator, model }) {
   const who = pick ? `@${pick.x.toFixed(3)},${pick.y.toFixed(3)}` : '';
-  return `${file.name}|${file.size}|${file.lastModified}|${rate}fps|${Number.isFinite(maxSeconds) ? maxSeconds : 'all'}s${who}`;
+  return `${file.name}|${file.size}|${file.lastModified}|${rate}fps|${Number.isFinite(maxSeconds) ? maxSeconds : 'all'}s${who}|${estimator}-${model}`;
 }
 
 function open() {

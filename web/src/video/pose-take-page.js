@@ -1,0 +1,69 @@
+// The batch page (pose-take.html): one video file in, its joint take out, through the studio's own pose pipeline
+// (the same modules as the video panel: open, sample, estimate, landmarks to the core's joint JSON). A script
+// (scripts/estimate-videos.mjs) drives it in headless Chromium: it puts a file in #video-input and calls
+// window.keyposePoseTake.fromInput(options).
+import { t, translateElements } from '../i18n/i18n.js';
+import { errorMessage } from '../ui/error-message.js';
+import { estimateVideoPoses } from './estimate-video-poses.js';
+import { landmarksToJoints } from './landmarks-to-joints.js';
+import { openVideoElement } from './sample-video-frames.js';
+import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE } from './video-estimator.js';
+
+/** A message ({key, values}) as English text: the script's log is English, as the core's messages are. */
+function englishText(content) {
+  const values = Object.fromEntries(Object.entries(content.values ?? {}).map(([k, v]) => [k, v?.key ? englishText(v) : v]));
+  return t(content.key, { ...values, lng: 'en' });
+}
+
+// The CPU landmarker is kept from one video to the next (it looks at each frame on its own: nothing carries over);
+// the WebGL solution tracks from frame to frame, so it is made anew for each video, as the studio does.
+let kept = null;  // {estimator, model, poses}
+async function estimatorFor(estimator, model) {
+  if (estimator !== 'cpu') return { poses: await createVideoEstimator({ estimator, model }), own: true };
+  if (kept?.model !== model) {
+    kept?.poses.close();
+    kept = null;
+    kept = { model, poses: await createVideoEstimator({ estimator, model }) };
+  }
+  return { poses: kept.poses, own: false };
+}
+
+/**
+ * @param {File} file
+ * @param {{rate?: number, maxSeconds?: number, estimator?: string, model?: string}} options
+ * @returns {Promise<{ok: true, joints: string, frames, confidentFrames, secondsPerFrame, loadSeconds, width,
+ *   height, duration} | {ok: false, error: string}>} joints: the keypose-joints JSON the video panel's "Save pose take" writes
+ */
+export async function poseTake(file, { rate = DEFAULT_RATE, maxSeconds = Infinity, estimator = DEFAULT_ESTIMATOR, model = DEFAULT_MODEL } = {}) {
+  const url = URL.createObjectURL(file);
+  let video = null;
+  let chosen = null;
+  try {
+    video = await openVideoElement(url, file.name);
+    const loading = performance.now();
+    chosen = await estimatorFor(estimator, model);
+    const loadSeconds = (performance.now() - loading) / 1000;
+    const run = await estimateVideoPoses({ video, estimator: chosen.poses, rate, maxSeconds });
+    const frames = run.times.length;
+    const base = file.name.replace(/\.[^.]+$/, '');
+    const { json, confidentFrames } = landmarksToJoints(run.landmarks, { fps: rate, subject: base });
+    // As in the studio: a video in which nobody was found makes no take.
+    if (confidentFrames === 0) return { ok: false, error: englishText({ key: 'video:nobody', values: { file: file.name, frames } }) };
+    return { ok: true, joints: JSON.stringify(json), frames, confidentFrames, secondsPerFrame: run.secondsPerFrame,
+      loadSeconds, width: video.videoWidth, height: video.videoHeight, duration: video.duration };
+  } catch (error) {
+    return { ok: false, error: englishText(errorMessage(error)) };
+  } finally {
+    if (chosen?.own) chosen.poses.close();
+    video?.removeAttribute('src');
+    URL.revokeObjectURL(url);
+  }
+}
+
+translateElements(document.body);
+const input = /** @type {HTMLInputElement} */ (document.getElementById('video-input'));
+window.keyposePoseTake = {
+  fromInput: (options) => (input.files?.[0] ? poseTake(input.files[0], options)
+    : Promise.resolve({ ok: false, error: 'no video file in #video-input' })),
+};
+document.body.dataset.ready = 'true';

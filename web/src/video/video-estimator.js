@@ -1,0 +1,29 @@
+// Which pose estimator a video run uses, and with which landmark model: the CPU path (PoseLandmarker, XNNPACK in
+// wasm SIMD; pose-landmarker.js) by default, the legacy WebGL solution (pose-estimator.js) on request. Both give the
+// same 33 BlazePose world landmarks, so what follows (landmarks-to-joints.js, the core's mapping) is one path.
+// The app's video panel and the batch page (pose-take-page.js) both start their runs here.
+import { createPoseLandmarker, LANDMARKER_MODELS } from './pose-landmarker.js';
+import { createPoseEstimator } from './pose-estimator.js';
+
+export const DEFAULT_RATE = 15;
+export const ESTIMATORS = Object.freeze(['cpu', 'webgl']);
+export const DEFAULT_ESTIMATOR = 'cpu';
+export const DEFAULT_MODEL = 'full';
+/** The legacy solution's models (its modelComplexity): heavy is not copied into the app. */
+const WEBGL_MODELS = Object.freeze({ lite: 0, full: 1 });
+
+/**
+ * @param {{estimator?: string, model?: string}} choice
+ * @returns {Promise<{estimate(image): Promise<{world, image}>, close(): void}>}
+ */
+export function createVideoEstimator({ estimator = DEFAULT_ESTIMATOR, model = DEFAULT_MODEL } = {}) {
+  if (estimator === 'webgl') {
+    if (!(model in WEBGL_MODELS)) throw new Error(`pose model '${model}' for the WebGL estimator: expected one of ${Object.keys(WEBGL_MODELS).join(', ')}`);
+    return createPoseEstimator({ modelComplexity: WEBGL_MODELS[model] });
+  }
+  if (estimator !== 'cpu') throw new Error(`pose estimator '${estimator}': expected one of ${ESTIMATORS.join(', ')}`);
+  return createPoseLandmarker({ model });
+}
+
+/** The models an estimator offers. */
+export const modelsOf = (estimator) => (estimator === 'webgl' ? Object.keys(WEBGL_MODELS) : [...LANDMARKER_MODELS]);
