@@ -8,7 +8,7 @@ import { openApp, watchRequests } from './support/app.js';
 import { requireData } from './support/fixtures.js';
 
 const RUN = '/?videoRate=3&videoSeconds=6';  // 18 frames per video: CI stays fast, and past the dancer's opening stillness (a held pose a take starts in is no keypose)
-const POSES_TIMEOUT = 300_000;               // software WebGL: 1–10 s per frame here, by the machine's load
+const POSES_TIMEOUT = 300_000;               // a loaded shared machine: the CPU path's 0.1–2 s a frame, the WebGL one's 1–10 s
 const PICK = { x: 0.5, y: 0.35 };  // the woman of the couple in the street clip's first frame (looked at)
 
 test.describe.configure({ timeout: 480_000 });
@@ -98,6 +98,10 @@ test('the dancer video becomes a take with 25+ body markers, keyposes on its own
   expect(take.frameCount).toBe(18);
   expect(take.found).toBeGreaterThanOrEqual(25);
   expect(take.confidentShare).toBeGreaterThan(0.8);
+  // By default on the CPU path (tasks-vision's PoseLandmarker), not the legacy WebGL solution.
+  const measured = await page.evaluate(() => window.keyposeStudio.video.measured);
+  console.log(`estimator: ${measured.estimator} ${measured.model}, ${measured.secondsPerFrame.toFixed(2)} s a frame`);
+  expect(measured).toMatchObject({ estimator: 'cpu', model: 'full', renderer: null });
 
   // Keyposes, each on a beat of the video's music; their stills are in the strip.
   await page.evaluate((id) => window.keyposeStudio.state.select(id), take.id);
@@ -168,6 +172,21 @@ test('in the street clip the user picks one of the couple: one take, of that dan
     expect(boxes[i + 2]).toBeLessThan(0.6);
     expect(boxes[i] + boxes[i + 2] / 2).toBeGreaterThan(0.35);
   }
+  expect(errors).toEqual([]);
+});
+
+test('the legacy WebGL estimator, asked for in the address, still makes the dancer\'s take', async ({ page }) => {
+  const file = requireData(test, 'video/mgt_dancer_0-25s.webm');
+  const errors = await openRun(page, '/?videoRate=2&videoSeconds=2&videoEstimator=webgl');
+  await page.setInputFiles('#file-input', file);
+  await expect(page.locator('#video-find')).toBeEnabled();
+  await page.click('#video-find');
+  await expect.poll(() => videoTakes(page), { timeout: POSES_TIMEOUT }).toHaveLength(1);
+  const [take] = await videoTakes(page);
+  const measured = await page.evaluate(() => window.keyposeStudio.video?.measured ?? null);
+  console.log(`WebGL path: ${take.frameCount} frames, ${take.found} of 33 markers, ${measured ? `${measured.secondsPerFrame.toFixed(2)} s a frame on ${measured.renderer}` : ''}`);
+  expect(take.frameCount).toBe(4);
+  expect(take.found).toBeGreaterThanOrEqual(25);
   expect(errors).toEqual([]);
 });
 

@@ -85,8 +85,9 @@ export const jointPath = (video, suffix) => video.slice(0, video.length - path.e
 
 /**
  * The built app's pose-take.html in headless Chromium, served by vite preview on 127.0.0.1 with the app's CSP.
- * @returns {Promise<{estimate(file: string, options: object): Promise<object>, pageErrors: string[], close(): Promise<void>}>}
- *   estimate: the page's poseTake result for the video at `file` (pose-take-page.js)
+ * @returns {Promise<{estimate(file: string, options: object): Promise<object>, reload(): Promise<void>,
+ *   pageErrors: string[], close(): Promise<void>, browserPid: number}>} estimate: the page's poseTake result for
+ *   the video at `file` (pose-take-page.js)
  */
 export async function openPoseTakePage({ port = 0 } = {}) {
   const server = await preview({ root: repo, configFile: path.join(repo, 'vite.config.js'), logLevel: 'warn',
@@ -98,13 +99,16 @@ export async function openPoseTakePage({ port = 0 } = {}) {
     const page = await browser.newPage();
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
-    await page.goto(new URL('pose-take.html', server.resolvedUrls.local[0]).href);
-    await page.locator('body[data-ready="true"]').waitFor();
+    const ready = () => page.locator('body[data-ready="true"]').waitFor();
     const estimate = async (file, options) => {
       await page.setInputFiles('#video-input', file);
       return page.evaluate((o) => window.keyposePoseTake.fromInput(o), options);
     };
-    return { estimate, pageErrors, close, page };
+    // A page of its own for a run that must not share the page with another estimator (a benchmark's peers).
+    const reload = async () => { await page.reload(); await ready(); };
+    await page.goto(new URL('pose-take.html', server.resolvedUrls.local[0]).href);
+    await ready();
+    return { estimate, reload, pageErrors, close, browserPid: browser.process()?.pid };
   } catch (error) {
     await close();
     throw error;

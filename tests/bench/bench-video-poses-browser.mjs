@@ -32,17 +32,50 @@ if (!fs.existsSync(video)) {
   process.exit(0);
 }
 const load = () => os.loadavg()[0].toFixed(1);
+
+// CPU seconds used by Chromium (the browser process and all its children: renderer, GPU process with SwiftShader)
+// from /proc: on a loaded shared machine the wall clock counts other people's work, this does not.
+const TICKS_PER_SECOND = 100;  // Linux's USER_HZ
+function chromiumCpuSeconds(rootPid) {
+  const procs = fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d)).map((pid) => {
+    try {
+      const stat = fs.readFileSync(`/proc/${pid}/stat`, 'utf8');
+      const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+      return { pid: Number(pid), parent: Number(fields[1]), ticks: Number(fields[11]) + Number(fields[12]) };
+    } catch {
+      return null;  // ended meanwhile
+    }
+  }).filter(Boolean);
+  const mine = new Set([rootPid]);
+  for (let grew = true; grew;) {
+    grew = false;
+    for (const p of procs) if (!mine.has(p.pid) && mine.has(p.parent)) { mine.add(p.pid); grew = true; }
+  }
+  return procs.filter((p) => mine.has(p.pid)).reduce((sum, p) => sum + p.ticks, 0) / TICKS_PER_SECOND;
+}
 const session = await openPoseTakePage();
 const rows = [];
 try {
   for (const run of RUNS) {
+    await session.reload();  // each estimator on a page of its own: the two MediaPipe builds do not share a page
     const before = load();
-    const r = await session.estimate(video, { rate: RATE, maxSeconds: run.seconds, estimator: run.estimator, model: run.model });
-    if (!r.ok) throw new Error(`${run.estimator} ${run.model}: ${r.error}`);
-    const row = { ...run, frames: r.frames, confidentFrames: r.confidentFrames, secondsPerFrame: r.secondsPerFrame,
-      framesPerSecond: 1 / r.secondsPerFrame, loadSeconds: r.loadSeconds, size: `${r.width}×${r.height}`, load: `${before} → ${load()}` };
+    // A one-frame run first, then the measured one: the difference of their CPU is the frames' alone, without
+    // the model's loading (the CPU landmarker is kept between runs on the page, the WebGL solution is not).
+    const options = { rate: RATE, estimator: run.estimator, model: run.model };
+    let cpuBefore = chromiumCpuSeconds(session.browserPid);
+    const one = await session.estimate(video, { ...options, maxSeconds: 1 / RATE });
+    const oneCpu = chromiumCpuSeconds(session.browserPid) - cpuBefore;
+    cpuBefore = chromiumCpuSeconds(session.browserPid);
+    const r = await session.estimate(video, { ...options, maxSeconds: run.seconds });
+    const cpuSeconds = chromiumCpuSeconds(session.browserPid) - cpuBefore;
+    // Nobody found in the whole street frame is a result too (it says so in the table); an estimator that fails is not.
+    if (!Number.isFinite(one.secondsPerFrame) || !Number.isFinite(r.secondsPerFrame)) throw new Error(`${run.estimator} ${run.model}: ${one.error ?? r.error}`);
+    const row = { ...run, frames: r.frames, posedFrames: r.posedFrames, confidentFrames: r.confidentFrames, secondsPerFrame: r.secondsPerFrame,
+      framesPerSecond: 1 / r.secondsPerFrame, loadSeconds: r.loadSeconds,
+      cpuSecondsPerFrame: (cpuSeconds - oneCpu) / (r.frames - 1), size: `${r.width}×${r.height}`, load: `${before} → ${load()}` };
     rows.push(row);
-    console.log(`${run.estimator} ${run.model}: ${row.framesPerSecond.toFixed(2)} frames/s (${row.frames} frames, ${row.confidentFrames} confident; load ${row.load})`);
+    console.log(`${run.estimator} ${run.model}: ${row.framesPerSecond.toFixed(2)} frames/s, ${row.cpuSecondsPerFrame.toFixed(3)} CPU s/frame `
+      + `(${row.frames} frames, ${row.posedFrames} with a pose, ${row.confidentFrames} with every limb seen; load ${row.load})`);
   }
 } finally {
   await session.close();
@@ -52,10 +85,10 @@ const table = [
   `Pose estimation of a ${rows[0].size} video (${path.basename(video)}) in headless Chromium, ${os.cpus().length} cores, ` +
     `${os.cpus()[0].model}; frames drawn at most 640 px wide, as the studio does; seek, draw, estimate per frame.`,
   '',
-  '| path | model | frames | frames/s | s/frame | × WebGL full | load before → after | model load s |',
+  '| path | model | frames (with a pose) | frames/s (wall) | × WebGL full | Chromium CPU s/frame | load average before → after | model load s |',
   '|---|---|---|---|---|---|---|---|',
-  ...rows.map((r) => `| ${r.estimator === 'cpu' ? 'tasks-vision CPU (XNNPACK)' : '@mediapipe/pose WebGL (software)'} | ${r.model} | ${r.frames} | ` +
-    `${r.framesPerSecond.toFixed(2)} | ${r.secondsPerFrame.toFixed(3)} | ${(r.framesPerSecond / webglFull.framesPerSecond).toFixed(1)} | ${r.load} | ${r.loadSeconds.toFixed(1)} |`),
+  ...rows.map((r) => `| ${r.estimator === 'cpu' ? 'tasks-vision CPU (XNNPACK)' : '@mediapipe/pose WebGL (software)'} | ${r.model} | ${r.frames} (${r.posedFrames}) | ` +
+    `${r.framesPerSecond.toFixed(2)} | ${(r.framesPerSecond / webglFull.framesPerSecond).toFixed(1)} | ${r.cpuSecondsPerFrame.toFixed(3)} | ${r.load} | ${r.loadSeconds.toFixed(1)} |`),
   '',
 ].join('\n');
 fs.mkdirSync(outDir, { recursive: true });

@@ -1,6 +1,7 @@
 // scripts/estimate-videos.mjs: a folder of videos through the studio's pose pipeline in headless Chromium, one
 // joint take written beside each video, sharded by index build's path hash. The end-to-end case runs 2 s of the
-// 720p street clip at 5 frames/s and opens the written file with the wasm core, as index build will.
+// dancer clip at 5 frames/s (the street clip's whole frame, a couple among passers-by, often has nobody with every
+// limb seen) and opens the written file with the wasm core, as index build will.
 import assert from 'node:assert/strict';
 import { execFile } from 'node:child_process';
 import fs from 'node:fs';
@@ -50,11 +51,11 @@ test('videos are found recursively by relative path, dot-folders skipped, and th
 
 const built = fs.existsSync(path.join(repoRoot, 'dist/pose-take.html')) && fs.existsSync('/usr/bin/chromium');
 
-test('the street clip becomes a joint take beside it that the core maps onto the body at a person\'s height; a second run skips it', { timeout: 120_000 }, async (t) => {
-  const video = dataDir() && path.join(dataDir(), 'video/openpose_couple_street.mp4');
+test('the dancer clip becomes a joint take beside it that the core maps onto the body at a person\'s height; a second run skips it', { timeout: 120_000 }, async (t) => {
+  const video = dataDir() && path.join(dataDir(), 'video/mgt_dancer_0-25s.webm');
   if (!video || !fs.existsSync(video)) {
-    if (process.env.KEYPOSE_REQUIRE_DATA === '1') throw new Error('missing test data: video/openpose_couple_street.mp4');
-    t.skip('test data absent: video/openpose_couple_street.mp4 (set KEYPOSE_DATA)');
+    if (process.env.KEYPOSE_REQUIRE_DATA === '1') throw new Error('missing test data: video/mgt_dancer_0-25s.webm');
+    t.skip('test data absent: video/mgt_dancer_0-25s.webm (set KEYPOSE_DATA)');
     return;
   }
   if (!built) {
@@ -64,8 +65,8 @@ test('the street clip becomes a joint take beside it that the core maps onto the
   }
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'keypose-videos-'));
   try {
-    fs.mkdirSync(path.join(dir, 'street'));
-    fs.symlinkSync(video, path.join(dir, 'street/couple.mp4'));
+    fs.mkdirSync(path.join(dir, 'studio'));
+    fs.symlinkSync(video, path.join(dir, 'studio/dancer.webm'));
     const args = [SCRIPT, dir, '--rate', '5', '--seconds', '2'];
     const first = await run(process.execPath, args, { cwd: repoRoot });
     process.stderr.write(first.stderr);
@@ -74,18 +75,18 @@ test('the street clip becomes a joint take beside it that the core maps onto the
     assert.equal(summary.failed, 0);
     console.log(`estimate-videos (pin): ${summary.frames} frames at ${summary.framesPerSecond} frames/s, the whole run ${summary.seconds} s`);
 
-    const out = path.join(dir, 'street/couple.joints.json');
+    const out = path.join(dir, 'studio/dancer.joints.json');
     const bytes = new Uint8Array(fs.readFileSync(out));
     const doc = JSON.parse(new TextDecoder().decode(bytes));
     assert.equal(doc.format, 'keypose-joints');
     assert.equal(doc.fps, 5);
     assert.equal(doc.frames.length, 10);
     const core = await loadCore();
-    const r = core.readTake(bytes, 'couple.joints.json', new Uint8Array(0), {});
+    const r = core.readTake(bytes, 'dancer.joints.json', new Uint8Array(0), {});
     assert.equal(r.ok, true, JSON.stringify(r.error));
     const found = r.take.found.reduce((a, b) => a + b, 0);
     const height = r.take.mapping.heightM;
-    console.log(`street clip take: ${found} of 33 body markers mapped, height ${height.toFixed(2)} m`);
+    console.log(`dancer clip take: ${found} of 33 body markers mapped, height ${height.toFixed(2)} m`);
     assert.equal(r.take.frameCount, 10);
     assert.ok(found >= 25, `${found} body markers mapped`);
     assert.ok(height > 1.2 && height < 2.1, `height ${height} m`);

@@ -5,7 +5,7 @@
 import { t, translateElements } from '../i18n/i18n.js';
 import { errorMessage } from '../ui/error-message.js';
 import { estimateVideoPoses } from './estimate-video-poses.js';
-import { landmarksToJoints } from './landmarks-to-joints.js';
+import { LANDMARK_COUNT, landmarksToJoints } from './landmarks-to-joints.js';
 import { openVideoElement } from './sample-video-frames.js';
 import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE } from './video-estimator.js';
 
@@ -31,8 +31,10 @@ async function estimatorFor(estimator, model) {
 /**
  * @param {File} file
  * @param {{rate?: number, maxSeconds?: number, estimator?: string, model?: string}} options
- * @returns {Promise<{ok: true, joints: string, frames, confidentFrames, secondsPerFrame, loadSeconds, width,
- *   height, duration} | {ok: false, error: string}>} joints: the keypose-joints JSON the video panel's "Save pose take" writes
+ * @returns {Promise<{ok: true, joints: string, frames, posedFrames, confidentFrames, secondsPerFrame, loadSeconds,
+ *   width, height, duration} | {ok: false, error: string}>} joints: the keypose-joints JSON the video panel's
+ *   "Save pose take" writes; posedFrames: frames with a pose, confidentFrames: with every limb landmark seen. A
+ *   video in which nobody was found is not ok but keeps its measurements.
  */
 export async function poseTake(file, { rate = DEFAULT_RATE, maxSeconds = Infinity, estimator = DEFAULT_ESTIMATOR, model = DEFAULT_MODEL } = {}) {
   const url = URL.createObjectURL(file);
@@ -47,12 +49,17 @@ export async function poseTake(file, { rate = DEFAULT_RATE, maxSeconds = Infinit
     const frames = run.times.length;
     const base = file.name.replace(/\.[^.]+$/, '');
     const { json, confidentFrames } = landmarksToJoints(run.landmarks, { fps: rate, subject: base });
+    const stride = LANDMARK_COUNT * 4;
+    const posedFrames = Array.from({ length: frames }, (_, f) => run.landmarks[f * stride]).filter(Number.isFinite).length;
+    const measured = { frames, posedFrames, confidentFrames, secondsPerFrame: run.secondsPerFrame, loadSeconds,
+      width: video.videoWidth, height: video.videoHeight, duration: video.duration };
     // As in the studio: a video in which nobody was found makes no take.
-    if (confidentFrames === 0) return { ok: false, error: englishText({ key: 'video:nobody', values: { file: file.name, frames } }) };
-    return { ok: true, joints: JSON.stringify(json), frames, confidentFrames, secondsPerFrame: run.secondsPerFrame,
-      loadSeconds, width: video.videoWidth, height: video.videoHeight, duration: video.duration };
+    if (confidentFrames === 0) return { ok: false, error: englishText({ key: 'video:nobody', values: { file: file.name, frames } }), ...measured };
+    return { ok: true, joints: JSON.stringify(json), ...measured };
   } catch (error) {
-    return { ok: false, error: englishText(errorMessage(error)) };
+    // The cause (MediaPipe's own words, when it would not load) goes with the message: the log is for whoever runs the batch.
+    const cause = error?.cause ? ` (${error.cause.message ?? error.cause})` : '';
+    return { ok: false, error: englishText(errorMessage(error)) + cause };
   } finally {
     if (chosen?.own) chosen.poses.close();
     video?.removeAttribute('src');
