@@ -86,8 +86,8 @@ export const jointPath = (video, suffix) => video.slice(0, video.length - path.e
 /**
  * The built app's pose-take.html in headless Chromium, served by vite preview on 127.0.0.1 with the app's CSP.
  * @returns {Promise<{estimate(file: string, options: object): Promise<object>, reload(): Promise<void>,
- *   pageErrors: string[], close(): Promise<void>, browserPid: number}>} estimate: the page's poseTake result for
- *   the video at `file` (pose-take-page.js)
+ *   pageErrors: string[], close(): Promise<void>}>} estimate: the page's poseTake result for the video at `file`
+ *   (pose-take-page.js)
  */
 export async function openPoseTakePage({ port = 0 } = {}) {
   const server = await preview({ root: repo, configFile: path.join(repo, 'vite.config.js'), logLevel: 'warn',
@@ -108,7 +108,7 @@ export async function openPoseTakePage({ port = 0 } = {}) {
     const reload = async () => { await page.reload(); await ready(); };
     await page.goto(new URL('pose-take.html', server.resolvedUrls.local[0]).href);
     await ready();
-    return { estimate, reload, pageErrors, close, browserPid: browser.process()?.pid };
+    return { estimate, reload, pageErrors, close };
   } catch (error) {
     await close();
     throw error;

@@ -33,8 +33,8 @@ if (!fs.existsSync(video)) {
 }
 const load = () => os.loadavg()[0].toFixed(1);
 
-// CPU seconds used by Chromium (the browser process and all its children: renderer, GPU process with SwiftShader)
-// from /proc: on a loaded shared machine the wall clock counts other people's work, this does not.
+// CPU seconds used by Chromium (every process under this one: the browser, its renderer, its GPU process with
+// SwiftShader) from /proc: on a loaded shared machine the wall clock counts other people's work, this does not.
 const TICKS_PER_SECOND = 100;  // Linux's USER_HZ
 function chromiumCpuSeconds(rootPid) {
   const procs = fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d)).map((pid) => {
@@ -46,12 +46,12 @@ function chromiumCpuSeconds(rootPid) {
       return null;  // ended meanwhile
     }
   }).filter(Boolean);
-  const mine = new Set([rootPid]);
+  const mine = new Set([rootPid]);  // the root (this node process, serving the page) is left out below
   for (let grew = true; grew;) {
     grew = false;
     for (const p of procs) if (!mine.has(p.pid) && mine.has(p.parent)) { mine.add(p.pid); grew = true; }
   }
-  return procs.filter((p) => mine.has(p.pid)).reduce((sum, p) => sum + p.ticks, 0) / TICKS_PER_SECOND;
+  return procs.filter((p) => mine.has(p.pid) && p.pid !== rootPid).reduce((sum, p) => sum + p.ticks, 0) / TICKS_PER_SECOND;
 }
 const session = await openPoseTakePage();
 const rows = [];
@@ -62,12 +62,12 @@ try {
     // A one-frame run first, then the measured one: the difference of their CPU is the frames' alone, without
     // the model's loading (the CPU landmarker is kept between runs on the page, the WebGL solution is not).
     const options = { rate: RATE, estimator: run.estimator, model: run.model };
-    let cpuBefore = chromiumCpuSeconds(session.browserPid);
+    let cpuBefore = chromiumCpuSeconds(process.pid);
     const one = await session.estimate(video, { ...options, maxSeconds: 1 / RATE });
-    const oneCpu = chromiumCpuSeconds(session.browserPid) - cpuBefore;
-    cpuBefore = chromiumCpuSeconds(session.browserPid);
+    const oneCpu = chromiumCpuSeconds(process.pid) - cpuBefore;
+    cpuBefore = chromiumCpuSeconds(process.pid);
     const r = await session.estimate(video, { ...options, maxSeconds: run.seconds });
-    const cpuSeconds = chromiumCpuSeconds(session.browserPid) - cpuBefore;
+    const cpuSeconds = chromiumCpuSeconds(process.pid) - cpuBefore;
     // Nobody found in the whole street frame is a result too (it says so in the table); an estimator that fails is not.
     if (!Number.isFinite(one.secondsPerFrame) || !Number.isFinite(r.secondsPerFrame)) throw new Error(`${run.estimator} ${run.model}: ${one.error ?? r.error}`);
     const row = { ...run, frames: r.frames, posedFrames: r.posedFrames, confidentFrames: r.confidentFrames, secondsPerFrame: r.secondsPerFrame,

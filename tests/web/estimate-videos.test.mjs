@@ -88,7 +88,7 @@ test('the dancer clip becomes a joint take beside it that the core maps onto the
     const height = r.take.mapping.heightM;
     console.log(`dancer clip take: ${found} of 33 body markers mapped, height ${height.toFixed(2)} m`);
     assert.equal(r.take.frameCount, 10);
-    assert.ok(found >= 25, `${found} body markers mapped`);
+    assert.equal(found, 33, `${found} body markers mapped`);  // the dancer is whole in view: every marker has its joint
     assert.ok(height > 1.2 && height < 2.1, `height ${height} m`);
 
     const second = JSON.parse((await run(process.execPath, args, { cwd: repoRoot })).stdout.trim().split('\n').at(-1));
