@@ -108,7 +108,7 @@ export async function openPoseTakePage({ port = 0 } = {}) {
     const reload = async () => { await page.reload(); await ready(); };
     await page.goto(new URL('pose-take.html', server.resolvedUrls.local[0]).href);
     await ready();
-    return { estimate, reload, pageErrors, close };
+    return { estimate, reload, pageErrors, close, page };
   } catch (error) {
     await close();
     throw error;
