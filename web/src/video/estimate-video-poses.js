@@ -25,7 +25,7 @@ export async function estimateVideoPoses({ video, estimator, rate, maxSeconds = 
   for (; done < times.length && !signal?.aborted; done++) {
     await seek(video, times[done]);
     if (box) boxes.set([box.x, box.y, box.width, box.height], done * 4);
-    const { world, image } = await estimator.estimate(drawFrame(video, canvas, box));
+    const { world, image } = await estimator.estimate(drawFrame(video, canvas, box), times[done] * 1000);
     if (world) {
       world.forEach((p, j) => landmarks.set([p.x, p.y, p.z, p.visibility ?? 1], (done * LANDMARK_COUNT + j) * 4));
     }

@@ -7,7 +7,7 @@ import { errorMessage } from '../ui/error-message.js';
 import { message } from '../ui/message-text.js';
 import { downloadText, safeFileName } from '../export/download.js';
 import { webglRenderer } from './pose-estimator.js';
-import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE, ESTIMATORS, modelsOf } from './video-estimator.js';
+import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE, ESTIMATORS, estimatorFor, modelsOf } from './video-estimator.js';
 import { estimateVideoPoses } from './estimate-video-poses.js';
 import { landmarksToJoints } from './landmarks-to-joints.js';
 import { cacheKey, cachedRun, keepRun } from './pose-cache.js';
@@ -21,9 +21,10 @@ import { openVideoElement } from './sample-video-frames.js';
 export function videoOptionsFromUrl(search = location.search) {
   const p = new URLSearchParams(search);
   const number = (name, fallback) => (Number(p.get(name)) > 0 ? Number(p.get(name)) : fallback);
-  const estimator = ESTIMATORS.includes(p.get('videoEstimator')) ? p.get('videoEstimator') : DEFAULT_ESTIMATOR;
+  const explicit = ESTIMATORS.includes(p.get('videoEstimator'));
+  const estimator = explicit ? p.get('videoEstimator') : DEFAULT_ESTIMATOR;
   const model = modelsOf(estimator).includes(p.get('videoModel')) ? p.get('videoModel') : DEFAULT_MODEL;
-  return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), estimator, model };
+  return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), estimator, model, explicitEstimator: explicit };
 }
 
 export class VideoOpener {
@@ -75,7 +76,9 @@ export class VideoOpener {
   }
 
   settings(pick) {
-    const { rate, maxSeconds, estimator, model } = this.options;
+    const { rate, maxSeconds, explicitEstimator } = this.options;
+    const estimator = estimatorFor({ estimator: this.options.estimator, explicit: explicitEstimator, picked: !!pick });
+    const model = modelsOf(estimator).includes(this.options.model) ? this.options.model : DEFAULT_MODEL;
     return { rate, maxSeconds, pick, estimator, model };
   }
 
@@ -117,15 +120,16 @@ export class VideoOpener {
         } else {
           if (!estimator) {
             this.changed({ done: 0, total: 1, label: message('video:loadingEstimator') });
-            estimator = await createVideoEstimator({ estimator: this.options.estimator, model: this.options.model });
+            estimator = await createVideoEstimator(this.settings(pick));
             video = await openVideoElement(url, file.name);
           }
           const dancer = who.length > 1 ? i + 1 : null;
           run = await estimateVideoPoses({ video, ...this.settings(pick), estimator, signal,
             onProgress: (done, total) => this.changed({ done, total, label: dancer
               ? message('video:estimatingDancer', { dancer, done, total }) : message('video:estimating', { done, total }) }) });
-          this.measured = { secondsPerFrame: run.secondsPerFrame, estimator: this.options.estimator, model: this.options.model,
-            renderer: this.options.estimator === 'webgl' ? webglRenderer() : null, frames: run.times.length };
+          const used = this.settings(pick);
+          this.measured = { secondsPerFrame: run.secondsPerFrame, estimator: used.estimator, model: used.model,
+            renderer: used.estimator === 'webgl' ? webglRenderer() : null, frames: run.times.length };
           if (!run.stopped) await keepRun(key, run);
         }
         await this.addTake(run, { file, url, key, dancer: who.length > 1 ? i + 1 : null });

@@ -11,10 +11,11 @@ const ASSETS = './mediapipe/tasks';
 export const LANDMARKER_MODELS = Object.freeze(['lite', 'full', 'heavy']);
 
 /**
- * A pose estimator for one run over a video, one frame at a time (IMAGE mode: each frame is looked at on its own,
- * with no smoothing between frames: frames are sampled sparsely, and the core's filters smooth and fill gaps).
+ * A pose estimator for one run over a video, one frame at a time, in VIDEO mode as the legacy solution runs: the
+ * person found in one frame is followed into the next (its landmarks give the next region to look at), which finds
+ * a partly hidden dancer far better than looking at each frame afresh. `timeMs`: the frame's time in the video.
  * @param {{model?: 'lite'|'full'|'heavy'}} options
- * @returns {Promise<{estimate(image): Promise<{world: Array|null, image: Array|null}>, close(): void}>}
+ * @returns {Promise<{estimate(image, timeMs: number): Promise<{world: Array|null, image: Array|null}>, close(): void}>}
  *   world: 33 landmarks {x, y, z, visibility} in metres, hip-centred, Y down; image: the same in 0..1 image units.
  */
 export async function createPoseLandmarker({ model = 'full' } = {}) {
@@ -31,15 +32,17 @@ export async function createPoseLandmarker({ model = 'full' } = {}) {
     const fileset = await vision.FilesetResolver.forVisionTasks(base);
     landmarker = await vision.PoseLandmarker.createFromOptions(fileset, {
       baseOptions: { modelAssetPath: `${base}/pose_landmarker_${model}.task`, delegate: 'CPU' },
-      runningMode: 'IMAGE', numPoses: 1, outputSegmentationMasks: false,
+      runningMode: 'VIDEO', numPoses: 1, outputSegmentationMasks: false,
       minPoseDetectionConfidence: 0.5, minPosePresenceConfidence: 0.5, minTrackingConfidence: 0.5,
     });
   } catch (error) {
     throw new LocalizedError('video:estimatorNotLoaded', {}, { cause: error });
   }
+  let last = -Infinity;
   return {
-    async estimate(image) {
-      const result = landmarker.detect(image);
+    async estimate(image, timeMs) {
+      last = Math.max(last + 1, timeMs);  // VIDEO mode wants rising timestamps (a run may start again at 0)
+      const result = landmarker.detectForVideo(image, last);
       return { world: result.worldLandmarks[0] ?? null, image: result.landmarks[0] ?? null };
     },
     close() { landmarker.close(); },

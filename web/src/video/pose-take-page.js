@@ -15,8 +15,9 @@ function englishText(content) {
   return t(content.key, { ...values, lng: 'en' });
 }
 
-// The CPU landmarker is kept from one video to the next (it looks at each frame on its own: nothing carries over);
-// the WebGL solution tracks from frame to frame, so it is made anew for each video, as the studio does.
+// The CPU landmarker is kept from one video to the next (loading it costs seconds; its timestamps keep rising, and
+// a person it followed who is not in the next video's first frame is looked for afresh); the WebGL solution is made
+// anew for each video, as the studio does.
 let kept = null;  // {estimator, model, poses}
 async function estimatorFor(estimator, model) {
   if (estimator !== 'cpu') return { poses: await createVideoEstimator({ estimator, model }), own: true };

@@ -25,5 +25,15 @@ export function createVideoEstimator({ estimator = DEFAULT_ESTIMATOR, model = DE
   return createPoseLandmarker({ model });
 }
 
+/**
+ * The estimator for a run: the one asked for, except that a run following a picked dancer stays on the WebGL path
+ * when the CPU one was only the default: in the street clip's picked band (a tall narrow region, the partner in
+ * front) the PoseLandmarker finds nobody with every limb seen where the legacy solution finds her (issue 23).
+ * @param {{estimator: string, explicit: boolean, picked: boolean}} run
+ */
+export function estimatorFor({ estimator, explicit, picked }) {
+  return picked && !explicit && estimator === 'cpu' ? 'webgl' : estimator;
+}
+
 /** The models an estimator offers. */
 export const modelsOf = (estimator) => (estimator === 'webgl' ? Object.keys(WEBGL_MODELS) : [...LANDMARKER_MODELS]);
