@@ -172,11 +172,39 @@ TEST(RecognizeAlien, ThresholdAndTieRule) {
   EXPECT_NEAR(b->ratio[2], 0.5, 1e-12);
 }
 
+TEST(StyleModel, IncompleteCorpusIsCompletedAndRecognisesAnotherCycle) {
+  // Three of the twenty cells missing: the model completes them (and counts them), and every probe of the
+  // next cycle is still recognised in both modes, the missing cells' probes too.
+  std::vector<StyleSample> samples;
+  for (const StyleSample& s : cluster_cycle(0, 4, 5))
+    if (!((s.person == "person 0" && s.task == "task 0") || (s.person == "person 2" && s.task == "task 3") ||
+          (s.person == "person 3" && s.task == "task 1")))
+      samples.push_back(s);
+  auto model = build_tensor_model(samples);
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  EXPECT_EQ(model->filled_cells, 3);
+  ASSERT_EQ(model->observed.size(), 20u);
+  EXPECT_FALSE(model->observed[0 + 4 * 0]);
+  EXPECT_TRUE(model->observed[1 + 4 * 0]);
+  for (int p = 0; p < 4; ++p)
+    for (int t = 0; t < 5; ++t) {
+      const StyleSample probe = cluster_sample(p, t, 1);
+      auto task = recognize_known(*model, kTaskMode, probe.vector);
+      ASSERT_TRUE(task.ok());
+      EXPECT_EQ(model->tasks[task->predicted], probe.task);
+      auto person = recognize_known(*model, kPeopleMode, probe.vector);
+      ASSERT_TRUE(person.ok());
+      EXPECT_EQ(model->people[person->predicted], probe.person);
+    }
+}
+
 TEST(StyleModel, RejectsBadInput) {
   EXPECT_EQ(build_tensor_model({}).error().code, ErrorCode::kEmptyInput);
   auto incomplete = cluster_cycle(0, 2, 2);
   incomplete.pop_back();
-  auto missing = build_tensor_model(incomplete);
+  TensorModelOptions refuse;
+  refuse.complete_missing = false;
+  auto missing = build_tensor_model(incomplete, refuse);
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().code, ErrorCode::kNotEnoughData);
   EXPECT_NE(missing.error().message.find("task 1' by 'person 1"), std::string::npos)

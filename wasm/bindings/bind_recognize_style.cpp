@@ -23,7 +23,7 @@
 // result = {ok,
 //   segments: [{take, startFrame, endFrame, task: 'T…', person: string|null, cycle,
 //               role: 'train' | 'validation' | 'probe'}],  // 'validation' only when alien
-//   model: {people: [..], tasks: [..], ranks: Int32Array(3), framesPerSegment},
+//   model: {people: [..], tasks: [..], ranks: Int32Array(3), framesPerSegment, filledCells},
 //   epsilon: {task, person},     // the threshold shares used
 //   task, person: {              // one per recognition mode, labels = model.tasks / model.people
 //     labels: [..],
@@ -191,6 +191,7 @@ val recognition_object(const StyleRecognition& r, const StyleOptions& options) {
   const std::vector<std::int32_t> ranks(r.model.hosvd.ranks.begin(), r.model.hosvd.ranks.end());
   model.set("ranks", copy_to_js(ranks));
   model.set("framesPerSegment", r.model.frames_per_segment);
+  model.set("filledCells", r.filled_cells);  // cells no training segment gave, completed (complete_tensor)
   val epsilon = val::object();
   epsilon.set("task", options.task_threshold_share);
   epsilon.set("person", options.person_threshold_share);

@@ -12,8 +12,6 @@
 // specs and writes the JSON; the procedure is core/style/recognize_segments.
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -26,8 +24,7 @@
 #include "cli/cli_io.h"
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "cli/read_take_file.h"
-#include "core/body/prepare_body_motion.h"
+#include "cli/read_style_spec.h"
 #include "core/style/recognize_segments.h"
 
 namespace keypose::cli {
@@ -37,71 +34,29 @@ constexpr const char* kUsage =
     "recognize --train SPEC.json --probe SPEC.json --mode task|person [--alien] [--epsilon SHARE] "
     "[--frames 24] [--ranks R1,R2,R3]";
 
-// A label from the spec: a string as is, a number as its JSON text, null or absent as none.
-Result<std::optional<std::string>> label_of(const nlohmann::json& entry, const char* key,
-                                            const std::string& where) {
-  if (!entry.contains(key) || entry[key].is_null()) return std::optional<std::string>();
-  const nlohmann::json& v = entry[key];
-  if (v.is_string()) {
-    if (v.get<std::string>().empty())
-      return make_error(ErrorCode::kInvalidArgument, where + ": \"" + key + "\" is an empty string");
-    return std::optional<std::string>(v.get<std::string>());
-  }
-  if (v.is_number_integer()) return std::optional<std::string>(v.dump());
-  return make_error(ErrorCode::kInvalidArgument,
-                    where + ": \"" + key + "\" must be a string, an integer or null");
-}
-
-// Every segment of a spec as a style segment (numbered from `first` in StyleSegment::take); each motion file
-// is read and prepared once.
+// Every segment of a spec as a style segment (numbered from `first` in StyleSegment::take).
 Result<std::vector<StyleSegment>> read_spec(const std::string& spec_path,
                                             const StyleVectorOptions& vector_options, int first = 0) {
-  auto bytes = read_file_bytes(spec_path);
-  if (!bytes) return bytes.error();
-  const nlohmann::json doc = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
-  if (doc.is_discarded()) return make_error(ErrorCode::kMalformedFile, spec_path + ": not valid JSON");
-  if (!doc.is_object() || !doc.contains("segments") || !doc["segments"].is_array())
-    return make_error(ErrorCode::kMalformedFile, spec_path + ": expected {\"segments\": [...]}");
-  const std::filesystem::path base = std::filesystem::path(spec_path).parent_path();
-  std::map<std::string, MatrixRX> motions;
+  auto spec = read_style_spec(spec_path);
+  if (!spec) return spec.error();
   std::vector<StyleSegment> out;
-  const nlohmann::json& segments = doc["segments"];
-  for (size_t s = 0; s < segments.size(); ++s) {
-    const nlohmann::json& e = segments[s];
+  for (size_t s = 0; s < spec->segments.size(); ++s) {
+    const SpecSegment& e = spec->segments[s];
     const std::string where = spec_path + ": segments[" + std::to_string(s) + "]";
-    if (!e.is_object() || !e.contains("file") || !e["file"].is_string() || !e.contains("start_frame") ||
-        !e["start_frame"].is_number_integer() || !e.contains("end_frame") ||
-        !e["end_frame"].is_number_integer())
-      return make_error(ErrorCode::kMalformedFile,
-                        where + ": needs \"file\" (string), \"start_frame\" and \"end_frame\" (integers)");
-    const std::filesystem::path file(e["file"].get<std::string>());
-    const std::string path = (file.is_absolute() ? file : base / file).lexically_normal().string();
-    auto found = motions.find(path);
-    if (found == motions.end()) {
-      auto take = read_take_file(path);
-      if (!take) return take.error();
-      auto motion = prepare_body_motion(*take);
-      if (!motion) return make_error(motion.error().code, path + ": " + motion.error().message);
-      found = motions.emplace(path, motion->positions.cast<double>()).first;
-    }
     auto vector =
-        style_vector(found->second, e["start_frame"].get<int>(), e["end_frame"].get<int>(), vector_options);
-    if (!vector) return make_error(vector.error().code, where + " (" + path + "): " + vector.error().message);
-    auto task = label_of(e, "task", where);
-    if (!task) return task.error();
-    auto person = label_of(e, "person", where);
-    if (!person) return person.error();
+        style_vector(spec->motions.at(e.file).positions, e.start_frame, e.end_frame, vector_options);
+    if (!vector)
+      return make_error(vector.error().code, where + " (" + e.file + "): " + vector.error().message);
     StyleSegment segment;
     segment.take = first + static_cast<int>(s);
-    segment.range.start_frame = e["start_frame"].get<int>();
-    segment.range.end_frame = e["end_frame"].get<int>();
-    segment.task = task->value_or("");
-    segment.task_is_truth = task->has_value();
-    segment.person = *person;
+    segment.range.start_frame = e.start_frame;
+    segment.range.end_frame = e.end_frame;
+    segment.task = e.task.value_or("");
+    segment.task_is_truth = e.task.has_value();
+    segment.person = e.person;
     segment.vector = std::move(vector).value();
     out.push_back(std::move(segment));
   }
-  if (out.empty()) return make_error(ErrorCode::kEmptyInput, spec_path + ": no segments");
   return out;
 }
 
@@ -215,6 +170,7 @@ int run_recognize(const Args& input) {
          {"ranks", model.hosvd.ranks},
          {"frames_per_segment", model.frames_per_segment},
          {"validation_segments", recognition->validation_segments},
+         {"filled_cells", recognition->filled_cells},
          {"trained_variation", alien ? by_label(m.labels, m.trained) : nlohmann::json(nullptr)}}},
        {"results", results},
        {"probes_with_truth", m.probes},

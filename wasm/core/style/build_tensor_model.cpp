@@ -89,11 +89,22 @@ Result<TensorModel> build_tensor_model(const std::vector<StyleSample>& samples,
     cell = static_cast<int>(s);
     for (Eigen::Index i = 0; i < length; ++i) model.data(static_cast<int>(i), j, k) = samples[s].vector[i];
   }
-  for (int j = 0; j < people; ++j)
-    for (int k = 0; k < tasks; ++k)
-      if (filled[static_cast<size_t>(j) * tasks + k] < 0)
-        return make_error(ErrorCode::kNotEnoughData, "build_tensor_model: no segment of task '" +
-                                                         model.tasks[k] + "' by '" + model.people[j] + "'");
+  model.observed.assign(filled.size(), false);
+  for (int k = 0; k < tasks; ++k)
+    for (int j = 0; j < people; ++j) {
+      const bool present = filled[static_cast<size_t>(j) * tasks + k] >= 0;
+      model.observed[j + static_cast<size_t>(people) * k] = present;
+      if (present || options.complete_missing) continue;
+      return make_error(ErrorCode::kNotEnoughData, "build_tensor_model: no segment of task '" +
+                                                       model.tasks[k] + "' by '" + model.people[j] + "'");
+    }
+  if (std::find(model.observed.begin(), model.observed.end(), false) != model.observed.end()) {
+    auto completed = complete_tensor(model.data, model.observed, options.completion);
+    if (!completed)
+      return make_error(completed.error().code, "build_tensor_model: " + completed.error().message);
+    model.filled_cells = completed->filled;
+    model.data = std::move(completed->completed);
+  }
   auto h = hosvd(model.data, options.hosvd);
   if (!h) return make_error(h.error().code, "build_tensor_model: " + h.error().message);
   model.hosvd = std::move(h).value();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "core/style/complete_tensor.h"
 #include "core/style/hosvd.h"
 #include "core/style/style_types.h"
 
@@ -15,6 +16,11 @@ struct TensorModelOptions {
   // Singular values below this share of the largest are treated as zero when a marker's basis block is
   // pseudo-inverted (Eigen's CompleteOrthogonalDecomposition threshold).
   double pseudo_inverse_threshold = 1e-8;
+  // A corpus where not every person danced every task: the missing cells are completed by alternating least
+  // squares over the cells that exist (complete_tensor, with these options) before the HOSVD; false refuses
+  // such a corpus as the method's complete tensor requires.
+  bool complete_missing = true;
+  TensorCompletionOptions completion;
 };
 
 // samples: one per (person, task), every vector of the same length frames·99. People and tasks are ordered
@@ -22,8 +28,9 @@ struct TensorModelOptions {
 // basis B = Q ×1 S_position ×(other) S_other gives B_j (#positions by rank_q); its rows of marker i are
 // pseudo-inverted into ModeSubspace::projectors[j·33 + i].
 // kEmptyInput without samples; kInvalidArgument for an empty label, vectors of different or wrong lengths,
-// non-finite values, or two samples of one cell; kNotEnoughData when a (person, task) cell has no sample
-// (the message names it).
+// non-finite values, or two samples of one cell. A (person, task) cell without a sample is completed
+// (TensorModel::filled_cells counts them, TensorModel::observed marks the recorded ones) or, with
+// complete_missing false, kNotEnoughData (the message names it); complete_tensor's errors otherwise.
 Result<TensorModel> build_tensor_model(const std::vector<StyleSample>& samples,
                                        const TensorModelOptions& options = {});
 

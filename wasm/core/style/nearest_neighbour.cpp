@@ -20,6 +20,8 @@ Result<NearestNeighbour> nearest_neighbour(const TensorModel& model, StyleMode m
   out.distances.assign(mode == kPeopleMode ? people : tasks, std::numeric_limits<double>::infinity());
   for (int j = 0; j < people; ++j)
     for (int k = 0; k < tasks; ++k) {
+      // Only recorded segments: a completed cell is the model's, not a training segment.
+      if (!model.observed.empty() && !model.observed[j + static_cast<size_t>(people) * k]) continue;
       const Eigen::Map<const Eigen::VectorXd> column(
           &model.data.values[static_cast<size_t>(length) * (j + people * k)], length);
       const double d = (column - probe).norm();

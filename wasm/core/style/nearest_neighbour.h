@@ -16,7 +16,8 @@ struct NearestNeighbour {
   std::vector<double> distances;  // per cluster: the Euclidean distance to its nearest training segment
 };
 
-// The training segments are the columns of model.data. kInvalidArgument for a wrong mode or length.
+// The training segments are the recorded columns of model.data (model.observed; a completed cell is not one).
+// kInvalidArgument for a wrong mode or length.
 Result<NearestNeighbour> nearest_neighbour(const TensorModel& model, StyleMode mode,
                                            const Eigen::VectorXd& probe);
 

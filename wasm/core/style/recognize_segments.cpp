@@ -128,6 +128,7 @@ Result<StyleRecognition> recognize_segments(std::vector<StyleSegment> segments, 
     (mode == kTaskMode ? out.task : out.person) = std::move(recognized).value();
   }
   out.recognition_ms = segments.empty() ? 0 : milliseconds / segments.size();
+  out.filled_cells = model->filled_cells;
   out.model = std::move(model).value();
   out.segments = std::move(segments);
   return out;

@@ -14,7 +14,8 @@
 namespace keypose {
 
 // segments: style vectors of one length, roles set (assign_segment_roles, or the caller's own split); a
-// training segment needs a person and a task, one per (person, task) cell, every cell present. Uses
+// training segment needs a person and a task, at most one per (person, task) cell;
+// missing cells are completed (build_tensor_model; StyleRecognition::filled_cells counts them). Uses
 // options.recognize_tasks / recognize_people, alien, the threshold shares, trained_statistic, model and
 // recognition. Result: the segments, the model, and per mode recognised a ModeRecognition with one
 // SegmentRecognition per segment (train and validation segments too; only probes are counted).

@@ -127,9 +127,10 @@ struct ModeRecognition {
 };
 
 struct StyleRecognition {
-  std::vector<StyleSegment> segments;     // with their roles
-  TensorModel model;                      // built from the segments with the train role
-  int validation_segments = 0;            // segments with the validation role
+  std::vector<StyleSegment> segments;  // with their roles
+  TensorModel model;                   // built from the segments with the train role
+  int validation_segments = 0;         // segments with the validation role
+  int filled_cells = 0;  // (person, task) cells no training segment gave, completed (model.filled_cells)
   std::optional<ModeRecognition> task;    // when options.recognize_tasks
   std::optional<ModeRecognition> person;  // when options.recognize_people
   double recognition_ms = 0;              // mean time to recognise one segment in every mode recognised

@@ -73,6 +73,9 @@ struct TensorModel {
   std::vector<std::string> people;  // the people mode's labels, in tensor order
   std::vector<std::string> tasks;   // the task mode's labels, in tensor order
   Tensor3 data;                     // P: frames·99 by #people by #tasks
+  // Cell (j, k) at j + #people·k: recorded (true) or completed from the others (build_tensor_model).
+  std::vector<bool> observed;
+  int filled_cells = 0;  // cells that no sample gave, completed by complete_tensor
   Hosvd hosvd;
   ModeSubspace people_subspace;  // recognition of the person (flattened in people mode)
   ModeSubspace task_subspace;    // recognition of the task (flattened in task mode)

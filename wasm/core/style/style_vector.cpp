@@ -1,8 +1,8 @@
 #include "core/style/style_vector.h"
 
-#include <algorithm>
-#include <cmath>
 #include <string>
+
+#include "core/style/resample_segment.h"
 
 namespace keypose {
 
@@ -19,16 +19,8 @@ Result<Eigen::VectorXd> style_vector(const MatrixRX& p, int start, int end,
   const MatrixRX segment = p.middleRows(start, end - start + 1);
   auto normalised = normalize_motion(segment, options.normalize);
   if (!normalised) return normalised.error();
-  const MatrixRX& nr = *normalised;
-  const Eigen::Index width = nr.cols();
-  const double last = static_cast<double>(nr.rows() - 1);
-  Eigen::VectorXd out(options.frames * width);
-  for (int l = 0; l < options.frames; ++l) {
-    const double t = last * l / (options.frames - 1);
-    const Eigen::Index a = std::min(static_cast<Eigen::Index>(std::floor(t)), nr.rows() - 2);
-    const double u = t - a;
-    out.segment(l * width, width) = ((1 - u) * nr.row(a) + u * nr.row(a + 1)).transpose();
-  }
+  const MatrixRX resampled = resample_segment(*normalised, options.frames);
+  const Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(resampled.data(), resampled.size());
   return out;
 }
 
