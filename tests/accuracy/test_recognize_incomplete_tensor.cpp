@@ -66,14 +66,17 @@ TEST(RecognizeIncompleteTensor, DemoWithAQuarterOfTheCellsMissingPin) {
         "Demo, 16 of 64 cells removed (seed %d): tasks %d/%d, people %d/%d (nearest neighbour %d, %d)\n",
         static_cast<int>(seed), r->task->correct, r->task->probes, r->person->correct, r->person->probes,
         r->task->nearest_neighbour_correct, r->person->nearest_neighbour_correct);
+    EXPECT_GT(r->person->correct, r->person->nearest_neighbour_correct);
     task_correct += r->task->correct;
     person_correct += r->person->correct;
     probes += r->task->probes;
   }
   std::printf("Demo, 16 of 64 cells removed, three seeds: tasks %.1f %%, people %.1f %%\n",
               100.0 * task_correct / probes, 100.0 * person_correct / probes);
+  // Measured when written: complete 192/192 tasks, 171/192 people; 16 cells removed, seeds 1-3: tasks
+  // 192/192 each, people 159, 162, 158 of 192 (83.2 %; nearest neighbour 124, 115, 119).
   EXPECT_GE(static_cast<double>(task_correct) / probes, 0.95);
-  EXPECT_GE(static_cast<double>(person_correct) / probes, 0.0);
+  EXPECT_GE(static_cast<double>(person_correct) / probes, 0.78);
 }
 
 TEST(RecognizeIncompleteTensor, ChoreoNetCorpusAsItIsPin) {
@@ -105,8 +108,12 @@ TEST(RecognizeIncompleteTensor, ChoreoNetCorpusAsItIsPin) {
       r->task->probes, r->task->correct, 100 * r->task->accuracy().value_or(0),
       r->task->nearest_neighbour_correct, r->person->correct, 100 * r->person->accuracy().value_or(0),
       r->person->nearest_neighbour_correct);
-  EXPECT_GT(r->filled_cells, 0);
-  EXPECT_GT(r->task->probes, 0);
+  // Measured when written: 13 takes x 66 figures, 92 cells recorded, 766 filled; 20 probes: task 18 (90 %,
+  // nearest neighbour 16), take 8 (40 %, nearest neighbour 14: the completed cells outnumber the recorded
+  // ones eight to one and blur the takes apart).
+  EXPECT_EQ(r->filled_cells, 766);
+  EXPECT_EQ(r->task->probes, 20);
+  EXPECT_GE(r->task->accuracy().value_or(0), 0.8);
 }
 
 }  // namespace

@@ -64,7 +64,13 @@ TEST(SynthesizeTaskOnChoreoNet, LeaveOneCellOutErrorsPin) {
       "%.2f ms per cell\n",
       s.cells, s.synthesis_mm, s.task_mean_mm, s.task_mean_plus_offset_mm, s.synthesis_beats_both,
       s.milliseconds);
-  EXPECT_GT(s.cells, 0);
+  // Measured when written: 37 cells (tango 30, cha-cha 7): synthesis 118.0 mm, task mean 110.4 mm, task mean
+  // + offset 110.2 mm; the synthesis below both baselines on 4 cells only. On these corpora (two takes share
+  // most figures) the interaction has one other take to learn from and adds error: the additive baseline
+  // wins.
+  EXPECT_EQ(s.cells, 37);
+  EXPECT_LT(s.synthesis_mm, 125.0);
+  EXPECT_LT(s.task_mean_plus_offset_mm, 117.0);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 // mirrored, 6 performers, another seed) checks that the result is not one dance's accident. Tests named
 // ...Pin assert what was measured when written, with a margin; the others a relation.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -56,13 +55,22 @@ LeaveOneOutSummary print_table(const char* title, const std::vector<LeaveOneOutC
 TEST(SynthesizeTaskOnDemo, LeaveOneCellOutErrorsPin) {
   const std::vector<TaskCell> cells = demo_cells();
   ASSERT_EQ(cells.size(), 64u);
-  TaskSynthesisOptions o;
-  if (std::getenv("TS_RANK")) o.completion.person_rank = std::atoi(std::getenv("TS_RANK"));
-  if (std::getenv("TS_RIDGE")) o.completion.ridge = std::atof(std::getenv("TS_RIDGE"));
-  auto measured = leave_one_cell_out(cells, o);
+  auto measured = leave_one_cell_out(cells);
   ASSERT_TRUE(measured.ok()) << measured.error().message;
   const LeaveOneOutSummary s = print_table("Demo leave one cell out", *measured);
   EXPECT_EQ(s.cells, 64);
+  // Measured when written: synthesis 26.6 mm, task mean 45.9 mm, task mean + offset 30.9 mm; the synthesis
+  // below both baselines on 55 of 64 cells.
+  EXPECT_LT(s.synthesis_mm, 28.5);
+  EXPECT_GT(s.task_mean_mm, 43.0);
+}
+
+TEST(SynthesizeTaskOnDemo, SynthesisBeatsBothBaselinesOnMostCells) {
+  auto measured = leave_one_cell_out(demo_cells());
+  ASSERT_TRUE(measured.ok());
+  const LeaveOneOutSummary s = summarize_leave_one_out(*measured);
+  EXPECT_GT(s.synthesis_beats_both, s.cells * 3 / 4) << s.synthesis_beats_both << " of " << s.cells;
+  EXPECT_LT(s.synthesis_mm, s.task_mean_plus_offset_mm);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // Known and alien decisions on synthetic clusters with a known answer (style_clusters_for_tests.h): every
 // sample is a task pattern plus a person's offset plus a little per-cycle noise.
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -184,8 +186,14 @@ TEST(StyleModel, IncompleteCorpusIsCompletedAndRecognisesAnotherCycle) {
   ASSERT_TRUE(model.ok()) << model.error().message;
   EXPECT_EQ(model->filled_cells, 3);
   ASSERT_EQ(model->observed.size(), 20u);
-  EXPECT_FALSE(model->observed[0 + 4 * 0]);
-  EXPECT_TRUE(model->observed[1 + 4 * 0]);
+  const auto at = [&](const std::string& person, const std::string& task) {
+    const auto j = std::find(model->people.begin(), model->people.end(), person) - model->people.begin();
+    const auto k = std::find(model->tasks.begin(), model->tasks.end(), task) - model->tasks.begin();
+    return model->observed[j + 4 * k];
+  };
+  EXPECT_FALSE(at("person 0", "task 0"));
+  EXPECT_FALSE(at("person 3", "task 1"));
+  EXPECT_TRUE(at("person 1", "task 0"));
   for (int p = 0; p < 4; ++p)
     for (int t = 0; t < 5; ++t) {
       const StyleSample probe = cluster_sample(p, t, 1);

@@ -1,5 +1,5 @@
 // keypose synthesize-task --train SPEC.json (--person P --task T --out FILE.trc|FILE.json | --leave-one-out)
-//                         [--frames 24] [--person-rank 2] [--ridge 0.01]
+//                         [--frames 24] [--person-rank 1] [--ridge 0.1]
 // Task synthesis (issue 25): the spec's first segment of each (person, task) is a cell of the person × task
 // model, which is completed over the cells that exist (core/style/complete_tensor); a cell, recorded or not,
 // is rebuilt as motion at its own length and written as TRC (io/write_trc) or keypose-joints JSON (which
@@ -32,7 +32,7 @@ namespace {
 
 constexpr const char* kUsage =
     "synthesize-task --train SPEC.json (--person P --task T --out FILE.trc|FILE.json | --leave-one-out) "
-    "[--frames 24] [--person-rank 2] [--ridge 0.01]";
+    "[--frames 24] [--person-rank 1] [--ridge 0.1]";
 
 struct Corpus {
   std::vector<TaskCell> cells;

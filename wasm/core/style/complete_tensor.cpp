@@ -12,6 +12,7 @@ namespace keypose {
 namespace {
 
 constexpr const char* kName = "complete_tensor: ";
+constexpr double kTaskShapeShare = 1e-3;
 
 struct Cell {
   int person, task;
@@ -55,12 +56,20 @@ struct Fit {
 
   Eigen::VectorXd target(size_t c) const { return y[c] - offsets.col(cells[c].person); }
 
+  // The ridge on G's column: the interaction (a ≥ 1) takes λ; the task shapes (a = 0), which every task's
+  // cells pin down, only kTaskShapeShare of it (enough to fix the scale they trade with t_k); the grand mean
+  // none.
+  double column_ridge(int col) const {
+    if (col == 0) return 0;
+    return col % a() == 0 ? kTaskShapeShare * lambda : lambda;
+  }
+
   double loss() const {
     double sum = 0;
     for (size_t c = 0; c < cells.size(); ++c) sum += (target(c) - g * x(c)).squaredNorm();
-    return sum + offset_ridge * offsets.squaredNorm() +
-           lambda * (g.squaredNorm() - g.col(0).squaredNorm() + people.rightCols(a() - 1).squaredNorm() +
-                     tasks.rightCols(b() - 1).squaredNorm());
+    for (int col = 0; col < g.cols(); ++col) sum += column_ridge(col) * g.col(col).squaredNorm();
+    return sum + offset_ridge * offsets.squaredNorm() + lambda * people.rightCols(a() - 1).squaredNorm() +
+           kTaskShapeShare * lambda * tasks.rightCols(b() - 1).squaredNorm();
   }
 
   void update_offsets() {
@@ -84,8 +93,8 @@ struct Fit {
   void update_core() {
     const std::vector<int> columns = free_columns();
     const int width = static_cast<int>(columns.size());
-    Eigen::MatrixXd gram = lambda * Eigen::MatrixXd::Identity(width, width);
-    gram(0, 0) = 0;  // the grand mean is not shrunk
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(width, width);
+    for (int i = 0; i < width; ++i) gram(i, i) = column_ridge(columns[i]);
     Eigen::MatrixXd cross = Eigen::MatrixXd::Zero(g.rows(), width);
     Eigen::VectorXd xc(width);
     for (size_t c = 0; c < cells.size(); ++c) {
@@ -107,7 +116,8 @@ struct Fit {
     const int size = static_cast<int>(own.cols()) - 1;
     if (size == 0) return;
     const int stride = a();
-    std::vector<Eigen::MatrixXd> grams(own.rows(), lambda * Eigen::MatrixXd::Identity(size, size));
+    const double ridge = people_mode ? lambda : kTaskShapeShare * lambda;
+    std::vector<Eigen::MatrixXd> grams(own.rows(), ridge * Eigen::MatrixXd::Identity(size, size));
     std::vector<Eigen::VectorXd> rhs(own.rows(), Eigen::VectorXd::Zero(size));
     Eigen::MatrixXd m(g.rows(), own.cols());
     for (size_t c = 0; c < cells.size(); ++c) {

@@ -13,13 +13,15 @@
 // with the task constant are left out: o_j holds them), so the additive model is the case R_p = 0 and the
 // R_p·R_t interaction columns are what the rank buys: a person changing a task's shape differently per task
 // (a larger amplitude, a deeper bend). A rank-R_p person subspace alone (no o_j) was measured first and lost
-// to the additive baseline on the demo: eight people's offsets do not fit in two dimensions.
+// to the additive baseline on most demo cells (best on 31 of 64): eight people's offsets do not fit in two
+// dimensions.
 //
 // Why alternating least squares over the observed cells (and not the HOSVD of a filled tensor): the HOSVD's
 // S_n are the singular vectors of unfoldings in which every cell must be present, and any filling (zeros, the
 // mean) enters the factors as if it were data. ALS minimises the error on the cells that exist only,
 //
-//   Σ_{(j,k) observed} ‖d_jk − o_j − G (t̃_k ⊗ p̃_j)‖² + λ (‖G‖² + Σ_j ‖p_j‖² + Σ_k ‖t_k‖²) + κ Σ_j ‖o_j‖²,
+//   Σ_{(j,k) observed} ‖d_jk − o_j − G (t̃_k ⊗ p̃_j)‖² + λ (‖G_interaction‖² + Σ_j ‖p_j‖²)
+//                                                  + 10⁻³ λ (‖G_task shapes‖² + Σ_k ‖t_k‖²) + κ Σ_j ‖o_j‖²,
 //
 // each step a ridge least-squares problem with the others fixed (every o_j; every p_j; every t_k; G), so the
 // loss never rises (Tomasi and Bro 2005, "PARAFAC and missing values"; Acar et al. 2011 for CP; here the
@@ -27,7 +29,8 @@
 // factor seen in few cells from fitting noise and fixes the scale that G and the factors would otherwise
 // trade; κ = ridge (in cells) does the same for the offsets against the grand mean.
 //
-// Stated rank: R_p = person_rank (default 2: the demo's performers differ mainly in amplitude and posture;
+// Stated rank: R_p = person_rank (default 1, ridge 0.1: on the demo rank 1 gave 26.4-27.4 mm over ridges
+// 0.03-0.3 and rank 2 26.0-29.6 mm, less steady; the performers differ mainly in one amplitude;
 // measured in tests/accuracy/test_synthesize_task_on_demo.cpp) and R_t = #tasks − 1 (full: each task keeps
 // its own shape, seen in all the dancers who have it). Both are capped at the mode's size − 1. The data lie
 // in the span of the observed cells (at most #observed dimensions), so the fit runs in an orthonormal basis
@@ -46,11 +49,12 @@
 namespace keypose {
 
 struct TensorCompletionOptions {
-  int person_rank = 2;  // R_p (capped at #people − 1)
+  int person_rank = 1;  // R_p (capped at #people − 1)
   int task_rank = 0;    // R_t; 0: #tasks − 1 (full); capped at #tasks − 1
-  double ridge = 0.01;  // λ as a share of the observed cells' mean squared spread
-  int max_iterations = 200;
-  double tolerance = 1e-7;  // stop when the loss falls by less than this share in one sweep
+  double ridge = 0.1;   // λ as a share of the observed cells' mean squared spread
+  int max_iterations =
+      25;  // measured on the demo: 25 sweeps 26.6 mm, 200 sweeps 26.8 mm, at a fifth of the time
+  double tolerance = 1e-6;  // or stop sooner when the loss falls by less than this share in one sweep
 };
 
 struct TensorCompletion {
