@@ -336,6 +336,45 @@ export interface BeatScoresResult {
   estimatedCount: number;
 }
 
+/** synthesizeTask's args (wasm/bindings/bind_synthesize_task.cpp): the person × task cells of a corpus. */
+export interface SynthesizeTaskArgs {
+  /** At most one per (person, task); positions #frames·99 metres, the segment startFrame..endFrame (both included). */
+  cells: { positions: Float32Array; fps: number; person: string; task: string; startFrame?: number; endFrame?: number }[];
+  person?: string;
+  task?: string;
+  leaveOneOut?: boolean;
+  frames?: number;
+  personRank?: number;
+  ridge?: number;
+}
+
+export interface TaskCellErrorsMm { synthesis: number; taskMean: number; taskMeanPlusOffset: number }
+
+/** One cell analysed: a recorded one hidden and synthesised from the others; postures frames·99, body frame. */
+export interface SynthesizeTaskCellResult {
+  person: string;
+  task: string;
+  recorded: boolean;
+  hidden: boolean;
+  frames: number;
+  predictedFrames: number;
+  synthesis: Float32Array;
+  taskMean: Float32Array;
+  taskMeanPlusOffset: Float32Array;
+  recording: Float32Array | null;
+  errorMm: TaskCellErrorsMm | null;
+  model: { people: string[]; tasks: string[]; observed: Uint8Array; filledCells: number; personRank: number;
+           taskRank: number; iterations: number };
+  milliseconds: number;
+}
+
+export interface SynthesizeTaskLeaveOneOutResult {
+  cells: { person: string; task: string; synthesisMm: number; taskMeanMm: number; taskMeanPlusOffsetMm: number;
+           frames: number; predictedFrames: number }[];
+  summary: { cells: number; synthesisMm: number; taskMeanMm: number; taskMeanPlusOffsetMm: number;
+             synthesisBeatsBoth: number; millisecondsPerCell: number };
+}
+
 /** What coreDefaults() reports: the core's options structs as they start (shared/defaults.json). */
 export interface CoreDefaults {
   keypose: Required<KeyposeOptions>;
@@ -380,6 +419,7 @@ export interface CoreModule {
   // the core keeps the last array it was given, so the same unchanged array is searched without a copy.
   searchPoses(descriptors: Float32Array | Int16Array, count: number, query: Float32Array | Int16Array,
               options: SearchPosesOptions): Outcome<SearchPosesResult>;
+  synthesizeTask(args: SynthesizeTaskArgs): Outcome<SynthesizeTaskCellResult | SynthesizeTaskLeaveOneOutResult>;
   writeTrc(positions: Float32Array, fps: number): Outcome<WriteTrcResult>;
   scoreBeats(referenceTimes: Float64Array, estimatedTimes: Float64Array): Outcome<BeatScoresResult>;
   scoreTempo(estimatedBpm: number, referenceBpm: number): Outcome<{ acc1: boolean; acc2: boolean }>;
