@@ -67,7 +67,6 @@ Result<TaskCellAnalysis> analyze_task_cell(const std::vector<TaskCell>& cells, c
     out.task_mean_plus_offset = std::move(offset).value();
   }
   if (out.hidden) {
-    TaskCellErrors e;
     auto s = error_mm(*out.recording, out.synthesis);
     auto m = error_mm(*out.recording, out.task_mean);
     auto o = error_mm(*out.recording, out.task_mean_plus_offset);

@@ -27,16 +27,19 @@
 // loss never rises (Tomasi and Bro 2005, "PARAFAC and missing values"; Acar et al. 2011 for CP; here the
 // Tucker form). The ridge λ = ridge · (mean squared distance of the observed cells from their mean) keeps a
 // factor seen in few cells from fitting noise and fixes the scale that G and the factors would otherwise
-// trade; κ = ridge (in cells) does the same for the offsets against the grand mean.
+// trade; the task shapes, which all of a task's cells pin down, take only 10⁻³ of it (a full ridge pulled
+// them towards the grand mean: 37 mm instead of 27 at ridge 0.3, measured); κ = ridge (in cells) does the
+// same for the offsets against the grand mean. 25 sweeps by default (an early stop: 26.6 mm against 26.8 mm
+// after 200, at a fifth of the time).
 //
-// Stated rank: R_p = person_rank (default 1, ridge 0.1: on the demo rank 1 gave 26.4-27.4 mm over ridges
-// 0.03-0.3 and rank 2 26.0-29.6 mm, less steady; the performers differ mainly in one amplitude;
-// measured in tests/accuracy/test_synthesize_task_on_demo.cpp) and R_t = #tasks − 1 (full: each task keeps
-// its own shape, seen in all the dancers who have it). Both are capped at the mode's size − 1. The data lie
-// in the span of the observed cells (at most #observed dimensions), so the fit runs in an orthonormal basis
-// of that span (thin QR) and G is mapped back: the same optimum, 2376-long vectors never touched in the loop.
-// Initialised deterministically from the additive fill (task mean plus person offset) and the leading
-// singular vectors of its people and task unfoldings.
+// Stated rank: R_p = person_rank (default 1, ridge 0.1: on the demo's leave-one-cell-out, 200 sweeps, rank 1
+// gave 26.6-27.4 mm over ridges 0.03-0.3 and rank 2 27.7-29.1 mm; the performers differ mainly in one
+// amplitude; measured in tests/accuracy/test_synthesize_task_on_demo.cpp) and R_t = #tasks − 1 (full: each
+// task keeps its own shape, seen in all the dancers who have it). Both are capped at the mode's size − 1. The
+// data lie in the span of the observed cells (at most #observed dimensions), so the fit runs in an
+// orthonormal basis of that span (thin QR) and G is mapped back: the same optimum, 2376-long vectors never
+// touched in the loop. Initialised deterministically from the additive fill (task mean plus person offset)
+// and the leading singular vectors of its people and task unfoldings.
 #pragma once
 
 #include <vector>
