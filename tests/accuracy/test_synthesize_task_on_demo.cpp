@@ -2,8 +2,7 @@
 // Aizu-bandaisan-like folk dance with its truth: the generator's own recordings): 8 performers × 8 tasks, the
 // first cycle's segment of each cell (the ground-truth keyposes). Each cell hidden in turn is synthesised
 // from the other 63 (leave_one_cell_out) and compared in mm with the hidden recording, next to the task mean
-// of the other dancers and that mean plus the person's offset. A second choreography (16 keyposes, the eight
-// mirrored, 6 performers, another seed) checks that the result is not one dance's accident. Tests named
+// of the other dancers and that mean plus the person's offset. Tests named
 // ...Pin assert what was measured when written, with a margin; the others a relation.
 #include <cstdio>
 #include <string>
