@@ -54,11 +54,9 @@ test('silent music says there is no beat to find', async () => {
   assert.ok(['errors:cause.silentMusic', 'errors:cause.noChange'].includes(s.key), `${s.key}: ${r.error.message}`);
 });
 
-test('too few keyposes for a cycle says how many, with its plural', async () => {
+test('too few keyposes for a cycle is no refusal: the take gets the excerpt (one rule, lowdim/prepare_comparison)', async () => {
   const { core, takes } = await demoTakes(2);
   const r = core.lowDim({ takes: [takes[0], { ...takes[1], keyposeFrames: Int32Array.from([10, 70]) }], dims: Int32Array.from([1, 2]) });
-  assert.equal(r.ok, false);
-  const s = await shown(r.error);
-  assert.equal(s.key, 'errors:cause.tooFewKeyposesForCycle');
-  assert.equal(s.en, '2 keyposes are too few to show a repeating cycle.');
+  assert.equal(r.ok, true, r.ok ? '' : r.error.message);
+  assert.equal(r.takes[1].cycle.source, 'excerpt');
 });
