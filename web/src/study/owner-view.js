@@ -10,6 +10,22 @@ import { folderTakes, renderStudyDesigner } from './study-designer.js';
 import { summarizeResults } from './summarize-results.js';
 import { TRIAL_COLUMNS } from './trial-row.js';
 
+// toCsv's columns are typed string[] (data-writers.js); it only reads them, so the frozen lists are passed as they are.
+
+/** @typedef {import('./study-shapes').StudyConfig} StudyConfig */
+/** @typedef {import('./study-shapes').TrialRow} TrialRow */
+/**
+ * What the owner view asks of the response store (response-store.js's openResponseStore).
+ * @typedef {{trials(studyId?: string): Promise<TrialRow[]>, sessions(studyId: string): Promise<{status?: string}[]>,
+ *   deleteStudy(studyId: string): Promise<void>}} OwnerStore
+ */
+
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [text]
+ * @param {string} [className]
+ */
 const el = (tag, text, className) => {
   const e = document.createElement(tag);
   if (text !== undefined) e.textContent = text;
@@ -18,14 +34,18 @@ const el = (tag, text, className) => {
 };
 
 // The owner view on screen listens to language switches; a new one replaces the old one's listener.
+/** @type {(() => void) | null} */
 let stopRetelling = null;
 
+/** @type {(id: string, ext: string) => string} */
 const exportName = (id, ext) => `${id}-trials-${new Date().toISOString().slice(0, 19).replaceAll(':', '-')}.${ext}`;
 
 /** Stored rows as exported: the internal key of the store left out. */
+/** @param {TrialRow[]} rows */
 const exported = (rows) => rows.map(({ row_key: _key, session_key: _session, ...row }) => row);
 
 /** One row per row_id: a batch appended twice (JATOS after a lost acknowledgement) is counted once. */
+/** @param {TrialRow[]} rows */
 const firstPerRowId = (rows) => {
   const seen = new Set();
   return rows.filter((r) => !r.row_id || (!seen.has(r.row_id) && seen.add(r.row_id)));
@@ -33,7 +53,7 @@ const firstPerRowId = (rows) => {
 
 /**
  * @param {HTMLElement} container
- * @param {{config, performers, store, analysis: import('../session/analysis-session.js').AnalysisSession, source: string, baseUrl: string, onUse: (config) => void, onClose: () => void}} options
+ * @param {{config: StudyConfig, performers: {index: number, name: string}[], store: OwnerStore, analysis: import('../session/analysis-session.js').AnalysisSession, source: string, baseUrl: string, onUse: (config: StudyConfig) => void, onClose: () => void}} options
  *   source: where the study came from (folder, link, device, default)
  */
 export async function renderOwnerView(container, { config, performers, store, analysis, source, baseUrl, onUse, onClose }) {
@@ -54,8 +74,9 @@ export async function renderOwnerView(container, { config, performers, store, an
   close.addEventListener('click', onClose);
   const language = mountLanguageSwitch(el('select', undefined, 'language-select'));
   head.append(summary, el('div', undefined, 'owner-head-actions'));
-  head.lastChild.append(language, close);
+  /** @type {HTMLElement} */ (head.lastChild).append(language, close);
   const tabs = el('nav', undefined, 'owner-tabs');
+  /** @type {Record<string, HTMLElement>} */
   const panels = {};
   for (const [name, label] of [['results', 'study:owner.results'], ['data', 'study:owner.data'], ['design', 'study:owner.design']]) {
     const tab = localize(el('button', undefined, 'owner-tab'), { text: label });
@@ -65,15 +86,16 @@ export async function renderOwnerView(container, { config, performers, store, an
     tabs.append(tab);
     panels[name] = el('section', undefined, `owner-panel owner-${name}`);
   }
+  /** @param {string} name */
   const select = (name) => {
     for (const [key, panel] of Object.entries(panels)) panel.hidden = key !== name;
-    for (const tab of tabs.children) tab.setAttribute('aria-pressed', String(tab.dataset.tab === name));
+    for (const tab of tabs.children) tab.setAttribute('aria-pressed', String(/** @type {HTMLElement} */ (tab).dataset.tab === name));
   };
   container.append(head, tabs, ...Object.values(panels));
 
   // Redrawn on a language switch (the texts with values); the designer redraws itself.
   const retell = () => {
-    heading.firstChild.textContent = `${t('study:owner.label')} · `;
+    /** @type {ChildNode} */ (heading.firstChild).textContent = `${t('study:owner.label')} · `;
     // The study this page runs now (what Results and Data are about), not the one being designed.
     summary.replaceChildren(`${t('study:owner.runningNow')} ${t(config.stimuli.source === 'file' ? 'study:owner.takes' : 'study:owner.demoPerformers')}: `, namesShown,
       ` · ${t('study:owner.summary', { dims: config.dimensions.join(', '), approach: config.approach, source: t(`study:owner.from.${source}`) })}`);
@@ -86,17 +108,20 @@ export async function renderOwnerView(container, { config, performers, store, an
     refresh();
   });
   // The collected files the owner loaded (readCollectedFiles), counted instead of this browser's answers.
+  /** @type {ReturnType<typeof readCollectedFiles> | null} */
   let collected = null;
   const collectedInput = el('input', undefined, 'results-load-input');
   Object.assign(collectedInput, { type: 'file', multiple: true, hidden: true, name: 'collected-files', accept: '.jsonl,.ndjson,.csv,.json,.txt,.zip,.jrzip' });
   collectedInput.addEventListener('change', async () => {
-    const files = await Promise.all([...collectedInput.files].map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
+    const files = await Promise.all([.../** @type {FileList} */ (collectedInput.files)].map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
     collectedInput.value = '';
     if (!files.length) return;
     collected = readCollectedFiles(files);
     await refresh();
   });
+  /** @param {TrialRow[]} rows */
   const resultsActions = (rows) => {
+    /** @type {(text: string, onClick: () => void, className?: string) => HTMLButtonElement} */
     const button = (text, onClick, className) => {
       const b = el('button', text, className);
       b.type = 'button';
@@ -110,7 +135,7 @@ export async function renderOwnerView(container, { config, performers, store, an
         collected = null;
         await refresh();
       })] : []),
-      button(t('study:owner.exportConditions'), () => downloadText(toCsv(conditionRows(summarizeResults(rows)), CONDITION_COLUMNS), exportName(`${config.id}-conditions`, 'csv'), 'text/csv')),
+      button(t('study:owner.exportConditions'), () => downloadText(toCsv(conditionRows(summarizeResults(rows)), /** @type {string[]} */ (CONDITION_COLUMNS)), exportName(`${config.id}-conditions`, 'csv'), 'text/csv')),
       collectedInput,
     );
     return [actions, el('p', t('study:results.loadHint'), 'muted results-load-hint')];
@@ -118,11 +143,12 @@ export async function renderOwnerView(container, { config, performers, store, an
   const refresh = async () => {
     const rows = await store.trials(config.id);
     const sessions = await store.sessions(config.id);
-    const counted = collected ? collected.rows : firstPerRowId(rows);
+    const counted = collected ? /** @type {TrialRow[]} */ (collected.rows) : firstPerRowId(rows);
     renderResults(panels.results, counted, collected ? { kind: 'files', ...collected } : { kind: 'local' });
-    panels.results.querySelector('.results-counting').append(...resultsActions(counted));
+    /** @type {HTMLElement} */ (panels.results.querySelector('.results-counting')).append(...resultsActions(counted));
     renderData(panels.data, rows, sessions);
   };
+  /** @type {(panel: HTMLElement, rows: TrialRow[], sessions: {status?: string}[]) => void} */
   const renderData = (panel, rows, sessions) => {
     panel.replaceChildren();
     const finished = sessions.filter((s) => s.status === 'finished').length;
@@ -130,13 +156,13 @@ export async function renderOwnerView(container, { config, performers, store, an
     const actions = el('div', undefined, 'owner-actions');
     const csv = el('button', t('study:owner.exportCsv'), 'study-primary');
     csv.type = 'button';
-    csv.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials(config.id)), TRIAL_COLUMNS), exportName(config.id, 'csv'), 'text/csv'));
+    csv.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials(config.id)), /** @type {string[]} */ (TRIAL_COLUMNS)), exportName(config.id, 'csv'), 'text/csv'));
     const jsonl = el('button', t('study:owner.exportJsonl'));
     jsonl.type = 'button';
     jsonl.addEventListener('click', async () => downloadText(toJsonLines(exported(await store.trials(config.id))), exportName(config.id, 'jsonl'), 'application/x-ndjson'));
     const all = el('button', t('study:owner.exportAll'));
     all.type = 'button';
-    all.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials()), TRIAL_COLUMNS), exportName('all-studies', 'csv'), 'text/csv'));
+    all.addEventListener('click', async () => downloadText(toCsv(exported(await store.trials()), /** @type {string[]} */ (TRIAL_COLUMNS)), exportName('all-studies', 'csv'), 'text/csv'));
     const remove = el('button', t('study:owner.delete'), 'danger');
     remove.type = 'button';
     remove.addEventListener('click', async () => {

@@ -18,28 +18,57 @@ import { takeGroups, takeName } from './take-files.js';
 import { errorMessage } from '../ui/error-message.js';
 import { messageText } from '../ui/message-text.js';
 
+/** @typedef {import('./study-shapes').StudyConfig} StudyConfig */
+/** @typedef {import('../session/analysis-session.js').AnalysisSession} AnalysisSession */
+/**
+ * A take file: one the owner picked, or one of a loaded study folder (fetched from its address).
+ * @typedef {File | {name: string, url: string}} TakeFile
+ */
+/**
+ * A stimulus take of the designer: what openStudyTake gives for picked files, or folderTakes for a loaded folder
+ * (files only: no positions, fps or frame count until opened again).
+ * @typedef {{name: string, keyposeFrames: number[], musicStartS: number,
+ *   files: {motion: TakeFile, music?: TakeFile, companion?: TakeFile},
+ *   fps?: number, frameCount?: number, positions?: Float32Array}} DesignerTake
+ */
+/** @typedef {{index: number, name: string}} DesignerPerformer */
+/** @typedef {HTMLInputElement | HTMLTextAreaElement} TextBox */
+
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Record<string, any>} [props] `text`, `dataset`, else DOM properties by name (any: each has its own type)
+ * @param {(Node | string)[]} [children]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 const el = (tag, props = {}, children = []) => {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(props)) {
     if (k === 'text') e.textContent = v;
     else if (k === 'dataset') Object.assign(e.dataset, v);
-    else e[k] = v;
+    else /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (e))[k] = v;
   }
   e.append(...children);
   return e;
 };
 
+/** @type {(label: string, input: HTMLElement, hint?: string) => HTMLLabelElement} */
 const field = (label, input, hint) => el('label', { className: 'designer-field' }, [
   el('span', { className: 'designer-label', text: label }), input, ...(hint ? [el('span', { className: 'designer-hint', text: hint })] : []),
 ]);
+/** @type {(input: HTMLElement, label: string) => HTMLLabelElement} */
 const check = (input, label) => el('label', { className: 'designer-check' }, [input, document.createTextNode(label)]);
 
+/** @param {string} text */
 const numberList = (text) => text.split(/[\s,]+/).filter(Boolean).map(Number);
 
 // A study text as the designer edits it: one box per language. Only English given: a plain string (what older
 // studies have, shown in every language); otherwise one text per language.
+/** @type {('en' | 'ja')[]} */
 const EDITED_LANGUAGES = ['en', 'ja'];
+/** @type {(value: import('./study-shapes').StudyText | undefined) => Record<string, string>} */
 const textsOf = (value) => (typeof value === 'string' ? { en: value } : value ?? {});
+/** @param {Record<string, TextBox>} boxes */
 function textFromBoxes(boxes) {
   const given = Object.fromEntries(EDITED_LANGUAGES.map((code) => [code, boxes[code].value.trim()]).filter(([, text]) => text));
   const codes = Object.keys(given);
@@ -48,17 +77,26 @@ function textFromBoxes(boxes) {
 }
 
 // The designer on screen redraws itself on a language switch; a new one replaces the old one's listener.
+/** @type {(() => void) | null} */
 let stopRedrawing = null;
+/** @param {string} url */
 const isLoopback = (url) => ['127.0.0.1', 'localhost', '[::1]'].includes(new URL(url).hostname);
 
-/** The takes of a study loaded from a folder, as designer takes whose files are fetched from that folder. */
+/**
+ * The takes of a study loaded from a folder, as designer takes whose files are fetched from that folder.
+ * @param {StudyConfig} config
+ * @param {string} baseUrl
+ * @returns {DesignerTake[]}
+ */
 export function folderTakes(config, baseUrl) {
   return (config.stimuli.takes ?? []).map((t) => {
-    const ref = (path) => (path ? { name: path.split('/').pop(), url: new URL(path, baseUrl).href } : undefined);
+    // Called with the take's file (required) and with music and companion only when given: never undefined.
+    const ref = (/** @type {string} */ path) => /** @type {{name: string, url: string}} */ (path ? { name: path.split('/').pop(), url: new URL(path, baseUrl).href } : undefined);
     return { name: t.name, keyposeFrames: t.keyposeFrames ?? [], musicStartS: t.musicStartS ?? 0, files: { motion: ref(t.file), ...(t.music ? { music: ref(t.music) } : {}), ...(t.companion ? { companion: ref(t.companion) } : {}) } };
   });
 }
 
+/** @param {Blob | {url: string}} file a picked file, or the address of one */
 async function readFile(file) {
   if (file instanceof Blob) return new Uint8Array(await file.arrayBuffer());
   const response = await fetch(file.url, { credentials: 'same-origin' });
@@ -83,13 +121,17 @@ const PRECOMPUTE_BY_DEFAULT = true;
  * The core's lowDim on the chosen takes, as each participant's browser would run it (it clips dimensions to what
  * the eigen prototypes have): {problem} when they cannot give the study's reconstructions, else {stimuli} for
  * stimuli.bin; null for takes of a loaded folder (checked when they were made; their positions are not here).
+ * @param {AnalysisSession} analysis
+ * @param {StudyConfig} study
+ * @param {DesignerTake[]} takes
  */
 async function stimuliOfTakes(analysis, study, takes) {
   const list = study.stimuli.performers ?? takes.map((_, i) => i);
   const chosen = list.map((i) => takes[i]);
   if (!chosen.every((t) => t.positions)) return null;
   const lowDim = await analysis.rebuildTakes({
-    takes: chosen.map((t) => ({ positions: t.positions, fps: t.fps, keyposeFrames: Int32Array.from(t.keyposeFrames) })),
+    // (every chosen take has its positions and fps: checked above)
+    takes: chosen.map((t) => ({ positions: /** @type {Float32Array} */ (t.positions), fps: /** @type {number} */ (t.fps), keyposeFrames: Int32Array.from(t.keyposeFrames) })),
     dims: Int32Array.from(study.dimensions), approach: study.approach,
   });
   const wrong = study.dimensions.find((d, i) => lowDim.dims[i] !== d);
@@ -103,6 +145,7 @@ async function stimuliOfTakes(analysis, study, takes) {
 
 // The study's texts the designer edits, each one box per language: [field path, the English box's name (older
 // e2e and habits), long text, the key of its placeholder].
+/** @type {[string, string, boolean, string][]} */
 const EDITED_TEXTS = [
   ['title', 'title', false, 'builtInTitle'],
   ['question', 'question', false, 'builtInQuestion'],
@@ -114,7 +157,9 @@ const EDITED_TEXTS = [
   ['kiosk.consentText', 'kioskConsentText', true, 'builtInVisitorConsent'],
 ];
 
+/** @param {StudyConfig} current */
 function studyTextBoxes(current) {
+  /** @type {Record<string, Record<string, TextBox>>} */
   const boxes = {};
   for (const [path, name, long, builtIn] of EDITED_TEXTS) {
     const given = textsOf(fieldAt(current, path));
@@ -126,15 +171,21 @@ function studyTextBoxes(current) {
   return boxes;
 }
 
+/** @type {(boxes: Record<string, Record<string, TextBox>>, path: string, label: string, hint?: string) => HTMLFieldSetElement} */
 const textFieldset = (boxes, path, label, hint) => el('fieldset', { className: 'designer-field designer-texts' }, [
   el('legend', { text: label }),
   ...EDITED_LANGUAGES.map((code) => el('label', { className: 'designer-text' }, [el('span', { className: 'designer-hint', text: LANGUAGE_NAMES[code] }), boxes[path][code]])),
   ...(hint ? [el('span', { className: 'designer-hint', text: hint })] : []),
 ]);
 
+/** @type {(value: string, text: string) => HTMLOptionElement} */
 const option = (value, text) => el('option', { value, text });
 
 /** The form's controls for the study's settings (its texts are studyTextBoxes). */
+/**
+ * @param {StudyConfig} current
+ * @param {{possible: boolean, checked: boolean}} precompute
+ */
 function settingInputs(current, precompute) {
   const collection = collectionOf(current);
   const inputs = {
@@ -168,11 +219,23 @@ function settingInputs(current, precompute) {
   return inputs;
 }
 
+/** @param {Record<string, unknown>} object */
 const withoutUndefined = (object) => Object.fromEntries(Object.entries(object).filter(([, value]) => value !== undefined));
 
-/** The study as the form says it (unchecked: parseStudyConfig checks it). */
+/**
+ * The form's parts.
+ * @typedef {{inputs: ReturnType<typeof settingInputs>, boxes: ReturnType<typeof studyTextBoxes>,
+ *   performerBoxes: ReturnType<typeof performerChoices>, performers: DesignerPerformer[], takes: DesignerTake[]}} DesignerForm
+ */
+
+/**
+ * The study as the form says it (unchecked: parseStudyConfig checks it).
+ * @param {DesignerForm & {current: StudyConfig}} form
+ */
 function readForm({ current, inputs, boxes, performerBoxes, performers, takes }) {
+  /** @param {HTMLInputElement} input */
   const optionalInt = (input) => (input.value === '' ? undefined : Number(input.value));
+  /** @param {string} path */
   const text = (path) => textFromBoxes(boxes[path]);
   const selected = performerBoxes.filter((b) => b.box.checked).map((b) => b.p.index);
   const subset = selected.length === performers.length ? undefined : selected;
@@ -196,6 +259,7 @@ function readForm({ current, inputs, boxes, performerBoxes, performers, takes })
 }
 
 // Why this page cannot run the study itself (from a link or "use on this device"), or null.
+/** @param {StudyConfig} study */
 function notRunnableHere(study) {
   if (study.stimuli.source === 'file') return t('study:designer.runsFromFolder');
   return targetBlockedBy(collectionOf(study), location.origin);
@@ -203,6 +267,7 @@ function notRunnableHere(study) {
 
 // Why the exported folder could not deliver, or null: its policy allows the target's origin, but an https page
 // may not send to plain http.
+/** @param {StudyConfig} study */
 function notExportable(study) {
   const c = collectionOf(study);
   if (c.target === 'post' && new URL(c.endpoint).protocol === 'http:' && !isLoopback(c.endpoint)) {
@@ -212,6 +277,11 @@ function notExportable(study) {
 }
 
 /** What the owner should know about a valid study: where its answers go, and why a button is off. */
+/**
+ * @param {StudyConfig} study
+ * @param {string | null} here
+ * @param {string | null} exportProblem
+ */
 function studyWarnings(study, here, exportProblem) {
   const c = collectionOf(study);
   const told = [];
@@ -223,6 +293,10 @@ function studyWarnings(study, here, exportProblem) {
 }
 
 /** The link carrying the study itself (a demo study this page can run), or '' when it cannot. */
+/**
+ * @param {StudyConfig} study
+ * @param {string | null} here
+ */
 function studyLink(study, here) {
   if (here) return '';
   const url = new URL(location.href);
@@ -234,6 +308,9 @@ function studyLink(study, here) {
 /**
  * Opens the picked files as takes (one per folder of a picked folder, named by it; loose files as one take) and
  * adds them to `takes`, each name told apart from those in use.
+ * @param {AnalysisSession} analysis
+ * @param {File[]} files
+ * @param {DesignerTake[]} takes
  * @returns {Promise<string[]>} what to tell the owner (the loader's messages)
  */
 async function openTakes(analysis, files, takes) {
@@ -241,7 +318,7 @@ async function openTakes(analysis, files, takes) {
   if (!groups.length) return [t('study:designer.noTakeInFolder')];
   const told = [];
   for (const group of groups) {
-    const { take, messages } = await openStudyTake(analysis, group.files);
+    const { take, messages } = await openStudyTake(analysis, /** @type {File[]} */ (group.files));  // takeGroups keeps the Files it was given
     told.push(...messages.map((m) => messageText(m.text)));  // the loader's messages are {key, values}
     if (!take) continue;
     take.name = takeName(take.name, group.folder, takes.map((other) => other.name));
@@ -250,8 +327,16 @@ async function openTakes(analysis, files, takes) {
   return told;
 }
 
-/** Makes the study folder (or the JATOS archive) and downloads it; says in `notes` how it went. */
+/**
+ * Makes the study folder (or the JATOS archive) and downloads it; says in `notes` how it went.
+ * @param {AnalysisSession} analysis
+ * @param {StudyConfig} current
+ * @param {DesignerTake[]} takes
+ * @param {boolean} jatos
+ * @param {HTMLElement} notes
+ */
 async function exportFolder(analysis, current, takes, jatos, notes) {
+  /** @type {StudyConfig} */
   const study = jatos ? { ...current, collection: { target: 'jatos', endpoint: '', experimentId: '' }, postEndpoint: '' } : current;
   notes.textContent = t('study:designer.checking');
   try {
@@ -262,7 +347,7 @@ async function exportFolder(analysis, current, takes, jatos, notes) {
     }
     notes.textContent = t('study:designer.assembling');
     if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
-    const stimuli = study.stimuli.precomputed ? writeStimuli(made.stimuli) : undefined;
+    const stimuli = study.stimuli.precomputed ? writeStimuli(/** @type {{stimuli: Parameters<typeof writeStimuli>[0]}} */ (made).stimuli)  /* made: checked just above */ : undefined;
     const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
     const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
     download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
@@ -272,6 +357,11 @@ async function exportFolder(analysis, current, takes, jatos, notes) {
   }
 }
 
+/**
+ * @param {string} text
+ * @param {() => void} onClick
+ * @param {string} [className]
+ */
 const button = (text, onClick, className = '') => {
   const b = el('button', { type: 'button', text, className });
   b.addEventListener('click', onClick);
@@ -279,6 +369,10 @@ const button = (text, onClick, className = '') => {
 };
 
 /** The takes as a list: each name editable (recorded as stimulus_take), its files and keyposes, a remove button. */
+/**
+ * @param {DesignerTake[]} takes
+ * @param {{rename: (i: number, name: string) => void, remove: (i: number) => void}} actions
+ */
 function takeListView(takes, { rename, remove }) {
   return el('ol', { className: 'designer-takes' }, takes.map((take, i) => {
     const name = el('input', { type: 'text', value: take.name, name: `take-name-${i}`, spellcheck: false, translate: false });
@@ -290,6 +384,10 @@ function takeListView(takes, { rename, remove }) {
 }
 
 /** One box per performer, ticked when the study shows it. */
+/**
+ * @param {DesignerPerformer[]} performers
+ * @param {StudyConfig} current
+ */
 function performerChoices(performers, current) {
   const chosen = new Set(current.stimuli.performers ?? performers.map((p) => p.index));
   return performers.map((p) => {
@@ -303,6 +401,9 @@ function performerChoices(performers, current) {
 /**
  * Shows what a checked study allows: which buttons work (and why not), the warnings, its own link and the Prolific
  * link; a wrong study (null) switches off everything but the folder buttons, which check it again when clicked.
+ * @param {StudyConfig | null} study
+ * @param {{buttons: Record<'save' | 'copy' | 'use' | 'zip' | 'jzip' | 'copyRecruitment', HTMLButtonElement>,
+ *   warnings: HTMLElement, link: HTMLInputElement, recruitment: HTMLInputElement, recruitmentHint: HTMLElement}} parts
  */
 function showStudyState(study, { buttons, warnings, link, recruitment, recruitmentHint }) {
   if (!study) {
@@ -335,17 +436,21 @@ function showStudyState(study, { buttons, warnings, link, recruitment, recruitme
  * The hidden file inputs: a study file, take files picked together (one take), a folder of takes (one per folder
  * in it, named by it). onTakesAdded(study) runs when the takes changed, with the study as it was before (from
  * studyNow, asked before the takes change the form); what the loader said is shown in `notes`.
+ * @param {{analysis: AnalysisSession, takes: DesignerTake[], notes: HTMLElement,
+ *   onStudyFile: (text: string, name: string) => void, studyNow: () => StudyConfig,
+ *   onTakesAdded: (before: StudyConfig) => void}} p
  */
 function filePickers({ analysis, takes, notes, onStudyFile, studyNow, onTakesAdded }) {
   const studyFile = el('input', { type: 'file', accept: '.json,application/json', hidden: true, name: 'study-file' });
   studyFile.addEventListener('change', async () => {
-    const file = studyFile.files[0];
+    const file = /** @type {FileList} */ (studyFile.files)[0];
     if (file) onStudyFile(await file.text(), file.name);
   });
   const takeFiles = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-files' });
   const takeFolder = el('input', { type: 'file', multiple: true, hidden: true, name: 'take-folder', webkitdirectory: true });
+  /** @param {HTMLInputElement} input */
   const addTakes = async (input) => {
-    const files = [...input.files];
+    const files = [.../** @type {FileList} */ (input.files)];
     input.value = '';
     if (!files.length) return;
     notes.textContent = t('study:designer.reading', { files: files.length > 4 ? t('study:designer.filesN', { count: files.length }) : files.map((f) => f.name).join(', ') });
@@ -364,6 +469,11 @@ function filePickers({ analysis, takes, notes, onStudyFile, studyNow, onTakesAdd
 }
 
 /** The settings' fields, in the order the owner meets them. */
+/**
+ * @param {DesignerForm['inputs']} inputs
+ * @param {DesignerForm['boxes']} boxes
+ * @param {DesignerForm['performerBoxes']} performerBoxes
+ */
 function settingsGrid(inputs, boxes, performerBoxes) {
   return el('div', { className: 'designer-grid' }, [
     field(t('study:designer.id'), inputs.id, t('study:designer.idHint')),
@@ -400,11 +510,12 @@ function settingsGrid(inputs, boxes, performerBoxes) {
 
 /**
  * @param {HTMLElement} container
- * @param {{config: object, performers: {index: number, name: string}[], onUse: (config: object) => void, analysis,
- *   takes: object[]}} options takes: the designer's stimulus takes (kept across re-renders by the owner view)
+ * @param {{config: StudyConfig, performers: DesignerPerformer[], onUse: (config: StudyConfig) => void, analysis: AnalysisSession,
+ *   takes: DesignerTake[]}} options takes: the designer's stimulus takes (kept across re-renders by the owner view)
  */
 export function renderStudyDesigner(container, options) {
   const { config, performers: demoPerformers, onUse, analysis, takes } = options;
+  /** @param {StudyConfig} next */
   const rerender = (next) => renderStudyDesigner(container, { ...options, config: next });
   // A new study gets an id of its own: its rows must not mix with the demo's.
   let current = config.id === defaultStudyConfig.id ? { ...structuredClone(config), id: freshStudyId() } : structuredClone(config);
@@ -425,6 +536,7 @@ export function renderStudyDesigner(container, options) {
   const link = el('input', { type: 'text', readOnly: true, className: 'designer-link', name: 'link' });
   const recruitment = el('input', { type: 'text', readOnly: true, className: 'designer-link', name: 'prolific-link' });
   const recruitmentHint = el('span', { className: 'designer-hint' });
+  /** @param {HTMLInputElement} input */
   const copyText = (input) => navigator.clipboard?.writeText(input.value).catch(() => input.select());
   const save = button(t('study:designer.save'), () => validate() && downloadText(`${JSON.stringify(compactStudyConfig(current), null, 2)}\n`, `${current.id}.study.json`, 'application/json'));
   const copy = button(t('study:designer.copyLink'), () => validate() && copyText(link));
@@ -436,21 +548,23 @@ export function renderStudyDesigner(container, options) {
   const buttons = { save, copy, use, zip, jzip, copyRecruitment };
   // Checks the form; shows the errors, or what the study allows. False when the study is wrong.
   const validate = () => {
-    inputs.endpoint.closest('label').hidden = inputs.target.value !== 'post';
-    inputs.experimentId.closest('label').hidden = inputs.target.value !== 'datapipe';
+    // (field() puts every input in its label)
+    /** @type {HTMLLabelElement} */ (inputs.endpoint.closest('label')).hidden = inputs.target.value !== 'post';
+    /** @type {HTMLLabelElement} */ (inputs.experimentId.closest('label')).hidden = inputs.target.value !== 'datapipe';
     const result = parseStudyConfig(read(), { performerCount: performers.length });
     errors.textContent = result.ok ? '' : describeConfigErrors(result.errors);
-    if (result.ok) current = result.config;
+    if (result.ok) current = /** @type {StudyConfig} */ (result.config);
     showStudyState(result.ok ? current : null, { buttons, warnings, link, recruitment, recruitmentHint });
     return result.ok;
   };
+  /** @type {(text: string, name: string) => void} */
   const load = (text, name) => {
     const result = parseStudyJson(text, { performerCount: performers.length });
     if (!result.ok) {
       errors.textContent = `${name}:\n${describeConfigErrors(result.errors)}`;
       return;
     }
-    rerender(result.config);
+    rerender(/** @type {{config: StudyConfig}} */ (result).config);
   };
 
   const pickers = filePickers({
@@ -458,7 +572,8 @@ export function renderStudyDesigner(container, options) {
     studyNow: () => (validate() ? current : config),
     onTakesAdded(before) {
       const precomputed = before.stimuli.source === 'file' ? before.stimuli.precomputed : PRECOMPUTE_BY_DEFAULT;
-      rerender({ ...before, stimuli: fileStimuli(takes, undefined, Boolean(precomputed)) });
+      // fileStimuli's source is 'file' (study-folder.js infers it as a string)
+      rerender({ ...before, stimuli: /** @type {StudyConfig['stimuli']} */ (fileStimuli(takes, undefined, Boolean(precomputed))) });
     },
   });
   const takeList = takeListView(takes, {

@@ -31,21 +31,38 @@ import { trialRow } from './trial-row.js';
 import { errorMessage } from '../ui/error-message.js';
 import { messageText } from '../ui/message-text.js';
 
+/** @typedef {import('./study-shapes').StudyConfig} StudyConfig */
+/** @typedef {import('./study-shapes').StudySession} StudySession */
+/**
+ * The page's state, handed from step to step (and shown to the e2e tests as window.keyposeStudy).
+ * @typedef {{config: StudyConfig, store: Awaited<ReturnType<typeof openResponseStore>>,
+ *   stimuli: import('./study-shapes').StudyStimuli, analysis: AnalysisSession, session: StudySession | null,
+ *   identity: ReturnType<typeof platformIdentity> | ReturnType<typeof jatosIdentity>, kiosk: boolean, jatos: any,
+ *   target: ReturnType<typeof makeCollectionTarget>, source: string, baseUrl: string, prepareMs: number,
+ *   deliveryStatus: {lastError: string | null} | null, finishPage: ReturnType<typeof showFinishPage> | null,
+ *   delivery?: ReturnType<typeof createDeliveryQueue> | null, jsPsych?: ReturnType<typeof initJsPsych>}} StudyPage
+ *   jatos: jatos.js's global object, which has no types.
+ */
+
 letJatosLoadItsHelpers();  // now, before the window's load event starts jatos.js (a JATOS archive's page loads it in its head)
 
-const $ = (id) => document.getElementById(id);
+// The page's elements are in study.html, always there.
+const $ = (/** @type {string} */ id) => /** @type {HTMLElement} */ (document.getElementById(id));
 const params = new URLSearchParams(location.search);
 const kioskParam = params.get('kiosk') === '1';
 let ownerLinkShown = false;
 // A phone, tablet or touch kiosk: trials and instructions speak of tapping and name no keys.
 const touchScreen = matchMedia('(pointer: coarse)').matches || navigator.maxTouchPoints > 0 || 'ontouchstart' in window;
+/** @type {{stop: () => void} | null} */
 let attract = null;
 
+/** @param {string} id */
 function showOnly(id) {
   for (const section of ['welcome', 'experiment', 'finished', 'owner']) $(section).hidden = section !== id;
   $('owner-button').hidden = id !== 'welcome' || !ownerLinkShown;
 }
 
+/** @param {string} message */
 function showError(message) {
   const box = $('study-error');
   box.textContent = message;
@@ -54,7 +71,7 @@ function showError(message) {
 
 async function main() {
   translateElements(document);
-  mountLanguageSwitch($('language-select'));
+  mountLanguageSwitch(/** @type {HTMLSelectElement} */ ($('language-select')));
   const chosen = await chooseStudy(params);
   const config = chosen.ok ? chosen.config : null;
   const kiosk = kioskParam || Boolean(config?.kiosk.enabled);
@@ -71,7 +88,7 @@ async function main() {
   showTitle();
   onLanguageChanged(showTitle);
   showOnly('welcome');
-  const status = (text) => { $('welcome-status').textContent = text; };
+  const status = (/** @type {string} */ text) => { $('welcome-status').textContent = text; };
   status(t('study:welcome.loading'));
 
   let jatos = null;
@@ -79,7 +96,7 @@ async function main() {
     try {
       jatos = await loadJatos();
     } catch (error) {
-      showError(error.message);
+      showError(/** @type {Error} */ (error).message);
       return;
     }
   }
@@ -87,7 +104,7 @@ async function main() {
   // A participant who came with a link or platform id sees no way into the owner view; a kiosk keeps it, behind the PIN.
   ownerLinkShown = kiosk || (!identity && chosen.source !== 'link' && chosen.source !== 'folder') || params.has('owner');
   showOnly('welcome');
-  if (identity?.preview) {
+  if (/** @type {{preview?: boolean} | null} */ (identity)?.preview) {
     status(t('study:welcome.acceptHit'));
     return;
   }
@@ -100,7 +117,7 @@ async function main() {
   try {
     store = await openResponseStore();
   } catch (error) {
-    showError(t('study:errors.noStorage', { reason: error.message }));
+    showError(t('study:errors.noStorage', { reason: /** @type {Error} */ (error).message }));
     return;
   }
   const prepareStart = performance.now();
@@ -117,11 +134,13 @@ async function main() {
   }
   status('');
   const target = makeCollectionTarget(collection, { jatos });
+  /** @type {StudyPage} */
   const page = {
     config, store, stimuli, analysis, session: null, identity, kiosk, jatos, target, source: chosen.source, baseUrl: chosen.baseUrl,
     prepareMs: performance.now() - prepareStart, deliveryStatus: null, finishPage: null,
   };
   // A target this page's policy refuses (a header CSP narrower than the study's) is named as the reason.
+  /** @type {string | null} */
   let refused = null;
   document.addEventListener('securitypolicyviolation', (event) => {
     if (event.effectiveDirective === 'connect-src') refused = event.blockedURI;
@@ -136,7 +155,7 @@ async function main() {
   });
   // Answers left unsent by an earlier visit (a reload, a closed tab) go out now.
   page.delivery?.kick();
-  window.keyposeStudy = page;
+  /** @type {Window & {keyposeStudy?: StudyPage}} */ (window).keyposeStudy = page;
 
   $('owner-button').addEventListener('click', () => openOwner(page));
   if (params.has('owner')) {
@@ -156,6 +175,10 @@ async function main() {
 }
 
 // The kiosk's welcome screen plays the study's dancers until a visitor taps them (or Start).
+/**
+ * @param {StudyPage} page
+ * @param {() => void} begin
+ */
 function playAttractLoop(page, begin) {
   const takes = page.config.stimuli.performers ?? page.stimuli.performers.map((p) => p.index);
   $('attract').hidden = false;
@@ -168,9 +191,10 @@ function stopAttractLoop() {
   $('attract').hidden = true;
 }
 
+/** @param {StudyPage} page */
 function armStart(page) {
   showOnly('welcome');
-  const start = $('start-button');
+  const start = /** @type {HTMLButtonElement} */ ($('start-button'));
   start.disabled = false;
   start.focus();
   const begin = async () => {
@@ -178,7 +202,7 @@ function armStart(page) {
     if (start.disabled) return;
     start.disabled = true;
     if (page.kiosk) requestFullscreen();
-    const session = newSession(page.config, { identity: page.identity, kiosk: page.kiosk, performerCount: page.stimuli.performerCount });
+    const session = /** @type {StudySession} */ (newSession(page.config, { identity: page.identity, kiosk: page.kiosk, performerCount: page.stimuli.performerCount }));
     await page.store.saveSession(session);
     runSession(page, session);
   };
@@ -186,6 +210,10 @@ function armStart(page) {
   if (page.kiosk && !attract) playAttractLoop(page, begin);
 }
 
+/**
+ * @param {StudyPage} page
+ * @param {StudySession} session
+ */
 function sessionFields(page, session) {
   return {
     session_key: session.session_key, study_id: session.study_id, participant_id: session.participant_id,
@@ -195,6 +223,10 @@ function sessionFields(page, session) {
   };
 }
 
+/**
+ * @param {StudyPage} page
+ * @param {StudySession} session
+ */
 function runSession(page, session) {
   const { config } = page;
   page.session = session;
@@ -203,7 +235,7 @@ function runSession(page, session) {
   const rounds = session.plan.filter((t) => t.kind !== 'practice').length;
   const jsPsych = initJsPsych({
     display_element: $('experiment'),
-    on_trial_start: (trial) => {
+    on_trial_start: (/** @type {{data?: {trial_kind?: string, trial_number?: number}}} */ trial) => {
       const d = trial.data ?? {};
       $('study-progress').textContent = d.trial_kind === 'practice' ? t('study:progress.practice')
         : d.trial_number ? t('study:progress.round', { n: d.trial_number - (config.practice ? 1 : 0), total: rounds }) : '';
@@ -214,12 +246,13 @@ function runSession(page, session) {
     },
   });
   page.jsPsych = jsPsych;
+  /** @type {(step: string, data: object) => Promise<void>} */
   const onStepDone = async (step, data) => {
     session.completed.push(step);
     try {
       await Promise.all([page.store.saveTrial({ ...trialRow(data, sessionFields(page, session)) }), page.store.saveSession(session)]);
     } catch (error) {
-      showError(t('study:errors.answerNotStored', { reason: error.message }));
+      showError(t('study:errors.answerNotStored', { reason: /** @type {Error} */ (error).message }));
       return;
     }
     page.delivery?.kick();
@@ -232,9 +265,14 @@ function runSession(page, session) {
     jsPsych.abortExperiment('');
     showFinished(page, session, { declined: true });
   };
-  jsPsych.run(buildStudyTimeline({ config, session, stimuli: page.stimuli, onStepDone, onDeclined, touch: touchScreen, kiosk: page.kiosk }));
+  // jsPsych does not export its TrialDescription type; the timeline's trials are plain descriptions of its plugins.
+  jsPsych.run(/** @type {Parameters<typeof jsPsych.run>[0]} */ (buildStudyTimeline({ config, session, stimuli: page.stimuli, onStepDone, onDeclined, touch: touchScreen, kiosk: page.kiosk })));
 }
 
+/**
+ * @param {StudyPage} page
+ * @param {StudySession} session
+ */
 async function abandon(page, session) {
   session.status = SessionStatus.ABANDONED;
   await page.store.saveSession(session);
@@ -248,6 +286,10 @@ function nextVisitor() {
   location.reload();
 }
 
+/**
+ * @param {StudyPage} page
+ * @param {StudySession} session
+ */
 async function finishSession(page, session) {
   showOnly('finished');
   $('study-progress').textContent = '';
@@ -259,17 +301,22 @@ async function finishSession(page, session) {
     await page.store.saveSession(session);
     await page.store.flush();
   } catch (error) {
-    showError(t('study:errors.answersNotStored', { reason: error.message }));
+    showError(t('study:errors.answersNotStored', { reason: /** @type {Error} */ (error).message }));
     return;
   }
   if (page.jatos) keepSessionInJatos(page.jatos, session);
   showFinished(page, session, {});
 }
 
+/**
+ * @param {StudyPage} page
+ * @param {StudySession} session
+ * @param {{again?: boolean, declined?: boolean}} how
+ */
 function showFinished(page, session, { again = false, declined = false }) {
   showOnly('finished');
   document.body.dataset.finished = 'true';
-  const link = $('completion-link');
+  const link = /** @type {HTMLAnchorElement} */ ($('completion-link'));
   if (declined) {
     $('finished-title').textContent = t('study:finished.declinedTitle');
     $('finished-text').textContent = t('study:finished.declined');
@@ -303,6 +350,7 @@ function showFinished(page, session, { again = false, declined = false }) {
   page.delivery?.kick();
 }
 
+/** @param {StudyPage} page */
 async function openOwner(page) {
   if (page.kiosk && !(await askForPin(document.body, page.config.kiosk.pin))) return;
   stopAttractLoop();
@@ -320,4 +368,4 @@ async function openOwner(page) {
   });
 }
 
-main().catch((error) => showError(t('study:errors.stopped', { reason: error.message })));
+main().catch((error) => showError(t('study:errors.stopped', { reason: /** @type {Error} */ (error).message })));

@@ -6,14 +6,18 @@ import { t } from '../i18n/i18n.js';
 import { precomputedStimulusSet } from './precomputed-stimuli.js';
 import { stimulusSet } from './stimulus-set.js';
 
-/** Reads the bytes of a file of the study folder (same origin as the page: the page's CSP allows no other). */
+/**
+ * Reads the bytes of a file of the study folder (same origin as the page: the page's CSP allows no other).
+ * @param {URL} url
+ */
 async function fetchBytes(url) {
   const response = await fetch(url, { credentials: 'same-origin' });
   if (!response.ok) throw new Error(t('study:errors.fileNotLoaded', { file: url.pathname, status: `${response.status} ${response.statusText}`.trim() }));
   return new Uint8Array(await response.arrayBuffer());
 }
 
-const baseName = (path) => path.split('/').pop();
+/** @param {string} path */
+const baseName = (path) => /** @type {string} */ ( path.split('/').pop());
 
 // Each take's stimulus is the core's one rule for a motion excerpt (core/lowdim/compare_prototypes.h,
 // excerpt_without_cycle): its repeating cycle, or, for a take that does not repeat (a researcher's own dance, most
@@ -21,8 +25,28 @@ const baseName = (path) => path.split('/').pop();
 // all ask the core, so the stimuli they rebuild agree.
 
 /** @typedef {import('../session/analysis-session.js').AnalysisSession} AnalysisSession */
+/**
+ * What of a parsed study the stimuli depend on.
+ * @typedef {{stimuli: {source?: string, demoOptions?: import('../core/boundary').SynthesizeDemoOptions,
+ *   performers?: number[], takes?: {name: string, file: string, companion?: string, keyposeFrames?: number[]}[],
+ *   precomputed?: string},
+ *   dimensions: number[], approach: number}} StimuliConfig
+ */
+/** @typedef {{index: number, name: string, file: string|null}} StimulusPerformer */
+/**
+ * The chosen takes as the core's rebuildTakes wants them.
+ * @typedef {{positions: Float32Array, fps: number, keyposeFrames: Int32Array, name: string}} RebuildTake
+ */
+/** @typedef {{performers: StimulusPerformer[], list: number[], takes: RebuildTake[]}} ChosenTakes */
 
-/** The demo's performers with keyposes found on its beats. */
+/**
+ * The demo's performers with keyposes found on its beats.
+ * @param {AnalysisSession} session
+ * @param {StimuliConfig} config
+ * @param {number[]|undefined} chosen
+ * @param {(label: string) => void} onProgress
+ * @returns {Promise<ChosenTakes>}
+ */
 async function demoTakes(session, config, chosen, onProgress) {
   const demo = await session.synthesizeDemo(config.stimuli.demoOptions ?? {});
   const performers = demo.performers.map((p, index) => ({ index, name: p.name || t('study:performer', { n: index + 1 }), file: null }));
@@ -40,9 +64,17 @@ async function demoTakes(session, config, chosen, onProgress) {
   return { performers, list, takes };
 }
 
-/** The study folder's takes: each file read by the core, with the keyposes the designer found for it. */
+/**
+ * The study folder's takes: each file read by the core, with the keyposes the designer found for it.
+ * @param {AnalysisSession} session
+ * @param {StimuliConfig} config
+ * @param {number[]|undefined} chosen
+ * @param {(label: string) => void} onProgress
+ * @param {string} baseUrl
+ * @returns {Promise<ChosenTakes>}
+ */
 async function fileTakes(session, config, chosen, onProgress, baseUrl) {
-  const entries = config.stimuli.takes;
+  const entries = /** @type {NonNullable<StimuliConfig['stimuli']['takes']>} */ (config.stimuli.takes);  // a file study has takes (study-config.js)
   const performers = entries.map((t, index) => ({ index, name: t.name, file: t.file }));
   const list = chosen ?? performers.map((p) => p.index);
   const takes = [];
@@ -66,14 +98,12 @@ async function fileTakes(session, config, chosen, onProgress, baseUrl) {
 
 /**
  * @param {AnalysisSession} session
- * @param {{stimuli: {source?: string, demoOptions?: import('../core/boundary').SynthesizeDemoOptions,
- *   performers?: number[], takes?: {name: string, file: string, companion?: string, keyposeFrames?: number[]}[],
- *   precomputed?: string},
- *   dimensions: number[], approach: number}} config a parsed study
+ * @param {StimuliConfig} config a parsed study
  * @param {(label: string) => void} [onProgress]
  * @param {{baseUrl?: string}} [where] the address of study.json (take files are relative to it)
  * @returns {Promise<{performers: {index: number, name: string, file: string|null}[], performerCount: number,
- *   bytes: number, sequence: (take: number, dims: number) => {original, keypose, uniform, frozen, fps}}>}
+ *   bytes: number, sequence: (take: number, dims: number) => {original: Float32Array, keypose: Float32Array,
+ *   uniform: Float32Array, frozen: Float32Array, fps: number}}>}
  */
 export async function makeStudyStimuli(session, config, onProgress = () => {}, { baseUrl = location.href } = {}) {
   onProgress(t('study:welcome.preparing'));
@@ -84,7 +114,13 @@ export async function makeStudyStimuli(session, config, onProgress = () => {}, {
   return stimulusSet({ performers, dimensions: config.dimensions, byTake: new Map(list.map((index, i) => [index, lowDim.takes[i]])) });
 }
 
-/** The takes read and keyposed here, then the core's lowDim on them. */
+/**
+ * The takes read and keyposed here, then the core's lowDim on them.
+ * @param {AnalysisSession} session
+ * @param {StimuliConfig} config
+ * @param {(label: string) => void} onProgress
+ * @param {string} baseUrl
+ */
 async function prepareInThisBrowser(session, config, onProgress, baseUrl) {
   const chosen = config.stimuli.performers;
   const { performers, list, takes } = config.stimuli.source === 'file'

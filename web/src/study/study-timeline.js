@@ -14,45 +14,67 @@ import { studyText, studyTextIn } from './study-text.js';
 export const LOOKED_AT_OPTIONS = ['Hands and arms', 'Legs and feet', 'Head', 'The whole body', 'The timing of the movement'];
 const LOOKED_AT_KEYS = ['hands', 'legs', 'head', 'body', 'timing'];
 
+/** @typedef {import('./study-shapes').StudyConfig} StudyConfig */
+/** @typedef {import('./study-shapes').PlannedTrial} PlannedTrial */
+/**
+ * A jsPsych trial description, and the data jsPsych records for a trial (its fields vary by plugin).
+ * @typedef {Record<string, unknown>} TrialDescription
+ * @typedef {Record<string, unknown>} TrialData
+ */
+
+/**
+ * @param {string} html
+ * @param {string} button
+ * @param {TrialData} data
+ * @returns {TrialDescription}
+ */
 const page = (html, button, data) => ({
   type: HtmlButtonResponsePlugin,
   stimulus: `<div class="study-page">${html}</div>`,
   choices: [button],
-  button_html: (choice) => `<button type="button" class="jspsych-btn study-primary">${escapeHtml(choice)}</button>`,
+  button_html: (/** @type {string} */ choice) => `<button type="button" class="jspsych-btn study-primary">${escapeHtml(choice)}</button>`,
   data,
 });
 
 /**
  * @param {object} p
- * @param {object} p.config the parsed study
- * @param {object} p.session from study-session.js
- * @param {object} p.stimuli from study-stimuli.js
+ * @param {StudyConfig} p.config the parsed study
+ * @param {{completed: string[], plan: PlannedTrial[]}} p.session from study-session.js
+ * @param {Pick<import('./study-shapes').StudyStimuli, 'performers' | 'sequence'>} p.stimuli from study-stimuli.js
  * @param {(step: string, data: object) => Promise<void>} p.onStepDone stores a finished step's data and marks it
  *   done; jsPsych waits for it before the next trial, so a response is on disk before the next one can be given
  * @param {() => void} p.onDeclined
  * @param {boolean} [p.touch] a touch screen: "tap", no keys
  * @param {boolean} [p.kiosk] a museum kiosk: the visitor consent (kiosk.consentText, else the built-in one, which asks no age)
+ * @returns {TrialDescription[]}
  */
 export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDeclined, touch = false, kiosk = false }) {
   const lang = language();
+  /** @param {string} step */
   const isDone = (step) => session.completed.includes(step);
   // A study text in its own language (lang attribute), else the built-in text of `key`.
+  /** @type {(text: import('./study-shapes').StudyText | undefined, key?: string) => string} */
   const textHtml = (text, key) => {
     const shown = studyTextIn(text, lang);
-    if (!shown) return paragraphsHtml(t(key));
+    // key is left out only for the instructions when the study gives its own (as before: t() of no key when that text is blank)
+    if (!shown) return paragraphsHtml(t(/** @type {string} */ (key)));
     return shown.language ? `<div lang="${escapeHtml(shown.language)}">${paragraphsHtml(shown.text)}</div>` : paragraphsHtml(shown.text);
   };
   const title = studyText(config.title, lang, t('study:defaultTitle'));
   const withReference = config.design !== Design.NO_REFERENCE;
   // The question above a trial: the study's own, else the design's built-in one (which names the touch screen).
+  /** @param {boolean} practice */
   const prompt = (practice) => {
     const own = studyText(config.question, lang);
     if (own) return practice ? t('study:trial.practiceOwn', { question: own }) : own;
     const key = withReference ? (practice ? 'practicePrompt' : 'prompt') : (practice ? 'naturalPracticePrompt' : 'naturalPrompt');
     return t(`study:trial.${key}${touch ? 'Touch' : ''}`);
   };
+  /** @param {'left' | 'right'} side */
   const answerLabel = (side) => studyText(config.answerLabels?.[side], lang) || null;
+  /** @type {TrialDescription[]} */
   const timeline = [];
+  /** @type {(step: string) => (data: TrialData) => Promise<void>} */
   const after = (step) => (data) => onStepDone(step, data);
 
   if (!isDone('consent')) {
@@ -61,9 +83,9 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       stimulus: `<div class="study-page"><h2>${escapeHtml(title)}</h2>${kiosk
         ? textHtml(config.kiosk.consentText, 'kiosk:consent') : textHtml(config.consentText, 'study:consent.text')}</div>`,
       choices: [t('study:consent.agree'), t('study:consent.decline')],
-      button_html: (choice, i) => `<button type="button" class="jspsych-btn ${i === 0 ? 'study-primary' : 'study-secondary'}">${escapeHtml(choice)}</button>`,
+      button_html: (/** @type {string} */ choice, /** @type {number} */ i) => `<button type="button" class="jspsych-btn ${i === 0 ? 'study-primary' : 'study-secondary'}">${escapeHtml(choice)}</button>`,
       data: { trial_id: 'consent', trial_kind: 'consent' },
-      on_finish: async (data) => {
+      on_finish: async (/** @type {TrialData} */ data) => {
         data.consented = data.response === 0;
         await onStepDone('consent', data);
         if (!data.consented) onDeclined();
@@ -89,7 +111,9 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
   for (const planned of session.plan) {
     if (isDone(planned.trial_id)) continue;
     const s = stimuli.sequence(planned.take, planned.dimensions);
+    /** @type {Record<string, Float32Array>} */
     const motion = { [Method.KEYPOSE]: s.keypose, [Method.UNIFORM]: s.uniform, [Method.ORIGINAL]: s.original, [Method.FROZEN]: s.frozen };
+    /** @param {string} method */
     const dimsOf = (method) => (method === Method.KEYPOSE || method === Method.UNIFORM ? planned.dimensions : null);
     timeline.push({
       type: AbMotionPlugin,
@@ -114,7 +138,7 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
         repetition: planned.repetition, keypose_side: planned.keypose_side,
         left_dimensions: dimsOf(planned.left_method), right_dimensions: dimsOf(planned.right_method),
       },
-      on_finish: (data) => {
+      on_finish: (/** @type {TrialData} */ data) => {
         data.chose_keypose = planned.kind === TrialKind.ATTENTION ? null : data.chosen_method === Method.KEYPOSE;
         data.attention_passed = planned.kind === TrialKind.ATTENTION ? data.chosen_method === Method.ORIGINAL : null;
         return onStepDone(planned.trial_id, data);

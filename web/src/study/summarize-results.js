@@ -4,6 +4,13 @@
 import { t } from '../i18n/i18n.js';
 import { binomialTestTwoSided } from './binomial-test.js';
 
+/** @typedef {import('./study-shapes').TrialRow} TrialRow */
+/**
+ * @typedef {{label: string, n: number, keypose: number, percent: number|null, pValue: number|null,
+ *   medianRtMs: number|null, meanRtMs: number|null}} Summary
+ */
+
+/** @param {number[]} values */
 const median = (values) => {
   if (!values.length) return null;
   const s = [...values].sort((a, b) => a - b);
@@ -11,10 +18,15 @@ const median = (values) => {
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
 
+/**
+ * @param {TrialRow[]} rows
+ * @param {string} label
+ * @returns {Summary}
+ */
 function summarize(rows, label) {
   const n = rows.length;
   const keypose = rows.filter((r) => r.chose_keypose === true).length;
-  const rts = rows.map((r) => r.rt).filter((rt) => Number.isFinite(rt));
+  const rts = /** @type {number[]} */ (rows.map((r) => r.rt).filter((rt) => Number.isFinite(rt)));
   return {
     label, n, keypose, percent: n ? (100 * keypose) / n : null,
     pValue: n ? binomialTestTwoSided(keypose, n).pValue : null,
@@ -23,11 +35,14 @@ function summarize(rows, label) {
 }
 
 /**
- * @param {object[]} rows stored trial rows (trial-row.js) of one study
- * @returns {{sequences: object[], conditions: object[], total: object, participants: number, excluded: {participant_id, session_id, reason}[]}}
+ * @param {TrialRow[]} rows stored trial rows (trial-row.js) of one study
+ * @returns {{sequences: ({id: string} & Summary)[], conditions: ({id: string, design: string, approach: number, dimensions: number} & Summary)[],
+ *   total: Summary, participants: number, excluded: {participant_id?: string, session_id?: string, reason: string}[]}}
  */
 export function summarizeResults(rows) {
+  /** @param {TrialRow} r */
   const sessionOf = (r) => `${r.participant_id}\u0000${r.session_id}`;
+  /** @type {Map<string, {participant_id?: string, session_id?: string, reason: string}>} */
   const failed = new Map();
   for (const r of rows) {
     if (r.trial_kind === 'attention' && r.attention_passed === false) {
@@ -38,25 +53,30 @@ export function summarizeResults(rows) {
   const counted = rows.filter((r) => r.trial_kind === 'test' && r.response_side && !failed.has(sessionOf(r)));
   // Rows of the no-reference design are told apart from the reference design's (rows without a design are older
   // studies', all of the reference design).
+  /** @param {TrialRow} r */
   const noReference = (r) => r.design === 'no-reference';
+  /** @type {(r: TrialRow, key: string) => string} */
   const designed = (r, key) => (noReference(r) ? `no-reference/${key}` : key);
+  /** @type {(r: TrialRow, label: string) => string} */
   const designedLabel = (r, label) => (noReference(r) ? t('study:results.noReferenceLabel', { label }) : label);
+  /** @type {Map<string, {rows: TrialRow[], take: TrialRow['stimulus_take'], dims: TrialRow['left_dimensions'], first: TrialRow}>} */
   const bySequence = new Map();
   for (const r of counted) {
-    const key = designed(r, r.sequence_id);
+    const key = designed(r, /** @type {string} */ (r.sequence_id));
     if (!bySequence.has(key)) bySequence.set(key, { rows: [], take: r.stimulus_take, dims: r.left_dimensions, first: r });
-    bySequence.get(key).rows.push(r);
+    bySequence.get(key)?.rows.push(r);
   }
   const sequences = [...bySequence.entries()]
     .sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))
     .map(([id, s]) => ({ id, ...summarize(s.rows, designedLabel(s.first, t('study:results.sequenceLabel', { take: s.take, dims: s.dims }))) }));
   // Pooled over performers: one condition per approach × dimensions (the factors the study varies).
+  /** @type {Map<string, {id: string, design: string, approach: number, dimensions: number, rows: TrialRow[], first: TrialRow}>} */
   const byCondition = new Map();
   for (const r of counted) {
     const dims = r.dimensions ?? r.left_dimensions;
     const key = designed(r, `${r.approach}/${dims}`);
     if (!byCondition.has(key)) byCondition.set(key, { id: key, design: noReference(r) ? 'no-reference' : 'reference', approach: Number(r.approach), dimensions: Number(dims), rows: [], first: r });
-    byCondition.get(key).rows.push(r);
+    byCondition.get(key)?.rows.push(r);
   }
   const conditions = [...byCondition.values()]
     .sort((a, b) => Number(a.design !== 'reference') - Number(b.design !== 'reference') || a.approach - b.approach || a.dimensions - b.dimensions)
