@@ -347,7 +347,8 @@ async function exportFolder(analysis, current, takes, jatos, notes) {
     }
     notes.textContent = t('study:designer.assembling');
     if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
-    const stimuli = study.stimuli.precomputed ? writeStimuli(/** @type {{stimuli: Parameters<typeof writeStimuli>[0]}} */ (made).stimuli)  /* made: checked just above */ : undefined;
+    // (made has its stimuli here: checked just above)
+    const stimuli = study.stimuli.precomputed ? writeStimuli(/** @type {{stimuli: Parameters<typeof writeStimuli>[0]}} */ (made).stimuli) : undefined;
     const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
     const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
     download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);

@@ -17,7 +17,7 @@ async function fetchBytes(url) {
 }
 
 /** @param {string} path */
-const baseName = (path) => /** @type {string} */ ( path.split('/').pop());
+const baseName = (path) => /** @type {string} */ (path.split('/').pop());
 
 // Each take's stimulus is the core's one rule for a motion excerpt (core/lowdim/compare_prototypes.h,
 // excerpt_without_cycle): its repeating cycle, or, for a take that does not repeat (a researcher's own dance, most
