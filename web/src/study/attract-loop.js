@@ -5,12 +5,13 @@ import { MotionStage } from './motion-stage.js';
 
 /**
  * @param {HTMLElement} container the stage's box (it gets the shared canvas)
- * @param {{sequence: (take: number, dims: number) => {original, keypose, uniform, fps}}} stimuli from study-stimuli.js
+ * @param {{sequence: (take: number, dims: number) => {original: Float32Array, keypose: Float32Array, uniform: Float32Array, fps: number}}} stimuli from study-stimuli.js
  * @param {{takes: number[], dimensions: number}} shown the performers to cycle through and the dimensions shown
  * @param {() => void} onTap called once, on the first tap (the loop is stopped by then)
  * @returns {{stop: () => void}}
  */
 export function startAttractLoop(container, stimuli, { takes, dimensions }, onTap) {
+  /** @type {MotionStage|null} */
   let stage = null;
   let fps = 30;
   let animation = 0;
@@ -27,8 +28,9 @@ export function startAttractLoop(container, stimuli, { takes, dimensions }, onTa
     fps = s.fps;
     cycleStart = performance.now();
   };
+  /** @param {number} now */
   const tick = (now) => {
-    if (stopped) return;
+    if (stopped || !stage) return;  // the stage exists from the first showTurn until stop
     const frame = Math.floor((Math.max(0, now - cycleStart) / 1000) * fps);  // a frame's timestamp may precede cycleStart
     if (frame >= stage.frameCount) {
       turn += 1;
@@ -53,6 +55,7 @@ export function startAttractLoop(container, stimuli, { takes, dimensions }, onTa
     onTap();
   };
   // The stage is a button for keyboards too (Enter or Space).
+  /** @param {KeyboardEvent} event */
   const pressed = (event) => {
     if (event.key !== 'Enter' && event.key !== ' ') return;
     event.preventDefault();

@@ -2,6 +2,7 @@
 // of every outcome no more likely than the one observed. Computed in log space so that n in the thousands and
 // p-values far below 1e-15 stay exact to rounding.
 
+/** @param {number} n @param {number} p */
 function logBinomialPmf(n, p) {
   const logs = new Float64Array(n + 1);
   let logChoose = 0;

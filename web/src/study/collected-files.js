@@ -10,12 +10,16 @@
 import { unzipSync } from 'fflate';
 import { readCsvRecords } from './read-csv.js';
 
+/** @typedef {import('./study-types').TrialRow} TrialRow */
+/** @typedef {import('./study-types').CollectedProblem} CollectedProblem */
+
 // Columns a CSV gives as text that the rows carry as booleans or numbers (trial-row.js, plan-trials.js).
 const BOOLEAN_COLUMNS = new Set(['is_practice', 'is_attention_check', 'chose_keypose', 'attention_passed', 'kiosk', 'consented']);
 const NUMBER_COLUMNS = new Set(['seed', 'participant_seed', 'trial_index', 'trial_number', 'time_elapsed', 'rt', 'stimulus_take_index',
   'approach', 'repetition', 'left_dimensions', 'right_dimensions', 'plays_watched', 'replays', 'dimensions', 'response']);
 
 /** A CSV cell as the row had it before it was written: '' is null, known columns typed. */
+/** @param {string} column @param {string} text */
 function typedCell(column, text) {
   if (text === '') return null;
   if (BOOLEAN_COLUMNS.has(column) && (text === 'true' || text === 'false')) return text === 'true';
@@ -23,14 +27,17 @@ function typedCell(column, text) {
   return text;
 }
 
+/** @param {any} value */
 const isRow = (value) => value !== null && typeof value === 'object' && !Array.isArray(value) && ('trial_kind' in value || 'trial_type' in value);
 
 const ZIP_MAGIC = [0x50, 0x4b, 0x03, 0x04];
+/** @param {Uint8Array} bytes */
 const isZip = (bytes) => ZIP_MAGIC.every((b, i) => bytes[i] === b);
 
 /**
  * The rows of one text file and its format ('jsonl', 'json', 'csv'), or a problem with where it is.
- * @returns {{format: string, rows: object[], problems: {line?: number, what: string, detail?: string}[]}}
+ * @param {string} text
+ * @returns {{format: string, rows: TrialRow[], problems: CollectedProblem[]}}
  */
 export function readCollectedText(text) {
   const body = text.replace(/^\uFEFF/, '');
@@ -43,7 +50,9 @@ export function readCollectedText(text) {
     } catch {
       // not one JSON value: JSON Lines, read line by line below
     }
+    /** @type {TrialRow[]} */
     const rows = [];
+    /** @type {CollectedProblem[]} */
     const problems = [];
     body.split(/\r?\n/).forEach((line, i) => {
       if (!line.trim()) return;
@@ -51,7 +60,7 @@ export function readCollectedText(text) {
         const value = JSON.parse(line);
         rows.push(...(Array.isArray(value) ? value : [value]).filter(isRow));
       } catch (error) {
-        problems.push({ line: i + 1, what: 'notJson', detail: error.message });
+        problems.push({ line: i + 1, what: 'notJson', detail: /** @type {Error} */ (error).message });  // JSON.parse throws SyntaxError
       }
     });
     return { format: 'jsonl', rows, problems };
@@ -65,21 +74,25 @@ export function readCollectedText(text) {
 
 /**
  * @param {{name: string, bytes: Uint8Array}[]} files as the owner picked them
- * @returns {{rows: object[], files: {name: string, format: string, rows: number}[], problems: {file: string,
+ * @returns {{rows: TrialRow[], files: {name: string, format: string, rows: number}[], problems: {file: string,
  *   line?: number, what: string, detail?: string}[], duplicates: number}} rows: each row_id once, in file order;
  *   files: every file read (a zip's entries by their path inside it); problems: what could not be read, and where
  */
 export function readCollectedFiles(files) {
+  /** @type {{name: string, format: string, rows: number}[]} */
   const read = [];
+  /** @type {(CollectedProblem & {file: string})[]} */
   const problems = [];
+  /** @type {TrialRow[]} */
   const all = [];
+  /** @param {string} name @param {Uint8Array} bytes */
   const readOne = (name, bytes) => {
     if (isZip(bytes)) {
       let entries;
       try {
         entries = unzipSync(bytes);
       } catch (error) {
-        problems.push({ file: name, what: 'notZip', detail: error.message });
+        problems.push({ file: name, what: 'notZip', detail: error instanceof Error ? error.message : String(error) });
         return;
       }
       for (const [path, inner] of Object.entries(entries)) {
@@ -110,6 +123,7 @@ export function readCollectedFiles(files) {
 
 /**
  * What a set of rows holds, for saying which answers are counted.
+ * @param {TrialRow[]} rows
  * @returns {{participants: number, sessions: number, trials: number, studies: string[]}} trials: the A/B trials
  */
 export function describeRows(rows) {

@@ -5,6 +5,11 @@ import { t } from '../i18n/i18n.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 
+/**
+ * @param {string} tag
+ * @param {Record<string, string|number>} [attributes]
+ * @param {string} [text]
+ */
 const svg = (tag, attributes = {}, text) => {
   const e = document.createElementNS(SVG, tag);
   for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, String(v));
@@ -12,13 +17,17 @@ const svg = (tag, attributes = {}, text) => {
   return e;
 };
 
-/** @param {{id, label, n, keypose, percent}[]} conditions from summarizeResults */
+/**
+ * @param {import('./study-types').ResultGroup[]} conditions from summarizeResults
+ * @param {{width?: number, barHeight?: number}} [size]
+ */
 export function conditionPlot(conditions, { width = 560, barHeight = 28 } = {}) {
   const left = 170;
   const right = 110;  // room for "100 % (n 999)"
   const top = 24;
   const height = top + conditions.length * (barHeight + 10) + 24;
   const plotWidth = width - left - right;
+  /** @param {number} percent */
   const x = (percent) => left + (plotWidth * percent) / 100;
   const root = svg('svg', { viewBox: `0 0 ${width} ${height}`, width, height, class: 'condition-plot', role: 'img', 'aria-label': t('study:results.plotLabel') });
   for (const tick of [0, 25, 50, 75, 100]) {

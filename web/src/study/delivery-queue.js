@@ -4,35 +4,46 @@
 // time is retried with growing waits. Rows carry their row_id, so a batch sent twice is kept once.
 import { t } from '../i18n/i18n.js';
 
+/** @typedef {import('./study-types').TrialRow} TrialRow */
+
 export const DEFAULT_BACKOFF_MS = Object.freeze([1000, 2000, 4000, 8000, 15000]);
 
-/** The row as it leaves the browser: the store's internal keys out, its row_id in. */
+/**
+ * The row as it leaves the browser: the store's internal keys out, its row_id in.
+ * @param {import('./study-types').TrialRow} row
+ * @returns {import('./study-types').TrialRow}
+ */
 export function deliveredRow({ row_key: _key, session_key: _session, delivered_at: _at, ...row }) {
   return row;
 }
 
 /**
  * @param {object} p
- * @param {{undelivered: (studyId) => Promise<object[]>, markDelivered: (rows) => Promise<void>}} p.store
+ * @param {{undelivered: (studyId: string) => Promise<TrialRow[]>, markDelivered: (rows: TrialRow[]) => Promise<void>}} p.store
  * @param {string} p.studyId
- * @param {{send: (rows: object[], signal: AbortSignal) => Promise<void>}} p.target
- * @param {(status: {pendingRows: object[], sending: boolean, failures: number, lastError: string|null,
- *   retryAt: number|null}) => void} [p.onChange]
+ * @param {{send: (rows: TrialRow[], signal: AbortSignal) => Promise<void>}} p.target
+ * @param {(status: import('./study-types').DeliveryStatus) => void} [p.onChange]
  * @param {number} [p.requestTimeoutMs] a send that has not ended by then counts as failed (a hung server)
- * @param {number[]} [p.backoffMs] waits before the 1st, 2nd, ... retry (the last one repeats)
+ * @param {readonly number[]} [p.backoffMs] waits before the 1st, 2nd, ... retry (the last one repeats)
  * @param {number} [p.batchSize]
+ * @param {{setTimeout: (f: () => void, ms: number) => any, clearTimeout: (id: any) => void}} [p.clock] the timers (a test's fake clock)
  */
 export function createDeliveryQueue({ store, studyId, target, onChange = () => {}, requestTimeoutMs = 6000, backoffMs = DEFAULT_BACKOFF_MS, batchSize = 20, clock = globalThis }) {
   let sending = false;
   let dirty = false;
-  let timer = null;
+  /** @type {any} */
+  let timer = null;  // the clock's timer id (a number in a browser, an object in node)
   let failures = 0;
+  /** @type {string|null} */
   let lastError = null;
+  /** @type {number|null} */
   let retryAt = null;
+  /** @type {TrialRow[]} */
   let pendingRows = [];
 
   const report = () => onChange({ pendingRows, sending, failures, lastError, retryAt });
 
+  /** @param {TrialRow[]} rows */
   async function sendWithTimeout(rows) {
     const controller = new AbortController();
     let timeout;
@@ -72,7 +83,7 @@ export function createDeliveryQueue({ store, studyId, target, onChange = () => {
       } while (dirty);
     } catch (error) {
       failures += 1;
-      lastError = error?.message ?? String(error);
+      lastError = /** @type {{message?: string}|null} */ (error)?.message ?? String(error);
       const wait = backoffMs[Math.min(failures - 1, backoffMs.length - 1)];
       retryAt = Date.now() + wait;
       timer = clock.setTimeout(() => {

@@ -9,19 +9,20 @@ import { deliveredRow } from './delivery-queue.js';
 import { showStudyText, studyTextIn } from './study-text.js';
 import { TRIAL_COLUMNS } from './trial-row.js';
 
-const $ = (id) => document.getElementById(id);
+/** The end page's own elements, which study.html always has. @param {string} id */
+const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 export const DeliveryState = Object.freeze({ SENDING: 'sending', RETRYING: 'retrying', SAVED: 'saved', BROWSER_ONLY: 'browser-only' });
 
 /**
  * @param {object} p
- * @param {object} p.store the response store
- * @param {object} p.session the finished session
+ * @param {import('./study-types').ResponseStore} p.store the response store
+ * @param {Record<string, any>} p.session the finished session
  * @param {boolean} p.hasTarget whether the study has a collection target
- * @param {string|object} [p.finishedText] the study's own words for the end, shown once the answers are kept
- * @param {(text: string) => void} p.onSaved called once, when every row is acknowledged (redirect, JATOS end)
+ * @param {string|Record<string, string>} [p.finishedText] the study's own words for the end, shown once the answers are kept
+ * @param {(text: string|null) => void} p.onSaved called once, when every row is acknowledged (redirect, JATOS end)
  * @param {() => void} [p.retryNow]
- * @returns {{update: (status) => Promise<void>}} to be called with every status of the delivery queue
+ * @returns {{update: (status: import('./study-types').DeliveryStatus) => Promise<void>}} to be called with every status of the delivery queue
  */
 export function showFinishPage({ store, session, hasTarget, onSaved, retryNow, finishedText }) {
   const title = $('finished-title');
@@ -29,6 +30,7 @@ export function showFinishPage({ store, session, hasTarget, onSaved, retryNow, f
   const actions = $('finished-actions');
   const extra = $('finished-extra');
   let done = false;
+  /** @param {string} state @param {string} heading @param {string} message */
   const set = (state, heading, message) => {
     document.body.dataset.delivery = state;
     title.textContent = heading;
@@ -38,6 +40,7 @@ export function showFinishPage({ store, session, hasTarget, onSaved, retryNow, f
     extra.hidden = !kept || !studyTextIn(finishedText, language());
     if (!extra.hidden) showStudyText(extra, finishedText, language(), '');
   };
+  /** @param {string} label @param {() => void} onClick */
   const button = (label, onClick) => {
     const b = document.createElement('button');
     b.type = 'button';

@@ -10,6 +10,8 @@ export function requestFullscreen() {
 
 /**
  * Calls onIdle once after `seconds` without pointer, key or touch activity.
+ * @param {number} seconds
+ * @param {() => void} onIdle
  * @returns {{stop: () => void, reset: () => void}}
  */
 export function startIdleTimer(seconds, onIdle) {

@@ -5,7 +5,8 @@ import * as THREE from 'three';
 import { poseCenter, SkeletonFigure } from '../view/skeleton-figure.js';
 
 const LANE_SPACING_M = 1.5;
-let sharedRenderer = null;
+/** @type {any} */
+let sharedRenderer = null;  // a THREE.WebGLRenderer (three.js is untyped here: declare module 'three')
 
 function renderer() {
   if (!sharedRenderer) {
@@ -17,6 +18,7 @@ function renderer() {
 }
 
 /** Lowest marker height over every frame, so that each figure stands on the floor. */
+/** @param {Float32Array} positions */
 function lowestZ(positions) {
   let min = Infinity;
   for (let i = 2; i < positions.length; i += 3) min = Math.min(min, positions[i]);
@@ -68,6 +70,7 @@ export class MotionStage {
   }
 
   /** Poses every lane at `frame` (a still lane keeps its one pose) and draws; a frame outside a lane is its nearest. */
+  /** @param {number} frame */
   render(frame) {
     this.lastFrame = frame;
     for (const lane of this.lanes) lane.figure.setPose(lane.positions, Math.max(0, Math.min(Math.floor(frame), lane.frames - 1)), lane.shift);

@@ -3,7 +3,12 @@
 import { t } from '../i18n/i18n.js';
 
 
-/** Resolves true when the entered digits equal `pin`, false when cancelled. */
+/**
+ * Resolves true when the entered digits equal `pin`, false when cancelled.
+ * @param {HTMLElement} container
+ * @param {string} pin
+ * @returns {Promise<boolean>}
+ */
 export function askForPin(container, pin) {
   return new Promise((resolve) => {
     const box = document.createElement('div');
@@ -21,11 +26,13 @@ export function askForPin(container, pin) {
     pad.className = 'pin-pad';
     let entered = '';
     const show = () => { display.textContent = '•'.repeat(entered.length) || ' '; };
+    /** @param {boolean} ok */
     const close = (ok) => {
       document.removeEventListener('keydown', onKey);
       box.remove();
       resolve(ok);
     };
+    /** @param {string} key */
     const press = (key) => {
       if (key === 'cancel') return close(false);
       if (key === 'back') entered = entered.slice(0, -1);
@@ -48,6 +55,7 @@ export function askForPin(container, pin) {
       b.addEventListener('click', () => press(key));
       pad.append(b);
     }
+    /** @param {KeyboardEvent} e */
     const onKey = (e) => {
       if (/^[0-9]$/.test(e.key)) press(e.key);
       else if (e.key === 'Backspace') press('back');

@@ -4,29 +4,41 @@
 // the participant's condition (A/B), so sides balance over a participant's sequences and over participants.
 import { hashToSeed, randomInt, seededRandom, shuffled } from './seeded-random.js';
 
+/** @typedef {import('./study-types').PlannedTrial} PlannedTrial */
+
 export const Method = Object.freeze({ KEYPOSE: 'keypose', UNIFORM: 'uniform', ORIGINAL: 'original', FROZEN: 'frozen' });
 export const TrialKind = Object.freeze({ PRACTICE: 'practice', TEST: 'test', ATTENTION: 'attention' });
 
-/** The participant's own seed: the study seed and the participant id hashed together. */
+/**
+ * The participant's own seed: the study seed and the participant id hashed together.
+ * @param {number} studySeed
+ * @param {string} participantId
+ */
 export function participantSeed(studySeed, participantId) {
   return hashToSeed(`${studySeed >>> 0}:${participantId}`);
 }
 
-/** Every performer × dimensions pair of a study, in file order: the sequences it can show. */
+/**
+ * Every performer × dimensions pair of a study, in file order: the sequences it can show.
+ * @param {import('./study-types').StudyConfig} config
+ * @param {number} performerCount
+ * @returns {{take: number, dimensions: number}[]}
+ */
 export function candidateSequences(config, performerCount) {
   const performers = config.stimuli.performers ?? [...Array(performerCount).keys()];
-  return performers.flatMap((take) => config.dimensions.map((dimensions) => ({ take, dimensions })));
+  return performers.flatMap((/** @type {number} */ take) => config.dimensions.map((/** @type {number} */ dimensions) => ({ take, dimensions })));
 }
 
+/** @param {string} method @param {string} keyposeSide */
 function sides(method, keyposeSide) {
   const other = method === Method.ORIGINAL ? Method.FROZEN : Method.UNIFORM;
   return keyposeSide === 'left' ? { left_method: method, right_method: other } : { left_method: other, right_method: method };
 }
 
 /**
- * @param {object} config a parsed study (study-config.js)
+ * @param {import('./study-types').StudyConfig} config a parsed study (study-config.js)
  * @param {{performerCount: number, participantId: string}} who
- * @returns {{condition: 'A'|'B', seed: number, trials: object[]}} trials in the order shown; every one records
+ * @returns {{condition: 'A'|'B', seed: number, trials: PlannedTrial[]}} trials in the order shown; every one records
  *   its kind, sequence, take, dimensions, repetition and the method on each side
  */
 export function planTrials(config, { performerCount, participantId }) {
@@ -40,6 +52,7 @@ export function planTrials(config, { performerCount, participantId }) {
   // A seeded draw when fewer sequences are shown than exist; file order kept among the drawn.
   const drawn = shuffled(all.map((_, i) => i), random).slice(0, count).sort((a, b) => a - b).map((i) => all[i]);
 
+  /** @type {PlannedTrial[]} */
   const test = [];
   drawn.forEach((sequence, s) => {
     const r = config.repetitions;

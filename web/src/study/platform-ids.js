@@ -3,6 +3,7 @@
 
 const MAX_ID_LENGTH = 128;
 
+/** @param {string|null} value */
 function clean(value) {
   if (value === null) return null;
   const text = value.trim();

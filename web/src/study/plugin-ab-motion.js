@@ -61,6 +61,13 @@ const info = {
   },
 };
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {string} [text]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 const element = (tag, className, text) => {
   const e = document.createElement(tag);
   if (className) e.className = className;
@@ -68,19 +75,26 @@ const element = (tag, className, text) => {
   return e;
 };
 
+/** @param {MouseEvent} event a click (a PointerEvent in the browsers that give its pointerType) */
 function sourceOf(event) {
-  if (event.pointerType === 'touch' || event.pointerType === 'pen') return 'touch';
-  if (event.pointerType === 'mouse') return 'mouse';
+  const { pointerType } = /** @type {Partial<PointerEvent>} */ (event);
+  if (pointerType === 'touch' || pointerType === 'pen') return 'touch';
+  if (pointerType === 'mouse') return 'mouse';
   return event.detail === 0 ? 'keyboard' : 'mouse';  // a click from Enter/Space on a focused button
 }
 
 export class AbMotionPlugin {
   static info = info;
 
+  /** @param {import('jspsych').JsPsych} jsPsych */
   constructor(jsPsych) {
     this.jsPsych = jsPsych;
   }
 
+  /**
+   * @param {HTMLElement} displayElement
+   * @param {any} trial the parameters `info` declares (jsPsych's TrialType would need `info` declared as const)
+   */
   trial(displayElement, trial) {
     const withOriginal = trial.original !== null && trial.original !== undefined;
     for (const side of withOriginal ? ['original', 'left', 'right'] : ['left', 'right']) {
@@ -103,6 +117,7 @@ export class AbMotionPlugin {
     status.setAttribute('aria-live', 'polite');
     controls.append(replay, status);
     const choices = element('div', 'ab-choices');
+    /** @param {string} side @param {string} label @param {string} keyHint */
     const button = (side, label, keyHint) => {
       const b = element('button', `ab-choice ab-choice-${side}`);
       b.type = 'button';
@@ -110,6 +125,7 @@ export class AbMotionPlugin {
       b.append(element('span', 'ab-choice-label', label), element('span', 'ab-choice-keys', keyHint));
       return b;
     };
+    /** @param {string} side */
     const answer = (side) => trial[`${side}_answer`] ?? t(withOriginal ? 'study:trial.matchesBest' : 'study:trial.looksMoreNatural', { side: trial[`${side}_label`] });
     const leftButton = button('left', answer('left'), trial.key_hints ? t('study:trial.keyLeft') : t('study:trial.tapHere'));
     const rightButton = button('right', answer('right'), trial.key_hints ? t('study:trial.keyRight') : t('study:trial.tapHere'));
@@ -125,6 +141,7 @@ export class AbMotionPlugin {
     const frames = stage.frameCount;
     const cycleMs = (1000 * frames) / trial.fps;
 
+    /** @type {number|null} */
     let startTime = null;  // of the first frame shown: rt counts from there
     let playStart = 0;
     let playsInRun = 0;
@@ -142,6 +159,7 @@ export class AbMotionPlugin {
       status.textContent = running ? t('study:trial.playing', { n: Math.min(playsInRun + 1, trial.plays), total: trial.plays }) : t('study:trial.stopped');
       root.dataset.playsWatched = String(playsWatched);
     };
+    /** @param {number} now */
     const tick = (now) => {
       if (done || !root.isConnected) return;
       startTime ??= now;
@@ -173,6 +191,7 @@ export class AbMotionPlugin {
       updateStatus();
     });
 
+    /** @param {'left'|'right'} side @param {string} source */
     const finish = (side, source) => {
       if (done || !canRespond()) return;
       done = true;
@@ -187,6 +206,7 @@ export class AbMotionPlugin {
         left_method: trial.left_method, right_method: trial.right_method, plays_watched: playsWatched, replays,
       });
     };
+    /** @param {KeyboardEvent} event */
     const onKey = (event) => {
       if (event.repeat || event.ctrlKey || event.metaKey || event.altKey) return;
       if (!root.isConnected) {

@@ -33,10 +33,15 @@ const info = {
 export class ChoiceQuestionPlugin {
   static info = info;
 
+  /** @param {import('jspsych').JsPsych} jsPsych */
   constructor(jsPsych) {
     this.jsPsych = jsPsych;
   }
 
+  /**
+   * @param {HTMLElement} displayElement
+   * @param {any} trial the parameters `info` declares (jsPsych's TrialType would need `info` declared as const)
+   */
   trial(displayElement, trial) {
     const start = performance.now();
     const form = document.createElement('form');
@@ -45,7 +50,8 @@ export class ChoiceQuestionPlugin {
     const legend = document.createElement('legend');
     legend.textContent = trial.question;
     fieldset.append(legend);
-    const boxes = trial.options.map((option, i) => {
+    /** @type {HTMLInputElement[]} */
+    const boxes = trial.options.map((/** @type {string} */ option, /** @type {number} */ i) => {
       const label = document.createElement('label');
       label.className = 'choice-option';
       const box = document.createElement('input');
@@ -56,6 +62,7 @@ export class ChoiceQuestionPlugin {
       fieldset.append(label);
       return box;
     });
+    /** @type {HTMLInputElement|null} */
     let other = null;
     if (trial.other_label) {
       const label = document.createElement('label');

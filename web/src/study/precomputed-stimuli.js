@@ -10,13 +10,14 @@ const VERSION = 1;
 const PREAMBLE = MAGIC.length + 4;
 
 /**
- * @param {{dimensions: number[], approach: number, takes: {index: number, name: string, fps: number,
- *   original: Float32Array, keypose: Float32Array[], uniform: Float32Array[]}[]}} stimuli
+ * @param {{dimensions: number[], approach: number, takes: import('./study-types').PrecomputedTake[]}} stimuli
  *   takes: the shown performers (index into stimuli.takes of study.json), keypose/uniform one per dimensions entry
  * @returns {Uint8Array} the bytes of stimuli.bin
  */
 export function writeStimuli({ dimensions, approach, takes }) {
+  /** @type {Float32Array[]} */
   const arrays = [];
+  /** @param {Float32Array} array */
   const place = (array) => {
     const at = [arrays.reduce((n, a) => n + a.length, 0), array.length];
     arrays.push(array);
@@ -45,25 +46,27 @@ export function writeStimuli({ dimensions, approach, takes }) {
 /**
  * @param {Uint8Array} bytes stimuli.bin
  * @param {string} where its name, for messages
- * @returns {{dimensions: number[], approach: number, takes: {index, name, fps, original: Float32Array,
- *   keypose: Float32Array[], uniform: Float32Array[]}[]}}
+ * @returns {{dimensions: number[], approach: number, takes: import('./study-types').PrecomputedTake[]}}
  */
 export function readStimuli(bytes, where = 'stimuli.bin') {
+  /** @param {string} what @returns {never} */
   const fail = (what) => { throw new Error(`${where}: ${what}`); };
   if (bytes.length < PREAMBLE || new TextDecoder().decode(bytes.subarray(0, MAGIC.length)) !== MAGIC) fail(`not a stimuli file (it does not start with ${MAGIC})`);
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const headerBytes = view.getUint32(MAGIC.length, true);
   if (PREAMBLE + headerBytes > bytes.length) fail(`the header says ${headerBytes} bytes, but the file has ${bytes.length - PREAMBLE} after its start`);
-  let header;
+  /** @type {any} */
+  let header;  // the file's JSON, checked field by field below
   try {
     header = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(PREAMBLE, PREAMBLE + headerBytes)));
   } catch (error) {
-    fail(`its header is not valid JSON (${error.message})`);
+    fail(`its header is not valid JSON (${/** @type {Error} */ (error).message})`);  // decode and JSON.parse throw Errors
   }
   if (header?.version !== VERSION) fail(`version ${header?.version} is not one this page reads (${VERSION})`);
   if (!Array.isArray(header.takes) || !Array.isArray(header.dimensions)) fail('its header lacks the takes or the dimensions');
   const payload = PREAMBLE + headerBytes;
   const floats = (bytes.length - payload) / 4;
+  /** @param {[number, number]} at @param {string} name */
   const array = ([offset, length], name) => {
     if (!(Number.isInteger(offset) && Number.isInteger(length) && offset >= 0 && length >= 0 && offset + length <= floats)) {
       fail(`${name} reaches float ${offset + length}, but the payload has ${floats}`);
@@ -74,9 +77,9 @@ export function readStimuli(bytes, where = 'stimuli.bin') {
   };
   return {
     dimensions: header.dimensions, approach: header.approach,
-    takes: header.takes.map((t) => ({
+    takes: header.takes.map((/** @type {any} */ t) => ({
       index: t.index, name: t.name, fps: t.fps, original: array(t.original, `${t.name}: original`),
-      keypose: t.keypose.map((a, d) => array(a, `${t.name}: keypose[${d}]`)), uniform: t.uniform.map((a, d) => array(a, `${t.name}: uniform[${d}]`)),
+      keypose: t.keypose.map((/** @type {[number, number]} */ a, /** @type {number} */ d) => array(a, `${t.name}: keypose[${d}]`)), uniform: t.uniform.map((/** @type {[number, number]} */ a, /** @type {number} */ d) => array(a, `${t.name}: uniform[${d}]`)),
     })),
   };
 }
@@ -93,7 +96,8 @@ export function precomputedStimulusSet(bytes, config) {
   if (JSON.stringify(read.dimensions) !== JSON.stringify(config.dimensions) || read.approach !== config.approach) {
     throw new Error(`${where} was made for dimensions ${read.dimensions.join(', ')} and approach ${read.approach}, but study.json asks for ${config.dimensions.join(', ')} and approach ${config.approach}: download the study folder again`);
   }
-  const performers = config.stimuli.takes.map((t, index) => ({ index, name: t.name, file: t.file }));
+  // a "file" study has takes (parseStudyConfig checks it); without them this throws as it always did
+  const performers = /** @type {{name: string, file: string}[]} */ (config.stimuli.takes).map((t, index) => ({ index, name: t.name, file: t.file }));
   const shown = config.stimuli.performers ?? performers.map((p) => p.index);
   const byTake = new Map(read.takes.map((t) => [t.index, t]));
   for (const index of shown) {

@@ -3,7 +3,9 @@
 
 /** @param {string} text @returns {string[][]} the records, each a list of fields */
 export function readCsvRecords(text) {
+  /** @type {string[][]} */
   const records = [];
+  /** @type {string[]} */
   let record = [];
   let field = '';
   let quoted = false;

@@ -6,6 +6,17 @@ import { describeRows } from './collected-files.js';
 import { conditionPlot } from './condition-plot.js';
 import { summarizeResults } from './summarize-results.js';
 
+/** @typedef {import('./study-types').ResultGroup} ResultGroup */
+/** @typedef {import('./study-types').ResultsSummary} ResultsSummary */
+/** @typedef {import('./study-types').TrialRow} TrialRow */
+
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [text]
+ * @param {string} [className]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 const el = (tag, text, className) => {
   const e = document.createElement(tag);
   if (text !== undefined) e.textContent = text;
@@ -13,20 +24,28 @@ const el = (tag, text, className) => {
   return e;
 };
 
+/** @param {number|null} p */
 export function formatPValue(p) {
   if (p === null) return '–';
   if (p < 1e-4) return `p = ${p.toExponential(1)}`;
   return `p = ${p < 0.001 ? p.toFixed(4) : p.toFixed(3)}`;
 }
 
+/** @param {number|null} ms */
 const seconds = (ms) => (ms === null ? '–' : t('study:results.seconds', { s: (ms / 1000).toFixed(1) }));
 
+/**
+ * @param {string} first the first column's heading
+ * @param {ResultGroup[]} groups
+ * @param {ResultGroup} total
+ * @param {string} key the rows' data- attribute
+ */
 function resultsTable(first, groups, total, key) {
   const table = el('table', undefined, 'results-table');
   const head = el('tr');
   for (const h of [first, t('study:results.choseKeypose'), '%', t('study:results.binomial'), t('study:results.medianRt'), t('study:results.meanRt')]) head.append(el('th', h));
   table.append(el('thead'));
-  table.tHead.append(head);
+  /** @type {HTMLTableSectionElement} */ (table.tHead).append(head);  // appended just above
   const body = el('tbody');
   for (const s of [...groups, total]) {
     const tr = el('tr', undefined, s === total ? 'results-total' : '');
@@ -42,7 +61,10 @@ function resultsTable(first, groups, total, key) {
   return table;
 }
 
-/** The per-condition table as exported: one row per approach × dimensions, then the total. */
+/**
+ * The per-condition table as exported: one row per approach × dimensions, then the total.
+ * @param {ResultsSummary} summary
+ */
 export function conditionRows(summary) {
   return [...summary.conditions, { ...summary.total, id: 'total', approach: '', dimensions: '' }].map((c) => ({
     condition: c.id, approach: c.approach, dimensions: c.dimensions, chose_keypose: c.keypose, n: c.n,
@@ -54,14 +76,20 @@ export function conditionRows(summary) {
 // design last: the columns before it are those of older exports.
 export const CONDITION_COLUMNS = Object.freeze(['condition', 'approach', 'dimensions', 'chose_keypose', 'n', 'percent', 'p_value_two_sided', 'median_rt_ms', 'mean_rt_ms', 'design']);
 
-/** One sentence on the rows counted: participants, A/B trials, rows (each number in its plural). */
+/**
+ * One sentence on the rows counted: participants, A/B trials, rows (each number in its plural).
+ * @param {TrialRow[]} rows
+ */
 function countsText(rows) {
   const d = describeRows(rows);
   return t('study:results.counts', { participants: t('study:results.participantsN', { count: d.participants }),
     trials: t('study:results.trialsN', { count: d.trials }), rows: t('study:results.rowsN', { count: rows.length }) });
 }
 
-/** What the problem with a loaded file is, in the page's language. */
+/**
+ * What the problem with a loaded file is, in the page's language.
+ * @param {import('./study-types').CollectedProblem} p
+ */
 export function problemText(p) {
   return t(`study:results.problem.${p.what}`, { file: p.file, line: p.line });
 }
@@ -69,7 +97,8 @@ export function problemText(p) {
 /**
  * Which answers are counted: only this browser's (said plainly), or the loaded files, each with its rows, and
  * what in them could not be read.
- * @param {{kind: 'local'} | {kind: 'files', files: {name, format, rows}[], problems: object[], duplicates: number}} counting
+ * @param {TrialRow[]} rows
+ * @param {{kind: 'local'} | {kind: 'files', files: {name: string, format: string, rows: number}[], problems: import('./study-types').CollectedProblem[], duplicates: number}} counting
  */
 function countingBlock(rows, counting) {
   const block = el('div', undefined, 'results-counting');
@@ -97,10 +126,12 @@ function countingBlock(rows, counting) {
 
 /**
  * Fills `container` with the results of `rows` (trial rows of one study, each row_id once).
+ * @param {HTMLElement} container
+ * @param {TrialRow[]} rows
  * @param {Parameters<typeof countingBlock>[1]} [counting] where the rows come from (default: this browser)
  */
 export function renderResults(container, rows, counting = { kind: 'local' }) {
-  const summary = summarizeResults(rows);
+  const summary = /** @type {ResultsSummary} */ (summarizeResults(rows));
   container.replaceChildren();
   container.append(countingBlock(rows, counting));
   container.append(el('p', t('study:results.counted', { participants: summary.participants, n: summary.total.n }), 'muted'));

@@ -4,13 +4,18 @@
 // in the page's language (the field names and the values found are the file's own).
 import { t } from '../i18n/i18n.js';
 
+/** @typedef {import('./study-types').SchemaNode} SchemaNode */
+/** @typedef {import('./study-types').ConfigError} ConfigError */
 
+
+/** @param {unknown} value */
 const describe = (value) => {
   if (value === undefined) return t('study:schema.nothing');
   const text = JSON.stringify(value);
   return text.length > 60 ? `${text.slice(0, 57)}...` : text;
 };
 
+/** @type {Record<string, (v: any) => boolean>} */
 const typeOk = {
   object: (v) => v !== null && typeof v === 'object' && !Array.isArray(v),
   array: Array.isArray,
@@ -21,6 +26,7 @@ const typeOk = {
 };
 
 // What a value must be: its type, with the range a number must lie in.
+/** @param {SchemaNode} schema */
 function expected(schema) {
   const kind = schema.type === 'integer' ? 'integer' : 'number';
   const bounds = { min: schema.minimum, max: schema.maximum };
@@ -32,14 +38,21 @@ function expected(schema) {
 }
 
 /**
- * @returns {{value: any, errors: {path: string, message: string}[]}} value: a copy with defaults filled in
+ * @param {any} value a parsed JSON value
+ * @param {SchemaNode} schema
+ * @param {string} [path]
+ * @param {SchemaNode} [root]
+ * @returns {{value: any, errors: ConfigError[]}} value: a copy with defaults filled in
  */
 export function validateAgainstSchema(value, schema, path = '', root = schema) {
   if (schema.$ref) return validateAgainstSchema(value, resolveRef(schema.$ref, root), path, root);
   if (schema.anyOf) return validateAnyOf(value, schema.anyOf, path, root);
+  /** @type {ConfigError[]} */
   const errors = [];
+  /** @param {string} message */
   const fail = (message) => errors.push({ path: path || '(the study)', message });
   const label = path || t('study:schema.theStudy');
+  /** @param {string} key @param {Record<string, unknown>} values */
   const say = (key, values) => fail(t(`study:schema.${key}`, { field: label, ...values }));
 
   if (schema.const !== undefined && value !== schema.const) {
@@ -73,11 +86,11 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
     if (schema.maxItems !== undefined && value.length > schema.maxItems) {
       say('maxItems', { max: schema.maxItems, got: value.length });
     }
-    if (schema.uniqueItems && new Set(value.map((v) => JSON.stringify(v))).size !== value.length) {
+    if (schema.uniqueItems && new Set(value.map((/** @type {unknown} */ v) => JSON.stringify(v))).size !== value.length) {
       say('uniqueItems', { got: describe(value) });
     }
     if (schema.items) {
-      value = value.map((item, i) => {
+      value = value.map((/** @type {unknown} */ item, /** @type {number} */ i) => {
         const r = validateAgainstSchema(item, schema.items, `${path}[${i}]`, root);
         errors.push(...r.errors);
         return r.value;
@@ -85,6 +98,7 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
     }
   }
   if (typeOk.object(value) && (schema.properties || schema.required)) {
+    /** @type {Record<string, unknown>} */
     const out = {};
     for (const key of schema.required ?? []) {
       if (value[key] === undefined) errors.push({ path: join(path, key), message: t('study:schema.missing', { field: join(path, key) }) });
@@ -102,7 +116,7 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
       errors.push(...r.errors);
       out[key] = r.value;
     }
-    for (const [key, sub] of Object.entries(schema.properties ?? {})) {
+    for (const [key, sub] of Object.entries(/** @type {Record<string, SchemaNode>} */ (schema.properties ?? {}))) {
       if (out[key] === undefined && sub.default !== undefined) {
         out[key] = validateAgainstSchema(structuredClone(sub.default), sub, join(path, key), root).value;
       }
@@ -112,6 +126,7 @@ export function validateAgainstSchema(value, schema, path = '', root = schema) {
   return { value, errors };
 }
 
+/** @param {string} ref @param {SchemaNode} root @returns {SchemaNode} */
 function resolveRef(ref, root) {
   const match = /^#\/\$defs\/([\w-]+)$/.exec(ref);
   const target = match && root.$defs?.[match[1]];
@@ -121,6 +136,13 @@ function resolveRef(ref, root) {
 
 // The branches differ in type (a text, or an object of texts per language): the value is checked against the
 // branch of its type, so the message is that branch's; a value of no branch's type is told what it may be.
+/**
+ * @param {unknown} value
+ * @param {SchemaNode[]} branches
+ * @param {string} path
+ * @param {SchemaNode} root
+ * @returns {{value: any, errors: ConfigError[]}}
+ */
 function validateAnyOf(value, branches, path, root) {
   const branch = branches.find((b) => typeOk[b.type](value));
   if (branch) return validateAgainstSchema(value, branch, path, root);
@@ -131,6 +153,7 @@ function validateAnyOf(value, branches, path, root) {
   return { value, errors: [{ path: path || '(the study)', message: t('study:schema.mustBe', { field: label, expected: kinds.join(t('study:schema.or')), got: describe(value) }) }] };
 }
 
+/** @param {string} path @param {string} key */
 function join(path, key) {
   return path ? `${path}.${key}` : key;
 }

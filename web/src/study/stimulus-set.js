@@ -6,7 +6,7 @@
  * @param {{performers: {index: number, name: string, file: string|null}[], dimensions: number[],
  *   byTake: Map<number, {original: Float32Array, keypose: Float32Array[], uniform: Float32Array[], fps: number}>}} p
  *   byTake: keyed by performer index; keypose[d] and uniform[d] belong to dimensions[d]
- * @returns {{performers, performerCount: number, bytes: number, sequence: (take: number, dims: number) =>
+ * @returns {{performers: {index: number, name: string, file: string|null}[], performerCount: number, bytes: number, sequence: (take: number, dims: number) =>
  *   {original: Float32Array, keypose: Float32Array, uniform: Float32Array, frozen: Float32Array, fps: number}}}
  */
 export function stimulusSet({ performers, dimensions, byTake }) {

@@ -5,6 +5,7 @@
 import { t } from '../i18n/i18n.js';
 
 
+/** @type {Readonly<Record<string, string[]>>} */
 const BASE = Object.freeze({
   'default-src': ["'self'"],
   'script-src': ["'self'", "'wasm-unsafe-eval'"],
@@ -23,7 +24,7 @@ export const DATAPIPE_ORIGIN = 'https://pipe.jspsych.org';
 
 /** @param {string[]} connectOrigins origins (scheme://host[:port]) the page may send to besides its own */
 export function contentSecurityPolicy(connectOrigins = []) {
-  const directives = Object.entries(BASE).map(([name, sources]) => [name, name === 'connect-src' ? [...sources, ...connectOrigins] : sources]);
+  const directives = Object.entries(BASE).map(([name, sources]) => /** @type {[string, string[]]} */ ([name, name === 'connect-src' ? [...sources, ...connectOrigins] : sources]));
   return directives.map(([name, sources]) => `${name} ${sources.join(' ')}`).join('; ');
 }
 
@@ -33,7 +34,8 @@ export function contentSecurityPolicy(connectOrigins = []) {
  * @param {{target: string, endpoint?: string}} collection from study-config.js collectionOf()
  */
 export function targetOrigin(collection) {
-  if (collection.target === 'post') return new URL(collection.endpoint).origin;
+  // a "post" target's endpoint is checked by parseStudyConfig (an http URL); a missing one throws as before
+  if (collection.target === 'post') return new URL(/** @type {string} */ (collection.endpoint)).origin;
   if (collection.target === 'datapipe') return DATAPIPE_ORIGIN;
   return null;
 }
@@ -41,6 +43,9 @@ export function targetOrigin(collection) {
 /**
  * Why a page under `policyOrigins` (its own origin and the origins its connect-src adds) cannot reach the
  * target, or null when it can.
+ * @param {{target: string, endpoint?: string}} collection
+ * @param {string} pageOrigin
+ * @param {string[]} [policyOrigins]
  */
 export function targetBlockedBy(collection, pageOrigin, policyOrigins = []) {
   const origin = targetOrigin(collection);
@@ -48,7 +53,11 @@ export function targetBlockedBy(collection, pageOrigin, policyOrigins = []) {
   return t('study:designer.blockedByPolicy', { origin });
 }
 
-/** The exported study.html: the study's policy as the first thing in <head>, before any script can run. */
+/**
+ * The exported study.html: the study's policy as the first thing in <head>, before any script can run.
+ * @param {string} html
+ * @param {string} policy
+ */
 export function withPolicyMeta(html, policy) {
   const meta = `<meta http-equiv="Content-Security-Policy" content="${policy.replaceAll('"', '&quot;')}">`;
   if (!/<head>/i.test(html)) throw new Error('study.html has no <head> to put the Content-Security-Policy in');

@@ -5,9 +5,15 @@ import { planTrials } from './plan-trials.js';
 import { hashToSeed } from './seeded-random.js';
 import { compactStudyConfig } from './study-config.js';
 
+/** @typedef {import('./study-types').StudyConfig} StudyConfig */
+/** @typedef {import('./study-types').Identity} Identity */
+
 export const SessionStatus = Object.freeze({ RUNNING: 'running', FINISHED: 'finished', ABANDONED: 'abandoned', DECLINED: 'declined' });
 
-/** A short fingerprint of the study's content: a session is resumed only under the study it was planned for. */
+/**
+ * A short fingerprint of the study's content: a session is resumed only under the study it was planned for.
+ * @param {StudyConfig} config
+ */
 export function studyFingerprint(config) {
   return hashToSeed(JSON.stringify(compactStudyConfig(config))).toString(16).padStart(8, '0');
 }
@@ -15,6 +21,9 @@ export function studyFingerprint(config) {
 /**
  * The session to resume, if any: for a platform participant their own latest one (finished too, so a return
  * visit is not a second run); for an anonymous visitor the latest running anonymous session on this device.
+ * @param {Pick<import('./study-types').ResponseStore, 'sessions'>} store
+ * @param {StudyConfig} config
+ * @param {Identity|null} [identity]
  */
 export async function findSession(store, config, identity) {
   const fingerprint = studyFingerprint(config);
@@ -28,6 +37,10 @@ export async function findSession(store, config, identity) {
   return sessions.find((s) => s.status === SessionStatus.RUNNING && (s.platform === 'anonymous' || s.platform === 'kiosk')) ?? null;
 }
 
+/**
+ * @param {StudyConfig} config
+ * @param {{identity?: Identity|null, kiosk?: boolean, performerCount: number}} who
+ */
 export function newSession(config, { identity, kiosk, performerCount }) {
   const participantId = identity?.participant_id ?? anonymousId(kiosk ? 'visitor' : 'anon');
   const sessionId = identity?.session_id ?? anonymousId('s');

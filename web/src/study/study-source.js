@@ -4,28 +4,38 @@
 import { t } from '../i18n/i18n.js';
 import { decodeStudyHash, defaultStudyConfig, parseStudyConfig, parseStudyJson } from './study-config.js';
 
+/**
+ * @typedef {({ok: true, config: import('./study-types').StudyConfig} | {ok: false, errors: import('./study-types').ConfigError[]})
+ *   & {source: 'folder'|'link'|'device'|'default', baseUrl: string}} StudyChoice
+ */
+
 export const ACTIVE_STUDY_KEY = 'keypose-study:active-study';
 
-/** The study.json address the page was given, or null. */
+/**
+ * The study.json address the page was given, or null.
+ * @param {URLSearchParams} params
+ */
 export function studyFileAddress(params, doc = document, here = location.href) {
-  const path = params.get('study') ?? doc.querySelector('meta[name="keypose-study"]')?.content ?? null;
+  const path = params.get('study') ?? doc.querySelector('meta[name="keypose-study"]')?.getAttribute('content') ?? null;
   return path ? new URL(path, here) : null;
 }
 
 /**
- * @returns {Promise<{ok: boolean, config?, errors?, source: 'folder'|'link'|'device'|'default', baseUrl: string}>}
+ * @param {URLSearchParams} params
+ * @returns {Promise<StudyChoice>}
  *   baseUrl: the address take files are relative to
  */
 export async function chooseStudy(params) {
   const file = studyFileAddress(params);
   if (file) {
+    /** @param {string} message @returns {StudyChoice} */
     const fail = (message) => ({ ok: false, errors: [{ path: '(the study file)', message }], source: 'folder', baseUrl: file.href });
     if (file.origin !== location.origin) return fail(t('study:errors.otherOrigin', { here: location.origin, there: file.origin }));
     let response;
     try {
       response = await fetch(file, { credentials: 'same-origin', cache: 'no-cache' });
     } catch (error) {
-      return fail(t('study:errors.fileNotLoaded', { file: file.pathname, status: error.message }));
+      return fail(t('study:errors.fileNotLoaded', { file: file.pathname, status: error instanceof Error ? error.message : String(error) }));
     }
     if (!response.ok) return fail(t('study:errors.fileNotLoaded', { file: file.pathname, status: `${response.status} ${response.statusText}`.trim() }));
     return { ...parseStudyJson(await response.text()), source: 'folder', baseUrl: file.href };

@@ -43,12 +43,14 @@ export async function openStudyTake(session, files) {
     if (!take) return { messages };
     if (state.takes.length > 1) messages.push({ level: 'warning', text: t('study:designer.oneTake', { file: take.fileName }) });
 
-    const beatTimes = beats?.times ?? new Float64Array(0);
+    // re-typed: tsc narrows `beats` to null, not seeing that analyseMusic sets it during open()
+    const beatTimes = /** @type {import('../core/boundary').BeatGrid | null} */ (beats)?.times ?? new Float64Array(0);
     if (!beats) messages.push({ level: 'warning', text: t('study:designer.noMusic', { file: take.fileName }) });
     const { keyposes } = await session.keyposesOf(take, beatTimes);
     const motion = files.find((f) => f.name === take.fileName);
     if (!motion) return { messages };
-    const music = state.music ? files.find((f) => f.name === state.music.name) : undefined;
+    const musicOfTake = state.music;
+    const music = musicOfTake ? files.find((f) => f.name === musicOfTake.name) : undefined;
     const companion = /\.amc$/i.test(motion.name) ? files.find((f) => /\.asf$/i.test(f.name)) : undefined;
     return {
       messages,

@@ -16,15 +16,27 @@ export function studyTextIn(text, language) {
   return code ? { text: value, language: code } : null;
 }
 
-/** The study text in `language` (as studyTextIn), or `fallback` when the file gives none. */
+/**
+ * The study text in `language` (as studyTextIn), or `fallback` when the file gives none.
+ * @param {string|Record<string, string>|undefined} text
+ * @param {string} language
+ */
 export function studyText(text, language, fallback = '') {
   return studyTextIn(text, language)?.text ?? fallback;
 }
 
-/** Sets `element`'s text to a study text and its `lang` to the text's language (kept when the file does not say). */
+/**
+ * Sets `element`'s text to a study text and its `lang` to the text's language (kept when the file does not say).
+ * @template {HTMLElement} E
+ * @param {E} element
+ * @param {string|Record<string, string>|undefined} text
+ * @param {string} language
+ * @param {string} [fallback]
+ * @returns {E}
+ */
 export function showStudyText(element, text, language, fallback) {
   const shown = studyTextIn(text, language);
-  element.textContent = shown?.text ?? fallback;
+  element.textContent = shown?.text ?? fallback ?? null;
   if (shown?.language) element.lang = shown.language;
   else element.removeAttribute('lang');
   return element;

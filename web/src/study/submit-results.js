@@ -2,7 +2,10 @@
 // https only) so that a crafted study cannot send participants to script. Sending the answers is
 // delivery-queue.js's job; the redirect happens only after it has delivered all (finish-page.js).
 
-/** The completion URL, or null when there is none or it is not an http(s) address. */
+/**
+ * The completion URL, or null when there is none or it is not an http(s) address.
+ * @param {string|null|undefined} url
+ */
 export function completionTarget(url) {
   if (!url) return null;
   try {

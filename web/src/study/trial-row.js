@@ -20,10 +20,12 @@ export const TRIAL_COLUMNS = Object.freeze([
 const DROPPED = new Set(['internal_node_id', 'stimulus']);
 
 /**
- * @param {object} data what jsPsych recorded for the trial (its own fields, the plugin's and the trial's `data`)
+ * @param {Record<string, unknown>} data what jsPsych recorded for the trial (its own fields, the plugin's and the trial's `data`)
  * @param {object} session the participant's session fields (study_id, participant_id, ...)
+ * @returns {import('./study-types').TrialRow}
  */
 export function trialRow(data, session) {
+  /** @type {import('./study-types').TrialRow} */
   const row = { ...session };
   for (const [key, value] of Object.entries(data)) if (!DROPPED.has(key)) row[key] = value;
   row.saved_at = new Date().toISOString();
