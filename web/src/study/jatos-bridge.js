@@ -7,6 +7,7 @@ import { t } from '../i18n/i18n.js';
 
 // jatos.js sets window.jatos (untyped: see study-types.d.ts).
 const jatosOfWindow = () => /** @type {{jatos?: Jatos}} */ (/** @type {unknown} */ (globalThis.window))?.jatos;
+const pageJatos = () => /** @type {{jatos?: Jatos}} */ (/** @type {unknown} */ (window)).jatos;
 
 /**
  * jatos.js fetches its helper scripts with jQuery's getScript, which for a same-origin URL runs the fetched text as
@@ -33,10 +34,10 @@ export function loadJatos(timeoutMs = 15000) {
       clearTimeout(timer);
       resolve(jatos);
     });
-    if (jatosOfWindow()) return started(jatosOfWindow());
+    if (pageJatos()) return started(pageJatos());
     const script = document.createElement('script');
     script.src = 'jatos.js';
-    script.onload = () => started(jatosOfWindow());
+    script.onload = () => started(pageJatos());
     script.onerror = () => {
       clearTimeout(timer);
       reject(new Error(t('study:errors.jatosMissing')));

@@ -16,7 +16,7 @@ export const ACTIVE_STUDY_KEY = 'keypose-study:active-study';
  * @param {URLSearchParams} params
  */
 export function studyFileAddress(params, doc = document, here = location.href) {
-  const path = params.get('study') ?? doc.querySelector('meta[name="keypose-study"]')?.getAttribute('content') ?? null;
+  const path = params.get('study') ?? /** @type {HTMLMetaElement|null} */ (doc.querySelector('meta[name="keypose-study"]'))?.content ?? null;
   return path ? new URL(path, here) : null;
 }
 
