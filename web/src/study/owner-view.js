@@ -135,7 +135,7 @@ export async function renderOwnerView(container, { config, performers, store, an
         collected = null;
         await refresh();
       })] : []),
-      button(t('study:owner.exportConditions'), () => downloadText(toCsv(conditionRows(summarizeResults(rows)), /** @type {string[]} */ (CONDITION_COLUMNS)), exportName(`${config.id}-conditions`, 'csv'), 'text/csv')),
+      button(t('study:owner.exportConditions'), () => downloadText(toCsv(conditionRows(/** @type {import('./study-types').ResultsSummary} */ (summarizeResults(rows))), /** @type {string[]} */ (CONDITION_COLUMNS)), exportName(`${config.id}-conditions`, 'csv'), 'text/csv')),
       collectedInput,
     );
     return [actions, el('p', t('study:results.loadHint'), 'muted results-load-hint')];

@@ -349,7 +349,7 @@ async function exportFolder(analysis, current, takes, jatos, notes) {
     if (study.stimuli.precomputed && !made?.stimuli) throw new Error(t('study:designer.precomputeNeedsTakes'));
     // (made has its stimuli here: checked just above)
     const stimuli = study.stimuli.precomputed ? writeStimuli(/** @type {{stimuli: Parameters<typeof writeStimuli>[0]}} */ (made).stimuli) : undefined;
-    const files = await studyFolderFiles({ config: study, takes, readFile, appFiles: await builtAppFiles(), stimuli });
+    const files = await studyFolderFiles({ config: study, takes, readFile: /** @type {(file: any) => Promise<Uint8Array>} the folder's files are picked Files */ (readFile), appFiles: await builtAppFiles(), stimuli });
     const bytes = jatos ? jatosArchive(files, study) : zipFolder(files);
     download(new Blob([bytes], { type: 'application/zip' }), `${study.id}${jatos ? '.jzip' : '-study-folder.zip'}`);
     notes.textContent = t(jatos ? 'study:designer.madeJatos' : 'study:designer.madeFolder', { files: files.size, mb: (bytes.length / 1e6).toFixed(1) });
@@ -565,7 +565,7 @@ export function renderStudyDesigner(container, options) {
       errors.textContent = `${name}:\n${describeConfigErrors(result.errors)}`;
       return;
     }
-    rerender(/** @type {{config: StudyConfig}} */ (result).config);
+    rerender(/** @type {StudyConfig} */ (/** @type {{config: unknown}} */ (result).config));
   };
 
   const pickers = filePickers({

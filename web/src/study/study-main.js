@@ -39,7 +39,7 @@ import { messageText } from '../ui/message-text.js';
  *   stimuli: import('./study-shapes').StudyStimuli, analysis: AnalysisSession, session: StudySession | null,
  *   identity: ReturnType<typeof platformIdentity> | ReturnType<typeof jatosIdentity>, kiosk: boolean, jatos: any,
  *   target: ReturnType<typeof makeCollectionTarget>, source: string, baseUrl: string, prepareMs: number,
- *   deliveryStatus: {lastError: string | null} | null, finishPage: ReturnType<typeof showFinishPage> | null,
+ *   deliveryStatus: import('./study-types').DeliveryStatus | null, finishPage: ReturnType<typeof showFinishPage> | null,
  *   delivery?: ReturnType<typeof createDeliveryQueue> | null, jsPsych?: ReturnType<typeof initJsPsych>}} StudyPage
  *   jatos: jatos.js's global object, which has no types.
  */
@@ -73,8 +73,7 @@ async function main() {
   translateElements(document);
   mountLanguageSwitch(/** @type {HTMLSelectElement} */ ($('language-select')));
   const chosen = await chooseStudy(params);
-  const config = chosen.ok ? chosen.config : null;
-  const kiosk = kioskParam || Boolean(config?.kiosk.enabled);
+  const kiosk = kioskParam || Boolean(chosen.ok && chosen.config.kiosk.enabled);
   document.body.classList.toggle('kiosk', kiosk);
   document.body.classList.toggle('touch', touchScreen);
   if (!chosen.ok) {
@@ -83,6 +82,8 @@ async function main() {
     showError(`${t('study:errors.unreadable')}\n${describeConfigErrors(chosen.errors)}`);
     return;
   }
+  /** the study file as parsed (study-types' loose shape, study-shapes' named fields) */
+  const config = /** @type {StudyConfig} */ (chosen.config);
   const collection = collectionOf(config);
   const showTitle = () => showStudyText($('welcome-title'), config.title, language(), t('study:defaultTitle'));
   showTitle();
@@ -167,8 +168,9 @@ async function main() {
       await store.saveSession(kept);
       existing = kept;
     }
-    if (existing?.status === SessionStatus.FINISHED) showFinished(page, existing, { again: true });
-    else if (existing) runSession(page, existing);
+    const found = /** @type {StudySession | null} */ (existing);  // study-session.js's loose row, study-shapes' named fields
+    if (found?.status === SessionStatus.FINISHED) showFinished(page, found, { again: true });
+    else if (found) runSession(page, found);
     else armStart(page);
   }
   document.body.dataset.ready = 'true';
@@ -250,7 +252,7 @@ function runSession(page, session) {
   const onStepDone = async (step, data) => {
     session.completed.push(step);
     try {
-      await Promise.all([page.store.saveTrial({ ...trialRow(data, sessionFields(page, session)) }), page.store.saveSession(session)]);
+      await Promise.all([page.store.saveTrial({ ...trialRow(/** @type {Record<string, unknown>} */ (data), sessionFields(page, session)) }), page.store.saveSession(session)]);
     } catch (error) {
       showError(t('study:errors.answerNotStored', { reason: /** @type {Error} */ (error).message }));
       return;
@@ -346,7 +348,7 @@ function showFinished(page, session, { again = false, declined = false }) {
       }
     },
   });
-  page.finishPage.update(page.deliveryStatus ?? { lastError: null });
+  page.finishPage.update(page.deliveryStatus ?? /** @type {import('./study-types').DeliveryStatus} */ ({ lastError: null }));
   page.delivery?.kick();
 }
 
