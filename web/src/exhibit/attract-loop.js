@@ -9,6 +9,7 @@ const HIGHLIGHT_S = 0.6;
 
 /** The click a touch sends after the layer is gone would land on what lies under it: the waking tap presses nothing. */
 function swallowNextClick() {
+  /** @param {Event} e */
   const swallow = (e) => {
     e.preventDefault();
     e.stopPropagation();
@@ -25,7 +26,7 @@ function swallowNextClick() {
 export class AttractLoop {
   /**
    * @param {HTMLElement} parent where its layer goes (the body)
-   * @param {{state, player, onWake: () => void}} context onWake: called after a tap ended the loop
+   * @param {{state: import('../app-state.js').AppState, player: import('../audio/player.js').Player, onWake: () => void}} context onWake: called after a tap ended the loop
    */
   constructor(parent, { state, player, onWake }) {
     this.state = state;
@@ -77,7 +78,9 @@ export class AttractLoop {
     if (!this.running || this.state.playing || !(this.state.duration > 0)) return;
     if (this.state.time >= this.state.duration - 1e-3) {
       const takes = this.state.takes;
-      const next = takes[(takes.indexOf(this.state.selectedTake) + 1) % takes.length];
+      // No selected take: indexOf gives -1, so the first take.
+      const selected = /** @type {import('../app-state.js').Take} */ (this.state.selectedTake);
+      const next = takes[(takes.indexOf(selected) + 1) % takes.length];
       if (next) this.state.select(next.id);
       this.player.seek(0);
     }

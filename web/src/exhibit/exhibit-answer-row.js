@@ -8,6 +8,7 @@ export const EXHIBIT_STUDY_ID = 'exhibit';
  *   approach: number, keyposeSide: 'left'|'right', responseSide: 'left'|'right', rtMs: number}} answer
  */
 export function exhibitAnswerRow({ sessionId, answerNumber, take, dims, approach, keyposeSide, responseSide, rtMs }) {
+  /** @param {'left'|'right'} side */
   const method = (side) => (side === keyposeSide ? 'keypose' : 'uniform');
   return {
     study_id: EXHIBIT_STUDY_ID, participant_id: sessionId, session_id: sessionId, session_key: sessionId, platform: 'exhibit',

@@ -19,18 +19,24 @@ import { applyOwnerStart, currentStart } from './owner-start.js';
 
 const newVisitor = () => ({ id: anonymousId('visitor'), answers: 0 });
 
-/** Files are neither picked nor dropped (the label is hidden by exhibit.css); the owner may allow both. */
+/**
+ * Files are neither picked nor dropped (the label is hidden by exhibit.css); the owner may allow both.
+ * @param {() => boolean} allowed
+ */
 function guardFiles(allowed) {
+  /** @param {DragEvent} e */
   const refuse = (e) => {
     if (allowed() || !e.dataTransfer?.types.includes('Files')) return;
     e.preventDefault();
     e.stopImmediatePropagation();
   };
-  for (const type of ['dragenter', 'dragover', 'drop']) window.addEventListener(type, refuse, true);
+  for (const type of /** @type {const} */ (['dragenter', 'dragover', 'drop'])) window.addEventListener(type, refuse, true);
 }
 
 /**
- * @param {{session: import('../session/analysis-session.js').AnalysisSession, player, stage, viewTabs: {show: (name: string) => void}, settings: object, idleSeconds: number,
+ * @param {{session: import('../session/analysis-session.js').AnalysisSession, player: import('../audio/player.js').Player,
+ *   stage: import('../view/stage-view.js').StageView, viewTabs: {show: (name: string) => void},
+ *   settings: import('./exhibit-settings.js').ExhibitSettings, idleSeconds: number,
  *   openFiles: (files: File[]) => Promise<void>, openDemo: () => Promise<void>}} context
  *   settings: the owner's (exhibit-settings.js); idleSeconds: this visit's (the URL may shorten it); openFiles: in
  *   place of the takes on screen
@@ -52,12 +58,13 @@ export function mountExhibit({ session, player, stage, viewTabs, settings, idleS
   const panelElement = localize(document.createElement('aside'), { ariaLabel: 'exhibit:panel.label' });
   panelElement.id = 'exhibit-panel';
   panelElement.className = 'exhibit-panel';
-  document.querySelector('.workspace').append(panelElement);
+  /** @type {HTMLElement} */ (document.querySelector('.workspace')).append(panelElement);  // in index.html
 
   let visitor = newVisitor();
   const rebuilds = new ExhibitRebuilds(session);
   const study = new MiniStudy(body, { state, rebuilds, store, visitor: () => visitor });
-  const dimsInput = () => document.querySelector('#lowdim-view input[name="lowdim-dims"]');
+  const dimsInput = () => /** @type {HTMLInputElement | null} */ (document.querySelector('#lowdim-view input[name="lowdim-dims"]'));
+  /** @param {number} dims */
   const showDimsInEigenView = (dims) => {
     const input = dimsInput();
     if (!input) return;
@@ -83,18 +90,19 @@ export function mountExhibit({ session, player, stage, viewTabs, settings, idleS
     },
   });
   // The owner's start sets the eigen view's dimensions with the panel's slider.
-  const dims = { dims: panel.dims, setDims: (d) => { panel.setDims(d); showDimsInEigenView(d); } };
+  const dims = { dims: panel.dims, setDims: (/** @type {number} */ d) => { panel.setDims(d); showDimsInEigenView(d); } };
 
   const context = { state, player, stage, viewTabs, panel: dims };
   const reset = () => {
     study.close();
-    document.querySelector('.pin-gate [data-key="cancel"]')?.click();
+    /** @type {HTMLElement | null} the keypad's cancel button */ (document.querySelector('.pin-gate [data-key="cancel"]'))?.click();
     for (const open of document.querySelectorAll('.exhibit-owner')) open.remove();
     body.classList.remove('exhibit-owner-tools');
     applyOwnerStart(context, owner.start, openedIn);
     visitor = newVisitor();
   };
 
+  /** @type {ReturnType<typeof startIdleTimer> | null} */
   let idle = null;
   const watchForIdle = () => {
     idle?.stop();

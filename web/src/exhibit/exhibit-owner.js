@@ -11,13 +11,24 @@ import { EXHIBIT_STUDY_ID } from './exhibit-answer-row.js';
 import { MIN_OWNER_IDLE_SECONDS, saveExhibitSettings } from './exhibit-settings.js';
 import { saveOwnerTakes } from './exhibit-takes-store.js';
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [className]
+ * @param {{text?: string}} [keys]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function element(tag, className, keys) {
   const e = keys ? localize(document.createElement(tag), keys) : document.createElement(tag);
   if (className) e.className = className;
-  if (tag === 'button') e.type = 'button';
+  if (e instanceof HTMLButtonElement) e.type = 'button';
   return e;
 }
 
+/**
+ * @param {string} labelKey
+ * @param {HTMLInputElement} input
+ */
 function field(labelKey, input) {
   const label = element('label', 'exhibit-owner-field');
   label.append(element('span', '', { text: labelKey }), input);
@@ -26,13 +37,17 @@ function field(labelKey, input) {
 
 const exportName = () => `exhibit-answers-${new Date().toISOString().slice(0, 19).replaceAll(':', '-')}.csv`;
 
-/** The exhibit's dance: the owner's own takes and music (kept for every reload), or the built-in demo. */
+/**
+ * The exhibit's dance: the owner's own takes and music (kept for every reload), or the built-in demo.
+ * @param {{onTakes: (files: File[]) => Promise<void>, note: HTMLElement}} context
+ */
 function dancePicker({ onTakes, note }) {
   const input = Object.assign(document.createElement('input'), { type: 'file', multiple: true, hidden: true, name: 'exhibit-takes' });
   input.accept = '.c3d,.trc,.bvh,.asf,.amc,.json,.csv,.fbx,.glb,.gltf,.wav,.mp3,.ogg,.flac,.m4a,audio/*';
   const choose = element('button', 'exhibit-owner-takes', { text: 'exhibit:owner.chooseTakes' });
   choose.addEventListener('click', () => input.click());
   const demo = element('button', 'exhibit-owner-demo', { text: 'exhibit:owner.useDemo' });
+  /** @param {File[]} files */
   const use = async (files) => {
     try {
       await saveOwnerTakes(files);
@@ -43,7 +58,7 @@ function dancePicker({ onTakes, note }) {
     await onTakes(files);
   };
   input.addEventListener('change', () => {
-    if (input.files.length) use([...input.files]);
+    if (input.files?.length) use([...input.files]);
     input.value = '';
   });
   demo.addEventListener('click', () => use([]));
@@ -56,7 +71,8 @@ function dancePicker({ onTakes, note }) {
 
 /**
  * @param {HTMLElement} parent
- * @param {{settings: object, store: Promise<object>, currentStart: () => object, onSaved: (settings) => void,
+ * @param {{settings: import('./exhibit-settings.js').ExhibitSettings, store: Promise<import('./exhibit-types').ExhibitResponseStore>,
+ *   currentStart: () => import('./exhibit-settings.js').ExhibitStart, onSaved: (settings: import('./exhibit-settings.js').ExhibitSettings) => void,
  *   onStudio: () => void, onTakes: (files: File[]) => Promise<void>}} context onStudio: show the full studio (to
  *   set the thresholds visitors start from); onTakes: open the owner's files (none: the demo)
  */
@@ -71,6 +87,7 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
 
   // Results: every stored answer of the exhibit's mini study.
   const results = element('div', 'exhibit-owner-results');
+  /** @type {import('./exhibit-types').StoredTrialRow[]} */
   const rows = await (await store).trials(EXHIBIT_STUDY_ID).catch(() => []);
   const count = element('p', 'exhibit-owner-count');
   count.textContent = t('exhibit:owner.count', { count: rows.length, visitors: t('exhibit:owner.visitors', { count: new Set(rows.map((r) => r.session_id)).size }) });
@@ -78,7 +95,8 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
   const exportCsv = element('button', 'exhibit-owner-export', { text: 'exhibit:owner.export' });
   exportCsv.addEventListener('click', () => {
     const exported = rows.map(({ row_key: _key, session_key: _session, ...row }) => row);
-    downloadText(toCsv(exported, TRIAL_COLUMNS), exportName(), 'text/csv');
+    // toCsv only reads the columns (its parameter could be readonly).
+    downloadText(toCsv(exported, /** @type {string[]} */ (TRIAL_COLUMNS)), exportName(), 'text/csv');
   });
 
   // Settings.
@@ -95,6 +113,7 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
   const leave = element('a', 'exhibit-owner-leave button', { text: 'exhibit:owner.leave' });
   leave.href = `${location.pathname}?exhibit=0`;
 
+  /** @param {string} messageKey */
   const saveDraft = (messageKey) => {
     draft.enabled = enabled.checked;
     draft.allowFiles = files.checked;

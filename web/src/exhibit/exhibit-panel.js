@@ -6,6 +6,10 @@ import { localize } from '../i18n/i18n.js';
 
 const MAX_DIMS = 6;
 
+/**
+ * @param {string} className
+ * @param {{text?: string, ariaLabel?: string}} keys
+ */
 function button(className, keys) {
   const b = localize(document.createElement('button'), keys);
   b.type = 'button';
@@ -15,7 +19,7 @@ function button(className, keys) {
 
 /**
  * @param {HTMLElement} panel
- * @param {{state, player, onDims: (dims: number) => void, onNatural: () => void, onOwner: () => void}} context
+ * @param {{state: import('../app-state.js').AppState, player: import('../audio/player.js').Player, onDims: (dims: number) => void, onNatural: () => void, onOwner: () => void}} context
  *   onDims: the visitor moved the slider
  */
 export function mountExhibitPanel(panel, { state, player, onDims, onNatural, onOwner }) {
@@ -60,7 +64,7 @@ export function mountExhibitPanel(panel, { state, player, onDims, onNatural, onO
   };
   previous.addEventListener('click', () => {
     const before = keyposeTimes().filter((s) => s < state.time - 0.05);
-    if (before.length) player.seek(before.at(-1));
+    if (before.length) player.seek(/** @type {number} */ (before.at(-1)));
   });
   next.addEventListener('click', () => {
     const after = keyposeTimes().find((s) => s > state.time + 0.05);
@@ -78,6 +82,7 @@ export function mountExhibitPanel(panel, { state, player, onDims, onNatural, onO
 
   return {
     dims: () => Number(dims.value),
+    /** @param {number} value */
     setDims(value) {
       dims.value = String(value);
       showDims();

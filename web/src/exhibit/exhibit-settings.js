@@ -18,10 +18,19 @@ export const EXHIBIT_DEFAULTS = Object.freeze({
   start: Object.freeze({ tab: 'studio', dims: 3, keyposeOptions: Object.freeze({}), language: null }),
 });
 
-const isPin = (v) => typeof v === 'string' && /^[0-9]{4,8}$/.test(v);
-const isDims = (v) => Number.isInteger(v) && v >= 1 && v <= 6;
+const isPin = (/** @type {unknown} */ v) => typeof v === 'string' && /^[0-9]{4,8}$/.test(v);
+const isDims = (/** @type {unknown} */ v) => Number.isInteger(v) && /** @type {number} */ (v) >= 1 && /** @type {number} */ (v) <= 6;
 
-/** Only the known fields, each checked; anything else falls back to the default. */
+/**
+ * @typedef {{tab: string, dims: number, keyposeOptions: Record<string, unknown>, language: string | null}} ExhibitStart
+ * @typedef {{enabled: boolean, idleSeconds: number, pin: string, allowFiles: boolean, start: ExhibitStart}} ExhibitSettings
+ */
+
+/**
+ * Only the known fields, each checked; anything else falls back to the default.
+ * @param {any} stored parsed JSON from localStorage, of any shape (each field is checked below)
+ * @returns {ExhibitSettings}
+ */
 export function validExhibitSettings(stored) {
   const s = stored && typeof stored === 'object' ? stored : {};
   const start = s.start && typeof s.start === 'object' ? s.start : {};
@@ -48,6 +57,7 @@ export function loadExhibitSettings(storage = globalThis.localStorage) {
 }
 
 /** Stores the owner's settings; returns false when the browser refused (they still apply until a reload). */
+/** @param {ExhibitSettings} settings */
 export function saveExhibitSettings(settings, storage = globalThis.localStorage) {
   try {
     storage.setItem(KEY, JSON.stringify(validExhibitSettings(settings)));

@@ -4,6 +4,11 @@ const DB_NAME = 'keypose-exhibit';
 const STORE = 'files';
 const KEY = 'owner-takes';
 
+/**
+ * @template T
+ * @param {IDBRequest<T>} request
+ * @returns {Promise<T>}
+ */
 const done = (request) => new Promise((resolve, reject) => {
   request.onsuccess = () => resolve(request.result);
   request.onerror = () => reject(request.error);
@@ -15,6 +20,10 @@ function openDatabase() {
   return done(request);
 }
 
+/**
+ * @param {IDBTransactionMode} mode
+ * @param {(store: IDBObjectStore) => IDBRequest<any>} action
+ */
 async function transact(mode, action) {
   const db = await openDatabase();
   try {
@@ -31,12 +40,18 @@ async function transact(mode, action) {
   }
 }
 
-/** The owner's files (File objects), or an empty list for the demo. */
+/**
+ * The owner's files (File objects), or an empty list for the demo.
+ * @returns {Promise<File[]>}
+ */
 export async function loadOwnerTakes() {
   return (await transact('readonly', (store) => store.get(KEY))) ?? [];
 }
 
-/** Keeps `files` as the exhibit's takes; an empty list goes back to the demo. */
+/**
+ * Keeps `files` as the exhibit's takes; an empty list goes back to the demo.
+ * @param {ArrayLike<File> & Iterable<File>} files
+ */
 export function saveOwnerTakes(files) {
   return transact('readwrite', (store) => (files.length ? store.put([...files], KEY) : store.delete(KEY)));
 }

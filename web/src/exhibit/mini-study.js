@@ -11,28 +11,57 @@ import { EXHIBIT_STUDY_ID, exhibitAnswerRow } from './exhibit-answer-row.js';
 import { visitorFeedback } from './visitor-feedback.js';
 
 const FIGURE_COLOR = '#2f78b4';
+/** @type {readonly ('left' | 'right')[]} */
 const SIDES = ['left', 'right'];
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} className
+ * @param {{text?: string}} [keys]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function element(tag, className, keys) {
   const e = keys ? localize(document.createElement(tag), keys) : document.createElement(tag);
   if (className) e.className = className;
-  if (tag === 'button') e.type = 'button';
+  if (e instanceof HTMLButtonElement) e.type = 'button';
   return e;
 }
+
+/**
+ * @typedef {{take: {name: string, index: number}, dims: number, keyposeSide: 'left' | 'right', shownAt: number,
+ *   answered: boolean}} ShownPair the pair on screen and whether the visitor answered it
+ * @typedef {ReturnType<typeof visitorFeedback> & {unsaved?: boolean}} Feedback
+ */
 
 export class MiniStudy {
   /**
    * @param {HTMLElement} parent
-   * @param {{state, rebuilds: import('./exhibit-rebuilds.js').ExhibitRebuilds, store: Promise<object>,
-   *   visitor: () => {id: string, answers: number}}} context
+   * @param {{state: import('../app-state.js').AppState, rebuilds: import('./exhibit-rebuilds.js').ExhibitRebuilds,
+   *   store: Promise<import('./exhibit-types').ExhibitResponseStore>, visitor: () => {id: string, answers: number}}} context
    */
   constructor(parent, { state, rebuilds, store, visitor }) {
-    Object.assign(this, { state, rebuilds, store, visitor });
+    this.state = state;
+    this.rebuilds = rebuilds;
+    this.store = store;
+    this.visitor = visitor;
+    /** @type {number | undefined} */
+    this.generation = undefined;
+    /** @type {number | undefined} */
+    this.dims = undefined;
+    /** @type {Feedback | null} */
+    this.lastFeedback = null;
+    /** @type {ShownPair | null} */
+    this.trial = null;
+    /** @type {MotionStage | null} */
+    this.motion = null;
+    /** @type {number | undefined} */
+    this.frameRequest = undefined;
     this.dialog = element('div', 'exhibit-study');
     this.dialog.setAttribute('role', 'dialog');
     this.dialog.hidden = true;
     const question = element('h2', 'exhibit-study-question', { text: 'exhibit:study.question' });
-    this.dialog.setAttribute('aria-label', question.textContent);
+    this.dialog.setAttribute('aria-label', question.textContent ?? '');
     this.stageBox = element('div', 'exhibit-study-stage');
     this.choices = element('div', 'exhibit-study-choices');
     this.sideButtons = SIDES.map((side) => {
@@ -47,7 +76,8 @@ export class MiniStudy {
     this.feedback = element('p', 'exhibit-feedback');
     this.feedback.setAttribute('aria-live', 'polite');
     const again = element('button', 'exhibit-again', { text: 'exhibit:study.again' });
-    again.addEventListener('click', () => this.open(this.dims));
+    // "Again" shows only after an answer, so open() has set the dimensions.
+    again.addEventListener('click', () => this.open(/** @type {number} */ (this.dims)));
     const close = element('button', 'exhibit-study-close', { text: 'exhibit:study.close' });
     close.addEventListener('click', () => this.close());
     this.after = element('div', 'exhibit-study-after');
@@ -63,7 +93,10 @@ export class MiniStudy {
     return !this.dialog.hidden;
   }
 
-  /** Shows a new pair at `dims` eigen dimensions. */
+  /**
+   * Shows a new pair at `dims` eigen dimensions.
+   * @param {number} dims
+   */
   async open(dims) {
     const mine = (this.generation = (this.generation ?? 0) + 1);
     this.dims = dims;
@@ -97,6 +130,7 @@ export class MiniStudy {
     this.dialog.dataset.state = 'asking';
   }
 
+  /** @param {number} fps */
   animate(fps) {
     const started = performance.now();
     const step = () => {
@@ -107,6 +141,7 @@ export class MiniStudy {
     step();
   }
 
+  /** @param {'left' | 'right'} responseSide */
   async answer(responseSide) {
     const trial = this.trial;
     if (!trial || trial.answered) return;
@@ -139,7 +174,8 @@ export class MiniStudy {
   }
 
   disposeStage() {
-    cancelAnimationFrame(this.frameRequest);
+    // No frame asked yet: undefined converts to 0, which cancels nothing.
+    cancelAnimationFrame(/** @type {number} */ (this.frameRequest));
     this.motion?.dispose();
     this.motion = null;
   }

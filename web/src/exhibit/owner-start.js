@@ -6,8 +6,9 @@ import { language, setLanguage } from '../i18n/i18n.js';
 import { validKeyposeOptions } from '../settings-store.js';
 
 /**
- * @param {{state, player, stage, viewTabs: {show: (name: string) => void}, panel: {setDims: (d: number) => void}}} context
- * @param {{tab: string, dims: number, keyposeOptions: object, language: string | null}} start the owner's stored
+ * @param {{state: import('../app-state.js').AppState, player: import('../audio/player.js').Player,
+ *   stage: import('../view/stage-view.js').StageView, viewTabs: {show: (name: string) => void}, panel: {setDims: (d: number) => void}}} context
+ * @param {import('./exhibit-settings.js').ExhibitStart} start the owner's stored
  *   start (exhibit-settings.js)
  * @param {string} openedIn the language the page opened in (the owner's when the start names none)
  */
@@ -18,7 +19,7 @@ export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start
   if (state.playing) player.pause();
   player.setSpeed(1);
   const options = { ...DEFAULT_KEYPOSE_OPTIONS, ...validKeyposeOptions(start.keyposeOptions) };
-  const changed = Object.keys(options).some((k) => options[k] !== state.keyposeOptions[k]);
+  const changed = /** @type {(keyof typeof options)[]} */ (Object.keys(options)).some((k) => options[k] !== state.keyposeOptions[k]);
   if (changed) state.setKeyposeOptions(options);
   if (state.takes.length && state.selectedTakeId !== state.takes[0].id) state.select(state.takes[0].id);
   if (state.compareTakeId !== null) state.setCompare(null);
@@ -28,8 +29,13 @@ export function applyOwnerStart({ state, player, stage, viewTabs, panel }, start
   stage.frameAll();
 }
 
-/** What is on screen now as a start the owner can store. */
+/**
+ * What is on screen now as a start the owner can store.
+ * @param {{state: import('../app-state.js').AppState, panel: {dims: () => number}}} context
+ * @returns {import('./exhibit-settings.js').ExhibitStart}
+ */
 export function currentStart({ state, panel }) {
-  const tab = document.querySelector('.view-tabs [aria-pressed="true"]')?.dataset.view ?? 'studio';
+  const pressed = /** @type {HTMLElement | null} a view tab button */ (document.querySelector('.view-tabs [aria-pressed="true"]'));
+  const tab = pressed?.dataset.view ?? 'studio';
   return { tab, dims: panel.dims(), keyposeOptions: { ...state.keyposeOptions }, language: language() };
 }
