@@ -10,27 +10,42 @@
 
 export const SheetAlignment = Object.freeze({ COUNT: 'count', TIME: 'time' });
 
+/**
+ * @param {Side} side
+ * @returns {Entry[]}
+ */
 const entries = (side) => side.keyposes.map((k, i) => {
   const c = side.countOf(k.beat);
   return { k, index: i + 1, time: k.frame / side.fps, ...(c ? { bar: c.bar, count: c.count } : {}) };
 });
 
+/** @param {number[]} values */
 const median = (values) => {
   if (!values.length) return Infinity;
   const sorted = [...values].sort((a, b) => a - b);
   return sorted[Math.floor(sorted.length / 2)];
 };
 
-/** Half the smaller of the two sides' median gaps between keyposes: two keyposes nearer than this pair up. */
+/**
+ * Half the smaller of the two sides' median gaps between keyposes: two keyposes nearer than this pair up.
+ * @param {{time: number}[]} a
+ * @param {{time: number}[]} b
+ */
 export function pairingTolerance(a, b) {
-  const gap = (list) => median(list.slice(1).map((e, i) => e.time - list[i].time));
+  const gap = (/** @type {{time: number}[]} */ list) => median(list.slice(1).map((e, i) => e.time - list[i].time));
   const tolerance = Math.min(gap(a), gap(b)) / 2;
   return Number.isFinite(tolerance) ? tolerance : 0.25;
 }
 
-/** Two time-ordered lists merged: neighbours within `tolerance` seconds share a row. */
+/**
+ * Two time-ordered lists merged: neighbours within `tolerance` seconds share a row.
+ * @param {Entry[]} a
+ * @param {Entry[]} b
+ * @returns {Row[]}
+ */
 function byTime(a, b) {
   const tolerance = pairingTolerance(a, b);
+  /** @type {Row[]} */
   const rows = [];
   let i = 0;
   let j = 0;
@@ -52,24 +67,32 @@ function byTime(a, b) {
   return rows;
 }
 
-/** Rows keyed by (bar, count), in the order of the bars; two keyposes of one side on one count get two rows. */
+/**
+ * Rows keyed by (bar, count), in the order of the bars; two keyposes of one side on one count get two rows.
+ * @param {Entry[]} a every entry counted (bar and count set)
+ * @param {Entry[]} b
+ * @returns {Row[]}
+ */
 function byCount(a, b) {
-  const key = (e) => e.bar * 1000 + e.count;
+  const key = (/** @type {Entry} */ e) => /** @type {number} */ (e.bar) * 1000 + /** @type {number} */ (e.count);
+  /** @type {Map<number, [Entry[], Entry[]]>} */
   const groups = new Map();
-  for (const [side, list] of [[0, a], [1, b]]) {
+  for (const [side, list] of /** @type {[0 | 1, Entry[]][]} */ ([[0, a], [1, b]])) {
     for (const e of list) {
       const k = key(e);
       if (!groups.has(k)) groups.set(k, [[], []]);
-      groups.get(k)[side].push(e);
+      /** @type {[Entry[], Entry[]]} */ (groups.get(k))[side].push(e);
     }
   }
+  /** @type {Row[]} */
   const rows = [];
   for (const k of [...groups.keys()].sort((x, y) => x - y)) {
-    const [left, right] = groups.get(k);
+    const [left, right] = /** @type {[Entry[], Entry[]]} */ (groups.get(k));
     for (let n = 0; n < Math.max(left.length, right.length); n++) {
       const cells = /** @type {[Entry | null, Entry | null]} */ ([left[n] ?? null, right[n] ?? null]);
-      const first = cells[0] ?? cells[1];
-      rows.push({ cells, bar: first.bar, count: first.count, time: Math.min(...cells.filter(Boolean).map((e) => e.time)) });
+      const first = /** @type {Entry} a row holds at least one keypose */ (cells[0] ?? cells[1]);
+      const present = /** @type {Entry[]} */ (cells.filter(Boolean));
+      rows.push({ cells, bar: first.bar, count: first.count, time: Math.min(...present.map((e) => e.time)) });
     }
   }
   return rows;

@@ -9,16 +9,38 @@ import { t } from '../i18n/i18n.js';
 import { LocalizedError } from '../ui/error-message.js';
 import { messageText } from '../ui/message-text.js';
 
+/**
+ * @typedef {import('../app-state.js').Take} Take
+ * @typedef {import('../app-state.js').KeyposeAnalysis} KeyposeAnalysis
+ * @typedef {import('../app-state.js').Counts} Counts
+ * @typedef {import('../core/boundary').BeatGrid} BeatGrid
+ * @typedef {import('../core/boundary').Keypose} Keypose
+ * @typedef {import('../view/pose-thumbnails.js').PoseThumbnails} PoseThumbnails
+ * @typedef {{fileName: string, note: import('../ui/message-text.js').Message | string | null,
+ *   stills?: Map<number, HTMLCanvasElement>}} TakeVideo what the sheet reads of a video take's facts
+ *   (web/src/video/open-video.js)
+ * @typedef {{take: Take, analysis: KeyposeAnalysis, beats: BeatGrid | null, counts: Counts | null, color: string}} SheetSide
+ * @typedef {{width: number, height: number}} CellSize
+ */
+
 const CELL = { width: 220, height: 290, caption: 46 };
 const COLUMNS = 6;
 const MARGIN = 40;
 const TITLE = 96;
 const FONT = 'system-ui, sans-serif';
 
-/** Draws `text` at (x, y) in at most `width` px: the largest size from `size` down to `minSize` that fits, else cut. */
+/**
+ * Draws `text` at (x, y) in at most `width` px: the largest size from `size` down to `minSize` that fits, else cut.
+ * @param {CanvasRenderingContext2D} g
+ * @param {string} text
+ * @param {number} x
+ * @param {number} y
+ * @param {number} width
+ * @param {{size: number, minSize?: number, weight?: string}} look
+ */
 export function fitText(g, text, x, y, width, { size, minSize = 10, weight = '' }) {
   let s = size;
-  const font = (px) => `${weight ? `${weight} ` : ''}${px}px ${FONT}`;
+  const font = (/** @type {number} */ px) => `${weight ? `${weight} ` : ''}${px}px ${FONT}`;
   g.font = font(s);
   while (s > minSize && g.measureText(text).width > width) g.font = font(--s);
   let shown = text;
@@ -27,6 +49,13 @@ export function fitText(g, text, x, y, width, { size, minSize = 10, weight = '' 
   return { size: s, width: g.measureText(shown).width, cut: shown !== text };
 }
 
+/**
+ * @param {CanvasRenderingContext2D} g
+ * @param {{take: Take, frame: number, color: string, thumbnails: PoseThumbnails}} pose
+ * @param {number} x
+ * @param {number} y
+ * @param {CellSize} [size]
+ */
 function drawPose(g, { take, frame, color, thumbnails }, x, y, size = CELL) {
   const [width, height] = [Math.round(size.width - 12), Math.round(size.height - 12)];
   const picture = thumbnails.draw(take.positions, Math.min(frame, take.frameCount - 1), { color, width, height, background: '#f3f4f6' });
@@ -35,7 +64,14 @@ function drawPose(g, { take, frame, color, thumbnails }, x, y, size = CELL) {
   g.strokeRect(x + 6, y + 6, width, height);
 }
 
-/** The two caption lines under a pose: number and count, then time · beat · source. */
+/**
+ * The two caption lines under a pose: number and count, then time · beat · source.
+ * @param {CanvasRenderingContext2D} g
+ * @param {{index: number, keypose: Keypose, fps: number, beats: BeatGrid | null, counts: Counts | null}} caption
+ * @param {number} x
+ * @param {number} y
+ * @param {number} width
+ */
 function drawCaption(g, { index, keypose, fps, beats, counts }, x, y, width) {
   g.fillStyle = '#111111';
   const count = countLabel(counts, beats, keypose.beat);
@@ -46,28 +82,41 @@ function drawCaption(g, { index, keypose, fps, beats, counts }, x, y, width) {
   fitText(g, detail, x + 8, y + 38, width - 16, { size: 15 });
 }
 
+/**
+ * @param {number} width
+ * @param {number} height
+ */
 function newCanvas(width, height) {
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
-  const g = canvas.getContext('2d');
+  const g = /** @type {CanvasRenderingContext2D} a new canvas has a 2d context */ (canvas.getContext('2d'));
   g.fillStyle = '#ffffff';
   g.fillRect(0, 0, width, height);
   return { canvas, g };
 }
 
+/**
+ * @template L
+ * @param {HTMLCanvasElement} canvas
+ * @param {L} layout
+ * @returns {Promise<{blob: Blob, layout: L}>}
+ */
 function toPng(canvas, layout) {
   return new Promise((resolve, reject) => canvas.toBlob((blob) => (blob ? resolve({ blob, layout }) : reject(new LocalizedError('keyposes:sheet.notDrawn'))), 'image/png'));
 }
 
 /**
+ * @param {{take: Take, analysis: KeyposeAnalysis, beats: BeatGrid | null, counts?: Counts | null, color: string,
+ *   thumbnails: PoseThumbnails, compare?: SheetSide | null, align?: string}} sheet align: SheetAlignment
  * @returns {Promise<{blob: Blob, layout: {performers: number, columns: number, rows: number, width: number, height: number}}>}
  */
 export async function keyposeSheet({ take, analysis, beats, counts = null, color, thumbnails, compare = null, align = SheetAlignment.COUNT }) {
   if (compare) return comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare, align });
   const keyposes = analysis.keyposes;
   // A video take's cells are twice as wide: its video still beside the skeleton.
-  const stills = take.video?.stills;
+  const video = /** @type {TakeVideo | undefined} Take keeps it as an extra field */ (take.video);
+  const stills = video?.stills;
   const cellWidth = stills ? 2 * CELL.width : CELL.width;
   const columns = stills ? COLUMNS / 2 : COLUMNS;
   const rowsCount = Math.max(1, Math.ceil(keyposes.length / columns));
@@ -81,9 +130,9 @@ export async function keyposeSheet({ take, analysis, beats, counts = null, color
   const tempo = beats?.tempoBpm
     ? t('keyposes:sheet.tempo', { tempo: beats.tempoBpm.toFixed(1), source: t(`studio:beatSource.${beats.source}`, { defaultValue: beats.source }) }) : '';
   g.fillText(t('keyposes:sheet.facts', { seconds: take.durationS.toFixed(1), fps: take.fps, tempo }), MARGIN, MARGIN + 62);
-  if (take.video) {
+  if (video) {
     g.font = '14px system-ui, sans-serif';
-    g.fillText(t('keyposes:sheet.video', { file: take.video.fileName, note: messageText(take.video.note) }), MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
+    g.fillText(t('keyposes:sheet.video', { file: video.fileName, note: messageText(video.note) }), MARGIN, MARGIN + 86, canvas.width - 2 * MARGIN);
   }
 
   keyposes.forEach((k, i) => {
@@ -109,13 +158,17 @@ const PAIR = { label: 30, gap: 24 };
 /**
  * Two performers side by side, each keypose with its own take's count: rows aligned by bar and count (each take's
  * own) or by time, as the user chose; a row has a keypose on one side or both.
+ * @param {SheetSide & {thumbnails: PoseThumbnails, compare: SheetSide, align: string}} sheet
  */
 function comparisonSheet({ take, analysis, beats, counts, color, thumbnails, compare, align }) {
   // compare: {take, analysis, color, beats, counts}: its own grid and counts (beats from its motion, or the music's).
+  /** @type {SheetSide[]} */
   const sides = [{ take, analysis, color, beats, counts }, compare];
-  const { rows, align: used } = alignKeyposes(sides.map((s) => ({
-    keyposes: s.analysis.keyposes, fps: s.analysis.energy.fps, countOf: (beat) => countOf(s.counts, s.beats, beat),
-  })), align);
+  /** @param {SheetSide} s */
+  const forAlignment = (s) => ({
+    keyposes: s.analysis.keyposes, fps: s.analysis.energy.fps, countOf: (/** @type {number} */ beat) => countOf(s.counts, s.beats, beat),
+  });
+  const { rows, align: used } = alignKeyposes([forAlignment(sides[0]), forAlignment(sides[1])], align);
   const perPage = PAGE.columns * PAGE.rows;
   const pages = Math.max(1, Math.ceil(rows.length / perPage));
   const { canvas, g } = newCanvas(PAGE.width, pages * PAGE.height);
@@ -162,7 +215,8 @@ function comparisonSheet({ take, analysis, beats, counts, color, thumbnails, com
       const s = sides[side];
       const cx = x + side * cellWidth;
       drawPose(g, { take: s.take, frame: entry.k.frame, color: s.color, thumbnails }, cx, y + PAIR.label, cell);
-      drawCaption(g, { index: entry.index, keypose: entry.k, fps: s.analysis.energy.fps, beats: s.beats, counts: s.counts }, cx, y + PAIR.label + cell.height, cellWidth);
+      const keypose = /** @type {Keypose} the sides hold the core's keyposes */ (entry.k);
+      drawCaption(g, { index: entry.index, keypose, fps: s.analysis.energy.fps, beats: s.beats, counts: s.counts }, cx, y + PAIR.label + cell.height, cellWidth);
     });
   });
   const shown = rows.reduce((n, row) => n + row.cells.filter(Boolean).length, 0);
