@@ -41,7 +41,19 @@ import { TimelineView } from './view/timeline-view.js';
 import { VideoOpener } from './video/open-video.js';
 import { mountVideoPanel } from './video/video-panel.js';
 
-const $ = (id) => document.getElementById(id);
+/**
+ * An element of index.html by id, of the type its caller takes (the page's markup has each one).
+ * @template {HTMLElement} [E=HTMLElement]
+ * @param {string} id
+ * @returns {E}
+ */
+const $ = (id) => /** @type {E} */ (document.getElementById(id));
+
+/**
+ * The page's handle for the end-to-end tests and the curious (set below; read-only by convention).
+ * @typedef {{[part: string]: any}} KeyposeStudioHandle each part is the object it names (any: the tests read them freely)
+ */
+const page = /** @type {typeof window & {keyposeStudio: KeyposeStudioHandle}} */ (window);
 
 translateElements(document);
 mountLanguageSwitch($('language-select'));
@@ -58,11 +70,11 @@ const beatCounter = new BeatCounter(session);
 const metronome = new Metronome(state, clock);
 
 const stage = new StageView($('stage'), state);
-mountCameraControls($('stage').parentElement, stage);
-const timeline = new TimelineView($('timeline'), state, { onSeek: (t) => player.seek(t), onEditBeats: (grid) => beatKeeper.edited(grid) });
+mountCameraControls(/** @type {HTMLElement} the stage's section */ ($('stage').parentElement), stage);
+const timeline = new TimelineView($('timeline'), state, { onSeek: (/** @type {number} */ t) => player.seek(t), onEditBeats: (grid) => beatKeeper.edited(grid) });
 const thumbnails = new PoseThumbnails();
-const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: (t) => player.seek(t) });
-mountTakeList($('take-list'), state, { onEditMapping: (take) => loader.editMapping(take) });
+const strip = new KeyposeStrip($('keypose-strip'), state, thumbnails, { onSeek: (/** @type {number} */ t) => player.seek(t) });
+mountTakeList($('take-list'), state, { onEditMapping: (/** @type {import('./app-state.js').Take} */ take) => loader.editMapping(take) });
 mountMusicInfo($('music-info'), $('beat-info'), state);
 mountStatusArea($('status'), state);
 mountBusyIndicator($('busy'), $('busy-label'), state, { onStop: () => session.abort() });
@@ -84,14 +96,14 @@ const comparedForSheet = () => {
   return analysis ? { take, analysis, beats: state.beatsFor(take), counts: state.countsFor(take), color: performerColor(state.takes.indexOf(take)) } : null;
 };
 mountKeyposeControls($('keypose-controls'), state, {
-  onExportSheet: async ({ align } = {}) => {
+  onExportSheet: async (/** @type {{align?: string}} */ { align } = {}) => {
     const e = selectedExport();
     if (!e) return;
     try {
       const color = performerColor(state.takes.indexOf(e.take));
       const compare = comparedForSheet();
       const { blob, layout } = await keyposeSheet({ ...e, color, thumbnails, compare, align });
-      window.keyposeStudio.lastSheet = layout;  // for the tests: how many performers wide it was drawn
+      page.keyposeStudio.lastSheet = layout;  // for the tests: how many performers wide it was drawn
       download(blob, compare ? `${e.base}-and-${safeFileName(compare.take.name)}-keyposes.png` : `${e.base}-keyposes.png`);
     } catch (error) {
       state.report('error', message('keyposes:export.sheetFailed', { error: errorMessage(error) }));
@@ -108,6 +120,7 @@ mountKeyposeControls($('keypose-controls'), state, {
 });
 
 // The timeline's lane: the music's onset strength, or for a take opened without music its own motion energy.
+/** @type {import('./app-state.js').Curve | null} */
 let musicCurve = null;
 const showCurve = () => {
   const take = state.selectedTake;
@@ -116,6 +129,11 @@ const showCurve = () => {
 state.on(StateEvent.MUSIC, () => { if (!state.music) musicCurve = null; showCurve(); });
 state.on(StateEvent.SELECTION, showCurve);
 
+/**
+ * @param {Float32Array} samples
+ * @param {number} sampleRate
+ * @param {import('./app-state.js').MessageContent} name the file's, or the demo's (a message, in the page's language)
+ */
 async function analyseMusic(samples, sampleRate, name) {
   state.setBusy({ label: message('studio:trackingBeats', { name }) });
   try {
@@ -133,8 +151,9 @@ async function analyseMusic(samples, sampleRate, name) {
 
 onLanguageChanged(() => translateDemoNames(state));
 
+/** @type {VideoOpener | null} made next, with the loader it needs */
 let videoOpener = null;
-const loader = new FileLoader({ session, player, analyseMusic, openVideo: (file) => videoOpener.open(file) });
+const loader = new FileLoader({ session, player, analyseMusic, openVideo: (file) => /** @type {VideoOpener} */ (videoOpener).open(file) });
 videoOpener = new VideoOpener({ state, loader, onStills: () => strip.render() });
 mountVideoPanel($('video-panel'), state, videoOpener);
 mountFileOpen({ input: $('file-input'), dropHint: $('drop-hint') }, (files) => loader.open(files));
@@ -142,22 +161,22 @@ $('demo-button').addEventListener('click', () => loadDemo({ session, player, ana
 
 // For the end-to-end tests and the curious: the app's state and views, read-only by convention.
 // messageText: a status message ({key, values}) as the text shown, in the page's language.
-window.keyposeStudio = { session, state, player, stage, timeline, strip, metronome, video: videoOpener, counter: beatCounter, messageText };
-window.keyposeStudio.style = mountStyleView($('style-view'), { session, player });
-const lowdim = mountLowDimView($('lowdim-view'), { session });  window.keyposeStudio.lowdim = lowdim;
-const viewTabs = mountViewTabs(document.querySelectorAll('.view-tabs [data-view]'), {
-  studio: { elements: [$('stage').parentElement] },
-  lowdim: { elements: [$('lowdim-view')], setVisible: (visible) => window.keyposeStudio.lowdim?.setVisible(visible) },
-  style: { elements: [$('style-view')], setVisible: (visible) => window.keyposeStudio.style?.setVisible(visible) },
+page.keyposeStudio = { session, state, player, stage, timeline, strip, metronome, video: videoOpener, counter: beatCounter, messageText };
+page.keyposeStudio.style = mountStyleView($('style-view'), { session, player });
+const lowdim = mountLowDimView($('lowdim-view'), { session });  page.keyposeStudio.lowdim = lowdim;
+const viewTabs = mountViewTabs(/** @type {NodeListOf<HTMLElement>} buttons */ (document.querySelectorAll('.view-tabs [data-view]')), {
+  studio: { elements: [/** @type {HTMLElement} */ ($('stage').parentElement)] },
+  lowdim: { elements: [$('lowdim-view')], setVisible: (/** @type {boolean} */ visible) => page.keyposeStudio.lowdim?.setVisible(visible) },
+  style: { elements: [$('style-view')], setVisible: (/** @type {boolean} */ visible) => page.keyposeStudio.style?.setVisible(visible) },
 });
 
-window.keyposeStudio.learn = mountLearn($('learn-button'), { state, player, lowdim, style: window.keyposeStudio.style, showView: viewTabs.show });
+page.keyposeStudio.learn = mountLearn($('learn-button'), { state, player, lowdim, style: page.keyposeStudio.style, showView: viewTabs.show });
 
 if (exhibit.on) {
-  window.keyposeStudio.exhibit = mountExhibit({ session, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds,
-    openFiles: (files) => { state.setTakes([]); loader.clearDemo(); return loader.open(files); }, openDemo: () => loadDemo({ session, player, analyseMusic }) });
+  page.keyposeStudio.exhibit = mountExhibit({ session, player, stage, viewTabs, settings: exhibitSettings, idleSeconds: exhibit.idleSeconds,
+    openFiles: (/** @type {File[]} */ files) => { state.setTakes([]); loader.clearDemo(); return loader.open(files); }, openDemo: () => loadDemo({ session, player, analyseMusic }) });
 }
 
-(window.keyposeStudio.exhibit?.openStart() ?? loadDemo({ session, player, analyseMusic })).then(() => {
+(page.keyposeStudio.exhibit?.openStart() ?? loadDemo({ session, player, analyseMusic })).then(() => {
   document.body.dataset.ready = 'true';
 });
