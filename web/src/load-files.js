@@ -16,19 +16,35 @@ import { rigName } from './ui/rig-name.js';
 const AUDIO = /\.(wav|mp3|ogg|oga|flac|m4a|aac|opus)$/i;
 const VIDEO = /\.(webm|mp4|m4v|mov|mkv|ogv)$/i;  // the video module's (web/src/video); an audio-only WebM ends as music
 const MOTION = /\.(c3d|trc|bvh|amc|json|csv|fbx|glb|gltf)$/i;
+/**
+ * @typedef {import('./app-state.js').Take} Take
+ * @typedef {import('./app-state.js').MessageContent} MessageContent
+ * @typedef {import('./io/mapping-store.js').MappingDocument} MappingDocument
+ * @typedef {File & {signature?: string}} MotionFile a motion file, with its rig's signature once read
+ * @typedef {{withMusic?: boolean, mapping?: MappingDocument, replace?: Take | null, [extra: string]: unknown}} MotionOptions
+ *   mapping: read with this fix; replace: the take the result replaces; the rest is merged into the take
+ */
+
 // The formats by the core's names: codes as they are, described ones in the page's language.
+/** @type {Record<string, MessageContent>} */
 const FORMAT_NAMES = { c3d: 'C3D', trc: 'TRC', bvh: 'BVH', amc: 'ASF/AMC', 'skeleton-json': message('studio:format.skeletonJson'),
   'keypose-joints': message('studio:format.jointJson'), 'magnetic-csv': message('studio:format.magneticCsv') };
 
-/** One line per opened file: format, rig, markers, height, rate (a message; `format` a string or a message). */
+/**
+ * One line per opened file: format, rig, markers, height, rate (a message; `format` a string or a message).
+ * @param {string} fileName
+ * @param {Pick<Take, 'found' | 'fps' | 'fpsAssumed' | 'mapping'>} take
+ * @param {MessageContent} format
+ */
 export function openedSummary(fileName, take, format) {
+  /** @type {Partial<import('./core/boundary').BodyMapping>} */
   const m = take.mapping ?? {};
   const found = take.found.reduce((a, b) => a + b, 0);
   const parts = [format];
   // The rig's name comes from the core: a rig's or set's name stays as it is, the generic ones are translated.
   if (m.rig) parts.push(/markers$/.test(m.rig) ? rigName(m.rig) : message('studio:opened.rig', { rig: rigName(m.rig) }));
   parts.push(message('studio:opened.markers', { found }));
-  if (m.heightM > 0) parts.push(message(m.scale && m.scale !== 1 ? 'studio:opened.heightScaled' : 'studio:opened.height', { height: m.heightM.toFixed(2) }));
+  if (m.heightM && m.heightM > 0) parts.push(message(m.scale && m.scale !== 1 ? 'studio:opened.heightScaled' : 'studio:opened.height', { height: m.heightM.toFixed(2) }));
   if (m.turnedUpright) parts.push(message('studio:opened.upright'));
   // A partial marker set says it in the same line: what is missing and which analyses cannot run.
   if (m.analysesUnavailable?.length) parts.push(message('studio:opened.partial', { missing: m.missing, unavailable: m.analysesUnavailable }));
@@ -40,7 +56,11 @@ const ASF = /\.asf$/i;
 const MUSIC_ALIGNMENT = /^config\.json$/i;
 const ALIGNMENT_MUSIC_FPS = 25;  // that dataset's music frame rate
 
-/** Seconds into the music where the motion starts, from a dance-with-melody config.json; null if it is not one. */
+/**
+ * Seconds into the music where the motion starts, from a dance-with-melody config.json; null if it is not one.
+ * @param {string} text
+ * @returns {number | null}
+ */
 export function musicStartFromConfig(text) {
   try {
     const config = JSON.parse(text);
@@ -51,7 +71,11 @@ export function musicStartFromConfig(text) {
   }
 }
 
-/** The music from `startS` on, so that its time 0 is the motion's frame 0. */
+/**
+ * The music from `startS` on, so that its time 0 is the motion's frame 0.
+ * @param {AudioBuffer} buffer
+ * @param {number} startS
+ */
 export function alignedMusic(buffer, startS) {
   const first = Math.min(buffer.length - 1, Math.round(startS * buffer.sampleRate));
   const aligned = new AudioBuffer({ length: buffer.length - first, numberOfChannels: buffer.numberOfChannels, sampleRate: buffer.sampleRate });
@@ -59,7 +83,13 @@ export function alignedMusic(buffer, startS) {
   return aligned;
 }
 
-/** The ASF that goes with an AMC among the given files: CMU naming (05_02.amc → 05.asf), else the only ASF. */
+/**
+ * The ASF that goes with an AMC among the given files: CMU naming (05_02.amc → 05.asf), else the only ASF.
+ * @template {{name: string}} F
+ * @param {string} amcName
+ * @param {F[]} asfFiles
+ * @returns {F | null}
+ */
 export function asfFor(amcName, asfFiles) {
   const subject = amcName.replace(/\.amc$/i, '').split('_')[0].toLowerCase();
   return asfFiles.find((f) => f.name.replace(ASF, '').toLowerCase() === subject) ?? (asfFiles.length === 1 ? asfFiles[0] : null);
@@ -79,6 +109,7 @@ export class FileLoader {
     this.analyseMusic = analyseMusic;
   }
 
+  /** @param {MotionFile[]} files */
   async open(files) {
     const asfFiles = files.filter((f) => ASF.test(f.name));
     const audio = files.filter((f) => AUDIO.test(f.name));
@@ -100,7 +131,13 @@ export class FileLoader {
     for (const f of files.filter((f) => VIDEO.test(f.name))) await this.openVideo?.(f);
   }
 
-  /** `extra` is merged into the take (a video take's video facts). */
+  /**
+   * `extra` is merged into the take (a video take's video facts).
+   * @param {MotionFile} file
+   * @param {File[]} asfFiles
+   * @param {MotionOptions} [options]
+   * @returns {Promise<void>}
+   */
   async openMotion(file, asfFiles, { withMusic = false, mapping = undefined, replace = null, ...extra } = {}) {
     let companion;
     if (/\.amc$/i.test(file.name)) {
@@ -112,6 +149,7 @@ export class FileLoader {
       companion = { fileName: asf.name, bytes: new Uint8Array(await asf.arrayBuffer()) };
     }
     this.state.setBusy({ label: message('studio:reading', { file: file.name }) });
+    /** @type {{labels: string[], stored: MappingDocument | null, guess?: import('./core/boundary').MarkerGuess} | null} */
     let refused = null;  // markers the core could not place by name: assigned by hand
     try {
       let bytes = new Uint8Array(await file.arrayBuffer());
@@ -123,13 +161,13 @@ export class FileLoader {
         });
         bytes = new TextEncoder().encode(animation.json);
         coreName = `${file.name}.json`;
-        format = message('studio:format.skinned', { format: file.name.split('.').pop().toUpperCase(), clip: animation.clipName });
+        format = message('studio:format.skinned', { format: /** @type {string} split gives one part at least */ (file.name.split('.').pop()).toUpperCase(), clip: animation.clipName });
       }
       const signature = file.signature;
       const remembered = mapping ?? (signature ? loadMapping(signature) : null);
       const result = await this.session.readTake({ bytes, fileName: coreName, companion, mapping: remembered ?? undefined });
       // The app's take: the core's facts plus what the page keeps beside them (mapping, file, music, video).
-      const take = /** @type {any} */ ({ ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra });
+      const take = /** @type {Take} */ ({ ...takeFromCore(result.take, { fileName: file.name, fallbackName: file.name.replace(/\.[^.]+$/, '') }), ...extra });
       take.mapping = result.take.mapping;
       take.file = file;
       take.withoutMusic = !withMusic;
@@ -159,10 +197,13 @@ export class FileLoader {
       this.state.report(m?.analysesUnavailable?.length ? 'warning' : 'info', openedSummary(file.name, take, format ?? FORMAT_NAMES[take.format] ?? take.format));
       if (mappingIsUnsure(m) && !replace && !mapping) await this.editMapping(take);
     } catch (error) {
-      const assignable = error.code === ErrorCode.NOT_ENOUGH_DATA && error.labels?.length > 0 && mapping === undefined;
-      const stored = assignable ? loadMapping(rigSignature(error.labels)) : null;
+      // A CoreError (error-codes.js) when the core refused the file; anything else has none of these fields.
+      const refusal = /** @type {{code?: string, labels?: string[], guess?: import('./core/boundary').MarkerGuess}} */ (error);
+      const labels = refusal.labels ?? [];
+      const assignable = refusal.code === ErrorCode.NOT_ENOUGH_DATA && labels.length > 0 && mapping === undefined;
+      const stored = assignable ? loadMapping(rigSignature(labels)) : null;
       if (!stored) this.state.report('error', message('studio:fileError', { file: file.name, error: errorMessage(error) }));
-      if (assignable) refused = { labels: error.labels, stored, guess: error.guess };
+      if (assignable) refused = { labels, stored, guess: refusal.guess };
     } finally {
       this.state.setBusy(null);
     }
@@ -177,6 +218,9 @@ export class FileLoader {
   /**
    * Markers without usable names: the dialog lists the 33 body markers, each to be given one of the file's,
    * starting from the core's guess by their places when it made one (each shown as unsure).
+   * @param {MotionFile} file
+   * @param {string[]} labels
+   * @param {{withMusic: boolean, asfFiles: File[], guess?: import('./core/boundary').MarkerGuess}} options
    */
   assignMarkers(file, labels, { withMusic, asfFiles, guess }) {
     const signature = rigSignature(labels);
@@ -184,12 +228,12 @@ export class FileLoader {
     const sources = parts.map((p) => guess?.parts[p] ?? '');
     const confidence = parts.map((p) => (guess?.parts[p] ? guess.confidence[p] ?? 0 : 0));
     const take = { name: file.name.replace(/\.[^.]+$/, ''), fileName: file.name, labels, mapping: { rig: '', parts, sources, confidence } };
-    const exportDocument = (chosen) => mappingDocument(signature, chosen);
+    const exportDocument = (/** @type {Record<string, string>} */ chosen) => mappingDocument(signature, chosen);
     return openMappingDialog({
       take,
       assign: true,
       exportDocument,
-      onApply: async (chosen) => {
+      onApply: async (/** @type {Record<string, string>} */ chosen) => {
         const doc = exportDocument(chosen);
         if (!saveMapping(doc)) this.state.report('warning', message('studio:mapping.notStored'));
         await this.openMotion(file, asfFiles, { withMusic, mapping: doc });
@@ -197,7 +241,10 @@ export class FileLoader {
     });
   }
 
-  /** Beats for a take without music, from its own motion (labelled so), with the lane showing its energy. */
+  /**
+   * Beats for a take without music, from its own motion (labelled so), with the lane showing its energy.
+   * @param {Take} take
+   */
   async beatsFromMotion(take) {
     try {
       await this.session.beatsFromMotion(take);
@@ -207,20 +254,29 @@ export class FileLoader {
     }
   }
 
-  /** The mapping dialog for a skeleton take: a fix re-reads the file with it and is remembered for the rig. */
+  /**
+   * The mapping dialog for a skeleton take: a fix re-reads the file with it and is remembered for the rig.
+   * @param {Take} take
+   */
   editMapping(take) {
     if (!take.mapping?.parts?.length || !take.file) return Promise.resolve();
+    // A take read from a file has its rig's signature (openMotion sets both).
+    const signatureOf = () => /** @type {string} */ (take.signature);
+    /**
+     * @param {Record<string, string>} parts
+     * @param {number} [scale]
+     */
     const exportDocument = (parts, scale = 0) => {
-      const stored = loadMapping(take.signature);
-      return mappingDocument(take.signature, { ...(stored?.parts ?? {}), ...parts }, scale || stored?.scale || 0);
+      const stored = loadMapping(signatureOf());
+      return mappingDocument(signatureOf(), { ...(stored?.parts ?? {}), ...parts }, scale || stored?.scale || 0);
     };
     return openMappingDialog({
       take,
       exportDocument,
-      onApply: async (parts, { scale = 0 } = {}) => {
+      onApply: async (/** @type {Record<string, string>} */ parts, /** @type {{scale?: number}} */ { scale = 0 } = {}) => {
         const doc = exportDocument(parts, scale);
         if (!saveMapping(doc)) this.state.report('warning', message('studio:mapping.notStored'));
-        await this.openMotion(take.file, [], { withMusic: !take.withoutMusic, mapping: doc, replace: take });
+        await this.openMotion(/** @type {MotionFile} checked above */ (take.file), [], { withMusic: !take.withoutMusic, mapping: doc, replace: take });
       },
     });
   }
@@ -234,6 +290,11 @@ export class FileLoader {
     }
   }
 
+  /**
+   * @param {File} file
+   * @param {number | null} [startS] where in the music the motion starts (a dance-with-melody config.json)
+   * @param {{alone?: boolean}} [options] alone: opened without motion
+   */
   async openMusic(file, startS = null, { alone = true } = {}) {
     this.state.setBusy({ label: message('studio:decoding', { file: file.name }) });
     try {
