@@ -71,7 +71,7 @@ function dancePicker({ onTakes, note }) {
 
 /**
  * @param {HTMLElement} parent
- * @param {{settings: import('./exhibit-settings.js').ExhibitSettings, store: Promise<import('./exhibit-types').ExhibitResponseStore>,
+ * @param {{settings: import('./exhibit-settings.js').ExhibitSettings, store: Promise<import('../study/study-types').ResponseStore>,
  *   currentStart: () => import('./exhibit-settings.js').ExhibitStart, onSaved: (settings: import('./exhibit-settings.js').ExhibitSettings) => void,
  *   onStudio: () => void, onTakes: (files: File[]) => Promise<void>}} context onStudio: show the full studio (to
  *   set the thresholds visitors start from); onTakes: open the owner's files (none: the demo)
@@ -87,8 +87,8 @@ export async function openOwnerPanel(parent, { settings, store, currentStart, on
 
   // Results: every stored answer of the exhibit's mini study.
   const results = element('div', 'exhibit-owner-results');
-  /** @type {import('./exhibit-types').StoredTrialRow[]} */
-  const rows = await (await store).trials(EXHIBIT_STUDY_ID).catch(() => []);
+  // the exhibit's rows have these columns (exhibit-answer-row.js)
+  const rows = /** @type {import('./exhibit-types').StoredTrialRow[]} */ (await (await store).trials(EXHIBIT_STUDY_ID).catch(() => []));
   const count = element('p', 'exhibit-owner-count');
   count.textContent = t('exhibit:owner.count', { count: rows.length, visitors: t('exhibit:owner.visitors', { count: new Set(rows.map((r) => r.session_id)).size }) });
   renderResults(results, rows);

@@ -38,7 +38,7 @@ export class MiniStudy {
   /**
    * @param {HTMLElement} parent
    * @param {{state: import('../app-state.js').AppState, rebuilds: import('./exhibit-rebuilds.js').ExhibitRebuilds,
-   *   store: Promise<import('./exhibit-types').ExhibitResponseStore>, visitor: () => {id: string, answers: number}}} context
+   *   store: Promise<import('../study/study-types').ResponseStore>, visitor: () => {id: string, answers: number}}} context
    */
   constructor(parent, { state, rebuilds, store, visitor }) {
     this.state = state;
@@ -155,7 +155,7 @@ export class MiniStudy {
     try {
       const store = await this.store;
       await store.saveTrial(row);
-      this.lastFeedback = visitorFeedback(await store.trials(EXHIBIT_STUDY_ID), visitor.id);
+      this.lastFeedback = visitorFeedback(/** @type {import('./exhibit-types').StoredTrialRow[]} the exhibit's rows have these columns */ (await store.trials(EXHIBIT_STUDY_ID)), visitor.id);
     } catch {
       // The browser refused to store it (private mode, full disk): the visitor still hears about this answer.
       this.lastFeedback = { ...visitorFeedback([row], visitor.id), unsaved: true };
