@@ -7,10 +7,10 @@ import { firstBox, nextBox } from './track-person-box.js';
 const yieldToPage = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 /**
- * @param {{video: HTMLVideoElement, estimator, rate: number, maxSeconds?: number, pick?: {x, y}|null,
+ * @param {{video: HTMLVideoElement, estimator: import('./video-types').PoseEstimator, rate: number, maxSeconds?: number,
+ *   pick?: import('./video-types').FramePoint|null,
  *   signal?: AbortSignal, onProgress?: (done: number, total: number) => void}} args
- * @returns {Promise<{rate, times: Float64Array, landmarks: Float32Array, boxes: Float32Array|null, stopped: boolean,
- *   secondsPerFrame}>}
+ * @returns {Promise<import('./video-types').VideoRun>}
  *   landmarks: #frames·33·4 world landmarks (x, y, z, visibility), NaN where no pose was found
  */
 export async function estimateVideoPoses({ video, estimator, rate, maxSeconds = Infinity, pick = null, signal, onProgress }) {

@@ -15,37 +15,59 @@ import { hasAudioTrack } from './video-audio.js';
 import { captureStills } from './video-stills.js';
 import { openVideoElement } from './sample-video-frames.js';
 
+/**
+ * @typedef {import('./video-types').VideoRun} VideoRun
+ * @typedef {import('./video-types').VideoFacts} VideoFacts
+ * @typedef {import('./video-types').VideoTake} VideoTake
+ * @typedef {import('./video-types').VideoProgress} VideoProgress
+ * @typedef {import('./video-types').FramePoint} FramePoint
+ */
 
 /** Settings from the page's address (for tests, demos and comparisons):
  * ?videoRate=5&videoSeconds=4&videoEstimator=webgl&videoModel=lite. */
 export function videoOptionsFromUrl(search = location.search) {
   const p = new URLSearchParams(search);
-  const number = (name, fallback) => (Number(p.get(name)) > 0 ? Number(p.get(name)) : fallback);
-  const explicit = ESTIMATORS.includes(p.get('videoEstimator'));
-  const estimator = explicit ? p.get('videoEstimator') : DEFAULT_ESTIMATOR;
-  const model = modelsOf(estimator).includes(p.get('videoModel')) ? p.get('videoModel') : DEFAULT_MODEL;
+  const number = (/** @type {string} */ name, /** @type {number} */ fallback) => (Number(p.get(name)) > 0 ? Number(p.get(name)) : fallback);
+  const asked = p.get('videoEstimator') ?? '';  // '' is no estimator's name, as a missing one is
+  const askedModel = p.get('videoModel') ?? '';
+  const explicit = ESTIMATORS.includes(asked);
+  const estimator = explicit ? asked : DEFAULT_ESTIMATOR;
+  const model = modelsOf(estimator).includes(askedModel) ? askedModel : DEFAULT_MODEL;
   return { rate: number('videoRate', DEFAULT_RATE), maxSeconds: number('videoSeconds', Infinity), estimator, model, explicitEstimator: explicit };
 }
 
 export class VideoOpener {
+  /**
+   * @param {{state: import('../app-state.js').AppState, loader: import('../load-files.js').FileLoader,
+   *   onStills?: () => void}} context
+   */
   constructor({ state, loader, onStills }) {
     this.state = state;
     this.loader = loader;
     this.onStills = onStills;
     this.options = videoOptionsFromUrl();
-    this.current = null;   // {file, url, width, height, duration}
-    this.picks = [];       // [{x, y}] in 0..1 of the frame: the dancers the user clicked
+    /** @type {{file: File, url: string, width: number, height: number, duration: number, withAudio?: boolean} | null} */
+    this.current = null;
+    /** @type {FramePoint[]} in 0..1 of the frame: the dancers the user clicked */
+    this.picks = [];
+    /** @type {AbortController | null} */
     this.abort = null;
+    /** @type {Set<(opener: VideoOpener, progress: VideoProgress | null) => void>} */
     this.listeners = new Set();
-    this.measured = null;  // {secondsPerFrame, estimator, model, renderer, frames} of the last run
+    /** @type {{secondsPerFrame: number, estimator: string, model: string, renderer: string | null, frames: number} | null} of the last run */
+    this.measured = null;
     this.capturing = false;
+    this.captureAgain = false;
     state.on(StateEvent.KEYPOSES, () => this.keepStills());
   }
 
+  /** @param {(opener: VideoOpener, progress: VideoProgress | null) => void} listener */
   onChange(listener) { this.listeners.add(listener); }
+  /** @param {VideoProgress | null} progress */
   changed(progress = null) { for (const l of this.listeners) l(this, progress); }
   get running() { return !!this.abort; }
 
+  /** @param {File} file */
   async open(file) {
     const url = URL.createObjectURL(file);
     let video;
@@ -54,7 +76,7 @@ export class VideoOpener {
     } catch (error) {
       URL.revokeObjectURL(url);
       // An audio-only WebM is music.
-      if (error.key === 'video:noPicture' && await hasAudioTrack(file)) return this.loader.openMusic(file);
+      if (/** @type {{key?: string}} */ (error).key === 'video:noPicture' && await hasAudioTrack(file)) return this.loader.openMusic(file);
       this.state.report('error', errorMessage(error));
       return;
     }
@@ -75,6 +97,7 @@ export class VideoOpener {
     this.changed();
   }
 
+  /** @param {FramePoint | null} pick */
   settings(pick) {
     const { rate, maxSeconds, explicitEstimator } = this.options;
     const estimator = estimatorFor({ estimator: this.options.estimator, explicit: explicitEstimator, picked: !!pick });
@@ -82,6 +105,7 @@ export class VideoOpener {
     return { rate, maxSeconds, pick, estimator, model };
   }
 
+  /** @param {FramePoint} point */
   pick(point) {
     if (this.running || !this.current) return;
     this.picks = [...this.picks, point].slice(-2);
@@ -93,6 +117,7 @@ export class VideoOpener {
     this.changed();
   }
 
+  /** @param {number} rate */
   setRate(rate) {
     this.options = { ...this.options, rate };
     this.changed();
@@ -114,7 +139,8 @@ export class VideoOpener {
     try {
       for (const [i, pick] of who.entries()) {
         const key = cacheKey(file, this.settings(pick));
-        let run = await cachedRun(key);
+        // The cache holds what keepRun put there.
+        let run = /** @type {VideoRun | null} */ (await cachedRun(key));
         if (run) {
           this.state.report('info', message('video:fromCache', { file: file.name, rate: run.rate }));
         } else {
@@ -124,7 +150,8 @@ export class VideoOpener {
             video = await openVideoElement(url, file.name);
           }
           const dancer = who.length > 1 ? i + 1 : null;
-          run = await estimateVideoPoses({ video, ...this.settings(pick), estimator, signal,
+          // The video is opened with the estimator, above.
+          run = await estimateVideoPoses({ video: /** @type {HTMLVideoElement} */ (video), ...this.settings(pick), estimator, signal,
             onProgress: (done, total) => this.changed({ done, total, label: dancer
               ? message('video:estimatingDancer', { dancer, done, total }) : message('video:estimating', { done, total }) }) });
           const used = this.settings(pick);
@@ -145,10 +172,14 @@ export class VideoOpener {
     }
   }
 
-  /** `file`, `url`: the video the run is of (another may have been opened meanwhile). */
+  /**
+   * `file`, `url`: the video the run is of (another may have been opened meanwhile).
+   * @param {VideoRun} run
+   * @param {{file: File, url: string, key: string, dancer: number | null}} of
+   */
   async addTake(run, { file, url, key, dancer }) {
     // Estimating the same video and dancer again replaces its take rather than adding a twin.
-    for (const t of this.state.takes.filter((t) => t.video?.key === key)) this.state.removeTake(t.id);
+    for (const t of this.state.takes.filter((t) => /** @type {VideoTake} */ (t).video?.key === key)) this.state.removeTake(t.id);
     const frames = run.times.length;
     const base = file.name.replace(/\.[^.]+$/, '');
     const name = dancer ? t('video:dancerTake', { base, dancer }) : base;
@@ -162,10 +193,11 @@ export class VideoOpener {
     const note = message('video:takeNote', { confident: confidentFrames, frames, share: Math.round(share * 100) });
     const joints = JSON.stringify(json);
     const jsonFile = new File([joints], `${name}.json`, { type: 'application/json' });
-    await this.loader.openMotion(jsonFile, [], {
+    // openMotion merges what it does not know into the take (its JSDoc does not say so yet): the video's facts.
+    await this.loader.openMotion(jsonFile, [], /** @type {Parameters<import('../load-files.js').FileLoader['openMotion']>[2]} */ ({
       withMusic: Boolean(this.current?.withAudio),
-      video: { key, url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints },
-    });
+      video: /** @type {VideoFacts} */ ({ key, url, fileName: file.name, rate: run.rate, confidence, confidentShare: share, note, boxes: run.boxes, stills: new Map(), joints }),
+    }));
     this.state.report('info', message('video:takeMade', { name, note }));
   }
 
@@ -173,7 +205,7 @@ export class VideoOpener {
    * named as scripts/estimate-videos.mjs names it (dance.mp4 → dance.joints.json), so that saved beside the video
    * it is what `keypose index build` indexes, and the script does not estimate that video again. */
   saveJoints() {
-    const take = this.state.selectedTake;
+    const take = /** @type {VideoTake | null} */ (this.state.selectedTake);
     if (take?.video) downloadText(take.video.joints, `${safeFileName(take.name)}.joints.json`, 'application/json');
   }
 
@@ -183,7 +215,7 @@ export class VideoOpener {
     this.capturing = true;
     this.captureAgain = false;
     try {
-      for (const take of this.state.takes) {
+      for (const take of /** @type {VideoTake[]} */ (this.state.takes)) {
         const analysis = this.state.keyposes.get(take.id);
         if (!take.video || !analysis) continue;
         const { boxes, stills } = take.video;

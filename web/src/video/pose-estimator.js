@@ -5,13 +5,19 @@
 import { LocalizedError } from '../ui/error-message.js';
 const ASSETS = './mediapipe/pose/';
 
+/** @typedef {typeof import('@mediapipe/pose').Pose} PoseClass */
+
+/** @type {Promise<PoseClass> | null} */
 let scriptLoaded = null;
 
+/** @returns {Promise<PoseClass>} */
 function loadScript() {
   scriptLoaded ??= new Promise((resolve, reject) => {
     const script = document.createElement('script');
     script.src = new URL(`${ASSETS}pose.js`, document.baseURI).href;
-    script.onload = () => (window.Pose ? resolve(window.Pose) : reject(new LocalizedError('video:estimatorNotLoaded')));
+    // The script defines the class as a global; its type is the package's own declaration.
+    const page = /** @type {{Pose?: PoseClass}} */ (/** @type {unknown} */ (window));
+    script.onload = () => (page.Pose ? resolve(page.Pose) : reject(new LocalizedError('video:estimatorNotLoaded')));
     script.onerror = () => { scriptLoaded = null; reject(new LocalizedError('video:estimatorUnreachable')); };
     document.head.append(script);
   });
@@ -29,16 +35,17 @@ export function webglRenderer() {
 /**
  * A pose estimator for one run over a video.
  * @param {{modelComplexity?: 0|1}} options 0 = lite (fastest), 1 = full
- * @returns {Promise<{estimate(image): Promise<{world: Array|null, image: Array|null}>, close(): void}>}
+ * @returns {Promise<import('./video-types').PoseEstimator>}
  *   world: 33 landmarks {x, y, z, visibility} in metres, hip-centred, Y down; image: the same in 0..1 image units.
  */
 export async function createPoseEstimator({ modelComplexity = 1 } = {}) {
   if (!webglRenderer()) throw new LocalizedError('video:noWebgl');
   const Pose = await loadScript();
-  const pose = new Pose({ locateFile: (file) => new URL(`${ASSETS}${file}`, document.baseURI).href });
+  const pose = new Pose({ locateFile: (/** @type {string} */ file) => new URL(`${ASSETS}${file}`, document.baseURI).href });
   // No smoothing here: frames are sampled sparsely; the core's filters smooth and fill gaps.
   pose.setOptions({ modelComplexity, smoothLandmarks: false, enableSegmentation: false, selfieMode: false,
     minDetectionConfidence: 0.5, minTrackingConfidence: 0.5 });
+  /** @type {import('@mediapipe/pose').Results | null} */
   let latest = null;
   pose.onResults((results) => { latest = results; });
   await pose.initialize();
@@ -46,7 +53,9 @@ export async function createPoseEstimator({ modelComplexity = 1 } = {}) {
     async estimate(image) {
       latest = null;
       await pose.send({ image });
-      return { world: latest?.poseWorldLandmarks ?? null, image: latest?.poseLandmarks ?? null };
+      // onResults set it during send (tsc keeps the null assigned above).
+      const seen = /** @type {import('@mediapipe/pose').Results | null} */ (latest);
+      return { world: seen?.poseWorldLandmarks ?? null, image: seen?.poseLandmarks ?? null };
     },
     close() { pose.close(); },
   };

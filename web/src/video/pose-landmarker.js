@@ -15,7 +15,7 @@ export const LANDMARKER_MODELS = Object.freeze(['lite', 'full', 'heavy']);
  * person found in one frame is followed into the next (its landmarks give the next region to look at), which finds
  * a partly hidden dancer far better than looking at each frame afresh. `timeMs`: the frame's time in the video.
  * @param {{model?: 'lite'|'full'|'heavy'}} options
- * @returns {Promise<{estimate(image, timeMs: number): Promise<{world: Array|null, image: Array|null}>, close(): void}>}
+ * @returns {Promise<import('./video-types').PoseEstimator>}
  *   world: 33 landmarks {x, y, z, visibility} in metres, hip-centred, Y down; image: the same in 0..1 image units.
  */
 export async function createPoseLandmarker({ model = 'full' } = {}) {

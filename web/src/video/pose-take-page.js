@@ -9,7 +9,11 @@ import { LANDMARK_COUNT, landmarksToJoints } from './landmarks-to-joints.js';
 import { openVideoElement } from './sample-video-frames.js';
 import { createVideoEstimator, DEFAULT_ESTIMATOR, DEFAULT_MODEL, DEFAULT_RATE } from './video-estimator.js';
 
-/** A message ({key, values}) as English text: the script's log is English, as the core's messages are. */
+/**
+ * A message ({key, values}) as English text: the script's log is English, as the core's messages are.
+ * @param {import('../ui/message-text.js').Message} content
+ * @returns {string}
+ */
 function englishText(content) {
   const values = Object.fromEntries(Object.entries(content.values ?? {}).map(([k, v]) => [k, v?.key ? englishText(v) : v]));
   return t(content.key, { ...values, lng: 'en' });
@@ -18,7 +22,12 @@ function englishText(content) {
 // The CPU landmarker is kept from one video to the next (loading it costs seconds; its timestamps keep rising, and
 // a person it followed who is not in the next video's first frame is looked for afresh); the WebGL solution is made
 // anew for each video, as the studio does.
-let kept = null;  // {estimator, model, poses}
+/** @type {{model: string, poses: import('./video-types').PoseEstimator} | null} */
+let kept = null;
+/**
+ * @param {string} estimator
+ * @param {string} model
+ */
 async function estimatorFor(estimator, model) {
   if (estimator !== 'cpu') return { poses: await createVideoEstimator({ estimator, model }), own: true };
   if (kept?.model !== model) {
@@ -32,8 +41,9 @@ async function estimatorFor(estimator, model) {
 /**
  * @param {File} file
  * @param {{rate?: number, maxSeconds?: number, estimator?: string, model?: string}} options
- * @returns {Promise<{ok: true, joints: string, frames, posedFrames, confidentFrames, secondsPerFrame, loadSeconds,
- *   width, height, duration} | {ok: false, error: string}>} joints: the keypose-joints JSON the video panel's
+ * @returns {Promise<{ok: boolean, joints?: string, error?: string, frames?: number, posedFrames?: number,
+ *   confidentFrames?: number, secondsPerFrame?: number, loadSeconds?: number, width?: number, height?: number,
+ *   duration?: number}>} joints: the keypose-joints JSON the video panel's
  *   "Save pose take" writes; posedFrames: frames with a pose, confidentFrames: with every limb landmark seen. A
  *   video in which nobody was found is not ok but keeps its measurements.
  */
@@ -59,7 +69,8 @@ export async function poseTake(file, { rate = DEFAULT_RATE, maxSeconds = Infinit
     return { ok: true, joints: JSON.stringify(json), ...measured };
   } catch (error) {
     // The cause (MediaPipe's own words, when it would not load) goes with the message: the log is for whoever runs the batch.
-    const cause = error?.cause ? ` (${error.cause.message ?? error.cause})` : '';
+    const failure = /** @type {{cause?: any} | null | undefined} */ (error);  // any: whatever the library threw
+    const cause = failure?.cause ? ` (${failure.cause.message ?? failure.cause})` : '';
     return { ok: false, error: englishText(errorMessage(error)) + cause };
   } finally {
     if (chosen?.own) chosen.poses.close();
@@ -70,8 +81,8 @@ export async function poseTake(file, { rate = DEFAULT_RATE, maxSeconds = Infinit
 
 translateElements(document.body);
 const input = /** @type {HTMLInputElement} */ (document.getElementById('video-input'));
-window.keyposePoseTake = {
-  fromInput: (options) => (input.files?.[0] ? poseTake(input.files[0], options)
+/** @type {Window & {keyposePoseTake?: object}} */ (window).keyposePoseTake = {
+  fromInput: (/** @type {Parameters<typeof poseTake>[1]} */ options) => (input.files?.[0] ? poseTake(input.files[0], options)
     : Promise.resolve({ ok: false, error: 'no video file in #video-input' })),
 };
 document.body.dataset.ready = 'true';

@@ -9,9 +9,18 @@ const FIRST_BAND_WIDTH = 0.45;  // of the frame's height: a standing person fits
 const MAX_SIDE = 0.8;         // of the frame's height: the whole street is never looked at
 const GROWTH = 1.25;          // a region grows slowly: a sudden large box is someone else's limbs, not the dancer
 
-const clamp01 = (v) => Math.min(1, Math.max(0, v));
+/** @typedef {import('./video-types').Box} Box */
 
-/** A box from centre and size in frame units, kept inside the frame. */
+const clamp01 = (/** @type {number} */ v) => Math.min(1, Math.max(0, v));
+
+/**
+ * A box from centre and size in frame units, kept inside the frame.
+ * @param {number} cx
+ * @param {number} cy
+ * @param {number} width
+ * @param {number} height
+ * @returns {Box}
+ */
 function boxAround(cx, cy, width, height) {
   const w = Math.min(1, width);
   const h = Math.min(1, height);
@@ -19,7 +28,10 @@ function boxAround(cx, cy, width, height) {
 }
 
 /** The region first searched for the person the user clicked at `point` ({x, y} in 0..1): a full-height band
- * (the estimator's detector finds a whole person in it better than in a square that cuts the legs). */
+ * (the estimator's detector finds a whole person in it better than in a square that cuts the legs).
+ * @param {import('./video-types').FramePoint} point
+ * @param {number} aspect the frame's width / height
+ */
 export function firstBox(point, aspect) {
   return boxAround(point.x, 0.5, FIRST_BAND_WIDTH / aspect, 1);
 }
@@ -27,8 +39,8 @@ export function firstBox(point, aspect) {
 /**
  * The region for the next frame from this frame's image landmarks (0..1 of `box`, as the estimator gives them
  * for the cropped picture); `box` itself when no landmark was seen (the person is looked for there again).
- * @param {Array<{x, y, visibility}>|null} landmarks
- * @param {{x, y, width, height}} box the region the landmarks were found in
+ * @param {Array<{x: number, y: number, visibility?: number}>|null} landmarks
+ * @param {Box} box the region the landmarks were found in
  * @param {number} aspect the frame's width / height
  */
 export function nextBox(landmarks, box, aspect, minVisibility = 0.5) {
@@ -44,7 +56,11 @@ export function nextBox(landmarks, box, aspect, minVisibility = 0.5) {
   return boxAround((x0 + x1) / 2, (y0 + y1) / 2, side / aspect, side);
 }
 
-/** The box as the image landmarks' frame: a landmark's position in the whole frame. */
+/**
+ * The box as the image landmarks' frame: a landmark's position in the whole frame.
+ * @param {import('./video-types').FramePoint} point
+ * @param {Box} box
+ */
 export function toFrame(point, box) {
   return { x: box.x + point.x * box.width, y: box.y + point.y * box.height };
 }

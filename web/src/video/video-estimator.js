@@ -14,15 +14,16 @@ const WEBGL_MODELS = Object.freeze({ lite: 0, full: 1 });
 
 /**
  * @param {{estimator?: string, model?: string}} choice
- * @returns {Promise<{estimate(image): Promise<{world, image}>, close(): void}>}
+ * @returns {Promise<import('./video-types').PoseEstimator>}
  */
 export function createVideoEstimator({ estimator = DEFAULT_ESTIMATOR, model = DEFAULT_MODEL } = {}) {
   if (estimator === 'webgl') {
     if (!(model in WEBGL_MODELS)) throw new Error(`pose model '${model}' for the WebGL estimator: expected one of ${Object.keys(WEBGL_MODELS).join(', ')}`);
-    return createPoseEstimator({ modelComplexity: WEBGL_MODELS[model] });
+    return createPoseEstimator({ modelComplexity: WEBGL_MODELS[/** @type {keyof typeof WEBGL_MODELS} */ (model)] });
   }
   if (estimator !== 'cpu') throw new Error(`pose estimator '${estimator}': expected one of ${ESTIMATORS.join(', ')}`);
-  return createPoseLandmarker({ model });
+  // createPoseLandmarker refuses a model it does not have, with a message naming it.
+  return createPoseLandmarker({ model: /** @type {'lite'|'full'|'heavy'} */ (model) });
 }
 
 /**
@@ -36,4 +37,4 @@ export function estimatorFor({ estimator, explicit, picked }) {
 }
 
 /** The models an estimator offers. */
-export const modelsOf = (estimator) => (estimator === 'webgl' ? Object.keys(WEBGL_MODELS) : [...LANDMARKER_MODELS]);
+export const modelsOf = (/** @type {string} */ estimator) => (estimator === 'webgl' ? Object.keys(WEBGL_MODELS) : [...LANDMARKER_MODELS]);

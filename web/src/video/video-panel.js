@@ -8,12 +8,30 @@ import { message, showMessage } from '../ui/message-text.js';
 const RATES = [5, 10, 15, 25, 30];
 const DRIFT_S = 0.12;  // a playing video further than this from the clock is put back
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Partial<HTMLElementTagNameMap[K]>} [props]
+ * @param {...(Node | string)} children
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function element(tag, props = {}, ...children) {
   const e = Object.assign(document.createElement(tag), props);
   e.append(...children);
   return e;
 }
 
+/**
+ * @typedef {import('./video-types').VideoProgress} VideoProgress
+ * @typedef {import('./video-types').VideoTake} VideoTake
+ * @typedef {import('./open-video.js').VideoOpener} VideoOpener
+ */
+
+/**
+ * @param {HTMLElement} panel
+ * @param {import('../app-state.js').AppState} state
+ * @param {VideoOpener} opener
+ */
 export function mountVideoPanel(panel, state, opener) {
   const title = element('span', { className: 'video-title' });
   const video = element('video', { muted: true, playsInline: true, preload: 'auto', className: 'video-picture' });
@@ -44,12 +62,17 @@ export function mountVideoPanel(panel, state, opener) {
   });
 
   // Which video shows: the selected take's, else the one just opened.
-  const shown = () => state.selectedTake?.video?.url ?? opener.current?.url ?? null;
+  const selected = () => /** @type {VideoTake | null} */ (state.selectedTake);
+  const shown = () => selected()?.video?.url ?? opener.current?.url ?? null;
   const showVideo = () => {
     const url = shown();
     panel.hidden = !url;
     if (url && video.src !== url) { video.src = url; video.currentTime = state.time; }
   };
+  /**
+   * @param {VideoOpener} o
+   * @param {VideoProgress | null} [step]
+   */
   const render = (o, step) => {
     showVideo();
     if (!o.current) return;
@@ -60,16 +83,17 @@ export function mountVideoPanel(panel, state, opener) {
     stop.disabled = !o.running;
     progress.value = step ? step.done / step.total : 0;
     progress.hidden = !o.running;
-    const take = state.selectedTake?.video ? state.selectedTake : null;
+    const take = selected()?.video ? selected() : null;
     save.disabled = !take;
     const following = message('video:following', { who: message(o.picks.length ? 'video:picked' : 'video:anyone', { count: o.picks.length }) });
-    showMessage(status, step?.label ?? (take ? take.video.note : following));
+    showMessage(status, step?.label ?? (take?.video ? take.video.note : following));
     marks.replaceChildren(...o.picks.map((p, i) => {
       const mark = element('span', { className: 'video-pick', textContent: String(i + 1) });
       Object.assign(mark.style, { left: `${p.x * 100}%`, top: `${p.y * 100}%` });  // CSSOM: allowed by the CSP
       return mark;
     }));
   };
+  /** @type {VideoProgress | null} */
   let lastStep = null;
   opener.onChange((o, step) => { lastStep = step; render(o, step); });
   // Redrawn for a switch or another take, the panel keeps showing the estimation's progress while it runs.
