@@ -8,6 +8,16 @@ import { localize } from '../i18n/i18n.js';
 
 // Each threshold by a plain name (keyposes:threshold.<name>) with the method's symbol beside it, small, for the
 // researchers who know the method by its symbols (section 2.3.3); G and L mark the global and local energy.
+/**
+ * @typedef {'globalPrime' | 'globalHeight' | 'localPrime' | 'localHeight' | 'globalDistanceS' | 'globalIntervalS'
+ *   | 'localDistanceS' | 'localIntervalS'} ThresholdName
+ * @typedef {{name: ThresholdName, symbol: string, scope?: string, min: number, max: number, step: number,
+ *   also?: ThresholdName}} SliderSpec
+ * @typedef {import('../app-state.js').AppState} AppState
+ * @typedef {(typeof SheetAlignment)[keyof typeof SheetAlignment]} Alignment
+ */
+
+/** @type {SliderSpec[]} */
 const SLIDERS = [
   { name: 'globalPrime', symbol: 'Th_Pr', scope: 'G', min: 0, max: 10, step: 0.1 },
   { name: 'globalHeight', symbol: 'Diff_Ht', scope: 'G', min: 0, max: 15, step: 0.1 },
@@ -17,7 +27,10 @@ const SLIDERS = [
   { name: 'globalIntervalS', symbol: 'Diff_In', min: 0.05, max: 1.5, step: 0.01, also: 'localIntervalS' },
 ];
 
-/** The method's symbol of a threshold, e.g. Th_Pr with a superscript G: the same in every language. */
+/**
+ * The method's symbol of a threshold, e.g. Th_Pr with a superscript G: the same in every language.
+ * @param {SliderSpec} spec
+ */
 function symbolLabel(spec) {
   const symbol = document.createElement('span');
   symbol.className = 'symbol';
@@ -27,8 +40,12 @@ function symbolLabel(spec) {
   return symbol;
 }
 
-const text = (tag, key) => localize(document.createElement(tag), { text: key });
+const text = (/** @type {keyof HTMLElementTagNameMap} */ tag, /** @type {string} */ key) => localize(document.createElement(tag), { text: key });
 
+/**
+ * @param {SliderSpec} spec
+ * @param {AppState} state
+ */
 function slider(spec, state) {
   const wrap = document.createElement('label');
   wrap.className = 'slider';
@@ -54,12 +71,16 @@ function slider(spec, state) {
   return wrap;
 }
 
-/** A whole number ≥ 0 from a number field; an empty or bad field is 0 ("as many as the energy method"). */
+/**
+ * A whole number ≥ 0 from a number field; an empty or bad field is 0 ("as many as the energy method").
+ * @param {HTMLInputElement} input
+ */
 function countOrZero(input) {
   const v = Math.floor(Number(input.value));
   return Number.isFinite(v) && v > 0 ? v : 0;
 }
 
+/** @param {AppState} state */
 function methodControls(state) {
   const wrap = document.createElement('div');
   wrap.className = 'keypose-method';
@@ -71,7 +92,7 @@ function methodControls(state) {
   localize(select, { title: 'keyposes:method.title' });
   for (const value of ['energy', 'optimal']) select.append(localize(new Option('', value), { text: `keyposes:method.${value}` }));
   method.append(select);
-  const number = (id, key, step) => {
+  const number = (/** @type {string} */ id, /** @type {string} */ key, /** @type {string} */ step) => {
     const field = document.createElement('label');
     field.className = 'inline';
     localize(field, { title: `keyposes:method.${key}Title` });
@@ -85,7 +106,7 @@ function methodControls(state) {
   };
   const count = number('keypose-count', 'count', '1');
   const budget = number('keypose-budget', 'budget', '1');
-  const apply = () => state.setKeyposeOptions({ method: select.value, count: countOrZero(count.input), budgetMm: Math.max(0, Number(budget.input.value) || 0) });
+  const apply = () => state.setKeyposeOptions({ method: /** @type {'energy' | 'optimal'} */ (select.value), count: countOrZero(count.input), budgetMm: Math.max(0, Number(budget.input.value) || 0) });
   select.addEventListener('change', apply);
   count.input.addEventListener('change', apply);
   budget.input.addEventListener('change', apply);
@@ -102,6 +123,12 @@ function methodControls(state) {
   return wrap;
 }
 
+/**
+ * @param {HTMLElement} element
+ * @param {AppState} state
+ * @param {{onExportSheet: (options?: {align?: Alignment}) => unknown, onExportCsv: () => unknown,
+ *   onExportJson: () => unknown}} handlers
+ */
 export function mountKeyposeControls(element, state, { onExportSheet, onExportCsv, onExportJson }) {
   const sliders = document.createElement('div');
   sliders.className = 'sliders';
@@ -113,7 +140,7 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   const select = document.createElement('select');
   select.id = 'weights-select';
   for (const value of ['uniform', 'mass']) select.append(localize(new Option('', value), { text: `keyposes:weights.${value}` }));
-  select.addEventListener('change', () => state.setKeyposeOptions({ weights: select.value }));
+  select.addEventListener('change', () => state.setKeyposeOptions({ weights: /** @type {'uniform' | 'mass'} */ (select.value) }));
   state.on(StateEvent.KEYPOSE_OPTIONS, () => { select.value = state.keyposeOptions.weights; });
   select.value = state.keyposeOptions.weights;
   weights.append(select);
@@ -154,7 +181,7 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   const exports = document.createElement('div');
   exports.className = 'button-row';
   exports.append(
-    button('keyposes:export.sheet', () => onExportSheet({ align: alignSelect.value }), 'export-sheet'),
+    button('keyposes:export.sheet', () => onExportSheet({ align: /** @type {Alignment} */ (alignSelect.value) }), 'export-sheet'),
     button('keyposes:export.csv', onExportCsv, 'export-csv'),
     button('keyposes:export.json', onExportJson, 'export-json'),
   );
@@ -169,7 +196,12 @@ export function mountKeyposeControls(element, state, { onExportSheet, onExportCs
   element.replaceChildren(methodControls(state), sliders, weights, reset, compare, align, exports);
 }
 
-/** A button whose text is `key` and whose title is `key`Title. */
+/**
+ * A button whose text is `key` and whose title is `key`Title.
+ * @param {string} key
+ * @param {() => unknown} onClick
+ * @param {string} [id]
+ */
 function button(key, onClick, id) {
   const b = document.createElement('button');
   b.type = 'button';

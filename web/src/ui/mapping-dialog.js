@@ -14,28 +14,48 @@ import { rigName } from './rig-name.js';
 export const UNSURE_BELOW = 0.8;  // a part placed with less confidence than this makes the dialog open
 
 /**
+ * The mapping the dialog shows: the core's (BodyMapping), or the one load-files.js makes for markers to assign.
+ * @typedef {{rig: string, parts: string[], sources: string[], confidence: ArrayLike<number>, heightM?: number,
+ *   scale?: number}} DialogMapping
+ */
+
+/**
  * True when a mapping has an essential part (the twelve limb joints) missing or placed without a name, or
  * (marker sets) a marker whose label was guessed from where it is on the body rather than read from its name.
+ * @param {import('../core/boundary').BodyMapping | null | undefined} mapping
  */
 export function mappingIsUnsure(mapping) {
   if (!mapping?.parts?.length) return false;
-  if (mapping.parts[0] !== 'left hip') return mapping.sources.some((s, i) => s && mapping.confidence[i] < UNSURE_BELOW);
+  if (mapping.parts[0] !== 'left hip') return mapping.sources.some((s, /** @type {number} */ i) => s && mapping.confidence[i] < UNSURE_BELOW);
   return mapping.confidence.slice(0, 12).some((c) => c < UNSURE_BELOW);
 }
 
 const BODY_MARKERS = new Set(bodyModel.markers.map((m) => m.name));
 
-/** A body part's name in the page's language: a skeleton's joint ("left knee") or a body marker ("LFHD"). */
+/**
+ * A body part's name in the page's language: a skeleton's joint ("left knee") or a body marker ("LFHD").
+ * @param {string} part
+ */
 function bodyPartName(part) {
   return BODY_MARKERS.has(part) ? t(`rigs:marker.${part}`) : t(`studio:bodyPart.${part.replaceAll(' ', '_')}`, { defaultValue: part });
 }
 
-/** The body marker a file's label names ("Matt:LFHD" → "LFHD"), or null. */
+/**
+ * The body marker a file's label names ("Matt:LFHD" → "LFHD"), or null.
+ * @param {string} label
+ */
 function bodyMarkerOf(label) {
-  const code = String(label).split(':').pop().toUpperCase();
+  const code = /** @type {string} */ (String(label).split(':').pop()).toUpperCase();  // split gives one part at least
   return BODY_MARKERS.has(code) ? code : null;
 }
 
+/**
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Partial<HTMLElementTagNameMap[K]>} [props]
+ * @param {(Node | string)[]} [children]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 function el(tag, props = {}, children = []) {
   const e = document.createElement(tag);
   Object.assign(e, props);
@@ -46,13 +66,19 @@ function el(tag, props = {}, children = []) {
 /**
  * Opens the dialog; resolves when it closes. onApply(parts, {scale}) re-reads the take with {part: label} and
  * the size the user typed (scale 0: from the proportions); exportDocument(parts, scale) → the JSON to download.
+ * @param {{take: {name: string, fileName: string, labels: string[], mapping?: DialogMapping},
+ *   onApply: (parts: Record<string, string>, size: {scale?: number}) => unknown,
+ *   exportDocument: (parts: Record<string, string>, scale: number) => unknown, assign?: boolean}} options
+ * @returns {Promise<void>}
  */
 export function openMappingDialog({ take, onApply, exportDocument, assign = false }) {
-  const mapping = take.mapping;
+  const mapping = /** @type {DialogMapping} */ (take.mapping);  // both callers (load-files.js) open it with one
+  const heightM = mapping.heightM ?? 0;
   const dialog = el('dialog', { className: 'mapping-dialog' });
   dialog.setAttribute('aria-label', t('studio:mapping.label', { name: take.fileName || take.name }));
+  /** @type {Map<string, HTMLSelectElement>} */
   const selects = new Map();
-  const rows = mapping.parts.map((part, i) => {
+  const rows = mapping.parts.map((part, /** @type {number} */ i) => {
     const select = el('select', { name: part });
     const partName = bodyPartName(part);
     select.setAttribute('aria-label', partName);
@@ -76,9 +102,10 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
     return el('tr', {}, [el('th', { scope: 'row' }, [partName, ...code]), el('td', {}, [select]), sure]);
   });
   const chosen = () => {
+    /** @type {Record<string, string>} */
     const parts = {};
-    mapping.parts.forEach((part, i) => {
-      const value = selects.get(part).value;
+    mapping.parts.forEach((part, /** @type {number} */ i) => {
+      const value = /** @type {HTMLSelectElement} */ (selects.get(part)).value;  // one for every part, above
       if (value && value !== mapping.sources[i]) parts[part] = value;
       else if (value && mapping.confidence[i] < 1) parts[part] = value;  // confirmed by the user
     });
@@ -86,14 +113,14 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
   };
   const status = el('p', { className: 'mapping-status' });
   // The size: the height found, typed over to rescale (the factor on the current scale goes into the fix).
-  const height = mapping.heightM > 0
-    ? el('input', { type: 'number', name: 'height', min: '0.5', max: '2.5', step: '0.01', value: mapping.heightM.toFixed(2) })
+  const height = heightM > 0
+    ? el('input', { type: 'number', name: 'height', min: '0.5', max: '2.5', step: '0.01', value: heightM.toFixed(2) })
     : null;
   height?.setAttribute('aria-label', t('rigs:heightLabel'));
   const chosenScale = () => {
     const h = Number(height?.value);
-    if (!height || !Number.isFinite(h) || Math.abs(h - mapping.heightM) < 0.005) return 0;
-    return (mapping.scale || 1) * h / mapping.heightM;
+    if (!height || !Number.isFinite(h) || Math.abs(h - heightM) < 0.005) return 0;
+    return (mapping.scale || 1) * h / heightM;
   };
   const heightValid = () => !height || (Number(height.value) >= 0.5 && Number(height.value) <= 2.5);
   const heightRow = height
@@ -105,13 +132,16 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
     if (!file) return;
     try {
       const doc = parseMappingDocument(await file.text());
-      for (const [part, label] of Object.entries(doc.parts)) if (selects.has(part)) selects.get(part).value = label;
+      for (const [part, label] of Object.entries(doc.parts)) {
+        const select = selects.get(part);
+        if (select) select.value = label;
+      }
       showMessage(status, message('studio:mapping.imported', { file: file.name, count: Object.keys(doc.parts).length }));
     } catch (error) {
       showMessage(status, message('studio:fileError', { file: file.name, error: errorMessage(error) }));
     }
   });
-  const button = (text, onClick, className = '') => {
+  const button = (/** @type {string} */ text, /** @type {() => unknown} */ onClick, className = '') => {
     const b = el('button', { type: 'button', textContent: text, className });
     b.addEventListener('click', onClick);
     return b;
@@ -149,14 +179,21 @@ export function openMappingDialog({ take, onApply, exportDocument, assign = fals
   return done;
 }
 
-/** Asks which of several animations to read (`title` a message); resolves with its index or null. */
+/**
+ * Asks which of several animations to read (`title` a message); resolves with its index or null.
+ * @param {import('./message-text.js').Message} title
+ * @param {string[]} names
+ * @param {number} defaultIndex
+ * @returns {Promise<number | null>}
+ */
 export function chooseFromList(title, names, defaultIndex) {
   const dialog = el('dialog', { className: 'mapping-dialog' });
   dialog.setAttribute('aria-label', messageText(title));
   const select = el('select', { name: 'animation' });
   select.setAttribute('aria-label', t('studio:mapping.animation'));
-  names.forEach((n, i) => select.append(el('option', { value: String(i), textContent: n, translate: false })));
+  names.forEach((n, /** @type {number} */ i) => select.append(el('option', { value: String(i), textContent: n, translate: false })));
   select.value = String(defaultIndex);
+  /** @type {number | null} */
   let result = null;
   const ok = el('button', { type: 'button', textContent: t('studio:mapping.open'), className: 'primary' });
   ok.addEventListener('click', () => { result = Number(select.value); dialog.close(); });

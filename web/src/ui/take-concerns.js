@@ -14,8 +14,11 @@ export function concerningWarnings(warnings) {
   return warnings.filter((w) => !NOTES.some((note) => note.test(w)));
 }
 
-/** Whether a take's card shows ⚠: a body marker not found, or a warning that is a concern. */
+/**
+ * Whether a take's card shows ⚠: a body marker not found, or a warning that is a concern.
+ * @param {{found: Uint8Array, warnings: string[]}} take
+ */
 export function takeNeedsAttention(take) {
-  const found = take.found.reduce((a, b) => a + b, 0);
+  const found = take.found.reduce((/** @type {number} */ a, b) => a + b, 0);
   return found < MARKER_COUNT || concerningWarnings(take.warnings).length > 0;
 }

@@ -8,6 +8,16 @@ import { message, messageText, showMessage } from './message-text.js';
 import { rigName } from './rig-name.js';
 import { takeNeedsAttention } from './take-concerns.js';
 
+/**
+ * @typedef {import('../app-state.js').AppState} AppState
+ * @typedef {import('../app-state.js').Take} Take
+ */
+
+/**
+ * @param {HTMLElement} nameElement
+ * @param {Take} take
+ * @param {AppState} state
+ */
 function renameInPlace(nameElement, take, state) {
   const input = document.createElement('input');
   input.type = 'text';
@@ -15,7 +25,7 @@ function renameInPlace(nameElement, take, state) {
   input.value = take.name;
   input.setAttribute('aria-label', t('studio:takes.renameLabel', { name: take.name }));
   let done = false;
-  const finish = (commit) => {
+  const finish = (/** @type {boolean} */ commit) => {
     if (done) return;
     done = true;
     if (commit) state.renameTake(take.id, input.value);
@@ -33,6 +43,11 @@ function renameInPlace(nameElement, take, state) {
   input.select();
 }
 
+/**
+ * @param {HTMLElement} element
+ * @param {AppState} state
+ * @param {{onEditMapping?: (take: Take) => void}} [handlers]
+ */
 export function mountTakeList(element, state, { onEditMapping } = {}) {
   const render = () => {
     element.replaceChildren(...state.takes.map((take, index) => {
@@ -55,13 +70,13 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
       });
       const meta = document.createElement('span');
       meta.className = 'take-meta';
-      const found = take.found.reduce((a, b) => a + b, 0);
+      const found = take.found.reduce((/** @type {number} */ a, b) => a + b, 0);
       const height = take.mapping?.heightM;
       const facts = [
         t('studio:takes.seconds', { seconds: take.durationS.toFixed(1) }), fpsText(take.fps, take.fpsAssumed), t('studio:takes.markers', { found }),
-        ...(height > 0 ? [`${height.toFixed(2)} m`] : []),
+        ...(height !== undefined && height > 0 ? [`${height.toFixed(2)} m`] : []),
         ...(take.filledShare > 0 ? [t('studio:takes.filled', { share: (100 * take.filledShare).toFixed(1) })] : []),
-        ...(state.keyposes.has(take.id) ? [t('studio:takes.keyposes', { count: state.keyposes.get(take.id).keyposes.length })] : []),
+        ...(state.keyposes.has(take.id) ? [t('studio:takes.keyposes', { count: /** @type {import('../app-state.js').KeyposeAnalysis} */ (state.keyposes.get(take.id)).keyposes.length })] : []),
         ...(take.withoutMusic ? [t('studio:takes.beatsFromMotion')] : []),
       ];
       meta.textContent = facts.join(' · ');
@@ -97,6 +112,11 @@ export function mountTakeList(element, state, { onEditMapping } = {}) {
   onLanguageChanged(render);
 }
 
+/**
+ * @param {HTMLElement} musicElement
+ * @param {HTMLElement} beatElement
+ * @param {AppState} state
+ */
 export function mountMusicInfo(musicElement, beatElement, state) {
   const showMusic = () => {
     const m = state.music;

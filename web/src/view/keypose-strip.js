@@ -8,13 +8,25 @@ import { performerColor } from './performer-colors.js';
 
 const THUMB = { width: 72, height: 96 };
 
+/**
+ * @typedef {import('../app-state.js').Take} Take
+ * @typedef {import('../video/video-types').VideoTake} VideoTake
+ */
+
 export class KeyposeStrip {
+  /**
+   * @param {HTMLElement} element
+   * @param {import('../app-state.js').AppState} state
+   * @param {import('./pose-thumbnails.js').PoseThumbnails} thumbnails
+   * @param {{onSeek: (time: number) => void}} handlers
+   */
   constructor(element, state, thumbnails, { onSeek }) {
     this.element = element;
     this.state = state;
     this.thumbnails = thumbnails;
     this.onSeek = onSeek;
-    this.pictures = new Map();  // `${takeId}:${frame}` → data URL
+    /** @type {Map<string, string>} `${takeId}:${frame}` → data URL */
+    this.pictures = new Map();
     for (const e of [StateEvent.KEYPOSES, StateEvent.SELECTION, StateEvent.COMPARE, StateEvent.COUNTS]) state.on(e, () => this.render());
     onLanguageChanged(() => this.render());
     state.on(StateEvent.TAKES, () => { this.pictures.clear(); this.render(); });
@@ -22,6 +34,11 @@ export class KeyposeStrip {
     state.on(StateEvent.TAKE_NAMES, () => this.render());
   }
 
+  /**
+   * @param {Take} take
+   * @param {number} frame
+   * @returns {string}
+   */
   picture(take, frame) {
     const key = `${take.id}:${frame}`;
     if (!this.pictures.has(key)) {
@@ -29,9 +46,10 @@ export class KeyposeStrip {
       const canvas = this.thumbnails.draw(take.positions, Math.min(frame, take.frameCount - 1), { color, ...THUMB });
       this.pictures.set(key, canvas.toDataURL('image/png'));
     }
-    return this.pictures.get(key);
+    return /** @type {string} */ (this.pictures.get(key));  // set just above when missing
   }
 
+  /** @param {VideoTake} take */
   row(take) {
     const analysis = this.state.keyposes.get(take.id);
     const row = document.createElement('div');
@@ -99,14 +117,15 @@ export class KeyposeStrip {
   render() {
     const takes = [this.state.selectedTake, this.state.takes.find((t) => t.id === this.state.compareTakeId)]
       .filter((t, i, all) => t && all.indexOf(t) === i);
-    this.element.replaceChildren(...takes.map((t) => this.row(t)));
+    // The filter leaves out the missing ones (tsc does not narrow through it).
+    this.element.replaceChildren(.../** @type {Take[]} */ (takes).map((t) => this.row(t)));
     this.highlight();
   }
 
   /** Marks, in each row, the last keypose at or before the current time. */
   highlight() {
     for (const row of this.element.querySelectorAll('.strip-row')) {
-      const buttons = [...row.querySelectorAll('.keypose-thumb')];
+      const buttons = [.../** @type {NodeListOf<HTMLButtonElement>} */ (row.querySelectorAll('.keypose-thumb'))];
       const current = buttons.findLast((b) => Number(b.dataset.time) <= this.state.time + 1e-3);
       for (const b of buttons) b.classList.toggle('current', b === current);
     }
