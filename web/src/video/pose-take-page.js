@@ -39,11 +39,14 @@ async function estimatorFor(estimator, model) {
 }
 
 /**
+ * @typedef {{frames: number, posedFrames: number, confidentFrames: number, secondsPerFrame: number,
+ *   loadSeconds: number, width: number, height: number, duration: number}} Measured
+ */
+
+/**
  * @param {File} file
- * @param {{rate?: number, maxSeconds?: number, estimator?: string, model?: string}} options
- * @returns {Promise<{ok: boolean, joints?: string, error?: string, frames?: number, posedFrames?: number,
- *   confidentFrames?: number, secondsPerFrame?: number, loadSeconds?: number, width?: number, height?: number,
- *   duration?: number}>} joints: the keypose-joints JSON the video panel's
+ * @param {{rate?: number, maxSeconds?: number, estimator?: string, model?: string}} [options]
+ * @returns {Promise<({ok: true, joints: string} & Measured) | ({ok: false, error: string} & Partial<Measured>)>} joints: the keypose-joints JSON the video panel's
  *   "Save pose take" writes; posedFrames: frames with a pose, confidentFrames: with every limb landmark seen. A
  *   video in which nobody was found is not ok but keeps its measurements.
  */
