@@ -78,15 +78,16 @@ test('music too short for a beat and a short take without music are refused in a
   await expect(details.locator('span')).toBeVisible();  // opened on request, it shows the core's own text
 });
 
-test('a dance whose keyposes do not repeat says so plainly in every view and Learn step, in English and Japanese', async ({ page }) => {
+test('a dance whose keyposes do not repeat is shown by its excerpt, said plainly in every view and Learn step, in English and Japanese', async ({ page }) => {
   test.setTimeout(360_000);
   const files = danceWithMelodyFiles(test, 'DANCE_C_2');
   await openStudio(page);
   await page.locator('#file-input').setInputFiles(files);
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.selectedKeyposes?.keyposes.length ?? -1), { timeout: 90_000 }).toBeGreaterThan(10);
   await page.locator('.view-tabs [data-view="lowdim"]').click();
-  await expect(page.locator('#lowdim-view')).toHaveAttribute('data-state', 'error', { timeout: 60_000 });
-  await expect(page.locator('#lowdim-view .lowdim-status')).toContainText('do not repeat');
+  await expect(page.locator('#lowdim-view')).toHaveAttribute('data-state', 'ready', { timeout: 60_000 });
+  await expect(page.locator('#lowdim-view')).toHaveAttribute('data-cycle', 'excerpt');
+  await expect(page.locator('#lowdim-view .lowdim-status')).toContainText('does not repeat');
   for (const lng of LANGUAGES) {
     await setLanguage(page, lng);
     await walkStudio(page, lng);
