@@ -60,12 +60,20 @@ test('a row stored while a batch is in flight is sent after it, and a kick durin
   let release;
   const sent = [];
   let calls = 0;
+  // The wait is measured between the failed request and the retry themselves (a poll's own delay under load
+  // would otherwise count against it).
+  let failedAt = 0;
+  let retriedAt = 0;
   const target = {
     send(batch) {
       calls += 1;
       sent.push(...batch.map((r) => r.row_id));
       if (calls === 1) return new Promise((resolve) => { release = resolve; });
-      if (calls === 2) return Promise.reject(new Error('down'));
+      if (calls === 2) {
+        failedAt = Date.now();
+        return Promise.reject(new Error('down'));
+      }
+      retriedAt = Date.now();
       return Promise.resolve();
     },
   };
@@ -76,12 +84,11 @@ test('a row stored while a batch is in flight is sent after it, and a kick durin
   queue.kick();  // while the first batch is in flight
   release();
   await until(() => calls === 2);
-  const failedAt = Date.now();
   queue.kick();  // during the 80 ms wait
   await new Promise((r) => setTimeout(r, 20));
   assert.equal(calls, 2, 'no request before the wait is over');
   await until(() => store.stored.every((r) => r.delivered_at));
-  assert.ok(Date.now() - failedAt >= 75);
+  assert.ok(retriedAt - failedAt >= 75, `retried ${retriedAt - failedAt} ms after the failure`);
   assert.deepEqual(sent, ['s/t0', 's/t9', 's/t9']);
 });
 

@@ -94,7 +94,7 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
   }
   const tests = session.plan.filter((planned) => planned.kind !== TrialKind.PRACTICE);
   if (!isDone('instructions')) {
-    const rounds = `<p class="muted">${escapeHtml(t(config.practice ? 'study:instructions.roundsWithPractice' : 'study:instructions.rounds', { n: tests.length }))}</p>`;
+    const rounds = `<p class="muted">${escapeHtml(t(config.practice ? 'study:instructions.roundsWithPractice' : 'study:instructions.rounds', { count: tests.length }))}</p>`;
     const plays = config.playsPerTrial === 1 ? t('study:instructions.playsOnce') : t('study:instructions.playsTimes', { n: config.playsPerTrial });
     // The built-in instructions are ours (markup in the catalogue); a study's own are shown as text.
     const html = config.instructionsText ? `<h2>${escapeHtml(t('study:instructions.title'))}</h2>${textHtml(config.instructionsText)}${rounds}` : `<h2>${escapeHtml(t('study:instructions.title'))}</h2>
@@ -145,7 +145,7 @@ export function buildStudyTimeline({ config, session, stimuli, onStepDone, onDec
       },
     });
     if (planned.kind === TrialKind.PRACTICE) {
-      timeline.push(page(`<h2>${escapeHtml(t('study:practiceDone.title'))}</h2><p>${escapeHtml(t('study:practiceDone.text', { n: tests.length }))}</p>`,
+      timeline.push(page(`<h2>${escapeHtml(t('study:practiceDone.title'))}</h2><p>${escapeHtml(t('study:practiceDone.text', { count: tests.length }))}</p>`,
         t('study:continue'), { trial_id: 'after-practice', trial_kind: 'instructions' }));
       timeline[timeline.length - 1].on_finish = after('after-practice');
     }
