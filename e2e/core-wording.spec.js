@@ -124,8 +124,13 @@ test('a study session shows no core wording and logs no console error (no NaN-ra
     await expect(page.locator('body')).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
     await expectNoCoreWording(page, `the study's welcome (${locale})`);
     await page.locator('#start-button').click();
-    await page.locator('button.study-primary:visible').click();  // consent
-    await page.locator('button.study-primary:visible').click();  // instructions
+    // The welcome's Start is a primary button too: take the study's own pages' buttons, each once its page is up.
+    const primary = page.locator('#jspsych-content button.study-primary');
+    await expect(primary).toBeVisible();
+    const consent = await primary.textContent();
+    await primary.click();  // consent
+    await expect(primary).not.toHaveText(consent ?? '');
+    await primary.click();  // instructions
     for (let i = 0; i < 2; i++) {  // the practice, the one test
       await expect(page.locator('.ab-trial')).toBeVisible();
       await page.waitForTimeout(1500);  // the motions play for a while

@@ -150,7 +150,7 @@ test('marker-cluster C3Ds open: OptiTrack Skeleton clusters in full, a lower-bod
   const dialog = page.locator('dialog[open]');
   await expect(dialog).toBeVisible({ timeout: 60_000 });
   // Each body marker says which of the file's markers it is made from (here a head cluster's centre).
-  await expect(dialog.getByRole('combobox', { name: 'LFHD', exact: true }).locator('option').first()).toHaveText(/^Channel\d+(, Channel\d+)+ \(head cluster\)$/);
+  await expect(dialog.locator('select[name="LFHD"]').locator('option').first()).toHaveText(/^Channel\d+(, Channel\d+)+ \(head cluster\)$/);
   await waitForTake(page, 3);
   const takes = await page.evaluate(() => window.keyposeStudio.state.takes.map((t) => ({
     rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), height: t.mapping.heightM, unavailable: t.mapping.analysesUnavailable.join('; '),
@@ -190,7 +190,7 @@ test('unlabelled markers are labelled by their places on the body as a guess, th
     .map((t) => ({ rig: t.mapping.rig, found: t.found.reduce((a, b) => a + b, 0), unsure: t.mapping.confidence.every((c) => c > 0 && c < 0.8) })));
   // The guess opened the take already; every body marker is given its marker, each shown as unsure.
   expect(await opened()).toEqual([{ rig: 'markers labelled by their places (a guess)', found: 33, unsure: true }]);
-  for (const [i, m] of markers.entries()) await expect(dialog.getByRole('combobox', { name: m.name, exact: true })).toHaveValue(labels[i]);
+  for (const [i, m] of markers.entries()) await expect(dialog.locator(`select[name="${m.name}"]`)).toHaveValue(labels[i]);
   await expect(dialog.locator('td.unsure')).toHaveCount(33);
   await dialog.getByRole('button', { name: 'Apply' }).click();
   await expect.poll(opened, { timeout: 60_000 }).toEqual([{ rig: 'hand-assigned markers', found: 33, unsure: false }]);
@@ -224,7 +224,7 @@ test('a refused unlabelled set opens the assignment dialog started from the core
   await expect(dialog.locator('.mapping-assign-intro')).toBeVisible({ timeout: 60_000 });
   await expect(page.locator('#status')).toContainText('too unsure');
   // The guess fills the lists: the head's markers are where the rest pose has them, each shown as unsure.
-  for (const [i, m] of upper.slice(0, 4).entries()) await expect(dialog.getByRole('combobox', { name: m.name, exact: true })).toHaveValue(labels[i]);
+  for (const [i, m] of upper.slice(0, 4).entries()) await expect(dialog.locator(`select[name="${m.name}"]`)).toHaveValue(labels[i]);
   expect(await dialog.locator('td.unsure').count()).toBeGreaterThanOrEqual(12);
   await dialog.getByRole('button', { name: 'Apply' }).click();
   await expect.poll(() => page.evaluate(() => window.keyposeStudio.state.takes.filter((t) => t.fileName === 'upper.c3d').map((t) => t.mapping.rig)), { timeout: 60_000 })

@@ -44,10 +44,10 @@ test('stopping an analysis restarts the worker, says so, and the app keeps worki
   await openApp(page);
   // A job long enough to stop by hand: a demo of 32 performers dancing 40 cycles.
   const job = page.evaluate(async () => {
-    const { state, core } = window.keyposeStudio;
+    const { state, session } = window.keyposeStudio;
     state.setBusy({ label: 'Synthesising a long dance…' });
     try {
-      await core.call('synthesizeDemo', { options: { performers: 32, cycles: 40 } });
+      await session.synthesizeDemo({ performers: 32, cycles: 40 });
       return 'finished';
     } catch (error) {
       return error.code;

@@ -137,7 +137,7 @@ test('a worker crash mid-study while the endpoint fails loses nothing: the answe
   await answer(page, 0);
   await page.getByRole('button', { name: 'Continue' }).click();
   await answer(page, 1);
-  await page.evaluate(() => window.keyposeStudy.core.restart('the analysis worker stopped: test crash'));
+  await page.evaluate(() => window.keyposeStudy.analysis.restartWorker('the analysis worker stopped: test crash'));
   server.setMode('hang');
   await answer(page, 2);
   await answer(page, 3);
