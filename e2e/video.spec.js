@@ -238,7 +238,8 @@ test('Stop ends the estimation early and keeps the frames found so far as a shor
   await page.setInputFiles('#file-input', file);
   await expect(page.locator('#video-find')).toBeEnabled();
   await page.click('#video-find');
-  await expect(page.locator('#video-status')).toContainText('frame 2 of 20', { timeout: POSES_TIMEOUT });
+  // Any frame from the second on (the CPU estimator can pass a frame between two looks at the status).
+  await expect(page.locator('#video-status')).toContainText(/frame ([2-9]|1[0-5]) of 20/, { timeout: POSES_TIMEOUT });
   await page.click('#video-stop');
   await expect.poll(() => videoTakes(page), { timeout: 60_000 }).toHaveLength(1);
   const [take] = await videoTakes(page);
