@@ -3,14 +3,7 @@
 # sqlite3 shell as anyone would. Usage: test_index_archive.sh CASE KEYPOSE WORKDIR (ctest runs each case).
 # Exit 0 pass, 1 fail, 77 skipped (real data absent and not required).
 set -euo pipefail
-case_name=$1
-keypose=$2
-work=$3/$case_name
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/cli-case.sh"
 # Every row of the archive, ids included (they are hashes of the paths, so they must agree too), in a fixed order.
 rows() {
   sqlite3 "$1" <<'SQL'

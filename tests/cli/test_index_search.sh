@@ -3,14 +3,7 @@
 # checked against the archive's own rows with the sqlite3 shell. Usage: test_index_search.sh CASE KEYPOSE WORKDIR
 # (ctest runs each case). Exit 0 pass, 1 fail.
 set -euo pipefail
-case_name=$1
-keypose=$2
-work=$3/$case_name
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/cli-case.sh"
 # The values of a key in the order they appear in the pretty-printed JSON.
 values() { sed -n "s/^ *\"$2\": *\"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p" <<<"$1"; }
 archive() {
